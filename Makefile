@@ -1,0 +1,28 @@
+# The two commands of the README:
+#   make run   installs what is missing, builds, and runs the main job on built-in data
+#   make test  installs what is missing, builds, and runs the whole test suite
+BUILD ?= build
+JOBS ?= 2
+CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release
+
+.PHONY: deps build run test bench clean
+
+deps:
+	bash scripts/deps.sh
+
+build: deps
+	cmake -S . -B $(BUILD) -G Ninja $(CMAKE_FLAGS)
+	cmake --build $(BUILD) -j $(JOBS)
+
+run: build
+	$(BUILD)/bin/psd evaluate --demos examples/two_modes/demos.csv \
+	  --imitator examples/two_modes/imitator.csv --weights examples/two_modes/weights.csv
+
+test: build
+	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
+
+bench: build
+	$(BUILD)/bin/psd_bench --benchmark_min_time=1
+
+clean:
+	rm -rf $(BUILD)

@@ -1,0 +1,41 @@
+#pragma once
+// Subcommands of the psd tool. Each add_* registers its options on the app
+// and returns the function that runs it after parsing.
+#include <CLI/CLI.hpp>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "psd/core/sample_set.hpp"
+#include "psd/core/sense.hpp"
+
+namespace psd::cli {
+
+using Runner = std::function<int()>;
+
+Runner add_evaluate(CLI::App& app);
+Runner add_match(CLI::App& app);
+Runner add_bound(CLI::App& app);
+
+// Shared helpers (common.cpp).
+// Thrown for a bad option value; main prints it and exits 2.
+struct UsageError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// Reads the two sample files and orders the imitator's features like the demos'.
+struct SamplePair {
+  SampleSet demos;
+  SampleSet imitator;
+};
+SamplePair read_sample_pair(const std::string& demos_path, const std::string& imitator_path);
+
+// Parses "1,2.5,3" into numbers; `option` names the flag in error messages.
+std::vector<double> parse_number_list(const std::string& text, const std::string& option);
+
+// --alpha: empty text gives ones(k); otherwise exactly k positive numbers.
+Vector parse_alpha(const std::string& text, int k);
+
+Sense parse_sense_option(const std::string& text);
+
+}  // namespace psd::cli

@@ -1,0 +1,49 @@
+// psd: imitation learning with pluralistic stochastic dominance.
+// One try block: exit 0 on success, 2 on usage or input errors, 1 otherwise.
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <iostream>
+
+#include "commands.hpp"
+#include "psd/core/error.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "psd: pluralistic stochastic dominance for imitation learning.\n"
+      "Evaluates imitator trajectories against demonstrations by Pareto dominance,\n"
+      "stochastic dominance (Def. 2.4), matched subdominance (eq. 8) and the\n"
+      "pluralistic stochastic subdominance of Def. 3.2; see docs/math.md."};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "psd 0.1.0");
+  psd::cli::Runner runner;
+  auto* evaluate = app.add_subcommand("evaluate", "Evaluate an imitator sample set against demonstrations");
+  auto run_evaluate = psd::cli::add_evaluate(*evaluate);
+  auto* match = app.add_subcommand("match", "Solve the matched subdominance transport of eq. (8) and write the plan");
+  auto run_match = psd::cli::add_match(*match);
+  auto* bound = app.add_subcommand("bound", "Generalisation bound of Theorem 3.8");
+  auto run_bound = psd::cli::add_bound(*bound);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : 2;
+  }
+  try {
+    if (evaluate->parsed()) return run_evaluate();
+    if (match->parsed()) return run_match();
+    if (bound->parsed()) return run_bound();
+    return 2;
+  } catch (const psd::cli::UsageError& e) {
+    std::cerr << "psd: error: " << e.what() << "\n";
+    return 2;
+  } catch (const psd::InputError& e) {
+    std::cerr << "psd: error: " << e.what() << "\n";
+    return 2;
+  } catch (const psd::InvalidArgument& e) {
+    std::cerr << "psd: error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "psd: internal error: " << e.what() << "\n";
+    return 1;
+  }
+}

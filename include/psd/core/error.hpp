@@ -1,0 +1,38 @@
+#pragma once
+// Exceptions thrown by the psd library. The CLI maps them to exit codes:
+// InvalidArgument / InputError -> 2, anything else -> 1.
+#include <stdexcept>
+#include <string>
+
+namespace psd {
+
+// A caller broke a function's contract (shape mismatch, alpha <= 0, ...).
+// The message names the argument, its value and the violated constraint.
+class InvalidArgument : public std::invalid_argument {
+ public:
+  using std::invalid_argument::invalid_argument;
+};
+
+// A user-supplied file is unreadable or malformed. what() is one line of the
+// form "FILE:LINE:COLUMN: message" (line and column 1-based, 0 when unknown).
+class InputError : public std::runtime_error {
+ public:
+  InputError(std::string file, int line, int column, const std::string& message);
+  const std::string& file() const { return file_; }
+  int line() const { return line_; }
+  int column() const { return column_; }
+
+ private:
+  std::string file_;
+  int line_;
+  int column_;
+};
+
+}  // namespace psd
+
+// Internal invariant check, active in every build type: the checks are cheap
+// and a silently wrong number is worse than an abort-free exception.
+#define PSD_ASSERT(cond, msg)                                                        \
+  do {                                                                               \
+    if (!(cond)) throw std::logic_error(std::string("psd internal error: ") + (msg)); \
+  } while (0)

@@ -1,0 +1,35 @@
+#pragma once
+// psd's random numbers: std::mt19937_64 (bit-for-bit fixed by the standard)
+// with psd's own transforms, so a seed gives the same numbers with any
+// standard library. No global state: every randomized function takes an Rng&.
+#include <cstdint>
+#include <random>
+
+#include "psd/core/types.hpp"
+
+namespace psd {
+
+class Rng {
+ public:
+  explicit Rng(std::uint64_t seed) : engine_(seed) {}
+  // A child stream for worker/env `stream_id`, independent of thread order.
+  static Rng child(std::uint64_t seed, std::uint64_t stream_id);
+
+  std::uint64_t next_u64() { return engine_(); }
+  // Uniform on the open interval (0, 1), 53 random bits.
+  double uniform();
+  // Uniform integer in [0, n), n >= 1 (rejection sampling, unbiased).
+  std::uint64_t uniform_int(std::uint64_t n);
+  // Standard normal (Box-Muller on uniform()).
+  double normal();
+  // Exponential(1).
+  double exponential();
+  // A point drawn uniformly from the probability simplex of dimension k,
+  // i.e. Dirichlet(1, ..., 1): normalised Exponential(1) draws.
+  Vector dirichlet_ones(int k);
+
+ private:
+  std::mt19937_64 engine_;
+};
+
+}  // namespace psd

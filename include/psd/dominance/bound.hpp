@@ -1,0 +1,15 @@
+#pragma once
+// The generalisation guarantee of Theorem 3.8 (multivariate DKW inequality):
+// with N IID demonstrations and K features, PSD over the epsilon-shifted
+// empirical distribution gives PSD over the population with probability at
+// least 1 - N K exp(-2 N epsilon^2).
+namespace psd::dominance {
+
+// 1 - N K exp(-2 N epsilon^2), clamped to [0, 1]. N >= 1, K >= 1, epsilon > 0.
+double generalization_confidence(long n, long k, double epsilon);
+
+// The smallest epsilon whose confidence is at least `confidence` in (0, 1):
+// sqrt(ln(N K / (1 - confidence)) / (2 N)).
+double generalization_epsilon(long n, long k, double confidence);
+
+}  // namespace psd::dominance

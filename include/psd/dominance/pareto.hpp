@@ -1,0 +1,24 @@
+#pragma once
+// Pareto dominance frequencies of Section 4.1.
+#include "psd/core/sample_set.hpp"
+#include "psd/core/sense.hpp"
+
+namespace psd::dominance {
+
+struct ParetoDominance {
+  Vector per_demo;  // M values: P_{xi ~ imitator}(f(xi) no worse than f(demo_j) in every feature)
+  double min = 0;   // min over demonstrations
+  double avg = 0;   // average weighted by the demonstrations' probabilities
+  double max = 0;   // max over demonstrations
+};
+
+// Feature comparisons are exact (no tolerance); "no worse" is <= for costs
+// and >= for rewards. O(N M K).
+ParetoDominance pareto_dominance(const SampleSet& imitator, const SampleSet& demos, Sense sense);
+
+// Indices of the rows of `set` not Pareto-dominated by another row (a row
+// dominates another if it is no worse everywhere and better somewhere;
+// identical rows keep the first). O(N^2 K).
+std::vector<int> pareto_front(const SampleSet& set, Sense sense);
+
+}  // namespace psd::dominance

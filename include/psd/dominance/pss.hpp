@@ -1,0 +1,44 @@
+#pragma once
+// Pluralistic stochastic subdominance, Definition 3.2 with beta_theta = 0:
+//   PSS = max_{theta in [0,1]^K} OT_{[Delta r_theta]_+}(P_imitator, P_demos),
+// computed as a certified bracket lower <= PSS <= upper.
+#include <string>
+
+#include "psd/core/sample_set.hpp"
+#include "psd/core/sense.hpp"
+
+namespace psd::dominance {
+
+struct PssOptions {
+  long max_nodes = 2000;        // branch-and-bound regions bounded (K >= 3); each costs one exact OT
+  int random_starts = 64;       // seeded random theta tried for the initial lower bound (K >= 3)
+  std::uint64_t seed = 0;       // seed of those random starts
+  double tolerance = 1e-9;      // exact when upper - lower <= tolerance * (1 + upper)
+  void validate() const;
+};
+
+struct PssResult {
+  double lower = 0;    // OT value at `theta` (a feasible point: a valid lower bound)
+  double upper = 0;    // certified upper bound (Lemma B.1 on regions of theta)
+  Vector theta;        // best theta found, in [0,1]^K with max entry 1
+  bool exact = false;  // upper - lower <= tolerance * (1 + upper)
+  long nodes = 0;      // regions bounded
+  std::string method;  // "k1", "k2-breakpoints" or "branch-and-bound"
+};
+
+// The one-theta objective OT_{[Delta r_theta]_+} by the sorted coupling
+// (the hinge of a difference is convex). O((N + M) log(N + M)).
+double pss_objective(const SampleSet& imitator, const SampleSet& demos, const Vector& theta, Sense sense);
+
+// K = 1: exact at theta = 1 (the objective is positively homogeneous).
+// K = 2: exact. On each face {theta_k = 1} the objective is convex between
+// consecutive order changes of the imitator's (or the demos') scores, so its
+// maximum is at such a change or an end; all are evaluated by a sweep.
+// K >= 3: branch and bound over boxes on the faces {theta_k = 1}; a box's
+// bound is the exact OT with cost [max_{theta in box} theta.(f_i - f_j)]_+,
+// Lemma B.1 restricted to the box (the full box gives matched subdominance
+// with alpha = 1, beta = 0). Within max_nodes the bracket is always valid.
+PssResult pluralistic_subdominance(const SampleSet& imitator, const SampleSet& demos, Sense sense,
+                                   const PssOptions& options = {});
+
+}  // namespace psd::dominance

@@ -1,0 +1,32 @@
+#pragma once
+// CSV files of trajectory sample sets.
+// Format: a header row; a column named `weight` holds probabilities
+// (non-negative, normalised on load; uniform when absent); columns named `id`
+// or `label` are strings carried through; every other column is a numeric
+// feature. Fields are separated by commas and may be double-quoted.
+// Errors are psd::InputError "FILE:LINE:COLUMN: message" (1-based).
+#include <string>
+#include <vector>
+
+#include "psd/core/sample_set.hpp"
+
+namespace psd::io {
+
+SampleSet read_sample_set_csv(const std::string& path);
+
+// Rows of reward weights theta (T x K) from a CSV whose header names the same
+// features as `names` (any order). Every entry must be finite and >= 0.
+Matrix read_weights_csv(const std::string& path, const std::vector<std::string>& names);
+
+// Writes `set` with its ids/labels, features and a `weight` column, through
+// write_file_atomic().
+void write_sample_set_csv(const std::string& path, const SampleSet& set);
+
+// Writes content to path.tmp.<pid> and renames it onto path, so readers never
+// see a half-written file. Throws InputError naming the path on failure.
+void write_file_atomic(const std::string& path, const std::string& content);
+
+// Shortest text that reads back as the same double ("%.17g" trimmed).
+std::string format_double(double value);
+
+}  // namespace psd::io

@@ -1,0 +1,22 @@
+#pragma once
+// Exact discrete optimal transport, eq. (3) of the paper:
+//   OT_C(a, b) = min_{gamma >= 0} <gamma, C>  s.t.  gamma 1 = a,  gamma^T 1 = b.
+#include "psd/ot/transport_result.hpp"
+
+namespace psd::ot {
+
+struct ExactOptions {
+  long max_iterations = 200'000'000;  // network simplex pivots before giving up (status kIterationLimit)
+  int block_size = 0;                 // pricing block (arcs scanned per candidate); 0 = automatic
+  void validate() const;
+};
+
+// Solves eq. (3) exactly with a dense transportation network simplex (psd's
+// own; see src/ot/network_simplex.cpp). a: N weights, b: M weights (same
+// total), cost: N x M. Rows / columns of zero weight are dropped before the
+// solve and get zero plan rows / columns. Returns the plan, its value and the
+// dual potentials (row_dual f, col_dual g) certifying optimality.
+// Typical time: O(N M) per pricing pass; about 1e-2 s for 1000 x 1000.
+TransportResult solve_exact(const Vector& a, const Vector& b, const Matrix& cost, const ExactOptions& options = {});
+
+}  // namespace psd::ot

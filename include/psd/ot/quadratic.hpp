@@ -1,0 +1,22 @@
+#pragma once
+// Quadratically regularised optimal transport (the paper's "MOSEK
+// regularisation lambda"; Blondel, Seguy & Rolet 2018):
+//   min_{gamma >= 0} <gamma, C> + lambda * ||gamma||_F^2  s.t. gamma 1 = a, gamma^T 1 = b.
+#include "psd/ot/transport_result.hpp"
+
+namespace psd::ot {
+
+struct QuadraticOptions {
+  double lambda = 1e-3;      // regularisation weight, > 0
+  long max_iterations = 500; // semismooth Newton steps on the dual
+  double tolerance = 1e-10;  // stop when the marginal error <= tolerance * (1 + max(a, b))
+  void validate() const;
+};
+
+// Solves the smooth dual max_{f,g} a.f + b.g - sum_ij [f_i + g_j - C_ij]_+^2 / (4 lambda)
+// by semismooth Newton with backtracking; gamma_ij = [f_i + g_j - C_ij]_+ / (2 lambda).
+// Each step factors an (N+M) x (N+M) matrix: meant for the tens-to-hundreds
+// of samples of Algorithm 1, O((N+M)^3) per step.
+TransportResult solve_quadratic(const Vector& a, const Vector& b, const Matrix& cost, const QuadraticOptions& options = {});
+
+}  // namespace psd::ot

@@ -1,0 +1,20 @@
+#pragma once
+// Entropic optimal transport (Cuturi 2013), log-domain Sinkhorn iterations:
+//   min <gamma, C> + epsilon * sum_ij gamma_ij (log gamma_ij - 1)  s.t. marginals a, b.
+#include "psd/ot/transport_result.hpp"
+
+namespace psd::ot {
+
+struct SinkhornOptions {
+  double epsilon = 1e-2;       // entropic regularisation, > 0 (smaller: closer to exact OT, slower)
+  long max_iterations = 10000; // full (row + column) sweeps
+  double tolerance = 1e-9;     // stop when the row marginal error <= tolerance (columns are exact after a sweep)
+  void validate() const;
+};
+
+// Returns the entropic plan, value = <gamma, C>, objective = the regularised
+// objective above, and the dual potentials (row_dual f, col_dual g) with
+// gamma_ij = exp((f_i + g_j - C_ij) / epsilon). O(N M) per sweep.
+TransportResult solve_sinkhorn(const Vector& a, const Vector& b, const Matrix& cost, const SinkhornOptions& options = {});
+
+}  // namespace psd::ot

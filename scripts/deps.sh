@@ -1,0 +1,35 @@
+#!/usr/bin/env bash
+# Install every Debian package psd needs to build, test and benchmark.
+# Idempotent: packages already present are skipped; apt-get update runs once,
+# and only when something is missing. Uses sudo only when not root.
+set -euo pipefail
+
+packages=(
+  build-essential cmake ninja-build pkg-config
+  libeigen3-dev            # linear algebra (psd_core)
+  coinor-libclp-dev        # LP / convex QP solver (cross-checks, eq. 9 QP)
+  nlohmann-json3-dev       # JSON output
+  libcli11-dev             # command-line parsing
+  libfmt-dev               # formatting
+  libgtest-dev libgmock-dev  # unit tests
+  libbenchmark-dev         # micro benchmarks
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "deps: all ${#packages[@]} packages present"
+  exit 0
+fi
+
+sudo_cmd=()
+if [ "$(id -u)" -ne 0 ]; then sudo_cmd=(sudo); fi
+echo "deps: installing ${missing[*]}"
+export DEBIAN_FRONTEND=noninteractive
+"${sudo_cmd[@]}" apt-get update -qq
+"${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"

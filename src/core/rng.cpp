@@ -1,0 +1,46 @@
+#include "psd/core/rng.hpp"
+
+#include <cmath>
+#include <numbers>
+
+#include "psd/core/error.hpp"
+
+namespace psd {
+
+Rng Rng::child(std::uint64_t seed, std::uint64_t stream_id) {
+  // splitmix64 of (seed, stream) so that neighbouring ids give unrelated streams
+  std::uint64_t z = seed + 0x9E3779B97F4A7C15ULL * (stream_id + 1);
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
+  return Rng(z ^ (z >> 31));
+}
+
+double Rng::uniform() {
+  // 53 high bits, shifted by half a step so that 0 and 1 never occur
+  return (static_cast<double>(engine_() >> 11) + 0.5) * 0x1.0p-53;
+}
+
+std::uint64_t Rng::uniform_int(std::uint64_t n) {
+  if (n == 0) throw InvalidArgument("uniform_int: n must be >= 1");
+  const std::uint64_t limit = std::numeric_limits<std::uint64_t>::max() - std::numeric_limits<std::uint64_t>::max() % n;
+  std::uint64_t x = engine_();
+  while (x >= limit) x = engine_();
+  return x % n;
+}
+
+double Rng::normal() {
+  const double u1 = uniform();
+  const double u2 = uniform();
+  return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * std::numbers::pi * u2);
+}
+
+double Rng::exponential() { return -std::log(uniform()); }
+
+Vector Rng::dirichlet_ones(int k) {
+  if (k < 1) throw InvalidArgument("dirichlet_ones: k must be >= 1, got " + std::to_string(k));
+  Vector x(k);
+  for (int i = 0; i < k; ++i) x[i] = exponential();
+  return x / x.sum();
+}
+
+}  // namespace psd

@@ -1,0 +1,44 @@
+#include "psd/dominance/pareto.hpp"
+
+namespace psd::dominance {
+
+namespace {
+// true when x is no worse than y in every feature
+bool no_worse(const Eigen::Ref<const Vector>& x, const Eigen::Ref<const Vector>& y, Sense sense) {
+  for (Eigen::Index k = 0; k < x.size(); ++k)
+    if (sense == Sense::kCost ? x[k] > y[k] : x[k] < y[k]) return false;
+  return true;
+}
+}  // namespace
+
+ParetoDominance pareto_dominance(const SampleSet& imitator, const SampleSet& demos, Sense sense) {
+  require_same_features(imitator, demos);
+  const Matrix& x = imitator.features();
+  const Matrix& y = demos.features();
+  ParetoDominance out;
+  out.per_demo = Vector::Zero(y.rows());
+  for (Eigen::Index j = 0; j < y.rows(); ++j)
+    for (Eigen::Index i = 0; i < x.rows(); ++i)
+      if (no_worse(x.row(i).transpose(), y.row(j).transpose(), sense)) out.per_demo[j] += imitator.weights()[i];
+  out.min = out.per_demo.minCoeff();
+  out.max = out.per_demo.maxCoeff();
+  out.avg = out.per_demo.dot(demos.weights());
+  return out;
+}
+
+std::vector<int> pareto_front(const SampleSet& set, Sense sense) {
+  const Matrix& f = set.features();
+  std::vector<int> front;
+  for (Eigen::Index i = 0; i < f.rows(); ++i) {
+    bool dominated = false;
+    for (Eigen::Index q = 0; q < f.rows() && !dominated; ++q) {
+      if (q == i || !no_worse(f.row(q).transpose(), f.row(i).transpose(), sense)) continue;
+      const bool identical = f.row(q) == f.row(i);
+      dominated = !identical || q < i;  // strictly better somewhere, or an earlier duplicate
+    }
+    if (!dominated) front.push_back(static_cast<int>(i));
+  }
+  return front;
+}
+
+}  // namespace psd::dominance

@@ -1,0 +1,123 @@
+#include "psd/dominance/stochastic.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <thread>
+#include <utility>
+
+#include <fmt/format.h>
+
+#include "psd/core/error.hpp"
+
+namespace psd::dominance {
+
+namespace {
+
+using Atom = std::pair<double, double>;  // (reward, probability)
+
+void validate_theta(const Vector& theta, int k) {
+  if (theta.size() != k) throw InvalidArgument(fmt::format("theta has {} entries but there are {} features", theta.size(), k));
+  for (Eigen::Index i = 0; i < k; ++i)
+    if (!std::isfinite(theta[i]) || theta[i] < 0)
+      throw InvalidArgument(fmt::format("theta[{}] = {} must be finite and >= 0 (conical weights)", i, theta[i]));
+}
+
+// rewards s * theta.f (larger is better in both senses), sorted ascending
+void sorted_rewards(const SampleSet& set, const Vector& theta, double sign, std::vector<Atom>& out) {
+  const Matrix& f = set.features();
+  out.resize(f.rows());
+  for (Eigen::Index i = 0; i < f.rows(); ++i) out[i] = {sign * f.row(i).dot(theta), set.weights()[i]};
+  std::sort(out.begin(), out.end(), [](const Atom& p, const Atom& q) { return p.first < q.first; });
+}
+
+// Walks both sorted reward lists threshold by threshold (tied values merged)
+// and compares the CDFs F_imit <= F_demo (imitator dominates).
+StochasticDominance compare_cdfs(const std::vector<Atom>& imit, const std::vector<Atom>& demo) {
+  StochasticDominance out{true, false};
+  std::size_t p = 0, q = 0;
+  double cdf_imit = 0, cdf_demo = 0;
+  while (p < imit.size() || q < demo.size()) {
+    // the next threshold is the smaller head; absorb every value tied with the chain
+    double last = p < imit.size() && (q >= demo.size() || imit[p].first <= demo[q].first) ? imit[p].first : demo[q].first;
+    for (bool grew = true; grew;) {
+      grew = false;
+      while (p < imit.size() && imit[p].first - last <= kTieTolerance * (1 + std::abs(last))) {
+        last = std::max(last, imit[p].first);
+        cdf_imit += imit[p++].second;
+        grew = true;
+      }
+      while (q < demo.size() && demo[q].first - last <= kTieTolerance * (1 + std::abs(last))) {
+        last = std::max(last, demo[q].first);
+        cdf_demo += demo[q++].second;
+        grew = true;
+      }
+    }
+    if (p == imit.size() && q == demo.size()) break;  // both CDFs reach 1 at the last threshold
+    if (cdf_imit > cdf_demo + kProbabilityTolerance) return {false, false};
+    if (cdf_imit < cdf_demo - kProbabilityTolerance) out.strict = true;
+  }
+  return out;
+}
+
+}  // namespace
+
+Vector linear_scores(const SampleSet& set, const Vector& theta) {
+  validate_theta(theta, set.num_features());
+  return set.features() * theta;
+}
+
+StochasticDominance stochastic_dominance(const SampleSet& imitator, const SampleSet& demos, const Vector& theta,
+                                         Sense sense) {
+  require_same_features(imitator, demos);
+  validate_theta(theta, imitator.num_features());
+  std::vector<Atom> imit, demo;
+  sorted_rewards(imitator, theta, reward_sign(sense), imit);
+  sorted_rewards(demos, theta, reward_sign(sense), demo);
+  return compare_cdfs(imit, demo);
+}
+
+DominanceRate dominance_rate(const SampleSet& imitator, const SampleSet& demos, const Matrix& thetas, Sense sense,
+                             int threads) {
+  require_same_features(imitator, demos);
+  if (thetas.cols() != imitator.num_features())
+    throw InvalidArgument(fmt::format("weights have {} columns but there are {} features", thetas.cols(),
+                                      imitator.num_features()));
+  const int count = static_cast<int>(thetas.rows());
+  for (int t = 0; t < count; ++t) validate_theta(thetas.row(t).transpose(), imitator.num_features());
+  DominanceRate out;
+  out.num_weights = count;
+  out.per_weight.resize(count);
+  if (threads <= 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  threads = std::max(1, std::min(threads, count / 64 + 1));
+  const double sign = reward_sign(sense);
+  auto work = [&](int begin, int end) {
+    std::vector<Atom> imit, demo;
+    for (int t = begin; t < end; ++t) {
+      const Vector theta = thetas.row(t).transpose();
+      sorted_rewards(imitator, theta, sign, imit);
+      sorted_rewards(demos, theta, sign, demo);
+      out.per_weight[t] = compare_cdfs(imit, demo);
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int w = 1; w < threads; ++w) pool.emplace_back(work, count * w / threads, count * (w + 1) / threads);
+  work(0, count / threads);
+  for (auto& th : pool) th.join();
+  int weak = 0, strict = 0;
+  for (const auto& d : out.per_weight) {
+    weak += d.weak;
+    strict += d.strict;
+  }
+  out.rate = count ? static_cast<double>(weak) / count : 0.0;
+  out.strict_rate = count ? static_cast<double>(strict) / count : 0.0;
+  return out;
+}
+
+Matrix random_simplex_weights(int count, int k, Rng& rng) {
+  if (count < 1) throw InvalidArgument("random_simplex_weights: count must be >= 1, got " + std::to_string(count));
+  Matrix out(count, k);
+  for (int t = 0; t < count; ++t) out.row(t) = rng.dirichlet_ones(k).transpose();
+  return out;
+}
+
+}  // namespace psd::dominance

@@ -1,0 +1,18 @@
+include(GoogleTest)
+
+function(psd_test name)
+  add_executable(${name} ${ARGN})
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests ${PROJECT_SOURCE_DIR}/src)
+  target_link_libraries(${name} PRIVATE psd_core psd_io psd_clp GTest::gtest GTest::gtest_main psd_warnings)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+psd_test(core_test core/sample_set_test.cpp core/rng_test.cpp)
+psd_test(ot_test ot/exact_test.cpp ot/regularized_test.cpp ot/sorted_1d_test.cpp)
+psd_test(dominance_test dominance/subdominance_test.cpp dominance/pareto_test.cpp dominance/stochastic_test.cpp
+         dominance/risk_test.cpp dominance/pss_test.cpp dominance/bound_test.cpp dominance/properties_test.cpp)
+psd_test(io_test io/csv_test.cpp)
+
+# CLI tests run the built binary on examples/ and on malformed files.
+add_test(NAME cli_test COMMAND ${CMAKE_COMMAND} -E env PSD=$<TARGET_FILE:psd> EXAMPLES=${PROJECT_SOURCE_DIR}/examples
+         bash ${PROJECT_SOURCE_DIR}/tests/cli/cli_test.sh)

@@ -1,0 +1,88 @@
+#!/usr/bin/env bash
+# CLI contract tests: runs the built psd on examples/ and on malformed files,
+# checking exit codes, one-line errors, JSON keys and that failed runs leave
+# no output file. Needs PSD (binary) and EXAMPLES (folder).
+set -u
+PY=/usr/bin/python3
+pass=0
+fail=0
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+ex="$EXAMPLES/two_modes"
+
+check() {  # check NAME CONDITION...
+  local name=$1
+  shift
+  if "$@"; then pass=$((pass + 1)); else fail=$((fail + 1)); echo "FAILED: $name"; fi
+}
+expect_exit() {  # expect_exit CODE CMD...
+  local want=$1
+  shift
+  "$@" >"$tmp/out" 2>"$tmp/err"
+  local got=$?
+  [ "$got" -eq "$want" ] || { echo "  exit $got, wanted $want: $*"; cat "$tmp/err"; return 1; }
+}
+one_line_error() {  # stderr is exactly one line mentioning $1
+  [ "$(wc -l <"$tmp/err")" -eq 1 ] && grep -q -- "$1" "$tmp/err" || { echo "  stderr:"; cat "$tmp/err"; return 1; }
+}
+
+# the shipped example: JSON contract
+check "evaluate example" expect_exit 0 "$PSD" evaluate --demos "$ex/demos.csv" --imitator "$ex/imitator.csv" \
+  --weights "$ex/weights.csv" --json "$tmp/report.json"
+check "json keys" $PY - "$tmp/report.json" <<'PYEOF'
+import json, sys
+r = json.load(open(sys.argv[1]))
+for k in ["n_demos", "n_imitator", "features", "sense", "pareto", "stochastic_dominance",
+          "matched_subdominance", "pluralistic_subdominance", "per_weight"]:
+    assert k in r, k
+assert set(["min", "avg", "max", "per_demo"]) <= set(r["pareto"])
+assert set(["n_weights", "rate", "strict_rate"]) <= set(r["stochastic_dominance"])
+assert set(["alpha", "margin", "value"]) <= set(r["matched_subdominance"])
+assert set(["lower", "upper", "theta", "exact"]) <= set(r["pluralistic_subdominance"])
+w = r["per_weight"][0]
+assert set(["theta", "dominates", "strict", "imitator", "demos"]) <= set(w)
+assert len(w["imitator"]["var"]) == 5 and len(w["imitator"]["rvar"]) == 4
+# the mixture imitator improves both modes: everything certifies dominance
+assert r["matched_subdominance"]["value"] == 0
+assert r["pluralistic_subdominance"]["exact"] and r["pluralistic_subdominance"]["upper"] == 0
+assert all(x["dominates"] for x in r["per_weight"])
+assert r["n_demos"] == 6 and r["features"] == ["time", "risk"]
+PYEOF
+check "json to stdout" expect_exit 0 "$PSD" evaluate --demos "$ex/demos.csv" --imitator "$ex/imitator_average.csv" \
+  --random-weights 200 --seed 3 --json -
+check "stdout is json" $PY -c "import json,sys; r=json.load(open('$tmp/out')); assert r['stochastic_dominance']['n_weights']==200; assert r['matched_subdominance']['value']>0"
+
+# bad input: exit 2, one line naming file/line/option, no output file
+printf 'time,risk\n1,2\n3\n' >"$tmp/ragged.csv"
+check "ragged row" expect_exit 2 "$PSD" evaluate --demos "$tmp/ragged.csv" --imitator "$ex/imitator.csv" --json "$tmp/bad.json"
+check "ragged message" one_line_error "ragged.csv:3"
+check "no partial output" test ! -e "$tmp/bad.json"
+printf 'time,speed\n1,2\n' >"$tmp/other.csv"
+check "mismatched features" expect_exit 2 "$PSD" evaluate --demos "$ex/demos.csv" --imitator "$tmp/other.csv"
+check "mismatch message" one_line_error "differ"
+check "missing file" expect_exit 2 "$PSD" evaluate --demos "$tmp/nope.csv" --imitator "$ex/imitator.csv"
+check "missing message" one_line_error "nope.csv: cannot open file"
+check "bad alpha" expect_exit 2 "$PSD" evaluate --demos "$ex/demos.csv" --imitator "$ex/imitator.csv" --alpha 1,0
+check "alpha message" one_line_error "\-\-alpha"
+check "bad sense" expect_exit 2 "$PSD" evaluate --demos "$ex/demos.csv" --imitator "$ex/imitator.csv" --sense best
+check "bad levels" expect_exit 2 "$PSD" evaluate --demos "$ex/demos.csv" --imitator "$ex/imitator.csv" --levels 0.5,0.2
+check "unknown option" expect_exit 2 "$PSD" evaluate --demos "$ex/demos.csv" --imitator "$ex/imitator.csv" --frobnicate
+check "help exits 0" expect_exit 0 "$PSD" evaluate --help
+check "help cites equations" grep -q "eq. (7)/(8)" "$tmp/out"
+
+# match writes the eq. (8) plan
+check "match exact" expect_exit 0 "$PSD" match --demos "$ex/demos.csv" --imitator "$ex/imitator_average.csv" --out "$tmp/plan.csv"
+check "plan sums to one" $PY -c "
+import csv; rows=list(csv.DictReader(open('$tmp/plan.csv')))
+assert abs(sum(float(r['mass']) for r in rows)-1)<1e-12 and len(rows)==6"
+check "match quadratic" expect_exit 0 "$PSD" match --demos "$ex/demos.csv" --imitator "$ex/imitator.csv" --solver quadratic --reg 0.01 --out "$tmp/q.csv"
+check "match bad solver" expect_exit 2 "$PSD" match --demos "$ex/demos.csv" --imitator "$ex/imitator.csv" --solver magic --out "$tmp/m.csv"
+check "no plan on failure" test ! -e "$tmp/m.csv"
+
+# bound
+check "bound epsilon" expect_exit 0 "$PSD" bound --n 100 --k 2 --epsilon 0.2
+check "bound value" grep -q "0.9329" "$tmp/out"
+check "bound needs one" expect_exit 2 "$PSD" bound --n 100 --k 2
+
+echo "$pass passed, $fail failed"
+[ "$fail" -eq 0 ]

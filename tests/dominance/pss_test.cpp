@@ -1,0 +1,90 @@
+#include "psd/dominance/pss.hpp"
+
+#include <gtest/gtest.h>
+
+#include "psd/dominance/subdominance.hpp"
+#include "test_util.hpp"
+
+namespace psd::dominance {
+
+namespace {
+// max of the one-theta objective over a dense grid of the faces of [0,1]^2
+double grid_max_k2(const SampleSet& imit, const SampleSet& demos, Sense sense, int steps) {
+  double best = 0;
+  for (int face = 0; face < 2; ++face)
+    for (int s = 0; s <= steps; ++s) {
+      Vector theta(2);
+      theta[face] = 1;
+      theta[1 - face] = static_cast<double>(s) / steps;
+      best = std::max(best, pss_objective(imit, demos, theta, sense));
+    }
+  return best;
+}
+}  // namespace
+
+TEST(Pss, OneFeatureIsTheSortedHingeAtThetaOne) {
+  Matrix demo(2, 1), imit(2, 1);
+  demo << 1, 3;
+  imit << 2, 2;
+  const auto r = pluralistic_subdominance(SampleSet(imit), SampleSet(demo), Sense::kCost);
+  EXPECT_TRUE(r.exact);
+  EXPECT_DOUBLE_EQ(r.lower, 0.5);  // sorted pairs (2,1): 1 x 0.5, (2,3): 0
+}
+
+TEST(Pss, TwoFeaturesExactAgreesWithDenseGrid) {
+  Rng rng(51);
+  for (int trial = 0; trial < 25; ++trial) {
+    const SampleSet imit = test::random_set(rng, 2 + trial % 7, 2, 8);
+    const SampleSet demos = test::random_set(rng, 2 + trial % 5, 2, 8);
+    const Sense sense = trial % 2 ? Sense::kReward : Sense::kCost;
+    const auto r = pluralistic_subdominance(imit, demos, sense);
+    ASSERT_TRUE(r.exact);
+    const double grid = grid_max_k2(imit, demos, sense, 2000);
+    EXPECT_GE(r.lower + 1e-12, grid) << "trial " << trial;  // no grid point beats the exact maximum
+    EXPECT_LE(r.lower - grid, 0.01 * (1 + r.lower));          // and the grid gets close to it
+    EXPECT_NEAR(pss_objective(imit, demos, r.theta, sense), r.lower, 1e-12);
+  }
+}
+
+TEST(Pss, TwoFeatureMaximumCanBeInsideTheFace) {
+  // a non-vertex maximiser: the objective is not convex in theta, so a
+  // vertex-only search would understate it
+  Rng rng(52);
+  int interior = 0;
+  for (int trial = 0; trial < 200 && interior == 0; ++trial) {
+    const SampleSet imit = test::random_set(rng, 5, 2, 10), demos = test::random_set(rng, 5, 2, 10);
+    const auto r = pluralistic_subdominance(imit, demos, Sense::kCost);
+    double vertex = 0;
+    for (Vector v : {Vector(Vector::Unit(2, 0)), Vector(Vector::Unit(2, 1)), Vector(Vector::Ones(2))})
+      vertex = std::max(vertex, pss_objective(imit, demos, v, Sense::kCost));
+    if (r.lower > vertex + 1e-9) ++interior;
+  }
+  EXPECT_GT(interior, 0);
+}
+
+TEST(Pss, ThreeFeatureBracketIsValid) {
+  Rng rng(53);
+  for (int trial = 0; trial < 6; ++trial) {
+    const SampleSet imit = test::random_set(rng, 8, 3, 6), demos = test::random_set(rng, 8, 3, 6);
+    const auto r = pluralistic_subdominance(imit, demos, Sense::kCost, {.max_nodes = 400});
+    EXPECT_LE(r.lower, r.upper + 1e-12);
+    // Lemma B.1: the bracket's upper end never exceeds matched subdominance (alpha 1, beta 0)
+    const double matched = matched_subdominance(imit, demos, Vector::Ones(3), 0.0, Sense::kCost).value;
+    EXPECT_LE(r.upper, matched + 1e-9);
+    // every grid point of the faces lies below the certified upper bound
+    double grid = 0;
+    for (int face = 0; face < 3; ++face)
+      for (int s = 0; s <= 20; ++s)
+        for (int t = 0; t <= 20; ++t) {
+          Vector theta(3);
+          theta[face] = 1;
+          theta[(face + 1) % 3] = s / 20.0;
+          theta[(face + 2) % 3] = t / 20.0;
+          grid = std::max(grid, pss_objective(imit, demos, theta, Sense::kCost));
+        }
+    EXPECT_LE(grid, r.upper + 1e-9) << "trial " << trial;
+    EXPECT_GE(r.lower, 0.0);
+  }
+}
+
+}  // namespace psd::dominance

@@ -1,0 +1,58 @@
+#include "psd/dominance/stochastic.hpp"
+
+#include <gtest/gtest.h>
+
+#include "test_util.hpp"
+
+namespace psd::dominance {
+
+TEST(StochasticDominance, HandComputedCostSense) {
+  Matrix demo(2, 1), better(2, 1), crossing(2, 1);
+  demo << 2, 4;
+  better << 1, 4;    // CDF of cost never below the demos'
+  crossing << 1, 5;  // better at the low end, worse at the high end
+  const SampleSet demos(demo);
+  const Vector theta = Vector::Ones(1);
+  const auto b = stochastic_dominance(SampleSet(better), demos, theta, Sense::kCost);
+  EXPECT_TRUE(b.weak);
+  EXPECT_TRUE(b.strict);
+  const auto c = stochastic_dominance(SampleSet(crossing), demos, theta, Sense::kCost);
+  EXPECT_FALSE(c.weak);
+  const auto same = stochastic_dominance(demos, demos, theta, Sense::kCost);
+  EXPECT_TRUE(same.weak);
+  EXPECT_FALSE(same.strict);
+  // in reward sense "crossing" is not dominant either, "better" is dominated
+  EXPECT_FALSE(stochastic_dominance(SampleSet(better), demos, theta, Sense::kReward).weak);
+}
+
+TEST(StochasticDominance, NearTiesCountAsEqual) {
+  Matrix demo(1, 1), imit(1, 1);
+  demo << 1.0;
+  imit << 1.0 + 1e-12;  // within 1e-9 (1 + |x|): equal, so weak dominance holds
+  const auto d = stochastic_dominance(SampleSet(imit), SampleSet(demo), Vector::Ones(1), Sense::kCost);
+  EXPECT_TRUE(d.weak);
+  EXPECT_FALSE(d.strict);
+}
+
+TEST(DominanceRate, DoesNotDependOnThreadCount) {
+  Rng rng(41);
+  const SampleSet imit = test::random_set(rng, 40, 3, 6), demos = test::random_set(rng, 30, 3, 6);
+  Rng wr(5);
+  const Matrix thetas = random_simplex_weights(500, 3, wr);
+  const auto one = dominance_rate(imit, demos, thetas, Sense::kCost, 1);
+  const auto two = dominance_rate(imit, demos, thetas, Sense::kCost, 2);
+  EXPECT_EQ(one.rate, two.rate);
+  EXPECT_EQ(one.strict_rate, two.strict_rate);
+  for (int t = 0; t < 500; ++t) {
+    const auto single = stochastic_dominance(imit, demos, thetas.row(t).transpose(), Sense::kCost);
+    ASSERT_EQ(single.weak, one.per_weight[t].weak);
+    ASSERT_EQ(single.strict, one.per_weight[t].strict);
+  }
+}
+
+TEST(DominanceRate, RandomWeightsAreSeeded) {
+  Rng a(7), b(7);
+  EXPECT_EQ(random_simplex_weights(10, 4, a), random_simplex_weights(10, 4, b));
+}
+
+}  // namespace psd::dominance

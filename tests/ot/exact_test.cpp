@@ -1,0 +1,112 @@
+#include "psd/ot/exact.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <numeric>
+
+#include "ot/clp_reference.hpp"
+#include "psd/core/error.hpp"
+#include "test_util.hpp"
+
+namespace psd::ot {
+
+namespace {
+Matrix random_cost(Rng& rng, int n, int m, int levels) {
+  Matrix c(n, m);
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < m; ++j) c(i, j) = levels ? static_cast<double>(rng.uniform_int(levels)) : rng.uniform();
+  return c;
+}
+
+// certificate: plan feasible, duals feasible, equal objectives, complementary slackness
+void expect_certified(const TransportResult& r, const Vector& a, const Vector& b, const Matrix& c) {
+  EXPECT_EQ(r.status, Status::kOptimal);
+  EXPECT_LE(marginal_error(r.plan, a, b), 1e-12);
+  EXPECT_GE(r.plan.minCoeff(), 0.0);
+  const double dual = a.dot(r.row_dual) + b.dot(r.col_dual);
+  EXPECT_NEAR(dual, r.value, 1e-10);
+  for (Eigen::Index i = 0; i < c.rows(); ++i)
+    for (Eigen::Index j = 0; j < c.cols(); ++j) {
+      const double slack = c(i, j) - r.row_dual[i] - r.col_dual[j];
+      EXPECT_GE(slack, -1e-10);
+      if (r.plan(i, j) > 1e-12) EXPECT_NEAR(slack, 0.0, 1e-10);
+    }
+}
+}  // namespace
+
+TEST(ExactOT, MatchesBruteForceOverPermutations) {
+  Rng rng(11);
+  for (int trial = 0; trial < 200; ++trial) {
+    const int n = 1 + trial % 6;
+    const Matrix c = random_cost(rng, n, n, 4);  // many ties: degenerate bases
+    const Vector a = Vector::Constant(n, 1.0 / n);
+    const TransportResult r = solve_exact(a, a, c);
+    std::vector<int> perm(n);
+    std::iota(perm.begin(), perm.end(), 0);
+    double best = 1e300;
+    do {
+      double s = 0;
+      for (int i = 0; i < n; ++i) s += c(i, perm[i]);
+      best = std::min(best, s / n);
+    } while (std::next_permutation(perm.begin(), perm.end()));
+    ASSERT_NEAR(r.value, best, test::kTight) << "trial " << trial;
+    expect_certified(r, a, a, c);
+  }
+}
+
+TEST(ExactOT, MatchesClpLinearProgramOnWeightedInstances) {
+  Rng rng(12);
+  for (int trial = 0; trial < 60; ++trial) {
+    const int n = 1 + static_cast<int>(rng.uniform_int(9)), m = 1 + static_cast<int>(rng.uniform_int(9));
+    const Matrix c = random_cost(rng, n, m, trial % 2 ? 0 : 5);
+    const Vector a = test::random_weights(rng, n), b = test::random_weights(rng, m);
+    const TransportResult r = solve_exact(a, b, c);
+    const auto lp = test::clp_transport(a, b, c, 0.0);
+    ASSERT_TRUE(lp.optimal);
+    EXPECT_NEAR(r.value, lp.objective, 1e-9) << "trial " << trial;
+    expect_certified(r, a, b, c);
+  }
+}
+
+TEST(ExactOT, DropsZeroWeightRowsAndColumns) {
+  Matrix c(3, 2);
+  c << 0, 5, 100, 100, 5, 0;
+  Vector a(3), b(2);
+  a << 0.5, 0.0, 0.5;
+  b << 0.5, 0.5;
+  const TransportResult r = solve_exact(a, b, c);
+  EXPECT_NEAR(r.value, 0.0, 1e-15);
+  EXPECT_EQ(r.plan.row(1).sum(), 0.0);
+  expect_certified(r, a, b, c);
+}
+
+TEST(ExactOT, LargerInstanceIsCertified) {
+  Rng rng(13);
+  const int n = 150, m = 120;
+  const Matrix c = random_cost(rng, n, m, 0);
+  const Vector a = test::random_weights(rng, n), b = test::random_weights(rng, m);
+  expect_certified(solve_exact(a, b, c), a, b, c);
+}
+
+TEST(ExactOT, PivotLimitIsReportedNotThrown) {
+  Rng rng(14);
+  const Matrix c = random_cost(rng, 30, 30, 0);
+  const Vector a = Vector::Constant(30, 1.0 / 30);
+  const TransportResult r = solve_exact(a, a, c, {.max_iterations = 1});
+  EXPECT_EQ(r.status, Status::kIterationLimit);
+  EXPECT_LE(r.marginal_error, 1e-12);  // still a feasible plan
+}
+
+TEST(ExactOT, RejectsMismatchedInputs) {
+  const Matrix c = Matrix::Zero(2, 2);
+  Vector a(2), b(2);
+  a << 0.5, 0.5;
+  b << 0.7, 0.7;
+  EXPECT_THROW(solve_exact(a, b, c), InvalidArgument);
+  EXPECT_THROW(solve_exact(a, Vector::Constant(3, 1.0 / 3), c), InvalidArgument);
+  b << -0.5, 1.5;
+  EXPECT_THROW(solve_exact(a, b, c), InvalidArgument);
+}
+
+}  // namespace psd::ot

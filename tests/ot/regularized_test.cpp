@@ -1,0 +1,101 @@
+#include <gtest/gtest.h>
+
+#include "ot/clp_reference.hpp"
+#include "psd/ot/exact.hpp"
+#include "psd/ot/one_sided.hpp"
+#include "psd/ot/quadratic.hpp"
+#include "psd/ot/sinkhorn.hpp"
+#include "test_util.hpp"
+
+namespace psd::ot {
+
+namespace {
+Matrix random_cost(Rng& rng, int n, int m) {
+  Matrix c(n, m);
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < m; ++j) c(i, j) = 3 * rng.uniform();
+  return c;
+}
+double quadratic_objective(const Matrix& plan, const Matrix& c, double lambda) {
+  return (plan.array() * c.array()).sum() + lambda * plan.squaredNorm();
+}
+}  // namespace
+
+TEST(QuadraticOT, MatchesClpQuadraticProgram) {
+  Rng rng(21);
+  for (int trial = 0; trial < 20; ++trial) {
+    const int n = 2 + static_cast<int>(rng.uniform_int(7)), m = 2 + static_cast<int>(rng.uniform_int(7));
+    const double lambda = trial % 3 == 0 ? 1e-3 : trial % 3 == 1 ? 0.1 : 10.0;
+    const Matrix c = random_cost(rng, n, m);
+    const Vector a = test::random_weights(rng, n), b = test::random_weights(rng, m);
+    const TransportResult r = solve_quadratic(a, b, c, {.lambda = lambda});
+    EXPECT_EQ(r.status, Status::kOptimal) << r.message;
+    EXPECT_LE(r.marginal_error, 1e-9);
+    const auto qp = test::clp_transport(a, b, c, lambda);
+    ASSERT_TRUE(qp.optimal) << qp.status;
+    EXPECT_NEAR(r.objective, qp.objective, test::kSolver) << "trial " << trial << " lambda " << lambda;
+    EXPECT_NEAR(r.objective, quadratic_objective(r.plan, c, lambda), 1e-12);
+  }
+}
+
+TEST(QuadraticOT, ApproachesExactOTAsLambdaShrinks) {
+  Rng rng(22);
+  const Matrix c = random_cost(rng, 8, 6);
+  const Vector a = test::random_weights(rng, 8), b = test::random_weights(rng, 6);
+  const double exact = solve_exact(a, b, c).value;
+  const TransportResult r = solve_quadratic(a, b, c, {.lambda = 1e-6});
+  EXPECT_NEAR(r.value, exact, 1e-5);
+  EXPECT_GE(r.value, exact - 1e-12);
+}
+
+TEST(SinkhornOT, SatisfiesMarginalsAndApproachesExactOT) {
+  Rng rng(23);
+  const Matrix c = random_cost(rng, 10, 7);
+  const Vector a = test::random_weights(rng, 10), b = test::random_weights(rng, 7);
+  const double exact = solve_exact(a, b, c).value;
+  const TransportResult coarse = solve_sinkhorn(a, b, c, {.epsilon = 0.1});
+  const TransportResult fine = solve_sinkhorn(a, b, c, {.epsilon = 1e-3});
+  for (const auto* r : {&coarse, &fine}) {
+    EXPECT_EQ(r->status, Status::kOptimal);
+    EXPECT_LE(r->marginal_error, 1e-8);
+    EXPECT_GE(r->value, exact - 1e-7);  // marginals within 1e-8
+  }
+  EXPECT_LT(fine.value - exact, coarse.value - exact);
+  EXPECT_NEAR(fine.value, exact, 1e-3 * std::log(70.0) + 1e-6);
+}
+
+TEST(OneSidedOT, PlanRegularizerMatchesClp) {
+  Rng rng(24);
+  for (int trial = 0; trial < 10; ++trial) {
+    const int n = 2 + trial % 5, m = 1 + trial % 4;
+    const Matrix c = random_cost(rng, n, m);
+    const Vector b = test::random_weights(rng, m);
+    const double lambda = trial % 2 ? 0.05 : 1.0;
+    const auto r = solve_one_sided(b, c, {.lambda = lambda, .regularizer = OneSidedRegularizer::kPlan});
+    const auto qp = test::clp_transport(Vector(), b, c, lambda);
+    ASSERT_TRUE(qp.optimal);
+    EXPECT_NEAR(r.transport.objective, qp.objective, test::kSolver);
+    EXPECT_LE(r.transport.marginal_error, 1e-14);
+    EXPECT_NEAR(r.imitator.sum(), 1.0, 1e-12);
+  }
+}
+
+TEST(OneSidedOT, MarginalRegularizerMatchesClpWithCertifiedGap) {
+  Rng rng(25);
+  for (int trial = 0; trial < 10; ++trial) {
+    const int n = 2 + trial % 6, m = 1 + trial % 5;
+    const Matrix c = random_cost(rng, n, m);
+    const Vector b = test::random_weights(rng, m);
+    const double lambda = trial % 2 ? 1e-3 : 0.5;
+    const auto r = solve_one_sided(b, c, {.lambda = lambda});
+    EXPECT_EQ(r.transport.status, Status::kOptimal) << r.transport.message;
+    const auto qp = test::clp_transport(Vector(), b, c, lambda, /*marginal_regularizer=*/true);
+    ASSERT_TRUE(qp.optimal);
+    EXPECT_NEAR(r.transport.objective, qp.objective, test::kSolver) << "trial " << trial;
+    EXPECT_GE(r.transport.objective, qp.objective - 1e-7);
+    EXPECT_LE(r.transport.objective - qp.objective, r.optimality_gap + 1e-7);
+    EXPECT_LE(r.transport.marginal_error, 1e-12);
+  }
+}
+
+}  // namespace psd::ot
