@@ -3,7 +3,7 @@
 #   make test  installs what is missing, builds, and runs the whole test suite
 BUILD ?= build
 JOBS ?= 2
-CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release
+CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release -DPSD_WERROR=ON
 
 .PHONY: deps build run test bench clean
 

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <thread>
 #include <utility>
 
@@ -22,11 +24,38 @@ void validate_theta(const Vector& theta, int k) {
       throw InvalidArgument(fmt::format("theta[{}] = {} must be finite and >= 0 (conical weights)", i, theta[i]));
 }
 
-// rewards s * theta.f (larger is better in both senses), sorted ascending
-void sorted_rewards(const SampleSet& set, const Vector& theta, double sign, std::vector<Atom>& out) {
+// Order-preserving map of a double to an unsigned integer.
+std::uint64_t sortable_bits(double x) {
+  std::uint64_t u;
+  std::memcpy(&u, &x, sizeof u);
+  return (u >> 63) ? ~u : (u | 0x8000000000000000ULL);
+}
+
+// rewards s * theta.f (larger is better in both senses), sorted ascending.
+// Fast path: sort integer keys whose low bits hold the row index; this only
+// blurs values closer than 2^-(52 - index bits) relative, far inside
+// kTieTolerance, and tied values are merged by compare_cdfs anyway.
+void sorted_rewards(const SampleSet& set, const Vector& theta, double sign, std::vector<Atom>& out,
+                    std::vector<std::uint64_t>& keys, Vector& scores) {
   const Matrix& f = set.features();
-  out.resize(f.rows());
-  for (Eigen::Index i = 0; i < f.rows(); ++i) out[i] = {sign * f.row(i).dot(theta), set.weights()[i]};
+  const Eigen::Index n = f.rows();
+  scores.noalias() = f * theta;
+  out.resize(n);
+  int index_bits = 1;
+  while ((Eigen::Index{1} << index_bits) < n) ++index_bits;
+  if (index_bits <= 24) {
+    const std::uint64_t mask = (std::uint64_t{1} << index_bits) - 1;
+    keys.resize(n);
+    for (Eigen::Index i = 0; i < n; ++i)
+      keys[i] = (sortable_bits(sign * scores[i]) & ~mask) | static_cast<std::uint64_t>(i);
+    std::sort(keys.begin(), keys.end());
+    for (Eigen::Index r = 0; r < n; ++r) {
+      const auto i = static_cast<Eigen::Index>(keys[r] & mask);
+      out[r] = {sign * scores[i], set.weights()[i]};
+    }
+    return;
+  }
+  for (Eigen::Index i = 0; i < n; ++i) out[i] = {sign * scores[i], set.weights()[i]};
   std::sort(out.begin(), out.end(), [](const Atom& p, const Atom& q) { return p.first < q.first; });
 }
 
@@ -71,8 +100,10 @@ StochasticDominance stochastic_dominance(const SampleSet& imitator, const Sample
   require_same_features(imitator, demos);
   validate_theta(theta, imitator.num_features());
   std::vector<Atom> imit, demo;
-  sorted_rewards(imitator, theta, reward_sign(sense), imit);
-  sorted_rewards(demos, theta, reward_sign(sense), demo);
+  std::vector<std::uint64_t> keys;
+  Vector scores;
+  sorted_rewards(imitator, theta, reward_sign(sense), imit, keys, scores);
+  sorted_rewards(demos, theta, reward_sign(sense), demo, keys, scores);
   return compare_cdfs(imit, demo);
 }
 
@@ -92,10 +123,12 @@ DominanceRate dominance_rate(const SampleSet& imitator, const SampleSet& demos, 
   const double sign = reward_sign(sense);
   auto work = [&](int begin, int end) {
     std::vector<Atom> imit, demo;
+    std::vector<std::uint64_t> keys;
+    Vector scores, theta;
     for (int t = begin; t < end; ++t) {
-      const Vector theta = thetas.row(t).transpose();
-      sorted_rewards(imitator, theta, sign, imit);
-      sorted_rewards(demos, theta, sign, demo);
+      theta = thetas.row(t).transpose();
+      sorted_rewards(imitator, theta, sign, imit, keys, scores);
+      sorted_rewards(demos, theta, sign, demo, keys, scores);
       out.per_weight[t] = compare_cdfs(imit, demo);
     }
   };

@@ -30,7 +30,9 @@ void expect_certified(const TransportResult& r, const Vector& a, const Vector& b
     for (Eigen::Index j = 0; j < c.cols(); ++j) {
       const double slack = c(i, j) - r.row_dual[i] - r.col_dual[j];
       EXPECT_GE(slack, -1e-10);
-      if (r.plan(i, j) > 1e-12) EXPECT_NEAR(slack, 0.0, 1e-10);
+      if (r.plan(i, j) > 1e-12) {
+        EXPECT_NEAR(slack, 0.0, 1e-10);
+      }
     }
 }
 }  // namespace

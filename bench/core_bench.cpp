@@ -1,0 +1,68 @@
+// Benchmarks of the core library (docs/performance.md lists the targets):
+// exact OT on a K = 3 subdominance cost with uniform weights, the stochastic
+// dominance rate, and the PSS bracket. Fixed seeds; inputs built outside the
+// timed loop.
+#include <benchmark/benchmark.h>
+
+#include "psd/core/rng.hpp"
+#include "psd/dominance/pss.hpp"
+#include "psd/dominance/stochastic.hpp"
+#include "psd/dominance/subdominance.hpp"
+#include "psd/ot/exact.hpp"
+
+namespace {
+
+psd::SampleSet uniform_features(psd::Rng& rng, int n, int k) {
+  psd::Matrix f(n, k);
+  for (int i = 0; i < n; ++i)
+    for (int c = 0; c < k; ++c) f(i, c) = rng.uniform();
+  return psd::SampleSet(f);
+}
+
+void BM_ExactOT(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0)), m = static_cast<int>(state.range(1));
+  psd::Rng rng(1);
+  const auto imit = uniform_features(rng, n, 3), demos = uniform_features(rng, m, 3);
+  const psd::Matrix cost = psd::dominance::subdominance_matrix(imit, demos, psd::Vector::Ones(3), 0.0, psd::Sense::kCost);
+  long pivots = 0;
+  for (auto _ : state) {
+    const auto r = psd::ot::solve_exact(imit.weights(), demos.weights(), cost);
+    pivots = r.iterations;
+    benchmark::DoNotOptimize(r.value);
+  }
+  state.counters["pivots"] = static_cast<double>(pivots);
+}
+BENCHMARK(BM_ExactOT)->Args({30, 10})->Args({100, 100})->Args({1000, 1000})->Args({3000, 3000})->Unit(benchmark::kMillisecond);
+
+void BM_DominanceRate(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0)), threads = static_cast<int>(state.range(1));
+  psd::Rng rng(2);
+  const auto imit = uniform_features(rng, n, 3), demos = uniform_features(rng, n, 3);
+  psd::Rng wr(0);
+  const psd::Matrix thetas = psd::dominance::random_simplex_weights(1000, 3, wr);
+  for (auto _ : state) {
+    const auto r = psd::dominance::dominance_rate(imit, demos, thetas, psd::Sense::kCost, threads);
+    benchmark::DoNotOptimize(r.rate);
+  }
+}
+BENCHMARK(BM_DominanceRate)->Args({1000, 1})->Args({1000, 2})->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void BM_PssBracket(benchmark::State& state) {
+  const int k = static_cast<int>(state.range(0)), n = static_cast<int>(state.range(1));
+  psd::Rng rng(3);
+  const auto imit = uniform_features(rng, n, k), demos = uniform_features(rng, n, k);
+  psd::dominance::PssResult r;
+  for (auto _ : state) {
+    r = psd::dominance::pluralistic_subdominance(imit, demos, psd::Sense::kCost);
+    benchmark::ClobberMemory();
+  }
+  state.counters["lower"] = r.lower;
+  state.counters["upper"] = r.upper;
+  state.counters["exact"] = r.exact;
+  state.counters["nodes"] = static_cast<double>(r.nodes);
+}
+BENCHMARK(BM_PssBracket)->Args({2, 200})->Args({3, 200})->Unit(benchmark::kMillisecond)->Iterations(1);
+
+}  // namespace
+
+BENCHMARK_MAIN();
