@@ -2,6 +2,9 @@
 # Install every Debian package psd needs to build, test and benchmark.
 # Idempotent: packages already present are skipped; apt-get update runs once,
 # and only when something is missing. Uses sudo only when not root.
+#   scripts/deps.sh            what building, testing and benchmarking need
+#   scripts/deps.sh --compare  also Debian's Python with numpy and POT, used only
+#                              by scripts/compare_pot.py to check and time against POT
 set -euo pipefail
 
 packages=(
@@ -14,6 +17,9 @@ packages=(
   libgtest-dev libgmock-dev  # unit tests
   libbenchmark-dev         # micro benchmarks
 )
+if [ "${1:-}" = "--compare" ]; then
+  packages+=(python3 python3-numpy python3-pot)
+fi
 
 missing=()
 for p in "${packages[@]}"; do
