@@ -97,14 +97,7 @@ TransportResult solve_quadratic(const Vector& a, const Vector& b, const Matrix& 
     }
   }
   result.plan = ((f.replicate(1, m) + g.transpose().replicate(n, 1) - cost).array().max(0.0) / (2 * lambda)).matrix();
-  result.value = (result.plan.array() * cost.array()).sum();
-  result.objective = result.value + lambda * result.plan.squaredNorm();
-  result.row_dual = f;
-  result.col_dual = g;
-  result.marginal_error = marginal_error(result.plan, a, b);
-  result.message = result.status == Status::kOptimal ? "quadratic: marginals within tolerance"
-                                                     : "quadratic: iteration limit before the marginals converged";
-  result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  finish_regularized(result, "quadratic", a, b, cost, f, g, lambda * result.plan.squaredNorm(), start);
   return result;
 }
 

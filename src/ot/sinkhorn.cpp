@@ -68,14 +68,7 @@ TransportResult solve_sinkhorn(const Vector& a, const Vector& b, const Matrix& c
       result.plan(i, j) = gamma;
       if (gamma > 0) entropy_term += gamma * (log_gamma - 1.0);
     }
-  result.value = (result.plan.array() * cost.array()).sum();
-  result.objective = result.value + eps * entropy_term;
-  result.row_dual = f;
-  result.col_dual = g;
-  result.marginal_error = marginal_error(result.plan, a, b);
-  result.message = result.status == Status::kOptimal ? "sinkhorn: marginals within tolerance"
-                                                     : "sinkhorn: iteration limit before the marginals converged";
-  result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  finish_regularized(result, "sinkhorn", a, b, cost, f, g, eps * entropy_term, start);
   return result;
 }
 

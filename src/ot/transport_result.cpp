@@ -28,6 +28,20 @@ double marginal_error(const Matrix& plan, const Vector& a, const Vector& b) {
   return std::max((rows - a).cwiseAbs().maxCoeff(), (cols - b).cwiseAbs().maxCoeff());
 }
 
+void finish_regularized(TransportResult& result, const char* solver, const Vector& a, const Vector& b,
+                        const Matrix& cost, Vector f, Vector g, double regularization,
+                        std::chrono::steady_clock::time_point start) {
+  result.value = (result.plan.array() * cost.array()).sum();
+  result.objective = result.value + regularization;
+  result.row_dual = std::move(f);
+  result.col_dual = std::move(g);
+  result.marginal_error = marginal_error(result.plan, a, b);
+  result.message = std::string(solver) + (result.status == Status::kOptimal
+                                              ? ": marginals within tolerance"
+                                              : ": iteration limit before the marginals converged");
+  result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
 void validate_transport_inputs(const Vector& a, const Vector& b, const Matrix& cost, const char* who) {
   const std::string name(who);
   if (a.size() == 0 || b.size() == 0) throw InvalidArgument(name + ": marginals must be non-empty");

@@ -1,5 +1,6 @@
 #pragma once
 // Result of an optimal-transport solve, shared by every solver in psd::ot.
+#include <chrono>
 #include <string>
 
 #include "psd/core/types.hpp"
@@ -29,6 +30,13 @@ struct TransportResult {
 
 // max |plan.rowwise().sum() - a| and |plan.colwise().sum() - b|.
 double marginal_error(const Matrix& plan, const Vector& a, const Vector& b);
+
+// Completes a regularised solve whose plan and status are set: value
+// <plan, C>, objective = value + regularization, duals f and g, marginal
+// error, a message naming `solver`, and seconds since `start`.
+void finish_regularized(TransportResult& result, const char* solver, const Vector& a, const Vector& b,
+                        const Matrix& cost, Vector f, Vector g, double regularization,
+                        std::chrono::steady_clock::time_point start);
 
 // Throws InvalidArgument unless a (N), b (M) are finite, non-negative, have
 // positive sums equal within 1e-9 relative, and cost is an N x M finite matrix.
