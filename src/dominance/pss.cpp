@@ -16,6 +16,7 @@ namespace psd::dominance {
 
 void PssOptions::validate() const {
   if (max_nodes < 1) throw InvalidArgument(fmt::format("PssOptions.max_nodes must be >= 1, got {}", max_nodes));
+  if (progress_every < 1) throw InvalidArgument(fmt::format("PssOptions.progress_every must be >= 1, got {}", progress_every));
   if (random_starts < 0) throw InvalidArgument(fmt::format("PssOptions.random_starts must be >= 0, got {}", random_starts));
   if (!(tolerance >= 0)) throw InvalidArgument(fmt::format("PssOptions.tolerance must be >= 0, got {}", tolerance));
 }
@@ -195,6 +196,7 @@ PssResult solve_branch_and_bound(const Problem& pr, const PssOptions& options) {
     upper = std::max(top.upper, best.lower);
     if (upper - best.lower <= options.tolerance * (1 + upper)) break;
     if (best.nodes >= options.max_nodes) break;
+    if (options.on_progress && best.nodes % options.progress_every < 2) options.on_progress(best.nodes, best.lower, upper);
     open.pop();
     // split the widest free coordinate in half
     int axis = 0;

@@ -88,3 +88,24 @@ TEST(Pss, ThreeFeatureBracketIsValid) {
 }
 
 }  // namespace psd::dominance
+
+namespace psd::dominance {
+
+TEST(Pss, ProgressCallbackSeesAValidShrinkingBracket) {
+  Rng rng(54);
+  const SampleSet imit = test::random_set(rng, 10, 3, 7), demos = test::random_set(rng, 10, 3, 7);
+  std::vector<double> uppers;
+  PssOptions options;
+  options.max_nodes = 300;
+  options.progress_every = 10;
+  options.on_progress = [&](long, double lower, double upper) {
+    EXPECT_LE(lower, upper + 1e-12);
+    uppers.push_back(upper);
+  };
+  const auto r = pluralistic_subdominance(imit, demos, Sense::kCost, options);
+  if (!r.exact || r.nodes > 20) ASSERT_FALSE(uppers.empty());
+  for (std::size_t i = 1; i < uppers.size(); ++i) EXPECT_LE(uppers[i], uppers[i - 1] + 1e-12);
+  if (!uppers.empty()) EXPECT_GE(uppers.back(), r.upper - 1e-12);
+}
+
+}  // namespace psd::dominance

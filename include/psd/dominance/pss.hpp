@@ -2,6 +2,7 @@
 // Pluralistic stochastic subdominance, Definition 3.2 with beta_theta = 0:
 //   PSS = max_{theta in [0,1]^K} OT_{[Delta r_theta]_+}(P_imitator, P_demos),
 // computed as a certified bracket lower <= PSS <= upper.
+#include <functional>
 #include <string>
 
 #include "psd/core/sample_set.hpp"
@@ -14,6 +15,9 @@ struct PssOptions {
   int random_starts = 64;       // seeded random theta tried for the initial lower bound (K >= 3)
   std::uint64_t seed = 0;       // seed of those random starts
   double tolerance = 1e-9;      // exact when upper - lower <= tolerance * (1 + upper)
+  // called every `progress_every` bounded regions with (nodes, lower, upper)
+  std::function<void(long, double, double)> on_progress = nullptr;
+  long progress_every = 50;
   void validate() const;
 };
 
