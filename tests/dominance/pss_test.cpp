@@ -103,9 +103,12 @@ TEST(Pss, ProgressCallbackSeesAValidShrinkingBracket) {
     uppers.push_back(upper);
   };
   const auto r = pluralistic_subdominance(imit, demos, Sense::kCost, options);
-  if (!r.exact || r.nodes > 20) ASSERT_FALSE(uppers.empty());
+  ASSERT_GT(r.nodes, 20);  // the instance needs a real search
+  ASSERT_FALSE(uppers.empty());
   for (std::size_t i = 1; i < uppers.size(); ++i) EXPECT_LE(uppers[i], uppers[i - 1] + 1e-12);
-  if (!uppers.empty()) EXPECT_GE(uppers.back(), r.upper - 1e-12);
+  if (!uppers.empty()) {
+    EXPECT_GE(uppers.back(), r.upper - 1e-12);
+  }
 }
 
 }  // namespace psd::dominance
