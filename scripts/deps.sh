@@ -16,6 +16,7 @@ packages=(
   libfmt-dev               # formatting
   libgtest-dev libgmock-dev  # unit tests
   libbenchmark-dev         # micro benchmarks
+  libplplot-dev plplot-driver-cairo  # figures (PNG and SVG through cairo)
 )
 if [ "${1:-}" = "--compare" ]; then
   packages+=(python3 python3-numpy python3-pot)

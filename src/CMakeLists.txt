@@ -32,3 +32,25 @@ target_link_libraries(psd_io PUBLIC psd_core nlohmann_json::nlohmann_json PRIVAT
 # psd_clp: COIN-OR Clp wrappers (LP / convex QP), used to cross-check solvers.
 add_library(psd_clp solvers/clp_qp.cpp)
 target_link_libraries(psd_clp PUBLIC psd_core PRIVATE PkgConfig::CLP psd_warnings)
+
+# psd_grid: grid worlds, the fully realizable PSD learner and the grid baselines (Clp for the LPs).
+add_library(psd_grid
+  env/grid_world.cpp
+  algo/fully_realizable_psd.cpp
+  algo/common/grid_policy.cpp
+  algo/lpal.cpp
+  algo/bayesian_irl.cpp
+  algo/broil.cpp
+  algo/maxent_irl.cpp
+  experiments/lava_world_data.cpp
+)
+target_link_libraries(psd_grid PUBLIC psd_core psd_io psd_clp PRIVATE psd_warnings)
+
+# psd_plot: figures with PLplot's cairo drivers (PNG and SVG).
+add_library(psd_plot plot/figure.cpp)
+target_include_directories(psd_plot PUBLIC ${PROJECT_SOURCE_DIR}/include)
+target_link_libraries(psd_plot PUBLIC psd_core PRIVATE PkgConfig::PLPLOT psd_warnings)
+
+# psd_experiments: the `psd reproduce` experiments.
+add_library(psd_experiments experiments/lava_world.cpp experiments/lava_world_figures.cpp)
+target_link_libraries(psd_experiments PUBLIC psd_grid psd_plot PRIVATE psd_warnings)

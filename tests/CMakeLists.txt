@@ -16,3 +16,12 @@ psd_test(io_test io/csv_test.cpp)
 # CLI tests run the built binary on examples/ and on malformed files.
 add_test(NAME cli_test COMMAND ${CMAKE_COMMAND} -E env PSD=$<TARGET_FILE:psd> EXAMPLES=${PROJECT_SOURCE_DIR}/examples
          bash ${PROJECT_SOURCE_DIR}/tests/cli/cli_test.sh)
+
+function(psd_grid_test name)
+  psd_test(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE psd_grid psd_experiments)
+  target_compile_definitions(${name} PRIVATE PSD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endfunction()
+psd_grid_test(env_test env/grid_world_test.cpp)
+psd_grid_test(algo_test algo/grid_baselines_test.cpp algo/fully_realizable_psd_test.cpp)
+psd_grid_test(experiments_test experiments/lava_world_test.cpp)

@@ -2,13 +2,10 @@
 // of Section 3 for one imitator sample set against demonstrations.
 #include <fmt/format.h>
 
-#include <unistd.h>
-
-#include <chrono>
-#include <cstdio>
 #include <iostream>
 
 #include "commands.hpp"
+#include "progress.hpp"
 #include "psd/dominance/evaluation.hpp"
 #include "psd/io/csv.hpp"
 #include "psd/io/json.hpp"
@@ -100,23 +97,16 @@ Runner add_evaluate(CLI::App& app) {
     opt.threads = args->threads;
     opt.pss.max_nodes = args->pss_budget;
     opt.pss.seed = args->seed;
-    // the K >= 3 bracket can take a while on large sets: report progress on stderr
-    const bool tty = ::isatty(STDERR_FILENO) != 0;
-    const auto start = std::chrono::steady_clock::now();
+    // the K >= 3 bracket can take a while on large sets: report progress on stderr after 2 s
+    ProgressLine progress("PSS bracket (regions)", 2.0);
     const long budget = args->pss_budget;
-    bool printed = false;
-    opt.pss.on_progress = [tty, start, budget, &printed](long nodes, double lower, double upper) {
-      const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      if (elapsed < 2.0) return;
-      const double eta = elapsed / static_cast<double>(nodes) * static_cast<double>(budget - nodes);
-      std::fprintf(stderr, "%sPSS bracket: region %ld/%ld  [%.6g, %.6g]  elapsed %.0fs  ETA <= %.0fs%s",
-                   tty ? "\r" : "", nodes, budget, lower, upper, elapsed, eta, tty ? "" : "\n");
-      printed = true;
+    opt.pss.on_progress = [&progress, budget](long nodes, double lower, double upper) {
+      progress.update(nodes, budget, fmt::format("[{:.6g}, {:.6g}]", lower, upper));
     };
     if (!args->weights.empty()) opt.weights = io::read_weights_csv(args->weights, data.demos.names());
 
     const auto report = dominance::evaluate(data.imitator, data.demos, opt);
-    if (printed && tty) std::fprintf(stderr, "\n");
+    progress.finish();
     const std::string json = io::to_json(report).dump(2) + "\n";
     if (args->json == "-") {
       print_summary(std::cerr, report);

@@ -12,7 +12,8 @@ int main(int argc, char** argv) {
       "psd: pluralistic stochastic dominance for imitation learning.\n"
       "Evaluates imitator trajectories against demonstrations by Pareto dominance,\n"
       "stochastic dominance (Def. 2.4), matched subdominance (eq. 8) and the\n"
-      "pluralistic stochastic subdominance of Def. 3.2; see docs/math.md."};
+      "pluralistic stochastic subdominance of Def. 3.2; fits the eq. (9) imitator;\n"
+      "reproduces the paper's experiments. See docs/math.md."};
   app.require_subcommand(1);
   app.set_version_flag("--version", "psd 0.1.0");
   psd::cli::Runner runner;
@@ -22,6 +23,12 @@ int main(int argc, char** argv) {
   auto run_match = psd::cli::add_match(*match);
   auto* bound = app.add_subcommand("bound", "Generalisation bound of Theorem 3.8");
   auto run_bound = psd::cli::add_bound(*bound);
+  auto* fit = app.add_subcommand("fit", "Fit the fully realizable PSD imitator of Def. 3.7 / eq. (9) over candidates");
+  auto run_fit = psd::cli::add_fit(*fit);
+  auto* reproduce = app.add_subcommand("reproduce", "Run one of the paper's experiments and write its tables and figures");
+  auto run_reproduce = psd::cli::add_reproduce(*reproduce);
+  auto* generate = app.add_subcommand("generate", "Regenerate a shipped data set");
+  auto run_generate = psd::cli::add_generate(*generate);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -32,6 +39,9 @@ int main(int argc, char** argv) {
     if (evaluate->parsed()) return run_evaluate();
     if (match->parsed()) return run_match();
     if (bound->parsed()) return run_bound();
+    if (fit->parsed()) return run_fit();
+    if (reproduce->parsed()) return run_reproduce();
+    if (generate->parsed()) return run_generate();
     return 2;
   } catch (const psd::cli::UsageError& e) {
     std::cerr << "psd: error: " << e.what() << "\n";
