@@ -1,5 +1,6 @@
 # The two commands of the README:
 #   make run   installs what is missing, builds, and runs the main job on built-in data
+#              (the Lava World experiment of Section 4.2: Table 1, Figures 4-6)
 #   make test  installs what is missing, builds, and runs the whole test suite
 BUILD ?= build
 JOBS ?= 2
@@ -15,8 +16,7 @@ build: deps
 	cmake --build $(BUILD) -j $(JOBS)
 
 run: build
-	$(BUILD)/bin/psd evaluate --demos examples/two_modes/demos.csv \
-	  --imitator examples/two_modes/imitator.csv --weights examples/two_modes/weights.csv
+	$(BUILD)/bin/psd reproduce lava-world
 
 test: build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)

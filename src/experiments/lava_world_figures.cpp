@@ -164,7 +164,7 @@ std::vector<std::string> write_lava_world_figures(
   p6.y_min = 0;
   p6.y_max = 1.05;
   p6.legend_x = 0.62;
-  p6.legend_y = 0.55;
+  p6.legend_y = 0.50;
   for (std::size_t m = 0; m < methods.size(); ++m) {
     Series s{{}, rate_mean[m], rate_stderr[m], methods[m], kMethodColors[m % kMethodColors.size()], Style::kErrorBars, 2.0};
     for (int n : sizes) s.x.push_back(n + 0.05 * (static_cast<double>(m) - 2.0));
