@@ -79,6 +79,24 @@ check "match quadratic" expect_exit 0 "$PSD" match --demos "$ex/demos.csv" --imi
 check "match bad solver" expect_exit 2 "$PSD" match --demos "$ex/demos.csv" --imitator "$ex/imitator.csv" --solver magic --out "$tmp/m.csv"
 check "no plan on failure" test ! -e "$tmp/m.csv"
 
+# fit: the eq. (9) imitator over the shipped Lava World candidates, read back by evaluate
+lava="$EXAMPLES/../data/lava_world"
+check "fit" expect_exit 0 "$PSD" fit --candidates "$lava/candidates.csv" --demos "$lava/demos.csv" --out "$tmp/imit.csv"
+check "fit output evaluates" expect_exit 0 "$PSD" evaluate --demos "$lava/demos.csv" --imitator "$tmp/imit.csv" --json "$tmp/fit.json"
+check "fit imitator is a distribution" $PY -c "
+import csv, json; rows=list(csv.DictReader(open('$tmp/imit.csv')))
+assert abs(sum(float(r['weight']) for r in rows)-1)<1e-9 and len(rows)==6, len(rows)
+r=json.load(open('$tmp/fit.json')); assert r['pareto']['min']>0, r['pareto']"
+check "fit bad lambda" expect_exit 2 "$PSD" fit --candidates "$lava/candidates.csv" --demos "$lava/demos.csv" --lambda 0 --out "$tmp/x.csv"
+check "fit writes nothing on error" test ! -e "$tmp/x.csv"
+
+# reproduce from another working directory writes results/<experiment> there
+mkdir -p "$tmp/work"
+check "reproduce quick" bash -c "cd '$tmp/work' && '$PSD' reproduce lava-world --quick >/dev/null 2>&1"
+check "reproduce outputs" test -s "$tmp/work/results/lava_world/table1.csv" -a -s "$tmp/work/results/lava_world/figure4.png"
+check "reproduce unknown" expect_exit 2 "$PSD" reproduce moon-landing
+check "reproduce bad data dir" expect_exit 2 "$PSD" reproduce lava-world --data "$tmp/nowhere"
+
 # bound
 check "bound epsilon" expect_exit 0 "$PSD" bound --n 100 --k 2 --epsilon 0.2
 check "bound value" grep -q "0.9329" "$tmp/out"
