@@ -17,6 +17,7 @@ packages=(
   libgtest-dev libgmock-dev  # unit tests
   libbenchmark-dev         # micro benchmarks
   libplplot-dev plplot-driver-cairo  # figures (PNG and SVG through cairo)
+  libtorch-dev libopenblas0-pthread  # libtorch: autograd check of the policy gradients (tests)
 )
 if [ "${1:-}" = "--compare" ]; then
   packages+=(python3 python3-numpy python3-pot)

@@ -54,3 +54,8 @@ target_link_libraries(psd_plot PUBLIC psd_core PRIVATE PkgConfig::PLPLOT psd_war
 # psd_experiments: the `psd reproduce` experiments.
 add_library(psd_experiments experiments/lava_world.cpp experiments/lava_world_figures.cpp)
 target_link_libraries(psd_experiments PUBLIC psd_grid psd_plot PRIVATE psd_warnings)
+
+# psd_policy_env: the environment interface, Point Bot and rollouts (no libtorch).
+add_library(psd_policy_env env/point_bot.cpp env/pointbot_demonstrator.cpp algo/common/rollout.cpp
+  algo/common/gaussian_mlp.cpp)
+target_link_libraries(psd_policy_env PUBLIC psd_core PRIVATE nlohmann_json::nlohmann_json psd_warnings)

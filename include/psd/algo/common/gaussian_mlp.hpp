@@ -1,0 +1,77 @@
+#pragma once
+// Gaussian MLP policy: tanh hidden layers, a linear mean head and a
+// state-independent log standard deviation per action dimension (the
+// Spinning Up MLPGaussianActor form the paper builds on). Plain Eigen float
+// with a hand-written backward pass (checked against libtorch's autograd in
+// tests/algo/gaussian_mlp_torch_test.cpp).
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "psd/core/rng.hpp"
+
+namespace psd::algo {
+
+using MatrixF = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+using VectorF = Eigen::VectorXf;
+
+class GaussianMlp {
+ public:
+  // hidden: sizes of the tanh layers (the paper: 4 x 64). Weights: uniform
+  // +-1/sqrt(fan_in) (PyTorch's nn.Linear default), biases zero, log_std = log(initial_std).
+  GaussianMlp(int observation_size, int action_size, std::vector<int> hidden, Rng& rng, float initial_std = 0.5f);
+
+  int observation_size() const { return sizes_.front(); }
+  int action_size() const { return sizes_.back(); }
+  const std::vector<int>& layer_sizes() const { return sizes_; }
+  int num_parameters() const { return static_cast<int>(params_.size()); }
+  // all parameters, flat: for each layer W (row-major, out x in) then b; log_std last
+  VectorF& parameters() { return params_; }
+  const VectorF& parameters() const { return params_; }
+
+  // means (B x action_size) for observations (B x observation_size)
+  MatrixF mean(const MatrixF& observations) const;
+  Eigen::Map<const VectorF> log_std() const;
+
+  // sum over rows of weight_b * log pi(action_b | observation_b), and its
+  // gradient with respect to parameters() (added into `gradient`)
+  double weighted_log_prob(const MatrixF& observations, const MatrixF& actions, const VectorF& weights,
+                           VectorF* gradient) const;
+
+  // an action mean + std * N(0, 1), one observation
+  void sample(const float* observation, float* action, Rng& rng) const;
+  void mean_action(const float* observation, float* action) const;
+
+  // JSON: {"format": "psd-gaussian-mlp-1", "layer_sizes": [...], "weights": [[...]], "biases": [[...]], "log_std": [...]}
+  std::string to_json() const;
+  static GaussianMlp from_json(const std::string& text);
+
+ private:
+  GaussianMlp() = default;
+  struct Layer {
+    int offset_w, offset_b, in, out;
+  };
+  std::vector<int> sizes_;  // observation, hidden..., action
+  std::vector<Layer> layers_;
+  int offset_log_std_ = 0;
+  VectorF params_;
+  void build_layout();
+  Eigen::Map<const MatrixF> weight(int l) const;
+  Eigen::Map<const VectorF> bias(int l) const;
+};
+
+// Adam (Kingma & Ba 2015) on a flat parameter vector.
+class Adam {
+ public:
+  explicit Adam(int size, double learning_rate, double beta1 = 0.9, double beta2 = 0.999, double epsilon = 1e-8);
+  void step(VectorF& parameters, const VectorF& gradient);  // descent
+  double learning_rate() const { return lr_; }
+  // state for checkpoints
+  VectorF m, v;
+  long t = 0;
+
+ private:
+  double lr_, beta1_, beta2_, eps_;
+};
+
+}  // namespace psd::algo

@@ -1,0 +1,43 @@
+#include "psd/algo/common/rollout.hpp"
+
+#include "psd/core/error.hpp"
+
+namespace psd::algo {
+
+Trajectory rollout(const env::Environment& env, std::uint64_t seed, const ActFunction& act) {
+  const int no = env.observation_size(), na = env.action_size();
+  auto state = env.new_state();
+  Trajectory tr;
+  tr.features = Vector::Zero(static_cast<Eigen::Index>(env.feature_names().size()));
+  tr.observations.reserve(static_cast<std::size_t>(env.max_steps()) * no);
+  tr.actions.reserve(static_cast<std::size_t>(env.max_steps()) * na);
+  std::vector<float> obs(no), next(no), action(na);
+  env.reset(*state, seed, obs.data());
+  double xy[2];
+  const bool has_position = env.position(*state, xy);
+  if (has_position) tr.positions.insert(tr.positions.end(), xy, xy + 2);
+  for (int t = 0; t < env.max_steps(); ++t) {
+    act(obs.data(), action.data());
+    tr.observations.insert(tr.observations.end(), obs.begin(), obs.end());
+    tr.actions.insert(tr.actions.end(), action.begin(), action.end());
+    const env::StepOutcome out = env.step(*state, action.data(), next.data(), tr.features.data());
+    ++tr.steps;
+    if (has_position && env.position(*state, xy)) tr.positions.insert(tr.positions.end(), xy, xy + 2);
+    std::swap(obs, next);
+    if (out.terminated || out.truncated) {
+      tr.terminated = out.terminated;
+      break;
+    }
+  }
+  return tr;
+}
+
+SampleSet feature_set(const env::Environment& env, const std::vector<Trajectory>& trajectories,
+                      std::vector<std::string> labels) {
+  if (trajectories.empty()) throw InvalidArgument("feature_set: no trajectories");
+  Matrix f(static_cast<Eigen::Index>(trajectories.size()), trajectories[0].features.size());
+  for (std::size_t i = 0; i < trajectories.size(); ++i) f.row(static_cast<Eigen::Index>(i)) = trajectories[i].features.transpose();
+  return SampleSet(f, {}, env.feature_names(), std::move(labels));
+}
+
+}  // namespace psd::algo
