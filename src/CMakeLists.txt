@@ -4,6 +4,7 @@ add_library(psd_core
   core/rng.cpp
   core/sample_set.cpp
   core/sense.cpp
+  core/simplex.cpp
   ot/transport_result.cpp
   ot/network_simplex.cpp
   ot/exact.cpp
@@ -52,10 +53,12 @@ target_include_directories(psd_plot PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(psd_plot PUBLIC psd_core PRIVATE PkgConfig::PLPLOT psd_warnings)
 
 # psd_experiments: the `psd reproduce` experiments.
-add_library(psd_experiments experiments/lava_world.cpp experiments/lava_world_figures.cpp)
-target_link_libraries(psd_experiments PUBLIC psd_grid psd_plot PRIVATE psd_warnings)
+add_library(psd_experiments experiments/lava_world.cpp experiments/lava_world_figures.cpp
+  experiments/pointbot_data.cpp experiments/pointbot.cpp experiments/pointbot_figures.cpp)
+target_link_libraries(psd_experiments PUBLIC psd_grid psd_policy_env psd_plot PRIVATE psd_warnings)
 
 # psd_policy_env: the environment interface, Point Bot and rollouts (no libtorch).
 add_library(psd_policy_env env/point_bot.cpp env/pointbot_demonstrator.cpp algo/common/rollout.cpp
-  algo/common/gaussian_mlp.cpp)
-target_link_libraries(psd_policy_env PUBLIC psd_core PRIVATE nlohmann_json::nlohmann_json psd_warnings)
+  algo/common/gaussian_mlp.cpp algo/common/batched_rollout.cpp algo/common/psd_signal.cpp
+  algo/behavior_cloning.cpp algo/psd_policy_gradient.cpp)
+target_link_libraries(psd_policy_env PUBLIC psd_core psd_io PRIVATE nlohmann_json::nlohmann_json psd_warnings)

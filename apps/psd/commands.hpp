@@ -19,6 +19,7 @@ Runner add_bound(CLI::App& app);
 Runner add_fit(CLI::App& app);
 Runner add_reproduce(CLI::App& app);
 Runner add_generate(CLI::App& app);
+Runner add_rollout(CLI::App& app);
 
 // Shared helpers (common.cpp).
 // Thrown for a bad option value; main prints it and exits 2.

@@ -29,6 +29,8 @@ int main(int argc, char** argv) {
   auto run_reproduce = psd::cli::add_reproduce(*reproduce);
   auto* generate = app.add_subcommand("generate", "Regenerate a shipped data set");
   auto run_generate = psd::cli::add_generate(*generate);
+  auto* rollout = app.add_subcommand("rollout", "Sample rollouts of a saved policy and write their features");
+  auto run_rollout = psd::cli::add_rollout(*rollout);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -42,6 +44,7 @@ int main(int argc, char** argv) {
     if (fit->parsed()) return run_fit();
     if (reproduce->parsed()) return run_reproduce();
     if (generate->parsed()) return run_generate();
+    if (rollout->parsed()) return run_rollout();
     return 2;
   } catch (const psd::cli::UsageError& e) {
     std::cerr << "psd: error: " << e.what() << "\n";

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "psd/core/error.hpp"
+#include "psd/core/simplex.hpp"
 
 namespace psd::ot {
 
@@ -28,22 +29,6 @@ void OneSidedOptions::validate() const {
 }
 
 namespace {
-
-// Euclidean projection of v onto {x >= 0, sum x = mass} (sort-based, exact).
-void project_to_simplex(const double* v, int n, double mass, double* out, std::vector<double>& scratch) {
-  scratch.assign(v, v + n);
-  std::sort(scratch.begin(), scratch.end(), std::greater<>());
-  double cumulative = 0, tau = 0;
-  for (int k = 0; k < n; ++k) {
-    cumulative += scratch[k];
-    const double candidate = (cumulative - mass) / (k + 1);
-    if (k + 1 == n || scratch[k + 1] <= candidate) {
-      tau = candidate;
-      break;
-    }
-  }
-  for (int i = 0; i < n; ++i) out[i] = std::max(v[i] - tau, 0.0);
-}
 
 // Projects every column j of y onto the simplex of mass b_j.
 void project_columns(const Matrix& y, const Vector& b, Matrix& out, std::vector<double>& scratch) {

@@ -98,7 +98,7 @@ void render(const std::vector<Panel>& panels, int columns) {
   plinit();
   for (const auto& p : panels) {
     pladv(0);
-    plvpor(0.22, 0.95, 0.15, 0.88);
+    plvpor(0.22, 0.95, 0.17, 0.88);
     plwind(p.x_min, p.x_max, p.y_min, p.y_max);
     for (const auto& c : p.cells) {
       double xs[4] = {c.x0, c.x1, c.x1, c.x0}, ys[4] = {c.y0, c.y0, c.y1, c.y1};

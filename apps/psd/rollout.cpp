@@ -1,0 +1,70 @@
+// psd rollout: sample trajectories of a saved policy; writes their features
+// (ready for psd evaluate) and optionally their states.
+#include <fmt/format.h>
+
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include "commands.hpp"
+#include "psd/algo/common/batched_rollout.hpp"
+#include "psd/core/error.hpp"
+#include "psd/env/point_bot.hpp"
+#include "psd/io/csv.hpp"
+
+namespace psd::cli {
+
+Runner add_rollout(CLI::App& app) {
+  struct Args {
+    std::string policy, env = "pointbot", out, states;
+    int n = 1000;
+    std::uint64_t seed = 0;
+    bool deterministic = false;
+  };
+  auto args = std::make_shared<Args>();
+  app.add_option("--policy", args->policy, "Policy file (psd-gaussian-mlp-1 JSON, e.g. results/pointbot/psd.json)")->required();
+  app.add_option("--env", args->env, "Environment: pointbot")->check(CLI::IsMember({"pointbot"}))->capture_default_str();
+  app.add_option("-n", args->n, "Number of rollouts")->capture_default_str();
+  app.add_option("--seed", args->seed, "Seed of the environments and the action noise")->capture_default_str();
+  app.add_flag("--deterministic", args->deterministic, "Act with the policy mean instead of sampling");
+  app.add_option("--out", args->out, "Features CSV (one row per rollout)")->required();
+  app.add_option("--states", args->states, "Also write the visited states as CSV rows rollout,t,x,y");
+  return [args]() {
+    if (args->n < 1) throw UsageError("-n must be >= 1");
+    std::ifstream in(args->policy);
+    if (!in) throw InputError(args->policy, 0, 0, "cannot open policy file");
+    std::stringstream text;
+    text << in.rdbuf();
+    algo::GaussianMlp policy = [&] {
+      try {
+        return algo::GaussianMlp::from_json(text.str());
+      } catch (const InvalidArgument& e) {
+        throw InputError(args->policy, 0, 0, e.what());
+      }
+    }();
+    const env::PointBot bot;
+    algo::RolloutBatchOptions o;
+    o.count = args->n;
+    o.seed = args->seed;
+    o.deterministic = args->deterministic;
+    o.record_positions = !args->states.empty();
+    const auto rollouts = algo::collect_rollouts(bot, policy, o);
+    io::write_sample_set_csv(args->out, algo::feature_set(bot, rollouts));
+    if (!args->states.empty()) {
+      std::ostringstream s;
+      s << "rollout,t,x,y\n";
+      for (std::size_t i = 0; i < rollouts.size(); ++i)
+        for (std::size_t k = 0; k + 1 < rollouts[i].positions.size(); k += 2)
+          s << i << "," << k / 2 << "," << io::format_double(rollouts[i].positions[k]) << ","
+            << io::format_double(rollouts[i].positions[k + 1]) << "\n";
+      io::write_file_atomic(args->states, s.str());
+    }
+    int reached = 0;
+    for (const auto& r : rollouts) reached += r.terminated;
+    std::cout << fmt::format("{} rollouts of {} on {}: {} reached the goal; wrote {}\n", rollouts.size(), args->policy,
+                             bot.name(), reached, args->out);
+    return 0;
+  };
+}
+
+}  // namespace psd::cli

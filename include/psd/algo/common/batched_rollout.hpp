@@ -1,0 +1,29 @@
+#pragma once
+// Many rollouts of a Gaussian MLP policy at once: the environments step in
+// lockstep and the policy's forward pass runs on the batch of live episodes.
+#include <cstdint>
+#include <vector>
+
+#include "psd/algo/common/gaussian_mlp.hpp"
+#include "psd/algo/common/rollout.hpp"
+
+namespace psd::algo {
+
+struct RolloutBatchOptions {
+  int count = 30;            // episodes
+  std::uint64_t seed = 0;    // episode i uses child streams (seed, i) for the env and the action noise
+  bool deterministic = false;  // use the policy mean instead of sampling
+  bool record_positions = true;
+};
+
+// Episode i is identical to a single rollout with the same child seeds,
+// whatever the batch size.
+std::vector<Trajectory> collect_rollouts(const env::Environment& env, const GaussianMlp& policy,
+                                         const RolloutBatchOptions& options);
+
+// Stacks the observations and actions of trajectories into matrices, with a
+// per-step weight equal to step_weight[i] for trajectory i.
+void stack_steps(const std::vector<Trajectory>& trajectories, const std::vector<double>& step_weight, int obs_size,
+                 int act_size, MatrixF& observations, MatrixF& actions, VectorF& weights);
+
+}  // namespace psd::algo

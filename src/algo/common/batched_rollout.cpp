@@ -1,0 +1,76 @@
+#include "psd/algo/common/batched_rollout.hpp"
+
+#include "psd/core/error.hpp"
+
+namespace psd::algo {
+
+std::vector<Trajectory> collect_rollouts(const env::Environment& env, const GaussianMlp& policy,
+                                         const RolloutBatchOptions& options) {
+  if (options.count < 1) throw InvalidArgument("collect_rollouts: count must be >= 1");
+  if (policy.observation_size() != env.observation_size() || policy.action_size() != env.action_size())
+    throw InvalidArgument("collect_rollouts: the policy's sizes do not match the environment " + env.name());
+  const int n = options.count, no = env.observation_size(), na = env.action_size();
+  const auto nf = static_cast<Eigen::Index>(env.feature_names().size());
+  std::vector<std::unique_ptr<env::EnvState>> states;
+  std::vector<Rng> noise;
+  std::vector<Trajectory> out(n);
+  MatrixF obs(n, no), next(1, no);
+  for (int i = 0; i < n; ++i) {
+    states.push_back(env.new_state());
+    env.reset(*states[i], Rng::child(options.seed, 2 * static_cast<std::uint64_t>(i)).next_u64(), obs.row(i).data());
+    noise.push_back(Rng::child(options.seed, 2 * static_cast<std::uint64_t>(i) + 1));
+    out[i].features = Vector::Zero(nf);
+    out[i].observations.reserve(static_cast<std::size_t>(env.max_steps()) * no);
+    out[i].actions.reserve(static_cast<std::size_t>(env.max_steps()) * na);
+    double xy[2];
+    if (options.record_positions && env.position(*states[i], xy)) out[i].positions.assign(xy, xy + 2);
+  }
+  const Eigen::Map<const VectorF> log_std = policy.log_std();
+  const VectorF sigma = log_std.array().exp();
+  std::vector<int> live(n);
+  for (int i = 0; i < n; ++i) live[i] = i;
+  MatrixF batch;
+  std::vector<float> action(na);
+  for (int t = 0; t < env.max_steps() && !live.empty(); ++t) {
+    batch.resize(static_cast<Eigen::Index>(live.size()), no);
+    for (std::size_t r = 0; r < live.size(); ++r) batch.row(static_cast<Eigen::Index>(r)) = obs.row(live[r]);
+    const MatrixF mu = policy.mean(batch);
+    std::vector<int> still;
+    for (std::size_t r = 0; r < live.size(); ++r) {
+      const int i = live[r];
+      Trajectory& tr = out[i];
+      for (int k = 0; k < na; ++k)
+        action[k] = mu(static_cast<Eigen::Index>(r), k) +
+                    (options.deterministic ? 0.0f : sigma[k] * static_cast<float>(noise[i].normal()));
+      tr.observations.insert(tr.observations.end(), obs.row(i).data(), obs.row(i).data() + no);
+      tr.actions.insert(tr.actions.end(), action.begin(), action.end());
+      const env::StepOutcome o = env.step(*states[i], action.data(), obs.row(i).data(), tr.features.data());
+      ++tr.steps;
+      double xy[2];
+      if (options.record_positions && env.position(*states[i], xy)) tr.positions.insert(tr.positions.end(), xy, xy + 2);
+      if (o.terminated) tr.terminated = true;
+      if (!o.terminated && !o.truncated) still.push_back(i);
+    }
+    live = std::move(still);
+  }
+  return out;
+}
+
+void stack_steps(const std::vector<Trajectory>& trajectories, const std::vector<double>& step_weight, int obs_size,
+                 int act_size, MatrixF& observations, MatrixF& actions, VectorF& weights) {
+  Eigen::Index total = 0;
+  for (const auto& t : trajectories) total += t.steps;
+  observations.resize(total, obs_size);
+  actions.resize(total, act_size);
+  weights.resize(total);
+  Eigen::Index row = 0;
+  for (std::size_t i = 0; i < trajectories.size(); ++i) {
+    const auto& t = trajectories[i];
+    observations.middleRows(row, t.steps) = Eigen::Map<const MatrixF>(t.observations.data(), t.steps, obs_size);
+    actions.middleRows(row, t.steps) = Eigen::Map<const MatrixF>(t.actions.data(), t.steps, act_size);
+    weights.segment(row, t.steps).setConstant(static_cast<float>(step_weight[i]));
+    row += t.steps;
+  }
+}
+
+}  // namespace psd::algo

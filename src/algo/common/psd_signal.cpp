@@ -1,0 +1,66 @@
+#include "psd/algo/common/psd_signal.hpp"
+
+#include <vector>
+
+#include "psd/core/error.hpp"
+#include "psd/core/simplex.hpp"
+
+namespace psd::algo {
+
+std::string to_string(PsdSignal s) { return s == PsdSignal::kDemoNormalization ? "demo-normalization" : "weighted-best-match"; }
+
+PsdSignal parse_psd_signal(std::string_view text) {
+  if (text == "demo-normalization") return PsdSignal::kDemoNormalization;
+  if (text == "weighted-best-match") return PsdSignal::kWeightedBestMatch;
+  throw InvalidArgument("signal must be 'demo-normalization' or 'weighted-best-match', got '" + std::string(text) + "'");
+}
+
+Vector psd_signal(const Matrix& gamma, const Matrix& cost, PsdSignal signal) {
+  if (gamma.rows() != cost.rows() || gamma.cols() != cost.cols()) throw InvalidArgument("psd_signal: gamma and cost differ in shape");
+  const Eigen::Index n = gamma.rows(), m = gamma.cols();
+  Vector a = Vector::Zero(n);
+  for (Eigen::Index j = 0; j < m; ++j) {
+    const double mass = gamma.col(j).sum();
+    const double matched = gamma.col(j).dot(cost.col(j));  // sum_i gamma_ij C_ij
+    if (signal == PsdSignal::kDemoNormalization) {
+      const double mean = mass > 0 ? matched / mass : 0.0;
+      for (Eigen::Index i = 0; i < n; ++i) a[i] += gamma(i, j) * (cost(i, j) - mean);
+    } else {
+      Eigen::Index best = 0;
+      cost.col(j).minCoeff(&best);
+      for (Eigen::Index i = 0; i < n; ++i) a[i] += gamma(i, j) * cost(i, j);
+      a[best] -= matched;
+    }
+  }
+  return a;
+}
+
+Vector alpha_gradient(const Matrix& gamma, const Matrix& rollout_features, const Matrix& demo_features,
+                      const Vector& alpha, const Vector& scale, double beta) {
+  const Eigen::Index k = alpha.size();
+  Vector g = Vector::Zero(k);
+  for (Eigen::Index i = 0; i < gamma.rows(); ++i)
+    for (Eigen::Index j = 0; j < gamma.cols(); ++j) {
+      if (gamma(i, j) <= 0) continue;
+      for (Eigen::Index f = 0; f < k; ++f) {
+        const double d = scale[f] * (rollout_features(i, f) - demo_features(j, f));
+        if (alpha[f] * d + beta > 0) g[f] += gamma(i, j) * d;
+      }
+    }
+  return g;
+}
+
+Vector project_alpha(const Vector& alpha, double floor) {
+  const auto k = alpha.size();
+  const double mass = 1.0 - floor * static_cast<double>(k);
+  if (mass < 0) throw InvalidArgument("project_alpha: floor * K exceeds 1");
+  // project alpha - floor onto the simplex of total `mass`
+  const Vector shifted = alpha.array() - floor;
+  Vector out(k);
+  std::vector<double> scratch;
+  project_to_simplex(shifted.data(), static_cast<int>(k), mass, out.data(), scratch);
+  out.array() += floor;
+  return out;
+}
+
+}  // namespace psd::algo

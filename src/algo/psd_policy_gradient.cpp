@@ -1,0 +1,197 @@
+// Algorithm 1 of the paper (policy-model PSD) with REINFORCE (Williams 1992).
+#include "psd/algo/psd_policy_gradient.hpp"
+
+#include <chrono>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "psd/algo/common/batched_rollout.hpp"
+#include "psd/core/error.hpp"
+#include "psd/dominance/pareto.hpp"
+#include "psd/dominance/subdominance.hpp"
+#include "psd/io/csv.hpp"
+#include "psd/ot/quadratic.hpp"
+
+namespace psd::algo {
+
+void PsdTrainerOptions::validate() const {
+  if (iterations < 0 || rollouts < 1) throw InvalidArgument("PsdTrainerOptions: need iterations >= 0 and rollouts >= 1");
+  if (!(learning_rate > 0) || !(alpha_learning_rate > 0)) throw InvalidArgument("PsdTrainerOptions: learning rates must be > 0");
+  if (!(margin >= 0) || !(lambda > 0)) throw InvalidArgument("PsdTrainerOptions: need margin >= 0 and lambda > 0");
+  if (!(alpha_floor >= 0)) throw InvalidArgument("PsdTrainerOptions: alpha_floor must be >= 0");
+  if (checkpoint_every < 0) throw InvalidArgument("PsdTrainerOptions: checkpoint_every must be >= 0");
+}
+
+Vector default_feature_scale(const SampleSet& demos) {
+  const Matrix& f = demos.features();
+  const auto k = f.cols();
+  Vector scale(k);
+  for (Eigen::Index c = 0; c < k; ++c) {
+    const double mean = f.col(c).mean();
+    double spread = std::sqrt((f.col(c).array() - mean).square().mean());
+    if (!(spread > 0)) spread = std::max(std::abs(mean), 1.0);
+    scale[c] = static_cast<double>(k) / spread;
+  }
+  return scale;
+}
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+std::vector<float> to_std(const VectorF& v) { return {v.data(), v.data() + v.size()}; }
+std::vector<double> to_std(const Vector& v) { return {v.data(), v.data() + v.size()}; }
+
+struct TrainerState {
+  int iteration = 0;
+  Vector alpha;
+  Adam policy_adam, alpha_adam;
+  double best_objective = INFINITY;
+  int best_iteration = 0;
+  VectorF best_params;
+  Vector best_alpha;
+};
+
+void write_checkpoint(const std::string& path, const GaussianMlp& policy, const TrainerState& s) {
+  nlohmann::json j;
+  j["format"] = "psd-trainer-checkpoint-1";
+  j["iteration"] = s.iteration;
+  j["policy"] = nlohmann::json::parse(policy.to_json());
+  j["alpha"] = to_std(s.alpha);
+  j["adam"] = {{"m", to_std(s.policy_adam.m)}, {"v", to_std(s.policy_adam.v)}, {"t", s.policy_adam.t}};
+  j["alpha_adam"] = {{"m", to_std(s.alpha_adam.m)}, {"v", to_std(s.alpha_adam.v)}, {"t", s.alpha_adam.t}};
+  j["best_objective"] = s.best_objective;
+  j["best_iteration"] = s.best_iteration;
+  j["best_params"] = to_std(s.best_params);
+  j["best_alpha"] = to_std(s.best_alpha);
+  io::write_file_atomic(path, j.dump());
+}
+
+void read_checkpoint(const std::string& path, GaussianMlp& policy, TrainerState& s) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path, 0, 0, "cannot open checkpoint");
+  std::stringstream text;
+  text << in.rdbuf();
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(text.str());
+  } catch (const std::exception& e) {
+    throw InputError(path, 0, 0, std::string("checkpoint is not JSON: ") + e.what());
+  }
+  if (j.value("format", "") != "psd-trainer-checkpoint-1") throw InputError(path, 0, 0, "not a psd trainer checkpoint");
+  GaussianMlp loaded = GaussianMlp::from_json(j.at("policy").dump());
+  if (loaded.num_parameters() != policy.num_parameters()) throw InputError(path, 0, 0, "checkpoint policy has another shape");
+  policy = std::move(loaded);
+  auto vecf = [](const nlohmann::json& a) {
+    const auto v = a.get<std::vector<float>>();
+    return VectorF(Eigen::Map<const VectorF>(v.data(), static_cast<Eigen::Index>(v.size())));
+  };
+  auto vecd = [](const nlohmann::json& a) {
+    const auto v = a.get<std::vector<double>>();
+    return Vector(Eigen::Map<const Vector>(v.data(), static_cast<Eigen::Index>(v.size())));
+  };
+  s.iteration = j.at("iteration");
+  s.alpha = vecd(j.at("alpha"));
+  s.policy_adam.m = vecf(j["adam"]["m"]);
+  s.policy_adam.v = vecf(j["adam"]["v"]);
+  s.policy_adam.t = j["adam"]["t"];
+  s.alpha_adam.m = vecf(j["alpha_adam"]["m"]);
+  s.alpha_adam.v = vecf(j["alpha_adam"]["v"]);
+  s.alpha_adam.t = j["alpha_adam"]["t"];
+  s.best_objective = j.at("best_objective");
+  s.best_iteration = j.at("best_iteration");
+  s.best_params = vecf(j.at("best_params"));
+  s.best_alpha = vecd(j.at("best_alpha"));
+}
+
+}  // namespace
+
+PsdTrainResult train_psd(const env::Environment& env, const SampleSet& demos, const GaussianMlp& initial,
+                         const PsdTrainerOptions& options, const IterationCallback& on_iteration) {
+  options.validate();
+  const auto k = static_cast<int>(env.feature_names().size());
+  if (demos.num_features() != k) throw InvalidArgument("train_psd: the demonstrations have another number of features");
+  const Vector scale = options.feature_scale.size() ? options.feature_scale : default_feature_scale(demos);
+  if (scale.size() != k || (scale.array() <= 0).any()) throw InvalidArgument("train_psd: feature_scale needs K entries > 0");
+  if (options.alpha_floor * k > 1) throw InvalidArgument("train_psd: alpha_floor * K exceeds 1");
+
+  GaussianMlp policy = initial;
+  TrainerState st{0, Vector::Constant(k, 1.0 / k), Adam(policy.num_parameters(), options.learning_rate),
+                  Adam(k, options.alpha_learning_rate), INFINITY, 0, policy.parameters(), Vector::Constant(k, 1.0 / k)};
+  if (!options.resume_from.empty()) read_checkpoint(options.resume_from, policy, st);
+
+  PsdTrainResult result{policy, policy, st.best_alpha, st.best_iteration, st.best_objective, {}};
+  const int no = env.observation_size(), na = env.action_size();
+  MatrixF obs, act;
+  VectorF weights, grad(policy.num_parameters());
+  ot::QuadraticOptions qopt;
+  qopt.lambda = options.lambda;
+  for (; st.iteration < options.iterations; ++st.iteration) {
+    IterationLog log;
+    log.iteration = st.iteration;
+    // 1. rollouts
+    auto t0 = Clock::now();
+    RolloutBatchOptions ro;
+    ro.count = options.rollouts;
+    ro.seed = Rng::child(options.seed, static_cast<std::uint64_t>(st.iteration)).next_u64();
+    ro.record_positions = false;
+    const std::vector<Trajectory> rollouts = collect_rollouts(env, policy, ro);
+    const SampleSet samples = feature_set(env, rollouts).reordered(env.feature_names());
+    log.rollout_seconds = since(t0);
+    // 2. matching with the subdominance cost (eq. 8), quadratically regularised
+    t0 = Clock::now();
+    const Vector alpha_eff = st.alpha.cwiseProduct(scale);
+    const SampleSet demo_set(demos.features(), demos.weights(), env.feature_names());
+    const Matrix cost = dominance::subdominance_matrix(samples, demo_set, alpha_eff, options.margin, Sense::kCost);
+    const ot::TransportResult match = ot::solve_quadratic(samples.weights(), demo_set.weights(), cost, qopt);
+    log.objective = match.objective;
+    log.matched = match.value;
+    log.marginal_error = match.marginal_error;
+    const auto pareto = dominance::pareto_dominance(samples, demo_set, Sense::kCost);
+    log.pareto_min = pareto.min;
+    log.pareto_avg = pareto.avg;
+    log.mean_features = samples.features().colwise().mean().transpose();
+    log.alpha = st.alpha;
+    if (log.objective < st.best_objective) {
+      st.best_objective = log.objective;
+      st.best_iteration = st.iteration;
+      st.best_params = policy.parameters();
+      st.best_alpha = st.alpha;
+    }
+    log.best_objective = st.best_objective;
+    const Vector signal = psd_signal(match.plan, cost, options.signal);
+    log.matching_seconds = since(t0);
+    // 3. REINFORCE step on sum_i a_i sum_t log pi(a_t | s_t), and the alpha step
+    t0 = Clock::now();
+    std::vector<double> step_weight(signal.data(), signal.data() + signal.size());
+    stack_steps(rollouts, step_weight, no, na, obs, act, weights);
+    grad.setZero();
+    policy.weighted_log_prob(obs, act, weights, &grad);
+    st.policy_adam.step(policy.parameters(), grad);
+    if (options.learn_alpha) {
+      const Vector g = alpha_gradient(match.plan, samples.features(), demo_set.features(), st.alpha, scale, options.margin);
+      VectorF a = st.alpha.cast<float>();
+      st.alpha_adam.step(a, g.cast<float>());
+      st.alpha = project_alpha(a.cast<double>(), options.alpha_floor);
+    }
+    log.update_seconds = since(t0);
+    if (on_iteration) on_iteration(log);
+    result.log.push_back(std::move(log));
+    if (options.checkpoint_every > 0 && !options.checkpoint_path.empty() && (st.iteration + 1) % options.checkpoint_every == 0) {
+      TrainerState saved = st;
+      ++saved.iteration;  // the next iteration to run
+      write_checkpoint(options.checkpoint_path, policy, saved);
+    }
+  }
+  result.final_policy = policy;
+  result.best_policy = policy;
+  result.best_policy.parameters() = st.best_params;
+  result.best_alpha = st.best_alpha;
+  result.best_iteration = st.best_iteration;
+  result.best_objective = st.best_objective;
+  return result;
+}
+
+}  // namespace psd::algo

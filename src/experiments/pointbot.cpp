@@ -1,0 +1,226 @@
+// `psd reproduce pointbot`: BC, PSD (eq. 10 signal) and PSD-alpha* on Point Bot.
+#include "psd/experiments/pointbot.hpp"
+
+#include <fmt/format.h>
+
+#include <chrono>
+#include <filesystem>
+#include <mutex>
+#include <sstream>
+#include <thread>
+
+#include "psd/algo/behavior_cloning.hpp"
+#include "psd/algo/common/batched_rollout.hpp"
+#include "psd/algo/psd_policy_gradient.hpp"
+#include "psd/core/error.hpp"
+#include "psd/dominance/pareto.hpp"
+#include "psd/dominance/stochastic.hpp"
+#include "psd/experiments/pointbot_data.hpp"
+#include "psd/io/csv.hpp"
+#include "pointbot_figures.hpp"
+
+namespace psd::experiments {
+
+void PointBotOptions::validate() const {
+  if (iterations < 1 || alpha_iterations < 1 || eval_rollouts < 1 || num_weights < 1 || jobs < 0)
+    throw InvalidArgument("PointBotOptions: iterations, alpha_iterations, eval_rollouts and num_weights must be >= 1");
+  if (!(learning_rate > 0) || !(alpha_learning_rate > 0)) throw InvalidArgument("PointBotOptions: learning rates must be > 0");
+}
+
+namespace {
+
+// Table 2, Point Bot columns of the paper (Pareto min, avg, max; stochastic), typed in for comparison
+struct PaperRow {
+  const char* method;
+  double min, avg, max, stochastic;
+};
+const PaperRow kPaper[] = {{"Demonstrations", 0.000, 0.222, 0.444, 0.000},
+                           {"Behavior Cloning", 0.001, 0.180, 0.353, 0.000},
+                           {"PSD", 0.070, 0.326, 0.493, 0.420},
+                           {"PSD-alpha*", 0.080, 0.387, 0.642, 0.657}};
+
+PolicyRow evaluate_samples(const std::string& method, const SampleSet& samples, const SampleSet& demos, const Matrix& thetas) {
+  PolicyRow row{method};
+  const auto p = dominance::pareto_dominance(samples, demos, Sense::kCost);
+  const auto d = dominance::dominance_rate(samples, demos, thetas, Sense::kCost);
+  row.pareto_min = p.min;
+  row.pareto_avg = p.avg;
+  row.pareto_max = p.max;
+  row.dominance_rate = d.rate;
+  row.strict_rate = d.strict_rate;
+  double avoid = 0;
+  for (int i = 0; i < samples.size(); ++i) avoid += (samples.features()(i, 0) == 0 ? 1.0 : 0.0) * samples.weights()[i];
+  row.avoid_fraction = avoid;
+  for (const auto& pr : kPaper)
+    if (method == pr.method) {
+      row.paper_min = pr.min;
+      row.paper_avg = pr.avg;
+      row.paper_max = pr.max;
+      row.paper_stochastic = pr.stochastic;
+    }
+  return row;
+}
+
+std::string progress_csv(const std::vector<algo::IterationLog>& log) {
+  std::ostringstream s;
+  s << "iteration,train/objective,train/matched,train/best_objective,train/pareto_min,train/pareto_avg,"
+       "ot/marginal_error,train/mean_gray,train/mean_white,train/mean_distance,train/alpha_gray,train/alpha_white,"
+       "train/alpha_distance,time/rollout,time/matching,time/update\n";
+  for (const auto& l : log)
+    s << fmt::format("{},{:.8g},{:.8g},{:.8g},{:.4f},{:.4f},{:.3g},{:.4g},{:.4g},{:.6g},{:.4f},{:.4f},{:.4f},{:.6f},{:.6f},{:.6f}\n",
+                     l.iteration, l.objective, l.matched, l.best_objective, l.pareto_min, l.pareto_avg, l.marginal_error,
+                     l.mean_features[0], l.mean_features[1], l.mean_features[2], l.alpha[0], l.alpha[1], l.alpha[2],
+                     l.rollout_seconds, l.matching_seconds, l.update_seconds);
+  return s.str();
+}
+
+std::string table_markdown(const std::vector<PolicyRow>& rows) {
+  std::string md =
+      "| Policy | Pareto min | avg | max | stochastic (weak) | strict | obstacle-free rollouts | paper min | paper avg | "
+      "paper max | paper stochastic |\n|---|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const auto& r : rows)
+    md += fmt::format("| {} | {:.3f} | {:.3f} | {:.3f} | {:.3f} | {:.3f} | {:.2f} | {:.3f} | {:.3f} | {:.3f} | {:.3f} |\n",
+                      r.method, r.pareto_min, r.pareto_avg, r.pareto_max, r.dominance_rate, r.strict_rate,
+                      r.avoid_fraction, r.paper_min, r.paper_avg, r.paper_max, r.paper_stochastic);
+  return md;
+}
+
+}  // namespace
+
+PointBotReport run_pointbot(const PointBotOptions& in) {
+  PointBotOptions o = in;
+  o.validate();
+  if (o.quick) {
+    o.iterations = o.alpha_iterations = 20;
+    o.eval_rollouts = 100;
+    o.num_weights = 200;
+  }
+  const auto start = std::chrono::steady_clock::now();
+  const env::PointBot bot;
+  auto load = [&](const std::string& stem, bool noisy) {
+    if (o.data_dir.empty()) return make_pointbot_demos(bot, 7, noisy);
+    return read_pointbot_demos(bot, o.data_dir, stem);
+  };
+  const PointBotDemos demos = load("demos", false), noisy = load("demos_noisy", true);
+  const SampleSet demo_set = algo::feature_set(bot, demos.trajectories, demos.labels);
+  const SampleSet noisy_set = algo::feature_set(bot, noisy.trajectories, noisy.labels);
+  Rng weight_rng(o.seed);
+  const Matrix thetas = dominance::random_simplex_weights(o.num_weights, 3, weight_rng);
+  std::filesystem::create_directories(o.out_dir + "/checkpoints");
+
+  algo::BehaviorCloningOptions bc_opt;
+  bc_opt.seed = o.seed;
+  if (o.quick) bc_opt.iterations = 200;
+  const algo::BehaviorCloningResult bc = algo::behavior_cloning(demos.trajectories, 4, 2, bc_opt);
+  const algo::BehaviorCloningResult bc_noisy = algo::behavior_cloning(noisy.trajectories, 4, 2, bc_opt);
+
+  // the three PSD runs (PSD, PSD-alpha*, PSD on the noisy demonstrations), in parallel
+  struct Run {
+    std::string name, file;
+    const SampleSet* demos;
+    const algo::GaussianMlp* init;
+    bool learn_alpha;
+    int iterations;
+  };
+  const std::vector<Run> runs{{"PSD", "psd", &demo_set, &bc.policy, false, o.iterations},
+                              {"PSD-alpha*", "psd_alpha", &demo_set, &bc.policy, true, o.alpha_iterations},
+                              {"PSD (noisy demos)", "psd_noisy", &noisy_set, &bc_noisy.policy, false, o.iterations}};
+  std::vector<std::optional<algo::PsdTrainResult>> trained(runs.size());
+  std::mutex progress_mutex;
+  std::exception_ptr failure;
+  auto train = [&](std::size_t r) {
+    try {
+      algo::PsdTrainerOptions t;
+      t.iterations = runs[r].iterations;
+      t.learning_rate = o.learning_rate;
+      t.alpha_learning_rate = o.alpha_learning_rate;
+      t.learn_alpha = runs[r].learn_alpha;
+      t.signal = algo::PsdSignal::kDemoNormalization;  // Section 4.3 for Point Bot
+      t.seed = Rng::child(o.seed, 10 + r).next_u64();
+      t.checkpoint_every = 100;
+      t.checkpoint_path = o.out_dir + "/checkpoints/" + runs[r].file + ".json";
+      if (o.resume && std::filesystem::exists(t.checkpoint_path)) t.resume_from = t.checkpoint_path;
+      trained[r] = algo::train_psd(bot, *runs[r].demos, *runs[r].init, t, [&](const algo::IterationLog& l) {
+        std::lock_guard<std::mutex> lock(progress_mutex);
+        if (o.on_progress) o.on_progress(runs[r].name, l.iteration + 1, runs[r].iterations, l.objective, l.best_objective);
+      });
+    } catch (...) {
+      std::lock_guard<std::mutex> lock(progress_mutex);
+      failure = std::current_exception();
+    }
+  };
+  const int jobs = o.jobs > 0 ? o.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  for (std::size_t first = 0; first < runs.size(); first += static_cast<std::size_t>(jobs)) {
+    std::vector<std::thread> pool;
+    for (std::size_t r = first; r < std::min(runs.size(), first + static_cast<std::size_t>(jobs)); ++r) pool.emplace_back(train, r);
+    for (auto& t : pool) t.join();
+  }
+  if (failure) std::rethrow_exception(failure);
+
+  // evaluation with fresh rollouts (seeded apart from training)
+  PointBotReport rep;
+  auto write = [&](const std::string& name, const std::string& text) {
+    io::write_file_atomic(o.out_dir + "/" + name, text);
+    rep.files.push_back(o.out_dir + "/" + name);
+  };
+  auto eval_rollouts = [&](const algo::GaussianMlp& p, std::uint64_t stream) {
+    algo::RolloutBatchOptions ro;
+    ro.count = o.eval_rollouts;
+    ro.seed = Rng::child(o.seed, 1000 + stream).next_u64();
+    return algo::collect_rollouts(bot, p, ro);
+  };
+  const auto bc_roll = eval_rollouts(bc.policy, 1), psd_roll = eval_rollouts(trained[0]->best_policy, 2),
+             alpha_roll = eval_rollouts(trained[1]->best_policy, 3), bcn_roll = eval_rollouts(bc_noisy.policy, 4),
+             psdn_roll = eval_rollouts(trained[2]->best_policy, 5);
+  rep.table.push_back(evaluate_samples("Demonstrations", demo_set, demo_set, thetas));
+  rep.table.push_back(evaluate_samples("Behavior Cloning", algo::feature_set(bot, bc_roll), demo_set, thetas));
+  rep.table.push_back(evaluate_samples("PSD", algo::feature_set(bot, psd_roll), demo_set, thetas));
+  rep.table.push_back(evaluate_samples("PSD-alpha*", algo::feature_set(bot, alpha_roll), demo_set, thetas));
+  const PolicyRow bcn = evaluate_samples("Behavior Cloning (noisy demos)", algo::feature_set(bot, bcn_roll), noisy_set, thetas);
+  const PolicyRow psdn = evaluate_samples("PSD (noisy demos)", algo::feature_set(bot, psdn_roll), noisy_set, thetas);
+
+  std::ostringstream t2;
+  t2 << "method,pareto_min,pareto_avg,pareto_max,stochastic_rate,strict_rate,obstacle_free_fraction,paper_pareto_min,"
+        "paper_pareto_avg,paper_pareto_max,paper_stochastic\n";
+  for (const auto& r : rep.table)
+    t2 << fmt::format("{},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{:.4f},{:.3f},{:.3f},{:.3f},{:.3f}\n", r.method, r.pareto_min,
+                      r.pareto_avg, r.pareto_max, r.dominance_rate, r.strict_rate, r.avoid_fraction, r.paper_min,
+                      r.paper_avg, r.paper_max, r.paper_stochastic);
+  write("table2_pointbot.csv", t2.str());
+  write("table2_pointbot.md", table_markdown(rep.table));
+  for (std::size_t r = 0; r < runs.size(); ++r) {
+    write("progress_" + runs[r].file + ".csv", progress_csv(trained[r]->log));
+    write(runs[r].file + ".json", trained[r]->best_policy.to_json());
+  }
+  write("bc.json", bc.policy.to_json());
+  for (const auto& f : write_pointbot_figures(o.out_dir, bot, demos, noisy, bc_roll, psd_roll, alpha_roll, bcn_roll,
+                                              psdn_roll, {&trained[0]->log, &trained[1]->log}))
+    rep.files.push_back(f);
+
+  // summary: what holds
+  const PolicyRow &b = rep.table[1], &p = rep.table[2], &a = rep.table[3];
+  auto holds = [](bool x) { return x ? "holds" : "does not hold"; };
+  std::string s = "# Point Bot (Section 4.3): what holds here\n\n";
+  s += fmt::format("Seed {}{}; {} evaluation rollouts per policy, {} random reward weights. PSD: {} iterations, PSD-alpha*: {}, "
+                   "Adam learning rate {}.\n\n", o.seed, o.quick ? " (--quick)" : "", o.eval_rollouts, o.num_weights,
+                   o.iterations, o.alpha_iterations, o.learning_rate);
+  s += table_markdown(rep.table) + "\n";
+  s += fmt::format("- PSD and PSD-alpha* keep both modes (share of obstacle-free rollouts {:.2f} and {:.2f}; the demonstrations: {:.2f}): {}.\n",
+                   p.avoid_fraction, a.avoid_fraction, rep.table[0].avoid_fraction,
+                   holds(p.avoid_fraction > 0.1 && p.avoid_fraction < 0.9 && a.avoid_fraction > 0.1 && a.avoid_fraction < 0.9));
+  s += fmt::format("- Their minimum Pareto dominance is above zero and above BC's ({:.3f}, {:.3f} vs {:.3f}): {}.\n", p.pareto_min,
+                   a.pareto_min, b.pareto_min, holds(p.pareto_min > 0 && a.pareto_min > 0 && p.pareto_min > b.pareto_min && a.pareto_min > b.pareto_min));
+  s += fmt::format("- Their (strict) stochastic-dominance rate is far above BC's ({:.3f}, {:.3f} vs {:.3f}): {}.\n", p.strict_rate,
+                   a.strict_rate, b.strict_rate, holds(p.strict_rate > b.strict_rate + 0.1 && a.strict_rate > b.strict_rate + 0.1));
+  s += fmt::format("- Figure 12 (noisy demonstrations): BC min/avg Pareto {:.3f}/{:.3f}, PSD {:.3f}/{:.3f}; stochastic {:.3f} vs {:.3f}.\n",
+                   bcn.pareto_min, bcn.pareto_avg, psdn.pareto_min, psdn.pareto_avg, bcn.dominance_rate, psdn.dominance_rate);
+  s += "\nOur demonstrations are scripted (docs/pointbot.md), not the paper's human ones, so the numbers differ; the paper's "
+       "values are typed in from its Table 2 for comparison.\n";
+  rep.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  s += fmt::format("\nRun time: {:.1f} s.\n", rep.seconds);
+  rep.summary = s;
+  write("summary.md", s);
+  return rep;
+}
+
+}  // namespace psd::experiments

@@ -1,0 +1,115 @@
+#include "psd/algo/psd_policy_gradient.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "psd/algo/behavior_cloning.hpp"
+#include "psd/algo/common/psd_signal.hpp"
+#include "psd/env/pointbot_demonstrator.hpp"
+
+namespace psd::algo {
+
+TEST(PsdSignal, HandWorkedMatching) {
+  // 2 rollouts x 2 demos
+  Matrix gamma(2, 2), cost(2, 2);
+  gamma << 0.3, 0.1, 0.2, 0.4;
+  cost << 1.0, 4.0, 3.0, 2.0;
+  // eq. (10): cbar_0 = (0.3*1 + 0.2*3)/0.5 = 1.8, cbar_1 = (0.1*4 + 0.4*2)/0.5 = 2.4
+  const Vector a10 = psd_signal(gamma, cost, PsdSignal::kDemoNormalization);
+  EXPECT_NEAR(a10[0], 0.3 * (1 - 1.8) + 0.1 * (4 - 2.4), 1e-15);
+  EXPECT_NEAR(a10[1], 0.2 * (3 - 1.8) + 0.4 * (2 - 2.4), 1e-15);
+  EXPECT_NEAR(a10.sum(), 0.0, 1e-15);
+  // eq. (11): best match of demo 0 is rollout 0, of demo 1 rollout 1
+  const Vector a11 = psd_signal(gamma, cost, PsdSignal::kWeightedBestMatch);
+  EXPECT_NEAR(a11[0], 0.3 * 1 + 0.1 * 4 - (0.3 * 1 + 0.2 * 3), 1e-15);
+  EXPECT_NEAR(a11[1], 0.2 * 3 + 0.4 * 2 - (0.1 * 4 + 0.4 * 2), 1e-15);
+}
+
+TEST(PsdSignal, AlphaProjectionKeepsTheFloorAndTheSum) {
+  Vector alpha(3);
+  alpha << 0.9, 0.2, -0.3;
+  const Vector p = project_alpha(alpha, 0.1);
+  EXPECT_NEAR(p.sum(), 1.0, 1e-12);
+  EXPECT_GE(p.minCoeff(), 0.1 - 1e-12);
+  EXPECT_NEAR(p[2], 0.1, 1e-12);  // pushed onto the floor
+  EXPECT_NEAR(p[0] - p[1], 0.7, 1e-12);  // the free coordinates shift together
+  Vector inside(3);
+  inside << 0.5, 0.3, 0.2;
+  EXPECT_NEAR((project_alpha(inside, 0.1) - inside).norm(), 0.0, 1e-12);
+}
+
+TEST(PsdSignal, AlphaGradientIsTheSubgradientOfTheMatchedCost) {
+  Matrix gamma(1, 1), f(1, 2), g(1, 2);
+  gamma << 1.0;
+  f << 3.0, 1.0;  // rollout
+  g << 1.0, 2.0;  // demo
+  Vector alpha(2), scale = Vector::Ones(2);
+  alpha << 0.5, 0.5;
+  // cost = [0.5 * 2 + b]_+ + [0.5 * (-1) + b]_+ : only feature 0 active
+  const Vector grad = alpha_gradient(gamma, f, g, alpha, scale, 0.001);
+  EXPECT_DOUBLE_EQ(grad[0], 2.0);
+  EXPECT_DOUBLE_EQ(grad[1], 0.0);
+}
+
+namespace {
+struct Fixture {
+  env::PointBot bot;
+  std::vector<Trajectory> demos;
+  SampleSet demo_set;
+  GaussianMlp init;
+};
+Fixture make_fixture() {
+  env::PointBot bot;
+  std::vector<Trajectory> demos;
+  for (auto& d : env::pointbot_demonstrations(bot, 7, false)) demos.push_back(d.trajectory);
+  SampleSet set = feature_set(bot, demos);
+  BehaviorCloningOptions bc;
+  bc.iterations = 300;
+  GaussianMlp init = behavior_cloning(demos, 4, 2, bc).policy;
+  return {bot, demos, set, init};
+}
+}  // namespace
+
+TEST(PsdTrainer, SmokeRunLowersTheMatchedObjective) {
+  const Fixture fx = make_fixture();
+  PsdTrainerOptions o;
+  o.iterations = 20;
+  o.learning_rate = 1e-3;
+  o.seed = 4;
+  const PsdTrainResult r = train_psd(fx.bot, fx.demo_set, fx.init, o);
+  ASSERT_EQ(r.log.size(), 20u);
+  double first = 0, last = 0;
+  for (int i = 0; i < 5; ++i) first += r.log[i].objective / 5;
+  for (int i = 15; i < 20; ++i) last += r.log[i].objective / 5;
+  EXPECT_LT(last, first);
+  for (const auto& l : r.log) EXPECT_LE(l.marginal_error, 1e-8);  // the regularised matching has its marginals
+  EXPECT_LE(r.best_objective, r.log.front().objective);
+}
+
+TEST(PsdTrainer, ResumingFromACheckpointReproducesTheRun) {
+  const Fixture fx = make_fixture();
+  const auto ckpt = (std::filesystem::temp_directory_path() / "psd_trainer_ckpt.json").string();
+  std::filesystem::remove(ckpt);
+  PsdTrainerOptions o;
+  o.iterations = 6;
+  o.learning_rate = 1e-3;
+  o.learn_alpha = true;
+  o.seed = 5;
+  const PsdTrainResult straight = train_psd(fx.bot, fx.demo_set, fx.init, o);
+  PsdTrainerOptions first = o;
+  first.iterations = 3;
+  first.checkpoint_every = 3;
+  first.checkpoint_path = ckpt;
+  train_psd(fx.bot, fx.demo_set, fx.init, first);
+  ASSERT_TRUE(std::filesystem::exists(ckpt));
+  PsdTrainerOptions second = o;
+  second.resume_from = ckpt;
+  const PsdTrainResult resumed = train_psd(fx.bot, fx.demo_set, fx.init, second);
+  ASSERT_EQ(resumed.log.size(), 3u);
+  EXPECT_EQ(resumed.log.front().iteration, 3);
+  EXPECT_EQ(resumed.final_policy.parameters(), straight.final_policy.parameters());
+  EXPECT_EQ(resumed.best_objective, straight.best_objective);
+}
+
+}  // namespace psd::algo
