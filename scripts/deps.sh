@@ -20,7 +20,7 @@ packages=(
   libtorch-dev libopenblas0-pthread  # libtorch: autograd check of the policy gradients (tests)
 )
 if [ "${1:-}" = "--compare" ]; then
-  packages+=(python3 python3-numpy python3-pot)
+  packages+=(python3 python3-numpy python3-pot python3-torch)
 fi
 
 missing=()

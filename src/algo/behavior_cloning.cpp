@@ -25,6 +25,7 @@ BehaviorCloningResult behavior_cloning(const std::vector<Trajectory>& demos, int
   MatrixF bo(options.batch_size, observation_size), ba(options.batch_size, action_size);
   const VectorF w = VectorF::Constant(options.batch_size, -1.0f / static_cast<float>(options.batch_size));
   VectorF grad(policy.num_parameters());
+  MlpWorkspace workspace;
   for (int it = 0; it < options.iterations; ++it) {
     for (int r = 0; r < options.batch_size; ++r) {
       const auto pick = static_cast<Eigen::Index>(rng.uniform_int(static_cast<std::uint64_t>(n)));
@@ -32,7 +33,7 @@ BehaviorCloningResult behavior_cloning(const std::vector<Trajectory>& demos, int
       ba.row(r) = act.row(pick);
     }
     grad.setZero();
-    policy.weighted_log_prob(bo, ba, w, &grad);  // gradient of the mean negative log-likelihood
+    policy.weighted_log_prob(bo, ba, w, &grad, &workspace);  // gradient of the mean negative log-likelihood
     adam.step(policy.parameters(), grad);
   }
   const double ll = policy.weighted_log_prob(obs, act, VectorF::Constant(n, 1.0f / static_cast<float>(n)), nullptr);

@@ -126,6 +126,7 @@ PsdTrainResult train_psd(const env::Environment& env, const SampleSet& demos, co
   const int no = env.observation_size(), na = env.action_size();
   MatrixF obs, act;
   VectorF weights, grad(policy.num_parameters());
+  MlpWorkspace workspace;
   ot::QuadraticOptions qopt;
   qopt.lambda = options.lambda;
   for (; st.iteration < options.iterations; ++st.iteration) {
@@ -168,7 +169,7 @@ PsdTrainResult train_psd(const env::Environment& env, const SampleSet& demos, co
     std::vector<double> step_weight(signal.data(), signal.data() + signal.size());
     stack_steps(rollouts, step_weight, no, na, obs, act, weights);
     grad.setZero();
-    policy.weighted_log_prob(obs, act, weights, &grad);
+    policy.weighted_log_prob(obs, act, weights, &grad, &workspace);
     st.policy_adam.step(policy.parameters(), grad);
     if (options.learn_alpha) {
       const Vector g = alpha_gradient(match.plan, samples.features(), demo_set.features(), st.alpha, scale, options.margin);

@@ -61,6 +61,26 @@ PolicyRow evaluate_samples(const std::string& method, const SampleSet& samples, 
   return row;
 }
 
+dominance::ParetoDominance leave_one_out_pareto(const SampleSet& demos) {
+  dominance::ParetoDominance out;
+  const auto n = demos.size();
+  out.per_demo = Vector::Zero(n);
+  const Matrix& f = demos.features();
+  for (int j = 0; j < n; ++j) {
+    double hit = 0, mass = 0;
+    for (int i = 0; i < n; ++i) {
+      if (i == j) continue;
+      mass += demos.weights()[i];
+      if ((f.row(i).array() <= f.row(j).array()).all()) hit += demos.weights()[i];
+    }
+    out.per_demo[j] = mass > 0 ? hit / mass : 0.0;
+  }
+  out.min = out.per_demo.minCoeff();
+  out.max = out.per_demo.maxCoeff();
+  out.avg = out.per_demo.dot(demos.weights());
+  return out;
+}
+
 std::string progress_csv(const std::vector<algo::IterationLog>& log) {
   std::ostringstream s;
   s << "iteration,train/objective,train/matched,train/best_objective,train/pareto_min,train/pareto_avg,"
@@ -173,6 +193,14 @@ PointBotReport run_pointbot(const PointBotOptions& in) {
              alpha_roll = eval_rollouts(trained[1]->best_policy, 3), bcn_roll = eval_rollouts(bc_noisy.policy, 4),
              psdn_roll = eval_rollouts(trained[2]->best_policy, 5);
   rep.table.push_back(evaluate_samples("Demonstrations", demo_set, demo_set, thetas));
+  {
+    // the demonstrations' Pareto row leaves each one out: how often does another demonstration dominate it
+    PolicyRow& d = rep.table.back();
+    const auto pl = leave_one_out_pareto(demo_set);
+    d.pareto_min = pl.min;
+    d.pareto_avg = pl.avg;
+    d.pareto_max = pl.max;
+  }
   rep.table.push_back(evaluate_samples("Behavior Cloning", algo::feature_set(bot, bc_roll), demo_set, thetas));
   rep.table.push_back(evaluate_samples("PSD", algo::feature_set(bot, psd_roll), demo_set, thetas));
   rep.table.push_back(evaluate_samples("PSD-alpha*", algo::feature_set(bot, alpha_roll), demo_set, thetas));

@@ -43,10 +43,18 @@ DualPoint evaluate_dual(const Vector& a, const Vector& b, const Matrix& cost, do
 
 }  // namespace
 
-TransportResult solve_quadratic(const Vector& a, const Vector& b, const Matrix& cost, const QuadraticOptions& options) {
+TransportResult solve_quadratic(const Vector& a, const Vector& b, const Matrix& original_cost, const QuadraticOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   options.validate();
-  validate_transport_inputs(a, b, cost, "solve_quadratic");
+  validate_transport_inputs(a, b, original_cost, "solve_quadratic");
+  // with both marginals fixed, C_ij - u_i - v_j has the same optimal plan;
+  // subtracting row then column minima keeps the dual variables small, so
+  // f_i + g_j - C_ij loses no precision when lambda is small
+  Matrix cost = original_cost;
+  const Vector row_min = cost.rowwise().minCoeff();
+  cost.colwise() -= row_min;
+  const Eigen::RowVectorXd col_min = cost.colwise().minCoeff();
+  cost.rowwise() -= col_min;
   const Eigen::Index n = a.size(), m = b.size();
   const double lambda = options.lambda;
   // start with every entry active: f_i + g_j - C_ij >= 2 lambda a_i > 0
@@ -80,14 +88,18 @@ TransportResult solve_quadratic(const Vector& a, const Vector& b, const Matrix& 
     hessian.diagonal().array() += ridge;
     grad << point.grad_f, point.grad_g;
     step = hessian.ldlt().solve(grad);
-    // backtracking (Armijo) on the concave dual
+    // backtracking on the concave dual (Armijo); near the solution the dual's
+    // changes fall below its rounding, so a step that shrinks the gradient is
+    // accepted too
     double t = 1.0;
     const double slope = grad.dot(step);
+    const double grad_norm = grad.norm();
     for (int ls = 0; ls < 60; ++ls) {
       const Vector f_new = f + t * step.head(n);
       const Vector g_new = g + t * step.tail(m);
       DualPoint trial = evaluate_dual(a, b, cost, lambda, f_new, g_new);
-      if (trial.value >= point.value + 1e-4 * t * slope || ls == 59) {
+      const double trial_norm = std::sqrt(trial.grad_f.squaredNorm() + trial.grad_g.squaredNorm());
+      if (trial.value >= point.value + 1e-4 * t * slope || trial_norm <= (1 - 1e-4 * t) * grad_norm || ls == 59) {
         f = f_new;
         g = g_new;
         point = std::move(trial);
@@ -97,7 +109,10 @@ TransportResult solve_quadratic(const Vector& a, const Vector& b, const Matrix& 
     }
   }
   result.plan = ((f.replicate(1, m) + g.transpose().replicate(n, 1) - cost).array().max(0.0) / (2 * lambda)).matrix();
-  finish_regularized(result, "quadratic", a, b, cost, f, g, lambda * result.plan.squaredNorm(), start);
+  // duals for the original cost
+  f += row_min;
+  g += col_min.transpose();
+  finish_regularized(result, "quadratic", a, b, original_cost, f, g, lambda * result.plan.squaredNorm(), start);
   return result;
 }
 

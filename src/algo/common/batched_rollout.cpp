@@ -29,13 +29,17 @@ std::vector<Trajectory> collect_rollouts(const env::Environment& env, const Gaus
   const VectorF sigma = log_std.array().exp();
   std::vector<int> live(n);
   for (int i = 0; i < n; ++i) live[i] = i;
-  MatrixF batch;
+  // buffers reused by every step: nothing is allocated inside the step loop
+  MatrixF batch(n, no), mu(n, na);
+  MlpWorkspace ws;
   std::vector<float> action(na);
+  std::vector<int> still;
+  still.reserve(n);
   for (int t = 0; t < env.max_steps() && !live.empty(); ++t) {
-    batch.resize(static_cast<Eigen::Index>(live.size()), no);
-    for (std::size_t r = 0; r < live.size(); ++r) batch.row(static_cast<Eigen::Index>(r)) = obs.row(live[r]);
-    const MatrixF mu = policy.mean(batch);
-    std::vector<int> still;
+    const auto rows = static_cast<Eigen::Index>(live.size());
+    for (Eigen::Index r = 0; r < rows; ++r) batch.row(r) = obs.row(live[static_cast<std::size_t>(r)]);
+    policy.mean_into(batch.topRows(rows), mu, ws);
+    still.clear();
     for (std::size_t r = 0; r < live.size(); ++r) {
       const int i = live[r];
       Trajectory& tr = out[i];
@@ -51,7 +55,7 @@ std::vector<Trajectory> collect_rollouts(const env::Environment& env, const Gaus
       if (o.terminated) tr.terminated = true;
       if (!o.terminated && !o.truncated) still.push_back(i);
     }
-    live = std::move(still);
+    std::swap(live, still);
   }
   return out;
 }

@@ -44,60 +44,78 @@ Eigen::Map<const MatrixF> GaussianMlp::weight(int l) const {
 Eigen::Map<const VectorF> GaussianMlp::bias(int l) const { return {params_.data() + layers_[l].offset_b, layers_[l].out}; }
 Eigen::Map<const VectorF> GaussianMlp::log_std() const { return {params_.data() + offset_log_std_, action_size()}; }
 
-MatrixF GaussianMlp::mean(const MatrixF& observations) const {
-  MatrixF h = observations;
+Eigen::Map<MatrixF> GaussianMlp::forward(const Eigen::Ref<const MatrixF>& observations, MlpWorkspace& ws) const {
+  const auto rows = observations.rows();
   const int last = static_cast<int>(layers_.size()) - 1;
+  ws.activations.resize(layers_.size() + 1);
+  auto buffer = [&](int l, int width) {
+    auto& v = ws.activations[static_cast<std::size_t>(l)];
+    if (v.size() < static_cast<std::size_t>(rows * width)) v.resize(static_cast<std::size_t>(rows * width));
+    return Eigen::Map<MatrixF>(v.data(), rows, width);
+  };
+  buffer(0, observation_size()) = observations;
   for (int l = 0; l <= last; ++l) {
-    MatrixF z = h * weight(l).transpose();
-    z.rowwise() += bias(l).transpose();
-    h = l < last ? MatrixF(z.array().tanh()) : z;
+    const Layer& L = layers_[l];
+    Eigen::Map<MatrixF> in(ws.activations[static_cast<std::size_t>(l)].data(), rows, L.in);
+    Eigen::Map<MatrixF> out = buffer(l + 1, L.out);
+    out.noalias() = in * weight(l).transpose();
+    out.rowwise() += bias(l).transpose();
+    if (l < last) out = out.array().tanh();
   }
-  return h;
+  return {ws.activations.back().data(), rows, action_size()};
+}
+
+void GaussianMlp::mean_into(const Eigen::Ref<const MatrixF>& observations, MatrixF& out, MlpWorkspace& ws) const {
+  out = forward(observations, ws);
+}
+
+MatrixF GaussianMlp::mean(const MatrixF& observations) const {
+  MlpWorkspace ws;
+  return forward(observations, ws);
 }
 
 double GaussianMlp::weighted_log_prob(const MatrixF& observations, const MatrixF& actions, const VectorF& weights,
-                                      VectorF* gradient) const {
+                                      VectorF* gradient, MlpWorkspace* workspace) const {
+  MlpWorkspace local;
+  MlpWorkspace& ws = workspace ? *workspace : local;
   const int last = static_cast<int>(layers_.size()) - 1;
   const auto b = observations.rows();
-  // forward, keeping activations
-  std::vector<MatrixF> acts{observations};
-  for (int l = 0; l <= last; ++l) {
-    MatrixF z = acts.back() * weight(l).transpose();
-    z.rowwise() += bias(l).transpose();
-    acts.push_back(l < last ? MatrixF(z.array().tanh()) : z);
-  }
-  const MatrixF& mu = acts.back();
+  const int na = action_size();
+  const Eigen::Map<MatrixF> mu = forward(observations, ws);
   const VectorF ls = log_std();
   const VectorF inv_var = (-2.0f * ls.array()).exp();
-  const MatrixF diff = actions - mu;
+  // gradient of the log density with respect to the mean, per row: (a - mu) / sigma^2
+  if (ws.grad_out.size() < static_cast<std::size_t>(b * na)) ws.grad_out.resize(static_cast<std::size_t>(b * na));
+  Eigen::Map<MatrixF> g(ws.grad_out.data(), b, na);
+  g = actions - mu;  // diff for now
   const double log_2pi = std::log(2 * std::numbers::pi);
-  double total = 0;
-  for (Eigen::Index r = 0; r < b; ++r) {
-    double lp = 0;
-    for (int k = 0; k < action_size(); ++k)
-      lp -= 0.5 * diff(r, k) * diff(r, k) * inv_var[k] + ls[k] + 0.5 * log_2pi;
-    total += weights[r] * lp;
-  }
+  const Eigen::ArrayXf sq_norm = (g.array().square().rowwise() * inv_var.transpose().array()).rowwise().sum();
+  const double total = weights.dot((-0.5f * sq_norm).matrix()) -
+                       weights.sum() * (ls.cast<double>().sum() + 0.5 * log_2pi * na);
   if (!gradient) return total;
-  // d/d mu = w (a - mu) / sigma^2 ; d/d log_std = w ((a - mu)^2 / sigma^2 - 1)
-  MatrixF g = diff.array().rowwise() * inv_var.transpose().array();
-  g.array().colwise() *= weights.array();
   VectorF& grad = *gradient;
-  for (int k = 0; k < action_size(); ++k) {
-    double s = 0;
-    for (Eigen::Index r = 0; r < b; ++r) s += weights[r] * (diff(r, k) * diff(r, k) * inv_var[k] - 1.0);
-    grad[offset_log_std_ + k] += static_cast<float>(s);
-  }
+  // d/d log_std_k = sum_r w_r ((a - mu)^2 / sigma^2 - 1)
+  for (int k = 0; k < na; ++k)
+    grad[offset_log_std_ + k] += weights.dot((g.col(k).array().square() * inv_var[k] - 1.0f).matrix());
+  g = g.array().rowwise() * inv_var.transpose().array();
+  g.array().colwise() *= weights.array();
   // back through the layers
+  std::vector<float>* upstream = &ws.grad_out;
   for (int l = last; l >= 0; --l) {
     const Layer& L = layers_[l];
+    Eigen::Map<MatrixF> gl(upstream->data(), b, L.out);
+    Eigen::Map<MatrixF> in(ws.activations[static_cast<std::size_t>(l)].data(), b, L.in);
     Eigen::Map<MatrixF> gw(grad.data() + L.offset_w, L.out, L.in);
     Eigen::Map<VectorF> gb(grad.data() + L.offset_b, L.out);
-    gw.noalias() += g.transpose() * acts[l];
-    gb += g.colwise().sum().transpose();
+    gw.noalias() += gl.transpose() * in;
+    gb += gl.colwise().sum().transpose();
     if (l > 0) {
-      MatrixF gh = g * weight(l);
-      g = gh.array() * (1.0f - acts[l].array().square());
+      std::vector<float>& next = upstream == &ws.grad_out ? ws.grad_hidden : ws.grad_out;
+      if (next.size() < static_cast<std::size_t>(b * L.in)) next.resize(static_cast<std::size_t>(b * L.in));
+      Eigen::Map<MatrixF> gh(next.data(), b, L.in);
+      gh.noalias() = gl * weight(l);
+      gh = gh.array() * (1.0f - in.array().square());
+      upstream = &next;
     }
   }
   return total;

@@ -15,6 +15,14 @@ namespace psd::algo {
 using MatrixF = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 using VectorF = Eigen::VectorXf;
 
+// Reusable buffers for the forward and backward passes: they only grow, so a
+// training loop that passes the same workspace allocates nothing after the
+// first iterations.
+struct MlpWorkspace {
+  std::vector<std::vector<float>> activations;  // per layer, rows x width
+  std::vector<float> grad_out, grad_hidden;
+};
+
 class GaussianMlp {
  public:
   // hidden: sizes of the tanh layers (the paper: 4 x 64). Weights: uniform
@@ -31,12 +39,14 @@ class GaussianMlp {
 
   // means (B x action_size) for observations (B x observation_size)
   MatrixF mean(const MatrixF& observations) const;
+  // the same into `out` (resized to B x action_size) using `ws` for the hidden layers
+  void mean_into(const Eigen::Ref<const MatrixF>& observations, MatrixF& out, MlpWorkspace& ws) const;
   Eigen::Map<const VectorF> log_std() const;
 
   // sum over rows of weight_b * log pi(action_b | observation_b), and its
   // gradient with respect to parameters() (added into `gradient`)
   double weighted_log_prob(const MatrixF& observations, const MatrixF& actions, const VectorF& weights,
-                           VectorF* gradient) const;
+                           VectorF* gradient, MlpWorkspace* workspace = nullptr) const;
 
   // an action mean + std * N(0, 1), one observation
   void sample(const float* observation, float* action, Rng& rng) const;
@@ -58,6 +68,8 @@ class GaussianMlp {
   void build_layout();
   Eigen::Map<const MatrixF> weight(int l) const;
   Eigen::Map<const VectorF> bias(int l) const;
+  // forward pass into ws.activations[0..layers]; returns the rows x action_size means
+  Eigen::Map<MatrixF> forward(const Eigen::Ref<const MatrixF>& observations, MlpWorkspace& ws) const;
 };
 
 // Adam (Kingma & Ba 2015) on a flat parameter vector.
