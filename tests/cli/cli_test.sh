@@ -97,6 +97,19 @@ check "reproduce outputs" test -s "$tmp/work/results/lava_world/table1.csv" -a -
 check "reproduce unknown" expect_exit 2 "$PSD" reproduce moon-landing
 check "reproduce bad data dir" expect_exit 2 "$PSD" reproduce lava-world --data "$tmp/nowhere"
 
+# pointbot: a quick run, then psd rollout on its policy, read back by psd evaluate
+check "reproduce pointbot quick" bash -c "cd '$tmp/work' && '$PSD' reproduce pointbot --quick >/dev/null 2>&1"
+pb="$tmp/work/results/pointbot"
+check "pointbot outputs" test -s "$pb/table2_pointbot.csv" -a -s "$pb/figure8.png" -a -s "$pb/psd.json"
+check "rollout" expect_exit 0 "$PSD" rollout --policy "$pb/psd.json" -n 50 --seed 1 --out "$tmp/roll.csv" --states "$tmp/states.csv"
+check "rollout features evaluate" expect_exit 0 "$PSD" evaluate --demos "$EXAMPLES/../data/pointbot/demos.csv" --imitator "$tmp/roll.csv"
+check "rollout rows" $PY -c "
+import csv; rows=list(csv.DictReader(open('$tmp/roll.csv'))); assert len(rows)==50, len(rows)
+assert set(['gray_steps','white_steps','goal_distance','weight']) <= set(rows[0])"
+printf 'not json' >"$tmp/bad_policy.json"
+check "rollout bad policy" expect_exit 2 "$PSD" rollout --policy "$tmp/bad_policy.json" --out "$tmp/r2.csv"
+check "rollout bad policy message" one_line_error "bad_policy.json"
+
 # bound
 check "bound epsilon" expect_exit 0 "$PSD" bound --n 100 --k 2 --epsilon 0.2
 check "bound value" grep -q "0.9329" "$tmp/out"
