@@ -62,3 +62,10 @@ add_library(psd_policy_env env/point_bot.cpp env/pointbot_demonstrator.cpp algo/
   algo/common/gaussian_mlp.cpp algo/common/batched_rollout.cpp algo/common/psd_signal.cpp
   algo/behavior_cloning.cpp algo/psd_policy_gradient.cpp)
 target_link_libraries(psd_policy_env PUBLIC psd_core psd_io PRIVATE nlohmann_json::nlohmann_json psd_warnings)
+
+# psd_mujoco: the MuJoCo Reacher (optional: needs libmujoco-dev).
+if(mujoco_FOUND)
+  add_library(psd_mujoco mujoco/reacher.cpp)
+  target_include_directories(psd_mujoco PUBLIC ${PROJECT_SOURCE_DIR}/include)
+  target_link_libraries(psd_mujoco PUBLIC psd_core PRIVATE mujoco::mujoco fmt::fmt psd_warnings)
+endif()

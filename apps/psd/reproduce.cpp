@@ -90,8 +90,10 @@ Runner add_reproduce(CLI::App& app) {
       std::cerr << "pointbot: data " << (o.data_dir.empty() ? "regenerated in memory" : o.data_dir) << ", output "
                 << o.out_dir << "\n";
       ProgressLine progress("pointbot");
-      o.on_progress = [&progress](const std::string& learner, int it, int total, double objective, double best) {
-        progress.update(it, total, fmt::format("{}  objective {:.4f}  best {:.4f}", learner, objective, best));
+      o.on_progress = [&progress](const std::string& learner, int it, int total, double objective, double best,
+                                  double pareto_min) {
+        progress.update(it, total,
+                        fmt::format("{}  objective {:.4f}  best {:.4f}  Pareto min {:.2f}", learner, objective, best, pareto_min));
       };
       const auto rep = experiments::run_pointbot(o);
       progress.finish();

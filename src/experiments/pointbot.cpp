@@ -162,7 +162,8 @@ PointBotReport run_pointbot(const PointBotOptions& in) {
       if (o.resume && std::filesystem::exists(t.checkpoint_path)) t.resume_from = t.checkpoint_path;
       trained[r] = algo::train_psd(bot, *runs[r].demos, *runs[r].init, t, [&](const algo::IterationLog& l) {
         std::lock_guard<std::mutex> lock(progress_mutex);
-        if (o.on_progress) o.on_progress(runs[r].name, l.iteration + 1, runs[r].iterations, l.objective, l.best_objective);
+        if (o.on_progress)
+          o.on_progress(runs[r].name, l.iteration + 1, runs[r].iterations, l.objective, l.best_objective, l.pareto_min);
       });
     } catch (...) {
       std::lock_guard<std::mutex> lock(progress_mutex);

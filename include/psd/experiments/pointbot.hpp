@@ -21,7 +21,9 @@ struct PointBotOptions {
   int eval_rollouts = 1000;
   int num_weights = 1000;
   bool resume = false;           // continue from the checkpoints in out_dir/checkpoints
-  std::function<void(const std::string& learner, int iteration, int total, double objective, double best)> on_progress;
+  // after each iteration of each PSD run: learner name, iterations done, total, and its log entry
+  std::function<void(const std::string& learner, int done, int total, double objective, double best, double pareto_min)>
+      on_progress;
   void validate() const;
 };
 

@@ -23,7 +23,10 @@ std::vector<Trajectory> collect_rollouts(const env::Environment& env, const Gaus
     out[i].observations.reserve(static_cast<std::size_t>(env.max_steps()) * no);
     out[i].actions.reserve(static_cast<std::size_t>(env.max_steps()) * na);
     double xy[2];
-    if (options.record_positions && env.position(*states[i], xy)) out[i].positions.assign(xy, xy + 2);
+    if (options.record_positions && env.position(*states[i], xy)) {
+      out[i].positions.reserve(2 * (static_cast<std::size_t>(env.max_steps()) + 1));
+      out[i].positions.assign(xy, xy + 2);
+    }
   }
   const Eigen::Map<const VectorF> log_std = policy.log_std();
   const VectorF sigma = log_std.array().exp();
