@@ -54,7 +54,8 @@ target_link_libraries(psd_plot PUBLIC psd_core PRIVATE PkgConfig::PLPLOT psd_war
 
 # psd_experiments: the `psd reproduce` experiments.
 add_library(psd_experiments experiments/lava_world.cpp experiments/lava_world_figures.cpp
-  experiments/pointbot_data.cpp experiments/pointbot.cpp experiments/pointbot_figures.cpp)
+  experiments/pointbot_data.cpp experiments/pointbot.cpp experiments/pointbot_figures.cpp experiments/policy_tables.cpp
+  experiments/policy_runs.cpp)
 target_link_libraries(psd_experiments PUBLIC psd_grid psd_policy_env psd_plot PRIVATE psd_warnings)
 
 # psd_policy_env: the environment interface, Point Bot and rollouts (no libtorch).
@@ -68,4 +69,17 @@ if(mujoco_FOUND)
   add_library(psd_mujoco mujoco/reacher.cpp)
   target_include_directories(psd_mujoco PUBLIC ${PROJECT_SOURCE_DIR}/include)
   target_link_libraries(psd_mujoco PUBLIC psd_core PRIVATE mujoco::mujoco fmt::fmt psd_warnings)
+endif()
+
+# psd_learn: libtorch learners (SAC). Optional: needs libtorch-dev.
+if(Torch_FOUND)
+  add_library(psd_learn learn/sac.cpp)
+  target_include_directories(psd_learn PUBLIC ${PROJECT_SOURCE_DIR}/include)
+  target_link_libraries(psd_learn PUBLIC psd_core PRIVATE ${TORCH_LIBRARIES} psd_warnings)
+endif()
+
+# psd_reacher: the Reacher experts, demonstrations and experiment (libtorch + MuJoCo).
+if(TARGET psd_learn AND TARGET psd_mujoco)
+  add_library(psd_reacher experiments/reacher_data.cpp experiments/reacher.cpp)
+  target_link_libraries(psd_reacher PUBLIC psd_experiments psd_learn psd_mujoco PRIVATE psd_warnings)
 endif()

@@ -1,5 +1,9 @@
 #pragma once
 // Shared tolerances and random instances for psd's tests.
+#include <fstream>
+#include <sstream>
+#include <string>
+
 #include "psd/core/rng.hpp"
 #include "psd/core/sample_set.hpp"
 
@@ -23,6 +27,14 @@ inline Vector random_weights(Rng& rng, int n) {
   Vector w(n);
   for (int i = 0; i < n; ++i) w[i] = 0.1 + rng.uniform();
   return w / w.sum();
+}
+
+// The whole content of a text file ("" when it cannot be read).
+inline std::string read_text(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
 }
 
 }  // namespace psd::test

@@ -1,6 +1,7 @@
 // psd reproduce <experiment> and psd generate <data set>.
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <iostream>
 
@@ -10,6 +11,11 @@
 #include "psd/experiments/lava_world_data.hpp"
 #include "psd/experiments/pointbot.hpp"
 #include "psd/experiments/pointbot_data.hpp"
+#include "psd/io/csv.hpp"
+#ifdef PSD_WITH_REACHER
+#include "psd/experiments/reacher.hpp"
+#include "psd/experiments/reacher_data.hpp"
+#endif
 
 #ifndef PSD_SOURCE_DATA_DIR
 #define PSD_SOURCE_DATA_DIR ""
@@ -35,6 +41,20 @@ std::string find_data_dir(const std::string& name) {
   return "";
 }
 
+template <class Args>
+void check_policy_args(const Args& a) {
+  if (a.iterations < 0 || a.alpha_iterations < 0 || a.eval_rollouts < 1 || a.weights < 1)
+    throw UsageError("--iterations and --alpha-iterations must be >= 1, --eval-rollouts and --weights >= 1");
+  if (a.learning_rate < 0) throw UsageError("--learning-rate must be > 0");
+  if (a.jobs < 0) throw UsageError("--jobs must be >= 0");
+}
+
+void print_report(const std::string& summary, const std::vector<std::string>& files) {
+  std::cout << summary << "\nwrote:";
+  for (const auto& f : files) std::cout << " " << f;
+  std::cout << "\n";
+}
+
 }  // namespace
 
 Runner add_reproduce(CLI::App& app) {
@@ -44,15 +64,16 @@ Runner add_reproduce(CLI::App& app) {
     bool quick = false;
     int jobs = 0, splits = 100, weights = 1000;
     double broil_lambda = 0.5, broil_alpha = 0.95;
-    int iterations = 2000, alpha_iterations = 4000, eval_rollouts = 1000;
-    double learning_rate = 3e-4;
+    int iterations = 0, alpha_iterations = 0, eval_rollouts = 1000;  // 0: the experiment's default
+    double learning_rate = 0;
     bool resume = false;
   };
   auto args = std::make_shared<Args>();
   app.add_option("experiment", args->experiment,
-                 "Experiment to run: lava-world (Table 1, Figures 4-6) or pointbot (Table 2's Point Bot rows, Figures 8, 12)")
+                 "Experiment to run: lava-world (Table 1, Figures 4-6), pointbot (Table 2's Point Bot rows, Figures 8, 12) "
+                 "or reacher (Table 2's Reacher rows)")
       ->required()
-      ->check(CLI::IsMember({"lava-world", "pointbot"}));
+      ->check(CLI::IsMember({"lava-world", "pointbot", "reacher"}));
   app.add_option("--out", args->out, "Output folder (default results/<experiment> in the working directory)");
   app.add_option("--data", args->data, "Folder with the experiment's data (default: the shipped data/, else regenerated)");
   app.add_option("--seed", args->seed, "Seed of splits, random reward weights and MCMC chains")->capture_default_str();
@@ -62,11 +83,11 @@ Runner add_reproduce(CLI::App& app) {
   app.add_option("--weights", args->weights, "Random simplex reward weights for the dominance rate")->capture_default_str();
   app.add_option("--broil-lambda", args->broil_lambda, "lava-world: BROIL's weight of the expected return in [0, 1]")->capture_default_str();
   app.add_option("--broil-alpha", args->broil_alpha, "lava-world: BROIL's CVaR level in [0, 1)")->capture_default_str();
-  app.add_option("--iterations", args->iterations, "pointbot: PSD iterations of Algorithm 1")->capture_default_str();
-  app.add_option("--alpha-iterations", args->alpha_iterations, "pointbot: PSD-alpha* iterations")->capture_default_str();
-  app.add_option("--learning-rate", args->learning_rate, "pointbot: Adam learning rate of the policy")->capture_default_str();
-  app.add_option("--eval-rollouts", args->eval_rollouts, "pointbot: rollouts per policy for the evaluation")->capture_default_str();
-  app.add_flag("--resume", args->resume, "pointbot: continue from the checkpoints in <out>/checkpoints");
+  app.add_option("--iterations", args->iterations, "pointbot, reacher: PSD iterations of Algorithm 1 (default 2000 / 400)");
+  app.add_option("--alpha-iterations", args->alpha_iterations, "pointbot, reacher: PSD-alpha* iterations (default 4000 / 1000)");
+  app.add_option("--learning-rate", args->learning_rate, "pointbot, reacher: Adam learning rate of the policy (default 3e-4 / 3e-3)");
+  app.add_option("--eval-rollouts", args->eval_rollouts, "pointbot, reacher: rollouts per policy for the evaluation")->capture_default_str();
+  app.add_flag("--resume", args->resume, "pointbot, reacher: continue from the checkpoints in <out>/checkpoints");
   return [args]() {
     if (args->experiment == "pointbot") {
       experiments::PointBotOptions o;
@@ -74,16 +95,13 @@ Runner add_reproduce(CLI::App& app) {
       o.data_dir = args->data.empty() ? find_data_dir("pointbot") : args->data;
       if (!args->data.empty() && !std::filesystem::exists(args->data + "/demos.csv"))
         throw UsageError("--data: " + args->data + "/demos.csv does not exist");
-      if (args->iterations < 1 || args->alpha_iterations < 1 || args->eval_rollouts < 1 || args->weights < 1)
-        throw UsageError("--iterations, --alpha-iterations, --eval-rollouts and --weights must be >= 1");
-      if (!(args->learning_rate > 0)) throw UsageError("--learning-rate must be > 0");
-      if (args->jobs < 0) throw UsageError("--jobs must be >= 0");
+      check_policy_args(*args);
       o.seed = args->seed;
       o.quick = args->quick;
       o.jobs = args->jobs;
-      o.iterations = args->iterations;
-      o.alpha_iterations = args->alpha_iterations;
-      o.learning_rate = args->learning_rate;
+      if (args->iterations) o.iterations = args->iterations;
+      if (args->alpha_iterations) o.alpha_iterations = args->alpha_iterations;
+      if (args->learning_rate) o.learning_rate = args->learning_rate;
       o.eval_rollouts = args->eval_rollouts;
       o.num_weights = args->weights;
       o.resume = args->resume;
@@ -97,10 +115,40 @@ Runner add_reproduce(CLI::App& app) {
       };
       const auto rep = experiments::run_pointbot(o);
       progress.finish();
-      std::cout << rep.summary << "\nwrote:";
-      for (const auto& f : rep.files) std::cout << " " << f;
-      std::cout << "\n";
+      print_report(rep.summary, rep.files);
       return 0;
+    }
+    if (args->experiment == "reacher") {
+#ifdef PSD_WITH_REACHER
+      experiments::ReacherOptions o;
+      o.out_dir = args->out.empty() ? "results/reacher" : args->out;
+      o.data_dir = args->data.empty() ? find_data_dir("reacher") : args->data;
+      if (o.data_dir.empty() || !std::filesystem::exists(o.data_dir + "/demos.csv"))
+        throw UsageError("reacher: no demonstrations found (data/reacher/demos.csv); run psd generate reacher or pass --data");
+      check_policy_args(*args);
+      o.seed = args->seed;
+      o.quick = args->quick;
+      o.jobs = args->jobs;
+      if (args->iterations) o.iterations = args->iterations;
+      if (args->alpha_iterations) o.alpha_iterations = args->alpha_iterations;
+      if (args->learning_rate) o.learning_rate = args->learning_rate;
+      o.eval_rollouts = args->eval_rollouts;
+      o.num_weights = args->weights;
+      o.resume = args->resume;
+      std::cerr << "reacher: data " << o.data_dir << ", output " << o.out_dir << "\n";
+      ProgressLine progress("reacher");
+      o.on_progress = [&progress](const std::string& learner, int it, int total, double objective, double best,
+                                  double pareto_min) {
+        progress.update(it, total,
+                        fmt::format("{}  objective {:.4f}  best {:.4f}  Pareto min {:.2f}", learner, objective, best, pareto_min));
+      };
+      const auto rep = experiments::run_reacher(o);
+      progress.finish();
+      print_report(rep.summary, rep.files);
+      return 0;
+#else
+      throw UsageError("reacher: this psd was built without MuJoCo or libtorch (install libmujoco-dev and libtorch-dev)");
+#endif
     }
     experiments::LavaWorldOptions o;
     o.out_dir = args->out.empty() ? "results/lava_world" : args->out;
@@ -137,15 +185,56 @@ Runner add_generate(CLI::App& app) {
   struct Args {
     std::string data_set, out;
     std::uint64_t seed = 7;
+    int expert_steps = 20000;
+    bool reuse_experts = false;
   };
   auto args = std::make_shared<Args>();
   app.add_option("data_set", args->data_set,
                  "Data set to regenerate: lava-world (candidates.csv, demos.csv) or pointbot (demos*.csv)")
       ->required()
-      ->check(CLI::IsMember({"lava-world", "pointbot"}));
+      ->check(CLI::IsMember({"lava-world", "pointbot", "reacher"}));
   app.add_option("--out", args->out, "Output folder (default data/<data set>)");
-  app.add_option("--seed", args->seed, "pointbot: seed of the scripted demonstrator")->capture_default_str();
+  app.add_option("--seed", args->seed, "pointbot, reacher: seed of the demonstrator (and of the SAC experts)")->capture_default_str();
+  app.add_option("--expert-steps", args->expert_steps, "reacher: SAC environment steps per expert")->capture_default_str();
+  app.add_flag("--reuse-experts", args->reuse_experts, "reacher: keep the experts already in the folder, regenerate only the demonstrations");
   return [args]() {
+    if (args->data_set == "reacher") {
+#ifdef PSD_WITH_REACHER
+      const std::string dir = args->out.empty() ? "data/reacher" : args->out;
+      std::filesystem::create_directories(dir);
+      const env::Reacher env;
+      const int h = experiments::kReacherExpertHidden;
+      std::vector<learn::SacActor> experts;
+      std::string report = "target,episode,final_distance\n";
+      for (int target = 0; target < 2; ++target) {
+        const std::string path = dir + (target == 0 ? "/expert_red.pt" : "/expert_yellow.pt");
+        if (args->reuse_experts) {
+          experts.push_back(learn::SacActor::load(path, env.observation_size(), env.action_size(), h));
+        } else {
+          ProgressLine progress(std::string("SAC expert ") + (target == 0 ? "red" : "yellow"));
+          auto r = experiments::train_reacher_expert(env, target, args->seed + static_cast<std::uint64_t>(target),
+                                                     args->expert_steps, [&](const learn::SacProgress& p) {
+            progress.update(p.step, args->expert_steps, fmt::format("return {:.2f}  alpha {:.3f}", p.last_return, p.alpha));
+          });
+          progress.finish();
+          r.actor.save(path);
+          experts.push_back(std::move(r.actor));
+        }
+        const auto d = experiments::expert_final_distances(env, experts.back(), target, 100, 99);
+        for (std::size_t e = 0; e < d.size(); ++e) report += fmt::format("{},{},{:.6f}\n", target == 0 ? "red" : "yellow", e, d[e]);
+        std::vector<double> sorted = d;
+        std::sort(sorted.begin(), sorted.end());
+        std::cout << fmt::format("expert {}: final distance median {:.4f}, 90% {:.4f}, max {:.4f} (100 episodes)\n",
+                                 target == 0 ? "red" : "yellow", sorted[50], sorted[90], sorted.back());
+      }
+      io::write_file_atomic(dir + "/expert_final_distances.csv", report);
+      experiments::write_reacher_demos(experiments::make_reacher_demos(env, experts[0], experts[1], args->seed), env, dir);
+      std::cout << "wrote " << dir << "/expert_red.pt, expert_yellow.pt, expert_final_distances.csv, demos.csv, demos_steps.csv\n";
+      return 0;
+#else
+      throw UsageError("reacher: this psd was built without MuJoCo or libtorch");
+#endif
+    }
     if (args->data_set == "pointbot") {
       const std::string dir = args->out.empty() ? "data/pointbot" : args->out;
       const env::PointBot bot;

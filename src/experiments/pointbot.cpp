@@ -18,6 +18,8 @@
 #include "psd/experiments/pointbot_data.hpp"
 #include "psd/io/csv.hpp"
 #include "pointbot_figures.hpp"
+#include "policy_runs.hpp"
+#include "policy_tables.hpp"
 
 namespace psd::experiments {
 
@@ -30,79 +32,21 @@ void PointBotOptions::validate() const {
 namespace {
 
 // Table 2, Point Bot columns of the paper (Pareto min, avg, max; stochastic), typed in for comparison
-struct PaperRow {
-  const char* method;
-  double min, avg, max, stochastic;
-};
-const PaperRow kPaper[] = {{"Demonstrations", 0.000, 0.222, 0.444, 0.000},
-                           {"Behavior Cloning", 0.001, 0.180, 0.353, 0.000},
-                           {"PSD", 0.070, 0.326, 0.493, 0.420},
-                           {"PSD-alpha*", 0.080, 0.387, 0.642, 0.657}};
+const std::vector<PaperRow> kPaper{{"Demonstrations", 0.000, 0.222, 0.444, 0.000},
+                                   {"Behavior Cloning", 0.001, 0.180, 0.353, 0.000},
+                                   {"PSD", 0.070, 0.326, 0.493, 0.420},
+                                   {"PSD-alpha*", 0.080, 0.387, 0.642, 0.657}};
+constexpr const char* kExtraColumn = "obstacle_free_fraction";
 
-PolicyRow evaluate_samples(const std::string& method, const SampleSet& samples, const SampleSet& demos, const Matrix& thetas) {
-  PolicyRow row{method};
-  const auto p = dominance::pareto_dominance(samples, demos, Sense::kCost);
-  const auto d = dominance::dominance_rate(samples, demos, thetas, Sense::kCost);
-  row.pareto_min = p.min;
-  row.pareto_avg = p.avg;
-  row.pareto_max = p.max;
-  row.dominance_rate = d.rate;
-  row.strict_rate = d.strict_rate;
-  double avoid = 0;
-  for (int i = 0; i < samples.size(); ++i) avoid += (samples.features()(i, 0) == 0 ? 1.0 : 0.0) * samples.weights()[i];
-  row.avoid_fraction = avoid;
-  for (const auto& pr : kPaper)
-    if (method == pr.method) {
-      row.paper_min = pr.min;
-      row.paper_avg = pr.avg;
-      row.paper_max = pr.max;
-      row.paper_stochastic = pr.stochastic;
-    }
-  return row;
+// share of trajectories that never enter gray
+double obstacle_free(const SampleSet& s) {
+  double free = 0;
+  for (int i = 0; i < s.size(); ++i) free += (s.features()(i, 0) == 0 ? 1.0 : 0.0) * s.weights()[i];
+  return free;
 }
 
-dominance::ParetoDominance leave_one_out_pareto(const SampleSet& demos) {
-  dominance::ParetoDominance out;
-  const auto n = demos.size();
-  out.per_demo = Vector::Zero(n);
-  const Matrix& f = demos.features();
-  for (int j = 0; j < n; ++j) {
-    double hit = 0, mass = 0;
-    for (int i = 0; i < n; ++i) {
-      if (i == j) continue;
-      mass += demos.weights()[i];
-      if ((f.row(i).array() <= f.row(j).array()).all()) hit += demos.weights()[i];
-    }
-    out.per_demo[j] = mass > 0 ? hit / mass : 0.0;
-  }
-  out.min = out.per_demo.minCoeff();
-  out.max = out.per_demo.maxCoeff();
-  out.avg = out.per_demo.dot(demos.weights());
-  return out;
-}
-
-std::string progress_csv(const std::vector<algo::IterationLog>& log) {
-  std::ostringstream s;
-  s << "iteration,train/objective,train/matched,train/best_objective,train/pareto_min,train/pareto_avg,"
-       "ot/marginal_error,train/mean_gray,train/mean_white,train/mean_distance,train/alpha_gray,train/alpha_white,"
-       "train/alpha_distance,time/rollout,time/matching,time/update\n";
-  for (const auto& l : log)
-    s << fmt::format("{},{:.8g},{:.8g},{:.8g},{:.4f},{:.4f},{:.3g},{:.4g},{:.4g},{:.6g},{:.4f},{:.4f},{:.4f},{:.6f},{:.6f},{:.6f}\n",
-                     l.iteration, l.objective, l.matched, l.best_objective, l.pareto_min, l.pareto_avg, l.marginal_error,
-                     l.mean_features[0], l.mean_features[1], l.mean_features[2], l.alpha[0], l.alpha[1], l.alpha[2],
-                     l.rollout_seconds, l.matching_seconds, l.update_seconds);
-  return s.str();
-}
-
-std::string table_markdown(const std::vector<PolicyRow>& rows) {
-  std::string md =
-      "| Policy | Pareto min | avg | max | stochastic (weak) | strict | obstacle-free rollouts | paper min | paper avg | "
-      "paper max | paper stochastic |\n|---|---|---|---|---|---|---|---|---|---|---|\n";
-  for (const auto& r : rows)
-    md += fmt::format("| {} | {:.3f} | {:.3f} | {:.3f} | {:.3f} | {:.3f} | {:.2f} | {:.3f} | {:.3f} | {:.3f} | {:.3f} |\n",
-                      r.method, r.pareto_min, r.pareto_avg, r.pareto_max, r.dominance_rate, r.strict_rate,
-                      r.avoid_fraction, r.paper_min, r.paper_avg, r.paper_max, r.paper_stochastic);
-  return md;
+PolicyRow evaluate(const std::string& method, const SampleSet& samples, const SampleSet& demos, const Matrix& thetas) {
+  return evaluate_samples(method, samples, demos, thetas, obstacle_free(samples), kPaper);
 }
 
 }  // namespace
@@ -126,7 +70,6 @@ PointBotReport run_pointbot(const PointBotOptions& in) {
   const SampleSet noisy_set = algo::feature_set(bot, noisy.trajectories, noisy.labels);
   Rng weight_rng(o.seed);
   const Matrix thetas = dominance::random_simplex_weights(o.num_weights, 3, weight_rng);
-  std::filesystem::create_directories(o.out_dir + "/checkpoints");
 
   algo::BehaviorCloningOptions bc_opt;
   bc_opt.seed = o.seed;
@@ -135,48 +78,21 @@ PointBotReport run_pointbot(const PointBotOptions& in) {
   const algo::BehaviorCloningResult bc_noisy = algo::behavior_cloning(noisy.trajectories, 4, 2, bc_opt);
 
   // the three PSD runs (PSD, PSD-alpha*, PSD on the noisy demonstrations), in parallel
-  struct Run {
-    std::string name, file;
-    const SampleSet* demos;
-    const algo::GaussianMlp* init;
-    bool learn_alpha;
-    int iterations;
-  };
-  const std::vector<Run> runs{{"PSD", "psd", &demo_set, &bc.policy, false, o.iterations},
-                              {"PSD-alpha*", "psd_alpha", &demo_set, &bc.policy, true, o.alpha_iterations},
-                              {"PSD (noisy demos)", "psd_noisy", &noisy_set, &bc_noisy.policy, false, o.iterations}};
-  std::vector<std::optional<algo::PsdTrainResult>> trained(runs.size());
-  std::mutex progress_mutex;
-  std::exception_ptr failure;
-  auto train = [&](std::size_t r) {
-    try {
-      algo::PsdTrainerOptions t;
-      t.iterations = runs[r].iterations;
-      t.learning_rate = o.learning_rate;
-      t.alpha_learning_rate = o.alpha_learning_rate;
-      t.learn_alpha = runs[r].learn_alpha;
-      t.signal = algo::PsdSignal::kDemoNormalization;  // Section 4.3 for Point Bot
-      t.seed = Rng::child(o.seed, 10 + r).next_u64();
-      t.checkpoint_every = 100;
-      t.checkpoint_path = o.out_dir + "/checkpoints/" + runs[r].file + ".json";
-      if (o.resume && std::filesystem::exists(t.checkpoint_path)) t.resume_from = t.checkpoint_path;
-      trained[r] = algo::train_psd(bot, *runs[r].demos, *runs[r].init, t, [&](const algo::IterationLog& l) {
-        std::lock_guard<std::mutex> lock(progress_mutex);
-        if (o.on_progress)
-          o.on_progress(runs[r].name, l.iteration + 1, runs[r].iterations, l.objective, l.best_objective, l.pareto_min);
-      });
-    } catch (...) {
-      std::lock_guard<std::mutex> lock(progress_mutex);
-      failure = std::current_exception();
-    }
-  };
-  const int jobs = o.jobs > 0 ? o.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  for (std::size_t first = 0; first < runs.size(); first += static_cast<std::size_t>(jobs)) {
-    std::vector<std::thread> pool;
-    for (std::size_t r = first; r < std::min(runs.size(), first + static_cast<std::size_t>(jobs)); ++r) pool.emplace_back(train, r);
-    for (auto& t : pool) t.join();
-  }
-  if (failure) std::rethrow_exception(failure);
+  const std::vector<PsdRun> runs{{"PSD", "psd", &demo_set, &bc.policy, false, o.iterations},
+                                 {"PSD-alpha*", "psd_alpha", &demo_set, &bc.policy, true, o.alpha_iterations},
+                                 {"PSD (noisy demos)", "psd_noisy", &noisy_set, &bc_noisy.policy, false, o.iterations}};
+  PsdRunSettings settings;
+  settings.trainer.learning_rate = o.learning_rate;
+  settings.trainer.alpha_learning_rate = o.alpha_learning_rate;
+  settings.trainer.signal = algo::PsdSignal::kDemoNormalization;  // Section 4.3 for Point Bot
+  settings.trainer.checkpoint_every = 100;
+  settings.seed = o.seed;
+  settings.seed_stream = 10;
+  settings.checkpoint_dir = o.out_dir + "/checkpoints";
+  settings.resume = o.resume;
+  settings.jobs = o.jobs;
+  settings.on_progress = o.on_progress;
+  const std::vector<algo::PsdTrainResult> trained = train_psd_runs(bot, runs, settings);
 
   // evaluation with fresh rollouts (seeded apart from training)
   PointBotReport rep;
@@ -190,10 +106,10 @@ PointBotReport run_pointbot(const PointBotOptions& in) {
     ro.seed = Rng::child(o.seed, 1000 + stream).next_u64();
     return algo::collect_rollouts(bot, p, ro);
   };
-  const auto bc_roll = eval_rollouts(bc.policy, 1), psd_roll = eval_rollouts(trained[0]->best_policy, 2),
-             alpha_roll = eval_rollouts(trained[1]->best_policy, 3), bcn_roll = eval_rollouts(bc_noisy.policy, 4),
-             psdn_roll = eval_rollouts(trained[2]->best_policy, 5);
-  rep.table.push_back(evaluate_samples("Demonstrations", demo_set, demo_set, thetas));
+  const auto bc_roll = eval_rollouts(bc.policy, 1), psd_roll = eval_rollouts(trained[0].best_policy, 2),
+             alpha_roll = eval_rollouts(trained[1].best_policy, 3), bcn_roll = eval_rollouts(bc_noisy.policy, 4),
+             psdn_roll = eval_rollouts(trained[2].best_policy, 5);
+  rep.table.push_back(evaluate("Demonstrations", demo_set, demo_set, thetas));
   {
     // the demonstrations' Pareto row leaves each one out: how often does another demonstration dominate it
     PolicyRow& d = rep.table.back();
@@ -202,28 +118,21 @@ PointBotReport run_pointbot(const PointBotOptions& in) {
     d.pareto_avg = pl.avg;
     d.pareto_max = pl.max;
   }
-  rep.table.push_back(evaluate_samples("Behavior Cloning", algo::feature_set(bot, bc_roll), demo_set, thetas));
-  rep.table.push_back(evaluate_samples("PSD", algo::feature_set(bot, psd_roll), demo_set, thetas));
-  rep.table.push_back(evaluate_samples("PSD-alpha*", algo::feature_set(bot, alpha_roll), demo_set, thetas));
-  const PolicyRow bcn = evaluate_samples("Behavior Cloning (noisy demos)", algo::feature_set(bot, bcn_roll), noisy_set, thetas);
-  const PolicyRow psdn = evaluate_samples("PSD (noisy demos)", algo::feature_set(bot, psdn_roll), noisy_set, thetas);
+  rep.table.push_back(evaluate("Behavior Cloning", algo::feature_set(bot, bc_roll), demo_set, thetas));
+  rep.table.push_back(evaluate("PSD", algo::feature_set(bot, psd_roll), demo_set, thetas));
+  rep.table.push_back(evaluate("PSD-alpha*", algo::feature_set(bot, alpha_roll), demo_set, thetas));
+  const PolicyRow bcn = evaluate("Behavior Cloning (noisy demos)", algo::feature_set(bot, bcn_roll), noisy_set, thetas);
+  const PolicyRow psdn = evaluate("PSD (noisy demos)", algo::feature_set(bot, psdn_roll), noisy_set, thetas);
 
-  std::ostringstream t2;
-  t2 << "method,pareto_min,pareto_avg,pareto_max,stochastic_rate,strict_rate,obstacle_free_fraction,paper_pareto_min,"
-        "paper_pareto_avg,paper_pareto_max,paper_stochastic\n";
-  for (const auto& r : rep.table)
-    t2 << fmt::format("{},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{:.4f},{:.3f},{:.3f},{:.3f},{:.3f}\n", r.method, r.pareto_min,
-                      r.pareto_avg, r.pareto_max, r.dominance_rate, r.strict_rate, r.avoid_fraction, r.paper_min,
-                      r.paper_avg, r.paper_max, r.paper_stochastic);
-  write("table2_pointbot.csv", t2.str());
-  write("table2_pointbot.md", table_markdown(rep.table));
+  write("table2_pointbot.csv", table_csv(rep.table, kExtraColumn));
+  write("table2_pointbot.md", table_markdown(rep.table, "obstacle-free rollouts"));
   for (std::size_t r = 0; r < runs.size(); ++r) {
-    write("progress_" + runs[r].file + ".csv", progress_csv(trained[r]->log));
-    write(runs[r].file + ".json", trained[r]->best_policy.to_json());
+    write("progress_" + runs[r].file + ".csv", progress_csv(trained[r].log, bot.feature_names()));
+    write(runs[r].file + ".json", trained[r].best_policy.to_json());
   }
   write("bc.json", bc.policy.to_json());
   for (const auto& f : write_pointbot_figures(o.out_dir, bot, demos, noisy, bc_roll, psd_roll, alpha_roll, bcn_roll,
-                                              psdn_roll, {&trained[0]->log, &trained[1]->log}))
+                                              psdn_roll, {&trained[0].log, &trained[1].log}))
     rep.files.push_back(f);
 
   // summary: what holds
@@ -233,10 +142,10 @@ PointBotReport run_pointbot(const PointBotOptions& in) {
   s += fmt::format("Seed {}{}; {} evaluation rollouts per policy, {} random reward weights. PSD: {} iterations, PSD-alpha*: {}, "
                    "Adam learning rate {}.\n\n", o.seed, o.quick ? " (--quick)" : "", o.eval_rollouts, o.num_weights,
                    o.iterations, o.alpha_iterations, o.learning_rate);
-  s += table_markdown(rep.table) + "\n";
+  s += table_markdown(rep.table, "obstacle-free rollouts") + "\n";
   s += fmt::format("- PSD and PSD-alpha* keep both modes (share of obstacle-free rollouts {:.2f} and {:.2f}; the demonstrations: {:.2f}): {}.\n",
-                   p.avoid_fraction, a.avoid_fraction, rep.table[0].avoid_fraction,
-                   holds(p.avoid_fraction > 0.1 && p.avoid_fraction < 0.9 && a.avoid_fraction > 0.1 && a.avoid_fraction < 0.9));
+                   p.mode_share, a.mode_share, rep.table[0].mode_share,
+                   holds(p.mode_share > 0.1 && p.mode_share < 0.9 && a.mode_share > 0.1 && a.mode_share < 0.9));
   s += fmt::format("- Their minimum Pareto dominance is above zero and above BC's ({:.3f}, {:.3f} vs {:.3f}): {}.\n", p.pareto_min,
                    a.pareto_min, b.pareto_min, holds(p.pareto_min > 0 && a.pareto_min > 0 && p.pareto_min > b.pareto_min && a.pareto_min > b.pareto_min));
   s += fmt::format("- Their (strict) stochastic-dominance rate is far above BC's ({:.3f}, {:.3f} vs {:.3f}): {}.\n", p.strict_rate,

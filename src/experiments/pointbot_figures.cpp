@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "policy_runs.hpp"
 #include "psd/plot/figure.hpp"
 
 namespace psd::experiments {
@@ -71,28 +72,7 @@ std::vector<std::string> write_pointbot_figures(const std::string& dir, const en
   // training curves: the matching objective and the best so far
   std::vector<Panel> curves;
   const char* names[] = {"PSD", "PSD-alpha*"};
-  for (std::size_t r = 0; r < logs.size(); ++r) {
-    Panel p;
-    p.title = std::string(names[r]) + ": matching objective";
-    p.x_label = "iteration";
-    p.y_label = "objective";
-    Series obj{{}, {}, {}, "per iteration", plot::Color{127, 127, 127, 0.6}, plot::Style::kLine, 1.0};
-    Series best{{}, {}, {}, "best so far", plot::kRed, plot::Style::kLine, 2.5};
-    double y_max = 0;
-    for (const auto& l : *logs[r]) {
-      obj.x.push_back(l.iteration);
-      obj.y.push_back(l.objective);
-      best.x.push_back(l.iteration);
-      best.y.push_back(l.best_objective);
-      y_max = std::max(y_max, l.objective);
-    }
-    p.x_min = 0;
-    p.x_max = std::max(1.0, obj.x.empty() ? 1.0 : obj.x.back());
-    p.y_min = 0;
-    p.y_max = 1.05 * std::max(y_max, 1e-9);
-    p.series = {obj, best};
-    curves.push_back(p);
-  }
+  for (std::size_t r = 0; r < logs.size(); ++r) curves.push_back(training_curve_panel(names[r], *logs[r]));
   save("training_curves", curves, 2, 1200, 450);
   return files;
 }

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "test_util.hpp"
+
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -11,12 +13,6 @@
 namespace psd::experiments {
 
 namespace {
-std::string slurp(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 const std::string kShipped = std::string(PSD_SOURCE_DIR) + "/data/lava_world";
 }  // namespace
 
@@ -24,9 +20,9 @@ TEST(LavaWorldData, ShippedFilesEqualRegeneratedOnes) {
   const auto dir = (std::filesystem::temp_directory_path() / "psd_lava_regen").string();
   write_lava_world_data(make_lava_world_data(env::lava_world()), dir);
   for (const char* f : {"candidates.csv", "demos.csv"}) {
-    const std::string shipped = slurp(kShipped + "/" + f);
+    const std::string shipped = test::read_text(kShipped + "/" + f);
     ASSERT_FALSE(shipped.empty()) << f;
-    EXPECT_EQ(slurp(dir + "/" + f), shipped) << f;
+    EXPECT_EQ(test::read_text(dir + "/" + f), shipped) << f;
   }
   const auto data = make_lava_world_data(env::lava_world());
   EXPECT_EQ(data.demos.size(), 24);
@@ -45,7 +41,7 @@ TEST(LavaWorldExperiment, QuickRunWritesEveryOutputWithItsColumns) {
   for (const char* f : {"table1.csv", "table1.md", "figure6.csv", "splits.csv", "summary.md", "figure4.png", "figure4.svg",
                         "figure5.png", "figure5.svg", "figure6.png", "figure6.svg"})
     EXPECT_TRUE(std::filesystem::file_size(dir + "/" + f) > 0) << f;
-  const std::string table = slurp(dir + "/table1.csv");
+  const std::string table = test::read_text(dir + "/table1.csv");
   EXPECT_EQ(table.substr(0, table.find('\n')),
             "method,pareto_min,pareto_avg,pareto_max,dominance_rate,matched_subdominance,certified_fraction,"
             "paper_pareto_min,paper_pareto_avg,paper_pareto_max");
@@ -59,7 +55,7 @@ TEST(LavaWorldExperiment, QuickRunWritesEveryOutputWithItsColumns) {
   }
   // PSD dominates the withheld demonstrations more often than the demonstrations themselves
   EXPECT_GT(rep.table.back().dominance_rate, rep.table.front().dominance_rate);
-  const std::string f6 = slurp(dir + "/figure6.csv");
+  const std::string f6 = test::read_text(dir + "/figure6.csv");
   EXPECT_EQ(std::count(f6.begin(), f6.end(), '\n'), 1 + 5 * 11);
   // one worker gives the same numbers
   o.jobs = 1;

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "test_util.hpp"
+
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -11,12 +13,6 @@
 namespace psd::experiments {
 
 namespace {
-std::string slurp(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 const std::string kShipped = std::string(PSD_SOURCE_DIR) + "/data/pointbot";
 }  // namespace
 
@@ -26,9 +22,9 @@ TEST(PointBotData, ShippedFilesEqualRegeneratedOnes) {
   write_pointbot_demos(make_pointbot_demos(bot, 7, false), bot, dir, "demos");
   write_pointbot_demos(make_pointbot_demos(bot, 7, true), bot, dir, "demos_noisy");
   for (const char* f : {"demos.csv", "demos_steps.csv", "demos_noisy.csv", "demos_noisy_steps.csv"}) {
-    const std::string shipped = slurp(kShipped + "/" + f);
+    const std::string shipped = test::read_text(kShipped + "/" + f);
     ASSERT_FALSE(shipped.empty()) << f;
-    EXPECT_EQ(slurp(dir + "/" + f), shipped) << f;
+    EXPECT_EQ(test::read_text(dir + "/" + f), shipped) << f;
   }
   // and they read back into trajectories with the same features
   const PointBotDemos back = read_pointbot_demos(bot, kShipped, "demos");
@@ -50,10 +46,10 @@ TEST(PointBotExperiment, QuickRunWritesTheOutputs) {
                         "training_curves.png", "psd.json", "bc.json", "progress_psd.csv"})
     EXPECT_TRUE(std::filesystem::file_size(dir + "/" + f) > 0) << f;
   ASSERT_EQ(rep.table.size(), 4u);
-  const std::string t = slurp(dir + "/table2_pointbot.csv");
+  const std::string t = test::read_text(dir + "/table2_pointbot.csv");
   EXPECT_EQ(t.substr(0, t.find(',')), "method");
   EXPECT_EQ(std::count(t.begin(), t.end(), '\n'), 5);
-  const std::string progress = slurp(dir + "/progress_psd.csv");
+  const std::string progress = test::read_text(dir + "/progress_psd.csv");
   EXPECT_EQ(std::count(progress.begin(), progress.end(), '\n'), 21);  // header + 20 iterations
 }
 

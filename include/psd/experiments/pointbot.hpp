@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "psd/experiments/policy_row.hpp"
+
 namespace psd::experiments {
 
 struct PointBotOptions {
@@ -25,13 +27,6 @@ struct PointBotOptions {
   std::function<void(const std::string& learner, int done, int total, double objective, double best, double pareto_min)>
       on_progress;
   void validate() const;
-};
-
-struct PolicyRow {
-  std::string method;
-  double pareto_min = 0, pareto_avg = 0, pareto_max = 0, dominance_rate = 0, strict_rate = 0;
-  double avoid_fraction = 0;  // rollouts that never enter gray
-  double paper_min = 0, paper_avg = 0, paper_max = 0, paper_stochastic = 0;
 };
 
 struct PointBotReport {

@@ -1,0 +1,71 @@
+#include "policy_runs.hpp"
+
+#include <algorithm>
+#include <filesystem>
+#include <mutex>
+#include <optional>
+#include <thread>
+
+namespace psd::experiments {
+
+std::vector<algo::PsdTrainResult> train_psd_runs(const env::Environment& env, const std::vector<PsdRun>& runs,
+                                                 const PsdRunSettings& settings) {
+  std::vector<std::optional<algo::PsdTrainResult>> trained(runs.size());
+  std::mutex mutex;
+  std::exception_ptr failure;
+  auto train = [&](std::size_t r) {
+    try {
+      algo::PsdTrainerOptions t = settings.trainer;
+      t.iterations = runs[r].iterations;
+      t.learn_alpha = runs[r].learn_alpha;
+      t.seed = Rng::child(settings.seed, settings.seed_stream + r).next_u64();
+      t.checkpoint_path = settings.checkpoint_dir + "/" + runs[r].file + ".json";
+      if (settings.resume && std::filesystem::exists(t.checkpoint_path)) t.resume_from = t.checkpoint_path;
+      trained[r] = algo::train_psd(env, *runs[r].demos, *runs[r].init, t, [&](const algo::IterationLog& l) {
+        std::lock_guard<std::mutex> lock(mutex);
+        if (settings.on_progress)
+          settings.on_progress(runs[r].name, l.iteration + 1, runs[r].iterations, l.objective, l.best_objective, l.pareto_min);
+      });
+    } catch (...) {
+      std::lock_guard<std::mutex> lock(mutex);
+      if (!failure) failure = std::current_exception();
+    }
+  };
+  const auto jobs = static_cast<std::size_t>(
+      settings.jobs > 0 ? settings.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
+  std::filesystem::create_directories(settings.checkpoint_dir);
+  for (std::size_t first = 0; first < runs.size(); first += jobs) {
+    std::vector<std::thread> pool;
+    for (std::size_t r = first; r < std::min(runs.size(), first + jobs); ++r) pool.emplace_back(train, r);
+    for (auto& t : pool) t.join();
+  }
+  if (failure) std::rethrow_exception(failure);
+  std::vector<algo::PsdTrainResult> out;
+  for (auto& t : trained) out.push_back(std::move(*t));
+  return out;
+}
+
+plot::Panel training_curve_panel(const std::string& name, const std::vector<algo::IterationLog>& log) {
+  plot::Panel p;
+  p.title = name + ": matching objective";
+  p.x_label = "iteration";
+  p.y_label = "objective";
+  plot::Series obj{{}, {}, {}, "per iteration", plot::Color{127, 127, 127, 0.6}, plot::Style::kLine, 1.0};
+  plot::Series best{{}, {}, {}, "best so far", plot::kRed, plot::Style::kLine, 2.5};
+  double y_max = 1e-9;
+  for (const auto& l : log) {
+    obj.x.push_back(l.iteration);
+    obj.y.push_back(l.objective);
+    best.x.push_back(l.iteration);
+    best.y.push_back(l.best_objective);
+    y_max = std::max(y_max, l.objective);
+  }
+  p.x_min = 0;
+  p.x_max = std::max(1.0, obj.x.empty() ? 1.0 : obj.x.back());
+  p.y_min = 0;
+  p.y_max = 1.05 * y_max;
+  p.series = {obj, best};
+  return p;
+}
+
+}  // namespace psd::experiments

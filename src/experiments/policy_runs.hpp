@@ -1,0 +1,42 @@
+#pragma once
+// Internal: several Algorithm 1 runs of one experiment, trained in parallel
+// with checkpoints, and their training-curve panels.
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "psd/algo/psd_policy_gradient.hpp"
+#include "psd/plot/figure.hpp"
+
+namespace psd::experiments {
+
+struct PsdRun {
+  std::string name;  // e.g. "PSD-alpha*"
+  std::string file;  // e.g. "psd_alpha": checkpoints/<file>.json
+  const SampleSet* demos;
+  const algo::GaussianMlp* init;
+  bool learn_alpha;
+  int iterations;
+};
+
+using RunProgress = std::function<void(const std::string& learner, int done, int total, double objective, double best,
+                                       double pareto_min)>;
+
+struct PsdRunSettings {
+  algo::PsdTrainerOptions trainer;  // shared settings; iterations, learn_alpha, seed and checkpoints are set per run
+  std::uint64_t seed = 0;           // run r trains with Rng::child(seed, seed_stream + r)
+  std::uint64_t seed_stream = 10;
+  std::string checkpoint_dir;
+  bool resume = false;
+  int jobs = 0;  // runs trained at once (0: hardware concurrency)
+  RunProgress on_progress;
+};
+
+// Results in the order of `runs`; rethrows the first failure.
+std::vector<algo::PsdTrainResult> train_psd_runs(const env::Environment& env, const std::vector<PsdRun>& runs,
+                                                 const PsdRunSettings& settings);
+
+// The matching objective per iteration and the best so far.
+plot::Panel training_curve_panel(const std::string& name, const std::vector<algo::IterationLog>& log);
+
+}  // namespace psd::experiments

@@ -1,0 +1,90 @@
+#include "policy_tables.hpp"
+
+#include <fmt/format.h>
+
+#include <sstream>
+
+#include "psd/dominance/pareto.hpp"
+#include "psd/dominance/stochastic.hpp"
+
+namespace psd::experiments {
+
+PolicyRow evaluate_samples(const std::string& method, const SampleSet& samples, const SampleSet& demos,
+                           const Matrix& thetas, double extra, const std::vector<PaperRow>& paper) {
+  PolicyRow row{method};
+  const auto p = dominance::pareto_dominance(samples, demos, Sense::kCost);
+  const auto d = dominance::dominance_rate(samples, demos, thetas, Sense::kCost);
+  row.pareto_min = p.min;
+  row.pareto_avg = p.avg;
+  row.pareto_max = p.max;
+  row.dominance_rate = d.rate;
+  row.strict_rate = d.strict_rate;
+  row.mode_share = extra;
+  for (const auto& pr : paper)
+    if (method == pr.method) {
+      row.paper_min = pr.min;
+      row.paper_avg = pr.avg;
+      row.paper_max = pr.max;
+      row.paper_stochastic = pr.stochastic;
+    }
+  return row;
+}
+
+dominance::ParetoDominance leave_one_out_pareto(const SampleSet& demos) {
+  dominance::ParetoDominance out;
+  const auto n = demos.size();
+  out.per_demo = Vector::Zero(n);
+  const Matrix& f = demos.features();
+  for (int j = 0; j < n; ++j) {
+    double hit = 0, mass = 0;
+    for (int i = 0; i < n; ++i) {
+      if (i == j) continue;
+      mass += demos.weights()[i];
+      if ((f.row(i).array() <= f.row(j).array()).all()) hit += demos.weights()[i];
+    }
+    out.per_demo[j] = mass > 0 ? hit / mass : 0.0;
+  }
+  out.min = out.per_demo.minCoeff();
+  out.max = out.per_demo.maxCoeff();
+  out.avg = out.per_demo.dot(demos.weights());
+  return out;
+}
+
+std::string progress_csv(const std::vector<algo::IterationLog>& log, const std::vector<std::string>& names) {
+  std::ostringstream s;
+  s << "iteration,train/objective,train/matched,train/best_objective,train/pareto_min,train/pareto_avg,ot/marginal_error";
+  for (const auto& n : names) s << ",train/mean_" << n;
+  for (const auto& n : names) s << ",train/alpha_" << n;
+  s << ",time/rollout,time/matching,time/update\n";
+  for (const auto& l : log) {
+    s << fmt::format("{},{:.8g},{:.8g},{:.8g},{:.4f},{:.4f},{:.3g}", l.iteration, l.objective, l.matched,
+                     l.best_objective, l.pareto_min, l.pareto_avg, l.marginal_error);
+    for (Eigen::Index k = 0; k < l.mean_features.size(); ++k) s << fmt::format(",{:.6g}", l.mean_features[k]);
+    for (Eigen::Index k = 0; k < l.alpha.size(); ++k) s << fmt::format(",{:.4f}", l.alpha[k]);
+    s << fmt::format(",{:.6f},{:.6f},{:.6f}\n", l.rollout_seconds, l.matching_seconds, l.update_seconds);
+  }
+  return s.str();
+}
+
+std::string table_markdown(const std::vector<PolicyRow>& rows, const std::string& extra_column) {
+  std::string md = "| Policy | Pareto min | avg | max | stochastic (weak) | strict | " + extra_column +
+                   " | paper min | paper avg | paper max | paper stochastic |\n|---|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const auto& r : rows)
+    md += fmt::format("| {} | {:.3f} | {:.3f} | {:.3f} | {:.3f} | {:.3f} | {:.2f} | {:.3f} | {:.3f} | {:.3f} | {:.3f} |\n",
+                      r.method, r.pareto_min, r.pareto_avg, r.pareto_max, r.dominance_rate, r.strict_rate,
+                      r.mode_share, r.paper_min, r.paper_avg, r.paper_max, r.paper_stochastic);
+  return md;
+}
+
+std::string table_csv(const std::vector<PolicyRow>& rows, const std::string& extra_column) {
+  std::ostringstream t;
+  t << "method,pareto_min,pareto_avg,pareto_max,stochastic_rate,strict_rate," << extra_column
+    << ",paper_pareto_min,paper_pareto_avg,paper_pareto_max,paper_stochastic\n";
+  for (const auto& r : rows)
+    t << fmt::format("{},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{:.4f},{:.3f},{:.3f},{:.3f},{:.3f}\n", r.method, r.pareto_min,
+                     r.pareto_avg, r.pareto_max, r.dominance_rate, r.strict_rate, r.mode_share, r.paper_min,
+                     r.paper_avg, r.paper_max, r.paper_stochastic);
+  return t.str();
+}
+
+}  // namespace psd::experiments
