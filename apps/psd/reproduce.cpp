@@ -66,6 +66,7 @@ Runner add_reproduce(CLI::App& app) {
     double broil_lambda = 0.5, broil_alpha = 0.95;
     int iterations = 0, alpha_iterations = 0, eval_rollouts = 1000;  // 0: the experiment's default
     double learning_rate = 0;
+    double lambda = 0;
     bool resume = false;
   };
   auto args = std::make_shared<Args>();
@@ -88,6 +89,7 @@ Runner add_reproduce(CLI::App& app) {
   app.add_option("--learning-rate", args->learning_rate, "pointbot, reacher: Adam learning rate of the policy (default 3e-4 / 3e-3)");
   app.add_option("--eval-rollouts", args->eval_rollouts, "pointbot, reacher: rollouts per policy for the evaluation")->capture_default_str();
   app.add_flag("--resume", args->resume, "pointbot, reacher: continue from the checkpoints in <out>/checkpoints");
+  app.add_option("--lambda", args->lambda, "reacher: quadratic regularisation of the matching (default 0.01; the paper: 1000)");
   return [args]() {
     if (args->experiment == "pointbot") {
       experiments::PointBotOptions o;
@@ -132,6 +134,8 @@ Runner add_reproduce(CLI::App& app) {
       if (args->iterations) o.iterations = args->iterations;
       if (args->alpha_iterations) o.alpha_iterations = args->alpha_iterations;
       if (args->learning_rate) o.learning_rate = args->learning_rate;
+      if (args->lambda < 0) throw UsageError("--lambda must be > 0");
+      if (args->lambda) o.lambda = args->lambda;
       o.eval_rollouts = args->eval_rollouts;
       o.num_weights = args->weights;
       o.resume = args->resume;

@@ -110,6 +110,13 @@ printf 'not json' >"$tmp/bad_policy.json"
 check "rollout bad policy" expect_exit 2 "$PSD" rollout --policy "$tmp/bad_policy.json" --out "$tmp/r2.csv"
 check "rollout bad policy message" one_line_error "bad_policy.json"
 
+# reacher (when psd was built with MuJoCo and libtorch)
+if "$PSD" reproduce --help | grep -q reacher && [ -s "$EXAMPLES/../data/reacher/demos.csv" ]; then
+  check "reproduce reacher quick" bash -c "cd '$tmp/work' && '$PSD' reproduce reacher --quick >/dev/null 2>&1"
+  check "reacher outputs" test -s "$tmp/work/results/reacher/table2_reacher.csv" -a -s "$tmp/work/results/reacher/figure_reacher.png"
+  check "reacher bad lambda" expect_exit 2 "$PSD" reproduce reacher --lambda -1
+fi
+
 # bound
 check "bound epsilon" expect_exit 0 "$PSD" bound --n 100 --k 2 --epsilon 0.2
 check "bound value" grep -q "0.9329" "$tmp/out"

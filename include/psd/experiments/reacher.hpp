@@ -20,7 +20,7 @@ struct ReacherOptions {
   int alpha_iterations = 1000;   // PSD-alpha* (C.2: 1000)
   double learning_rate = 3e-3;   // C.2: 3e-3
   double alpha_learning_rate = 1e-2;  // C.2: 1e-2
-  double lambda = 1000;          // quadratic regularisation of the matching (C.2: 1000)
+  double lambda = 0.01;          // quadratic regularisation of the matching (C.2: 1000; docs/reacher.md explains ours)
   int rollouts = 60;             // per iteration (C.2: 60)
   int eval_rollouts = 1000;
   int num_weights = 1000;
