@@ -101,10 +101,7 @@ PointBotReport run_pointbot(const PointBotOptions& in) {
     rep.files.push_back(o.out_dir + "/" + name);
   };
   auto eval_rollouts = [&](const algo::GaussianMlp& p, std::uint64_t stream) {
-    algo::RolloutBatchOptions ro;
-    ro.count = o.eval_rollouts;
-    ro.seed = Rng::child(o.seed, 1000 + stream).next_u64();
-    return algo::collect_rollouts(bot, p, ro);
+    return evaluation_rollouts(bot, p, o.eval_rollouts, Rng::child(o.seed, 1000 + stream).next_u64());
   };
   const auto bc_roll = eval_rollouts(bc.policy, 1), psd_roll = eval_rollouts(trained[0].best_policy, 2),
              alpha_roll = eval_rollouts(trained[1].best_policy, 3), bcn_roll = eval_rollouts(bc_noisy.policy, 4),

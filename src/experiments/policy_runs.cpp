@@ -1,5 +1,7 @@
 #include "policy_runs.hpp"
 
+#include "psd/algo/common/batched_rollout.hpp"
+
 #include <algorithm>
 #include <filesystem>
 #include <mutex>
@@ -43,6 +45,14 @@ std::vector<algo::PsdTrainResult> train_psd_runs(const env::Environment& env, co
   std::vector<algo::PsdTrainResult> out;
   for (auto& t : trained) out.push_back(std::move(*t));
   return out;
+}
+
+std::vector<algo::Trajectory> evaluation_rollouts(const env::Environment& env, const algo::GaussianMlp& policy, int count,
+                                                  std::uint64_t seed) {
+  algo::RolloutBatchOptions ro;
+  ro.count = count;
+  ro.seed = seed;
+  return algo::collect_rollouts(env, policy, ro);
 }
 
 plot::Panel training_curve_panel(const std::string& name, const std::vector<algo::IterationLog>& log) {

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "psd/algo/common/rollout.hpp"
 #include "psd/algo/psd_policy_gradient.hpp"
 #include "psd/plot/figure.hpp"
 
@@ -35,6 +36,10 @@ struct PsdRunSettings {
 // Results in the order of `runs`; rethrows the first failure.
 std::vector<algo::PsdTrainResult> train_psd_runs(const env::Environment& env, const std::vector<PsdRun>& runs,
                                                  const PsdRunSettings& settings);
+
+// `count` sampled rollouts of a policy for evaluation, seeded by `seed`.
+std::vector<algo::Trajectory> evaluation_rollouts(const env::Environment& env, const algo::GaussianMlp& policy, int count,
+                                                  std::uint64_t seed);
 
 // The matching objective per iteration and the best so far.
 plot::Panel training_curve_panel(const std::string& name, const std::vector<algo::IterationLog>& log);
