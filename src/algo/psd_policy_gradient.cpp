@@ -146,7 +146,14 @@ PsdTrainResult train_psd(const env::Environment& env, const SampleSet& demos, co
     const Vector alpha_eff = st.alpha.cwiseProduct(scale);
     const SampleSet demo_set(demos.features(), demos.weights(), env.feature_names());
     const Matrix cost = dominance::subdominance_matrix(samples, demo_set, alpha_eff, options.margin, Sense::kCost);
-    const ot::TransportResult match = ot::solve_quadratic(samples.weights(), demo_set.weights(), cost, qopt);
+    ot::TransportResult match;
+    if (options.signal == PsdSignal::kAverageSubdominance) {
+      // subdominance minimisation: every rollout against every demonstration
+      match.plan = samples.weights() * demo_set.weights().transpose();
+      match.value = match.objective = (match.plan.array() * cost.array()).sum();
+    } else {
+      match = ot::solve_quadratic(samples.weights(), demo_set.weights(), cost, qopt);
+    }
     log.objective = match.objective;
     log.matched = match.value;
     log.marginal_error = match.marginal_error;

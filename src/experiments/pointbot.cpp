@@ -80,7 +80,8 @@ PointBotReport run_pointbot(const PointBotOptions& in) {
   // the three PSD runs (PSD, PSD-alpha*, PSD on the noisy demonstrations), in parallel
   const std::vector<PsdRun> runs{{"PSD", "psd", &demo_set, &bc.policy, false, o.iterations},
                                  {"PSD-alpha*", "psd_alpha", &demo_set, &bc.policy, true, o.alpha_iterations},
-                                 {"PSD (noisy demos)", "psd_noisy", &noisy_set, &bc_noisy.policy, false, o.iterations}};
+                                 {"PSD (noisy demos)", "psd_noisy", &noisy_set, &bc_noisy.policy, false, o.iterations},
+                                 {"Subdominance minimisation", "subdominance", &demo_set, &bc.policy, false, o.iterations}};
   PsdRunSettings settings;
   settings.trainer.learning_rate = o.learning_rate;
   settings.trainer.alpha_learning_rate = o.alpha_learning_rate;
@@ -92,7 +93,12 @@ PointBotReport run_pointbot(const PointBotOptions& in) {
   settings.resume = o.resume;
   settings.jobs = o.jobs;
   settings.on_progress = o.on_progress;
-  const std::vector<algo::PsdTrainResult> trained = train_psd_runs(bot, runs, settings);
+  std::vector<algo::PsdTrainResult> trained = train_psd_runs(bot, {runs.begin(), runs.begin() + 3}, settings);
+  // subdominance minimisation (Ziebart et al. 2022): the same loop without the transport matching
+  PsdRunSettings sub = settings;
+  sub.trainer.signal = algo::PsdSignal::kAverageSubdominance;
+  sub.seed_stream = 13;
+  trained.push_back(std::move(train_psd_runs(bot, {runs[3]}, sub).front()));
 
   // evaluation with fresh rollouts (seeded apart from training)
   PointBotReport rep;
@@ -105,7 +111,7 @@ PointBotReport run_pointbot(const PointBotOptions& in) {
   };
   const auto bc_roll = eval_rollouts(bc.policy, 1), psd_roll = eval_rollouts(trained[0].best_policy, 2),
              alpha_roll = eval_rollouts(trained[1].best_policy, 3), bcn_roll = eval_rollouts(bc_noisy.policy, 4),
-             psdn_roll = eval_rollouts(trained[2].best_policy, 5);
+             psdn_roll = eval_rollouts(trained[2].best_policy, 5), sub_roll = eval_rollouts(trained[3].best_policy, 6);
   rep.table.push_back(evaluate("Demonstrations", demo_set, demo_set, thetas));
   {
     // the demonstrations' Pareto row leaves each one out: how often does another demonstration dominate it
@@ -118,6 +124,7 @@ PointBotReport run_pointbot(const PointBotOptions& in) {
   rep.table.push_back(evaluate("Behavior Cloning", algo::feature_set(bot, bc_roll), demo_set, thetas));
   rep.table.push_back(evaluate("PSD", algo::feature_set(bot, psd_roll), demo_set, thetas));
   rep.table.push_back(evaluate("PSD-alpha*", algo::feature_set(bot, alpha_roll), demo_set, thetas));
+  rep.table.push_back(evaluate("Subdominance minimisation", algo::feature_set(bot, sub_roll), demo_set, thetas));
   const PolicyRow bcn = evaluate("Behavior Cloning (noisy demos)", algo::feature_set(bot, bcn_roll), noisy_set, thetas);
   const PolicyRow psdn = evaluate("PSD (noisy demos)", algo::feature_set(bot, psdn_roll), noisy_set, thetas);
 
@@ -129,7 +136,7 @@ PointBotReport run_pointbot(const PointBotOptions& in) {
   }
   write("bc.json", bc.policy.to_json());
   for (const auto& f : write_pointbot_figures(o.out_dir, bot, demos, noisy, bc_roll, psd_roll, alpha_roll, bcn_roll,
-                                              psdn_roll, {&trained[0].log, &trained[1].log}))
+                                              psdn_roll, sub_roll, {&trained[0].log, &trained[1].log}))
     rep.files.push_back(f);
 
   // summary: what holds

@@ -54,6 +54,7 @@ std::vector<std::string> write_pointbot_figures(const std::string& dir, const en
                                                 const std::vector<algo::Trajectory>& psd_alpha,
                                                 const std::vector<algo::Trajectory>& bc_noisy,
                                                 const std::vector<algo::Trajectory>& psd_noisy,
+                                                const std::vector<algo::Trajectory>& subdominance,
                                                 const std::vector<const std::vector<algo::IterationLog>*>& logs) {
   std::vector<std::string> files;
   auto save = [&](const std::string& name, const std::vector<Panel>& panels, int columns, int w, int h) {
@@ -69,6 +70,7 @@ std::vector<std::string> write_pointbot_figures(const std::string& dir, const en
        {map_panel(bot, "noisy demonstrations", noisy.trajectories, noisy.labels),
         map_panel(bot, "behaviour cloning", bc_noisy, {}), map_panel(bot, "PSD", psd_noisy, {})},
        3, 1400, 480);
+  save("figure11", {map_panel(bot, "subdominance minimisation", subdominance, {})}, 1, 520, 480);
   // training curves: the matching objective and the best so far
   std::vector<Panel> curves;
   const char* names[] = {"PSD", "PSD-alpha*"};

@@ -14,6 +14,7 @@ std::vector<std::string> write_pointbot_figures(const std::string& dir, const en
                                                 const std::vector<algo::Trajectory>& psd_alpha,
                                                 const std::vector<algo::Trajectory>& bc_noisy,
                                                 const std::vector<algo::Trajectory>& psd_noisy,
+                                                const std::vector<algo::Trajectory>& subdominance,
                                                 const std::vector<const std::vector<algo::IterationLog>*>& logs);
 
 }  // namespace psd::experiments

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
 #include <sstream>
 
 #include "psd/dominance/pareto.hpp"
@@ -66,13 +67,19 @@ std::string progress_csv(const std::vector<algo::IterationLog>& log, const std::
   return s.str();
 }
 
+namespace {
+// a paper value, or a dash (Markdown) / empty field (CSV) where the paper has none
+std::string paper(double v, bool csv) { return std::isnan(v) ? (csv ? "" : "—") : fmt::format("{:.3f}", v); }
+}  // namespace
+
 std::string table_markdown(const std::vector<PolicyRow>& rows, const std::string& extra_column) {
   std::string md = "| Policy | Pareto min | avg | max | stochastic (weak) | strict | " + extra_column +
                    " | paper min | paper avg | paper max | paper stochastic |\n|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& r : rows)
-    md += fmt::format("| {} | {:.3f} | {:.3f} | {:.3f} | {:.3f} | {:.3f} | {:.2f} | {:.3f} | {:.3f} | {:.3f} | {:.3f} |\n",
-                      r.method, r.pareto_min, r.pareto_avg, r.pareto_max, r.dominance_rate, r.strict_rate,
-                      r.mode_share, r.paper_min, r.paper_avg, r.paper_max, r.paper_stochastic);
+    md += fmt::format("| {} | {:.3f} | {:.3f} | {:.3f} | {:.3f} | {:.3f} | {:.2f} | {} | {} | {} | {} |\n", r.method,
+                      r.pareto_min, r.pareto_avg, r.pareto_max, r.dominance_rate, r.strict_rate, r.mode_share,
+                      paper(r.paper_min, false), paper(r.paper_avg, false), paper(r.paper_max, false),
+                      paper(r.paper_stochastic, false));
   return md;
 }
 
@@ -81,9 +88,9 @@ std::string table_csv(const std::vector<PolicyRow>& rows, const std::string& ext
   t << "method,pareto_min,pareto_avg,pareto_max,stochastic_rate,strict_rate," << extra_column
     << ",paper_pareto_min,paper_pareto_avg,paper_pareto_max,paper_stochastic\n";
   for (const auto& r : rows)
-    t << fmt::format("{},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{:.4f},{:.3f},{:.3f},{:.3f},{:.3f}\n", r.method, r.pareto_min,
-                     r.pareto_avg, r.pareto_max, r.dominance_rate, r.strict_rate, r.mode_share, r.paper_min,
-                     r.paper_avg, r.paper_max, r.paper_stochastic);
+    t << fmt::format("{},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{:.4f},{},{},{},{}\n", r.method, r.pareto_min, r.pareto_avg,
+                     r.pareto_max, r.dominance_rate, r.strict_rate, r.mode_share, paper(r.paper_min, true),
+                     paper(r.paper_avg, true), paper(r.paper_max, true), paper(r.paper_stochastic, true));
   return t.str();
 }
 

@@ -26,6 +26,21 @@ TEST(PsdSignal, HandWorkedMatching) {
   EXPECT_NEAR(a11[1], 0.2 * 3 + 0.4 * 2 - (0.1 * 4 + 0.4 * 2), 1e-15);
 }
 
+TEST(PsdSignal, SubdominanceMinimisationIsTheBaselinedAverage) {
+  // 3 rollouts x 2 demonstrations with the independent coupling gamma = a b^T
+  Matrix cost(3, 2);
+  cost << 1.0, 3.0, 0.0, 2.0, 4.0, 4.0;
+  Vector a = Vector::Constant(3, 1.0 / 3), b(2);
+  b << 0.25, 0.75;
+  const Matrix gamma = a * b.transpose();
+  const Vector s = psd_signal(gamma, cost, PsdSignal::kAverageSubdominance);
+  // averages over demos: 2.5, 1.5, 4.0; their mean 8/3
+  EXPECT_NEAR(s[0], (2.5 - 8.0 / 3) / 3, 1e-15);
+  EXPECT_NEAR(s[1], (1.5 - 8.0 / 3) / 3, 1e-15);
+  EXPECT_NEAR(s[2], (4.0 - 8.0 / 3) / 3, 1e-15);
+  EXPECT_EQ(parse_psd_signal("average-subdominance"), PsdSignal::kAverageSubdominance);
+}
+
 TEST(PsdSignal, AlphaProjectionKeepsTheFloorAndTheSum) {
   Vector alpha(3);
   alpha << 0.9, 0.2, -0.3;

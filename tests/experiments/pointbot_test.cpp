@@ -4,6 +4,7 @@
 
 #include "test_util.hpp"
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -43,12 +44,15 @@ TEST(PointBotExperiment, QuickRunWritesTheOutputs) {
   o.quick = true;
   const auto rep = run_pointbot(o);
   for (const char* f : {"table2_pointbot.csv", "summary.md", "figure8.png", "figure8.svg", "figure12.png", "figure12.svg",
-                        "training_curves.png", "psd.json", "bc.json", "progress_psd.csv"})
+                        "training_curves.png", "figure11.png", "figure11.svg", "psd.json", "bc.json", "progress_psd.csv",
+                        "progress_subdominance.csv"})
     EXPECT_TRUE(std::filesystem::file_size(dir + "/" + f) > 0) << f;
-  ASSERT_EQ(rep.table.size(), 4u);
+  ASSERT_EQ(rep.table.size(), 5u);
+  EXPECT_EQ(rep.table.back().method, "Subdominance minimisation");
+  EXPECT_TRUE(std::isnan(rep.table.back().paper_min));  // not in the paper's Table 2
   const std::string t = test::read_text(dir + "/table2_pointbot.csv");
   EXPECT_EQ(t.substr(0, t.find(',')), "method");
-  EXPECT_EQ(std::count(t.begin(), t.end(), '\n'), 5);
+  EXPECT_EQ(std::count(t.begin(), t.end(), '\n'), 6);
   const std::string progress = test::read_text(dir + "/progress_psd.csv");
   EXPECT_EQ(std::count(progress.begin(), progress.end(), '\n'), 21);  // header + 20 iterations
 }

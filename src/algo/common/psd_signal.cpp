@@ -7,12 +7,21 @@
 
 namespace psd::algo {
 
-std::string to_string(PsdSignal s) { return s == PsdSignal::kDemoNormalization ? "demo-normalization" : "weighted-best-match"; }
+std::string to_string(PsdSignal s) {
+  switch (s) {
+    case PsdSignal::kDemoNormalization: return "demo-normalization";
+    case PsdSignal::kWeightedBestMatch: return "weighted-best-match";
+    case PsdSignal::kAverageSubdominance: return "average-subdominance";
+  }
+  return "unknown";
+}
 
 PsdSignal parse_psd_signal(std::string_view text) {
   if (text == "demo-normalization") return PsdSignal::kDemoNormalization;
   if (text == "weighted-best-match") return PsdSignal::kWeightedBestMatch;
-  throw InvalidArgument("signal must be 'demo-normalization' or 'weighted-best-match', got '" + std::string(text) + "'");
+  if (text == "average-subdominance") return PsdSignal::kAverageSubdominance;
+  throw InvalidArgument("signal must be 'demo-normalization', 'weighted-best-match' or 'average-subdominance', got '" +
+                        std::string(text) + "'");
 }
 
 Vector psd_signal(const Matrix& gamma, const Matrix& cost, PsdSignal signal) {
@@ -22,7 +31,7 @@ Vector psd_signal(const Matrix& gamma, const Matrix& cost, PsdSignal signal) {
   for (Eigen::Index j = 0; j < m; ++j) {
     const double mass = gamma.col(j).sum();
     const double matched = gamma.col(j).dot(cost.col(j));  // sum_i gamma_ij C_ij
-    if (signal == PsdSignal::kDemoNormalization) {
+    if (signal != PsdSignal::kWeightedBestMatch) {  // eq. (10), also for the independent coupling
       const double mean = mass > 0 ? matched / mass : 0.0;
       for (Eigen::Index i = 0; i < n; ++i) a[i] += gamma(i, j) * (cost(i, j) - mean);
     } else {

@@ -11,9 +11,14 @@ namespace psd::algo {
 enum class PsdSignal {
   kDemoNormalization,  // eq. (10)
   kWeightedBestMatch,  // eq. (11)
+  // Subdominance minimisation (Ziebart et al. 2022; the paper's Figure 11):
+  // no transport matching, every rollout against every demonstration. The
+  // trainer uses the independent coupling gamma = a b^T, with which eq. (10)
+  // gives a_i = (1/n) (sum_j b_j C_ij - mean_i' sum_j b_j C_i'j).
+  kAverageSubdominance,
 };
 std::string to_string(PsdSignal s);
-PsdSignal parse_psd_signal(std::string_view text);  // "demo-normalization" | "weighted-best-match"
+PsdSignal parse_psd_signal(std::string_view text);  // "demo-normalization" | "weighted-best-match" | "average-subdominance"
 
 // eq. (10): a_i = sum_j gamma_ij (C_ij - cbar_j), cbar_j = sum_i' gamma_i'j C_i'j / sum_i' gamma_i'j
 // (the gamma-weighted mean cost of demonstration j; docs/pointbot.md explains
