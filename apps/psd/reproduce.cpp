@@ -41,12 +41,31 @@ std::string find_data_dir(const std::string& name) {
   return "";
 }
 
-template <class Args>
-void check_policy_args(const Args& a) {
+// Copies the options shared by the policy-model experiments (pointbot,
+// reacher) into their options struct; zero means "the experiment's default".
+template <class Args, class Options>
+void apply_policy_args(const Args& a, Options& o) {
   if (a.iterations < 0 || a.alpha_iterations < 0 || a.eval_rollouts < 1 || a.weights < 1)
     throw UsageError("--iterations and --alpha-iterations must be >= 1, --eval-rollouts and --weights >= 1");
   if (a.learning_rate < 0) throw UsageError("--learning-rate must be > 0");
   if (a.jobs < 0) throw UsageError("--jobs must be >= 0");
+  o.seed = a.seed;
+  o.quick = a.quick;
+  o.jobs = a.jobs;
+  if (a.iterations) o.iterations = a.iterations;
+  if (a.alpha_iterations) o.alpha_iterations = a.alpha_iterations;
+  if (a.learning_rate) o.learning_rate = a.learning_rate;
+  o.eval_rollouts = a.eval_rollouts;
+  o.num_weights = a.weights;
+  o.resume = a.resume;
+}
+
+// The progress callback of the policy-model experiments, on one line.
+auto policy_progress(ProgressLine& progress) {
+  return [&progress](const std::string& learner, int it, int total, double objective, double best, double pareto_min) {
+    progress.update(it, total,
+                    fmt::format("{}  objective {:.4f}  best {:.4f}  Pareto min {:.2f}", learner, objective, best, pareto_min));
+  };
 }
 
 void print_report(const std::string& summary, const std::vector<std::string>& files) {
@@ -97,24 +116,11 @@ Runner add_reproduce(CLI::App& app) {
       o.data_dir = args->data.empty() ? find_data_dir("pointbot") : args->data;
       if (!args->data.empty() && !std::filesystem::exists(args->data + "/demos.csv"))
         throw UsageError("--data: " + args->data + "/demos.csv does not exist");
-      check_policy_args(*args);
-      o.seed = args->seed;
-      o.quick = args->quick;
-      o.jobs = args->jobs;
-      if (args->iterations) o.iterations = args->iterations;
-      if (args->alpha_iterations) o.alpha_iterations = args->alpha_iterations;
-      if (args->learning_rate) o.learning_rate = args->learning_rate;
-      o.eval_rollouts = args->eval_rollouts;
-      o.num_weights = args->weights;
-      o.resume = args->resume;
+      apply_policy_args(*args, o);
       std::cerr << "pointbot: data " << (o.data_dir.empty() ? "regenerated in memory" : o.data_dir) << ", output "
                 << o.out_dir << "\n";
       ProgressLine progress("pointbot");
-      o.on_progress = [&progress](const std::string& learner, int it, int total, double objective, double best,
-                                  double pareto_min) {
-        progress.update(it, total,
-                        fmt::format("{}  objective {:.4f}  best {:.4f}  Pareto min {:.2f}", learner, objective, best, pareto_min));
-      };
+      o.on_progress = policy_progress(progress);
       const auto rep = experiments::run_pointbot(o);
       progress.finish();
       print_report(rep.summary, rep.files);
@@ -127,25 +133,12 @@ Runner add_reproduce(CLI::App& app) {
       o.data_dir = args->data.empty() ? find_data_dir("reacher") : args->data;
       if (o.data_dir.empty() || !std::filesystem::exists(o.data_dir + "/demos.csv"))
         throw UsageError("reacher: no demonstrations found (data/reacher/demos.csv); run psd generate reacher or pass --data");
-      check_policy_args(*args);
-      o.seed = args->seed;
-      o.quick = args->quick;
-      o.jobs = args->jobs;
-      if (args->iterations) o.iterations = args->iterations;
-      if (args->alpha_iterations) o.alpha_iterations = args->alpha_iterations;
-      if (args->learning_rate) o.learning_rate = args->learning_rate;
+      apply_policy_args(*args, o);
       if (args->lambda < 0) throw UsageError("--lambda must be > 0");
       if (args->lambda) o.lambda = args->lambda;
-      o.eval_rollouts = args->eval_rollouts;
-      o.num_weights = args->weights;
-      o.resume = args->resume;
       std::cerr << "reacher: data " << o.data_dir << ", output " << o.out_dir << "\n";
       ProgressLine progress("reacher");
-      o.on_progress = [&progress](const std::string& learner, int it, int total, double objective, double best,
-                                  double pareto_min) {
-        progress.update(it, total,
-                        fmt::format("{}  objective {:.4f}  best {:.4f}  Pareto min {:.2f}", learner, objective, best, pareto_min));
-      };
+      o.on_progress = policy_progress(progress);
       const auto rep = experiments::run_reacher(o);
       progress.finish();
       print_report(rep.summary, rep.files);

@@ -127,6 +127,8 @@ PsdTrainResult train_psd(const env::Environment& env, const SampleSet& demos, co
   MatrixF obs, act;
   VectorF weights, grad(policy.num_parameters());
   MlpWorkspace workspace;
+  // the demonstrations under the environment's feature names (the subdominance needs equal names)
+  const SampleSet demo_set(demos.features(), demos.weights(), env.feature_names());
   ot::QuadraticOptions qopt;
   qopt.lambda = options.lambda;
   for (; st.iteration < options.iterations; ++st.iteration) {
@@ -139,12 +141,11 @@ PsdTrainResult train_psd(const env::Environment& env, const SampleSet& demos, co
     ro.seed = Rng::child(options.seed, static_cast<std::uint64_t>(st.iteration)).next_u64();
     ro.record_positions = false;
     const std::vector<Trajectory> rollouts = collect_rollouts(env, policy, ro);
-    const SampleSet samples = feature_set(env, rollouts).reordered(env.feature_names());
+    const SampleSet samples = feature_set(env, rollouts);
     log.rollout_seconds = since(t0);
     // 2. matching with the subdominance cost (eq. 8), quadratically regularised
     t0 = Clock::now();
     const Vector alpha_eff = st.alpha.cwiseProduct(scale);
-    const SampleSet demo_set(demos.features(), demos.weights(), env.feature_names());
     const Matrix cost = dominance::subdominance_matrix(samples, demo_set, alpha_eff, options.margin, Sense::kCost);
     ot::TransportResult match;
     if (options.signal == PsdSignal::kAverageSubdominance) {
