@@ -8,20 +8,10 @@
 #include <string>
 #include <vector>
 
+#include "psd/algo/common/mlp.hpp"
 #include "psd/core/rng.hpp"
 
 namespace psd::algo {
-
-using MatrixF = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
-using VectorF = Eigen::VectorXf;
-
-// Reusable buffers for the forward and backward passes: they only grow, so a
-// training loop that passes the same workspace allocates nothing after the
-// first iterations.
-struct MlpWorkspace {
-  std::vector<std::vector<float>> activations;  // per layer, rows x width
-  std::vector<float> grad_out, grad_hidden;
-};
 
 class GaussianMlp {
  public:
@@ -29,9 +19,9 @@ class GaussianMlp {
   // +-1/sqrt(fan_in) (PyTorch's nn.Linear default), biases zero, log_std = log(initial_std).
   GaussianMlp(int observation_size, int action_size, std::vector<int> hidden, Rng& rng, float initial_std = 0.5f);
 
-  int observation_size() const { return sizes_.front(); }
-  int action_size() const { return sizes_.back(); }
-  const std::vector<int>& layer_sizes() const { return sizes_; }
+  int observation_size() const { return mean_net_.input_size(); }
+  int action_size() const { return mean_net_.output_size(); }
+  const std::vector<int>& layer_sizes() const { return mean_net_.sizes(); }
   int num_parameters() const { return static_cast<int>(params_.size()); }
   // all parameters, flat: for each layer W (row-major, out x in) then b; log_std last
   VectorF& parameters() { return params_; }
@@ -47,6 +37,8 @@ class GaussianMlp {
   // gradient with respect to parameters() (added into `gradient`)
   double weighted_log_prob(const MatrixF& observations, const MatrixF& actions, const VectorF& weights,
                            VectorF* gradient, MlpWorkspace* workspace = nullptr) const;
+  // log pi(action_b | observation_b) per row, into out (resized to B)
+  void log_probs(const MatrixF& observations, const MatrixF& actions, VectorF& out, MlpWorkspace* workspace = nullptr) const;
 
   // an action mean + std * N(0, 1), one observation
   void sample(const float* observation, float* action, Rng& rng) const;
@@ -58,18 +50,9 @@ class GaussianMlp {
 
  private:
   GaussianMlp() = default;
-  struct Layer {
-    int offset_w, offset_b, in, out;
-  };
-  std::vector<int> sizes_;  // observation, hidden..., action
-  std::vector<Layer> layers_;
+  DenseLayers mean_net_;  // observation, hidden..., action; its parameters come first in params_
   int offset_log_std_ = 0;
   VectorF params_;
-  void build_layout();
-  Eigen::Map<const MatrixF> weight(int l) const;
-  Eigen::Map<const VectorF> bias(int l) const;
-  // forward pass into ws.activations[0..layers]; returns the rows x action_size means
-  Eigen::Map<MatrixF> forward(const Eigen::Ref<const MatrixF>& observations, MlpWorkspace& ws) const;
 };
 
 // Adam (Kingma & Ba 2015) on a flat parameter vector.

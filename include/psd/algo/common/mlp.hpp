@@ -1,0 +1,87 @@
+#pragma once
+// Dense networks on a flat float parameter vector: tanh hidden layers and a
+// linear output layer, with a hand-written backward pass. DenseLayers is the
+// shared arithmetic (the Gaussian policy's mean network uses it too); Mlp is a
+// plain network with its own parameters, for value functions and GAIL's
+// discriminator.
+#include <string>
+#include <vector>
+
+#include "psd/core/rng.hpp"
+
+namespace psd::algo {
+
+using MatrixF = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+using VectorF = Eigen::VectorXf;
+
+// Reusable buffers for the forward and backward passes: they only grow, so a
+// training loop that passes the same workspace allocates nothing after the
+// first iterations.
+struct MlpWorkspace {
+  std::vector<std::vector<float>> activations;  // per layer, rows x width
+  std::vector<float> grad_out, grad_hidden;
+};
+
+class DenseLayers {
+ public:
+  DenseLayers() = default;
+  // sizes: input, hidden..., output (at least two entries, all >= 1)
+  explicit DenseLayers(std::vector<int> sizes);
+
+  const std::vector<int>& sizes() const { return sizes_; }
+  int input_size() const { return sizes_.front(); }
+  int output_size() const { return sizes_.back(); }
+  int num_layers() const { return static_cast<int>(layers_.size()); }
+  int num_parameters() const { return end_; }  // for each layer W (row-major, out x in) then b
+
+  // uniform +-1/sqrt(fan_in) weights (PyTorch's nn.Linear default), zero biases
+  void initialise(float* params, Rng& rng) const;
+  // forward pass into ws.activations; returns the rows x output_size outputs
+  Eigen::Map<MatrixF> forward(const float* params, const Eigen::Ref<const MatrixF>& input, MlpWorkspace& ws) const;
+  // after forward() on the same workspace, with ws.grad_out holding dL/d(output)
+  // (rows x output_size): adds dL/d(params) into grad. Overwrites ws.grad_out.
+  void backward(const float* params, Eigen::Index rows, MlpWorkspace& ws, float* grad) const;
+
+  // per layer: weights (row-major out x in) and biases, for JSON files
+  std::vector<std::vector<float>> weights(const float* params) const;
+  std::vector<std::vector<float>> biases(const float* params) const;
+  // the inverse; throws InvalidArgument naming the layer when a size is wrong
+  void assign(float* params, const std::vector<std::vector<float>>& weights, const std::vector<std::vector<float>>& biases) const;
+
+ private:
+  struct Layer {
+    int offset_w, offset_b, in, out;
+  };
+  std::vector<int> sizes_;
+  std::vector<Layer> layers_;
+  int end_ = 0;
+};
+
+class Mlp {
+ public:
+  // sizes: input, hidden..., output
+  Mlp(std::vector<int> sizes, Rng& rng);
+
+  int input_size() const { return layers_.input_size(); }
+  int output_size() const { return layers_.output_size(); }
+  int num_parameters() const { return static_cast<int>(params_.size()); }
+  VectorF& parameters() { return params_; }
+  const VectorF& parameters() const { return params_; }
+
+  // rows x output_size for rows x input_size inputs
+  MatrixF predict(const Eigen::Ref<const MatrixF>& input) const;
+  Eigen::Map<MatrixF> forward(const Eigen::Ref<const MatrixF>& input, MlpWorkspace& ws) const;
+  // after forward() on ws: adds the parameter gradient of sum(grad_output .* output) into gradient
+  void backward(const Eigen::Ref<const MatrixF>& grad_output, MlpWorkspace& ws, VectorF& gradient) const;
+
+  // JSON: {"format": "psd-mlp-1", "layer_sizes": [...], "activation": "tanh", "weights": [[...]], "biases": [[...]]}
+  std::string to_json() const;
+  static Mlp from_json(const std::string& text);
+
+ private:
+  Mlp() = default;
+  DenseLayers layers_;
+  VectorF params_;
+};
+
+}  // namespace psd::algo

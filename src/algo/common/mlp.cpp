@@ -1,0 +1,154 @@
+#include "psd/algo/common/mlp.hpp"
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+
+#include "psd/core/error.hpp"
+
+namespace psd::algo {
+
+DenseLayers::DenseLayers(std::vector<int> sizes) : sizes_(std::move(sizes)) {
+  if (sizes_.size() < 2) throw InvalidArgument("DenseLayers: need an input and an output size");
+  for (int s : sizes_)
+    if (s < 1) throw InvalidArgument("DenseLayers: layer sizes must be >= 1");
+  int offset = 0;
+  for (std::size_t l = 0; l + 1 < sizes_.size(); ++l) {
+    const int in = sizes_[l], out = sizes_[l + 1];
+    layers_.push_back({offset, offset + in * out, in, out});
+    offset += in * out + out;
+  }
+  end_ = offset;
+}
+
+void DenseLayers::initialise(float* params, Rng& rng) const {
+  for (const Layer& l : layers_) {
+    const double bound = 1.0 / std::sqrt(static_cast<double>(l.in));
+    for (int i = 0; i < l.in * l.out; ++i) params[l.offset_w + i] = static_cast<float>(bound * (2 * rng.uniform() - 1));
+    std::fill(params + l.offset_b, params + l.offset_b + l.out, 0.0f);
+  }
+}
+
+namespace {
+float* grow(std::vector<float>& v, Eigen::Index size) {
+  if (v.size() < static_cast<std::size_t>(size)) v.resize(static_cast<std::size_t>(size));
+  return v.data();
+}
+}  // namespace
+
+Eigen::Map<MatrixF> DenseLayers::forward(const float* params, const Eigen::Ref<const MatrixF>& input, MlpWorkspace& ws) const {
+  const auto rows = input.rows();
+  const int last = num_layers() - 1;
+  ws.activations.resize(layers_.size() + 1);
+  Eigen::Map<MatrixF>(grow(ws.activations[0], rows * input_size()), rows, input_size()) = input;
+  for (int l = 0; l <= last; ++l) {
+    const Layer& L = layers_[static_cast<std::size_t>(l)];
+    const Eigen::Map<const MatrixF> in(ws.activations[static_cast<std::size_t>(l)].data(), rows, L.in);
+    Eigen::Map<MatrixF> out(grow(ws.activations[static_cast<std::size_t>(l) + 1], rows * L.out), rows, L.out);
+    const Eigen::Map<const MatrixF> w(params + L.offset_w, L.out, L.in);
+    const Eigen::Map<const VectorF> b(params + L.offset_b, L.out);
+    out.noalias() = in * w.transpose();
+    out.rowwise() += b.transpose();
+    if (l < last) out = out.array().tanh();
+  }
+  return {ws.activations.back().data(), rows, output_size()};
+}
+
+void DenseLayers::backward(const float* params, Eigen::Index rows, MlpWorkspace& ws, float* grad) const {
+  std::vector<float>* upstream = &ws.grad_out;
+  for (int l = num_layers() - 1; l >= 0; --l) {
+    const Layer& L = layers_[static_cast<std::size_t>(l)];
+    const Eigen::Map<const MatrixF> gl(upstream->data(), rows, L.out);
+    const Eigen::Map<const MatrixF> in(ws.activations[static_cast<std::size_t>(l)].data(), rows, L.in);
+    Eigen::Map<MatrixF> gw(grad + L.offset_w, L.out, L.in);
+    Eigen::Map<VectorF> gb(grad + L.offset_b, L.out);
+    gw.noalias() += gl.transpose() * in;
+    gb += gl.colwise().sum().transpose();
+    if (l > 0) {
+      std::vector<float>& next = upstream == &ws.grad_out ? ws.grad_hidden : ws.grad_out;
+      Eigen::Map<MatrixF> gh(grow(next, rows * L.in), rows, L.in);
+      gh.noalias() = gl * Eigen::Map<const MatrixF>(params + L.offset_w, L.out, L.in);
+      gh = gh.array() * (1.0f - in.array().square());  // tanh' = 1 - tanh^2
+      upstream = &next;
+    }
+  }
+}
+
+std::vector<std::vector<float>> DenseLayers::weights(const float* params) const {
+  std::vector<std::vector<float>> out;
+  for (const Layer& L : layers_) out.emplace_back(params + L.offset_w, params + L.offset_w + L.in * L.out);
+  return out;
+}
+
+std::vector<std::vector<float>> DenseLayers::biases(const float* params) const {
+  std::vector<std::vector<float>> out;
+  for (const Layer& L : layers_) out.emplace_back(params + L.offset_b, params + L.offset_b + L.out);
+  return out;
+}
+
+void DenseLayers::assign(float* params, const std::vector<std::vector<float>>& weights,
+                         const std::vector<std::vector<float>>& biases) const {
+  if (weights.size() != layers_.size() || biases.size() != layers_.size())
+    throw InvalidArgument("wrong number of layers");
+  for (std::size_t l = 0; l < layers_.size(); ++l) {
+    const Layer& L = layers_[l];
+    if (static_cast<int>(weights[l].size()) != L.in * L.out || static_cast<int>(biases[l].size()) != L.out)
+      throw InvalidArgument("layer " + std::to_string(l) + " has the wrong size");
+    std::copy(weights[l].begin(), weights[l].end(), params + L.offset_w);
+    std::copy(biases[l].begin(), biases[l].end(), params + L.offset_b);
+  }
+}
+
+Mlp::Mlp(std::vector<int> sizes, Rng& rng) : layers_(std::move(sizes)), params_(VectorF::Zero(layers_.num_parameters())) {
+  layers_.initialise(params_.data(), rng);
+}
+
+Eigen::Map<MatrixF> Mlp::forward(const Eigen::Ref<const MatrixF>& input, MlpWorkspace& ws) const {
+  if (input.cols() != input_size()) throw InvalidArgument("Mlp: input has " + std::to_string(input.cols()) + " columns, want " + std::to_string(input_size()));
+  return layers_.forward(params_.data(), input, ws);
+}
+
+MatrixF Mlp::predict(const Eigen::Ref<const MatrixF>& input) const {
+  MlpWorkspace ws;
+  return forward(input, ws);
+}
+
+void Mlp::backward(const Eigen::Ref<const MatrixF>& grad_output, MlpWorkspace& ws, VectorF& gradient) const {
+  const auto rows = grad_output.rows();
+  if (ws.grad_out.size() < static_cast<std::size_t>(rows * output_size())) ws.grad_out.resize(static_cast<std::size_t>(rows * output_size()));
+  Eigen::Map<MatrixF>(ws.grad_out.data(), rows, output_size()) = grad_output;
+  layers_.backward(params_.data(), rows, ws, gradient.data());
+}
+
+std::string Mlp::to_json() const {
+  nlohmann::json j;
+  j["format"] = "psd-mlp-1";
+  j["layer_sizes"] = layers_.sizes();
+  j["activation"] = "tanh";
+  j["weights"] = layers_.weights(params_.data());
+  j["biases"] = layers_.biases(params_.data());
+  return j.dump();
+}
+
+Mlp Mlp::from_json(const std::string& text) {
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(text);
+  } catch (const std::exception& e) {
+    throw InvalidArgument(std::string("network file is not JSON: ") + e.what());
+  }
+  if (j.value("format", "") != "psd-mlp-1") throw InvalidArgument("network file: unknown format (want psd-mlp-1)");
+  Mlp m;
+  try {
+    m.layers_ = DenseLayers(j.at("layer_sizes").get<std::vector<int>>());
+    m.params_ = VectorF::Zero(m.layers_.num_parameters());
+    m.layers_.assign(m.params_.data(), j.at("weights").get<std::vector<std::vector<float>>>(),
+                     j.at("biases").get<std::vector<std::vector<float>>>());
+  } catch (const nlohmann::json::exception& e) {
+    throw InvalidArgument(std::string("network file: ") + e.what());
+  } catch (const InvalidArgument& e) {
+    throw InvalidArgument(std::string("network file: ") + e.what());
+  }
+  return m;
+}
+
+}  // namespace psd::algo
