@@ -5,6 +5,7 @@ add_library(psd_core
   core/sample_set.cpp
   core/sense.cpp
   core/simplex.cpp
+  core/parallel.cpp
   ot/transport_result.cpp
   ot/network_simplex.cpp
   ot/exact.cpp
@@ -61,7 +62,7 @@ target_link_libraries(psd_experiments PUBLIC psd_grid psd_policy_env psd_plot PR
 # psd_policy_env: the environment interface, Point Bot and rollouts (no libtorch).
 add_library(psd_policy_env env/point_bot.cpp env/pointbot_demonstrator.cpp algo/common/rollout.cpp
   algo/common/mlp.cpp algo/common/gaussian_mlp.cpp algo/common/batched_rollout.cpp algo/common/psd_signal.cpp
-  algo/behavior_cloning.cpp algo/psd_policy_gradient.cpp algo/ppo.cpp)
+  algo/behavior_cloning.cpp algo/common/checkpoint.cpp algo/psd_policy_gradient.cpp algo/ppo.cpp algo/gail.cpp algo/infogail_oracle.cpp)
 target_link_libraries(psd_policy_env PUBLIC psd_core psd_io PRIVATE nlohmann_json::nlohmann_json psd_warnings)
 
 # psd_mujoco: the MuJoCo Reacher (optional: needs libmujoco-dev).

@@ -26,7 +26,7 @@ psd_grid_test(env_test env/grid_world_test.cpp)
 psd_grid_test(algo_test algo/grid_baselines_test.cpp algo/fully_realizable_psd_test.cpp)
 psd_grid_test(experiments_test experiments/lava_world_test.cpp)
 
-psd_test(policy_test algo/gaussian_mlp_test.cpp algo/mlp_test.cpp algo/ppo_test.cpp env/point_bot_test.cpp)
+psd_test(policy_test algo/gaussian_mlp_test.cpp algo/mlp_test.cpp algo/ppo_test.cpp algo/gail_test.cpp env/point_bot_test.cpp)
 target_link_libraries(policy_test PRIVATE psd_policy_env)
 if(Torch_FOUND)
   add_executable(policy_torch_test algo/gaussian_mlp_torch_test.cpp)

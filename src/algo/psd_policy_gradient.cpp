@@ -2,10 +2,9 @@
 #include "psd/algo/psd_policy_gradient.hpp"
 
 #include <chrono>
-#include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
+#include "common/checkpoint.hpp"
 #include "psd/algo/common/batched_rollout.hpp"
 #include "psd/core/error.hpp"
 #include "psd/dominance/pareto.hpp"
@@ -41,8 +40,7 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
-std::vector<float> to_std(const VectorF& v) { return {v.data(), v.data() + v.size()}; }
-std::vector<double> to_std(const Vector& v) { return {v.data(), v.data() + v.size()}; }
+using checkpoint::to_std;
 
 struct TrainerState {
   int iteration = 0;
@@ -60,8 +58,8 @@ void write_checkpoint(const std::string& path, const GaussianMlp& policy, const 
   j["iteration"] = s.iteration;
   j["policy"] = nlohmann::json::parse(policy.to_json());
   j["alpha"] = to_std(s.alpha);
-  j["adam"] = {{"m", to_std(s.policy_adam.m)}, {"v", to_std(s.policy_adam.v)}, {"t", s.policy_adam.t}};
-  j["alpha_adam"] = {{"m", to_std(s.alpha_adam.m)}, {"v", to_std(s.alpha_adam.v)}, {"t", s.alpha_adam.t}};
+  j["adam"] = checkpoint::adam_json(s.policy_adam);
+  j["alpha_adam"] = checkpoint::adam_json(s.alpha_adam);
   j["best_objective"] = s.best_objective;
   j["best_iteration"] = s.best_iteration;
   j["best_params"] = to_std(s.best_params);
@@ -70,40 +68,22 @@ void write_checkpoint(const std::string& path, const GaussianMlp& policy, const 
 }
 
 void read_checkpoint(const std::string& path, GaussianMlp& policy, TrainerState& s) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path, 0, 0, "cannot open checkpoint");
-  std::stringstream text;
-  text << in.rdbuf();
-  nlohmann::json j;
+  const nlohmann::json j = checkpoint::read_file(path, "psd-trainer-checkpoint-1");
   try {
-    j = nlohmann::json::parse(text.str());
+    GaussianMlp loaded = GaussianMlp::from_json(j.at("policy").dump());
+    if (loaded.num_parameters() != policy.num_parameters()) throw InvalidArgument("checkpoint policy has another shape");
+    policy = std::move(loaded);
+    s.iteration = j.at("iteration");
+    s.alpha = checkpoint::vector_d(j.at("alpha"));
+    checkpoint::read_adam(j.at("adam"), s.policy_adam);
+    checkpoint::read_adam(j.at("alpha_adam"), s.alpha_adam);
+    s.best_objective = j.at("best_objective");
+    s.best_iteration = j.at("best_iteration");
+    s.best_params = checkpoint::vector_f(j.at("best_params"));
+    s.best_alpha = checkpoint::vector_d(j.at("best_alpha"));
   } catch (const std::exception& e) {
-    throw InputError(path, 0, 0, std::string("checkpoint is not JSON: ") + e.what());
+    throw InputError(path, 0, 0, e.what());
   }
-  if (j.value("format", "") != "psd-trainer-checkpoint-1") throw InputError(path, 0, 0, "not a psd trainer checkpoint");
-  GaussianMlp loaded = GaussianMlp::from_json(j.at("policy").dump());
-  if (loaded.num_parameters() != policy.num_parameters()) throw InputError(path, 0, 0, "checkpoint policy has another shape");
-  policy = std::move(loaded);
-  auto vecf = [](const nlohmann::json& a) {
-    const auto v = a.get<std::vector<float>>();
-    return VectorF(Eigen::Map<const VectorF>(v.data(), static_cast<Eigen::Index>(v.size())));
-  };
-  auto vecd = [](const nlohmann::json& a) {
-    const auto v = a.get<std::vector<double>>();
-    return Vector(Eigen::Map<const Vector>(v.data(), static_cast<Eigen::Index>(v.size())));
-  };
-  s.iteration = j.at("iteration");
-  s.alpha = vecd(j.at("alpha"));
-  s.policy_adam.m = vecf(j["adam"]["m"]);
-  s.policy_adam.v = vecf(j["adam"]["v"]);
-  s.policy_adam.t = j["adam"]["t"];
-  s.alpha_adam.m = vecf(j["alpha_adam"]["m"]);
-  s.alpha_adam.v = vecf(j["alpha_adam"]["v"]);
-  s.alpha_adam.t = j["alpha_adam"]["t"];
-  s.best_objective = j.at("best_objective");
-  s.best_iteration = j.at("best_iteration");
-  s.best_params = vecf(j.at("best_params"));
-  s.best_alpha = vecd(j.at("best_alpha"));
 }
 
 }  // namespace

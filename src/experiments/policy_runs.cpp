@@ -1,47 +1,33 @@
 #include "policy_runs.hpp"
 
 #include "psd/algo/common/batched_rollout.hpp"
+#include "psd/core/parallel.hpp"
 
 #include <algorithm>
 #include <filesystem>
 #include <mutex>
 #include <optional>
-#include <thread>
 
 namespace psd::experiments {
 
 std::vector<algo::PsdTrainResult> train_psd_runs(const env::Environment& env, const std::vector<PsdRun>& runs,
                                                  const PsdRunSettings& settings) {
   std::vector<std::optional<algo::PsdTrainResult>> trained(runs.size());
-  std::mutex mutex;
-  std::exception_ptr failure;
-  auto train = [&](std::size_t r) {
-    try {
-      algo::PsdTrainerOptions t = settings.trainer;
-      t.iterations = runs[r].iterations;
-      t.learn_alpha = runs[r].learn_alpha;
-      t.seed = Rng::child(settings.seed, settings.seed_stream + r).next_u64();
-      t.checkpoint_path = settings.checkpoint_dir + "/" + runs[r].file + ".json";
-      if (settings.resume && std::filesystem::exists(t.checkpoint_path)) t.resume_from = t.checkpoint_path;
-      trained[r] = algo::train_psd(env, *runs[r].demos, *runs[r].init, t, [&](const algo::IterationLog& l) {
-        std::lock_guard<std::mutex> lock(mutex);
-        if (settings.on_progress)
-          settings.on_progress(runs[r].name, l.iteration + 1, runs[r].iterations, l.objective, l.best_objective, l.pareto_min);
-      });
-    } catch (...) {
-      std::lock_guard<std::mutex> lock(mutex);
-      if (!failure) failure = std::current_exception();
-    }
-  };
-  const auto jobs = static_cast<std::size_t>(
-      settings.jobs > 0 ? settings.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
+  std::mutex mutex;  // one progress call at a time
   std::filesystem::create_directories(settings.checkpoint_dir);
-  for (std::size_t first = 0; first < runs.size(); first += jobs) {
-    std::vector<std::thread> pool;
-    for (std::size_t r = first; r < std::min(runs.size(), first + jobs); ++r) pool.emplace_back(train, r);
-    for (auto& t : pool) t.join();
-  }
-  if (failure) std::rethrow_exception(failure);
+  run_in_parallel(runs.size(), settings.jobs, [&](std::size_t r) {
+    algo::PsdTrainerOptions t = settings.trainer;
+    t.iterations = runs[r].iterations;
+    t.learn_alpha = runs[r].learn_alpha;
+    t.seed = Rng::child(settings.seed, settings.seed_stream + r).next_u64();
+    t.checkpoint_path = settings.checkpoint_dir + "/" + runs[r].file + ".json";
+    if (settings.resume && std::filesystem::exists(t.checkpoint_path)) t.resume_from = t.checkpoint_path;
+    trained[r] = algo::train_psd(env, *runs[r].demos, *runs[r].init, t, [&](const algo::IterationLog& l) {
+      std::lock_guard<std::mutex> lock(mutex);
+      if (settings.on_progress)
+        settings.on_progress(runs[r].name, l.iteration + 1, runs[r].iterations, l.objective, l.best_objective, l.pareto_min);
+    });
+  });
   std::vector<algo::PsdTrainResult> out;
   for (auto& t : trained) out.push_back(std::move(*t));
   return out;

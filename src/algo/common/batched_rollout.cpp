@@ -6,19 +6,20 @@ namespace psd::algo {
 
 std::vector<Trajectory> collect_rollouts(const env::Environment& env, const GaussianMlp& policy,
                                          const RolloutBatchOptions& options) {
-  if (options.count < 1) throw InvalidArgument("collect_rollouts: count must be >= 1");
+  if (options.episodes.empty() && options.count < 1) throw InvalidArgument("collect_rollouts: count must be >= 1");
   if (policy.observation_size() != env.observation_size() || policy.action_size() != env.action_size())
     throw InvalidArgument("collect_rollouts: the policy's sizes do not match the environment " + env.name());
-  const int n = options.count, no = env.observation_size(), na = env.action_size();
+  const int n = options.episodes.empty() ? options.count : static_cast<int>(options.episodes.size()), no = env.observation_size(), na = env.action_size();
   const auto nf = static_cast<Eigen::Index>(env.feature_names().size());
   std::vector<std::unique_ptr<env::EnvState>> states;
   std::vector<Rng> noise;
   std::vector<Trajectory> out(n);
   MatrixF obs(n, no), next(1, no);
   for (int i = 0; i < n; ++i) {
+    const std::uint64_t episode = options.episodes.empty() ? static_cast<std::uint64_t>(i) : options.episodes[static_cast<std::size_t>(i)];
     states.push_back(env.new_state());
-    env.reset(*states[i], Rng::child(options.seed, 2 * static_cast<std::uint64_t>(i)).next_u64(), obs.row(i).data());
-    noise.push_back(Rng::child(options.seed, 2 * static_cast<std::uint64_t>(i) + 1));
+    env.reset(*states[i], Rng::child(options.seed, 2 * episode).next_u64(), obs.row(i).data());
+    noise.push_back(Rng::child(options.seed, 2 * episode + 1));
     out[i].features = Vector::Zero(nf);
     out[i].observations.reserve(static_cast<std::size_t>(env.max_steps()) * no);
     out[i].actions.reserve(static_cast<std::size_t>(env.max_steps()) * na);

@@ -14,6 +14,9 @@ struct RolloutBatchOptions {
   std::uint64_t seed = 0;    // episode i uses child streams (seed, i) for the env and the action noise
   bool deterministic = false;  // use the policy mean instead of sampling
   bool record_positions = true;
+  // when not empty: run only these episode indices (count is then ignored),
+  // each with its child streams as above; a mixture of policies uses this
+  std::vector<std::uint64_t> episodes;
 };
 
 // Episode i is identical to a single rollout with the same child seeds,

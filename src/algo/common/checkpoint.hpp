@@ -1,0 +1,32 @@
+#pragma once
+// Internal: JSON pieces of the learners' checkpoints (Adam states, vectors)
+// and reading a checkpoint file with errors that name it.
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "psd/algo/common/gaussian_mlp.hpp"
+#include "psd/core/types.hpp"
+
+namespace psd::algo::checkpoint {
+
+inline std::vector<float> to_std(const VectorF& v) { return {v.data(), v.data() + v.size()}; }
+inline std::vector<double> to_std(const Vector& v) { return {v.data(), v.data() + v.size()}; }
+inline VectorF vector_f(const nlohmann::json& a) {
+  const auto v = a.get<std::vector<float>>();
+  return Eigen::Map<const VectorF>(v.data(), static_cast<Eigen::Index>(v.size()));
+}
+inline Vector vector_d(const nlohmann::json& a) {
+  const auto v = a.get<std::vector<double>>();
+  return Eigen::Map<const Vector>(v.data(), static_cast<Eigen::Index>(v.size()));
+}
+
+inline nlohmann::json adam_json(const Adam& a) { return {{"m", to_std(a.m)}, {"v", to_std(a.v)}, {"t", a.t}}; }
+// throws InvalidArgument when the sizes differ from the optimiser's
+void read_adam(const nlohmann::json& j, Adam& a);
+
+// the parsed file; InputError naming `path` when it cannot be read, is not
+// JSON or its "format" is not `format`
+nlohmann::json read_file(const std::string& path, const std::string& format);
+
+}  // namespace psd::algo::checkpoint
