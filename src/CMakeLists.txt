@@ -56,7 +56,7 @@ target_link_libraries(psd_plot PUBLIC psd_core PRIVATE PkgConfig::PLPLOT psd_war
 # psd_experiments: the `psd reproduce` experiments.
 add_library(psd_experiments experiments/lava_world.cpp experiments/lava_world_figures.cpp
   experiments/pointbot_data.cpp experiments/pointbot.cpp experiments/pointbot_figures.cpp experiments/policy_tables.cpp
-  experiments/policy_runs.cpp)
+  experiments/policy_runs.cpp experiments/policy_baselines.cpp)
 target_link_libraries(psd_experiments PUBLIC psd_grid psd_policy_env psd_plot PRIVATE psd_warnings)
 
 # psd_policy_env: the environment interface, Point Bot and rollouts (no libtorch).

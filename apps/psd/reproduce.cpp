@@ -45,8 +45,8 @@ std::string find_data_dir(const std::string& name) {
 // reacher) into their options struct; zero means "the experiment's default".
 template <class Args, class Options>
 void apply_policy_args(const Args& a, Options& o) {
-  if (a.iterations < 0 || a.alpha_iterations < 0 || a.eval_rollouts < 1 || a.weights < 1)
-    throw UsageError("--iterations and --alpha-iterations must be >= 1, --eval-rollouts and --weights >= 1");
+  if (a.iterations < 0 || a.alpha_iterations < 0 || a.gail_iterations < 0 || a.eval_rollouts < 1 || a.weights < 1)
+    throw UsageError("--iterations, --alpha-iterations and --gail-iterations must be >= 1, --eval-rollouts and --weights >= 1");
   if (a.learning_rate < 0) throw UsageError("--learning-rate must be > 0");
   if (a.jobs < 0) throw UsageError("--jobs must be >= 0");
   o.seed = a.seed;
@@ -54,6 +54,7 @@ void apply_policy_args(const Args& a, Options& o) {
   o.jobs = a.jobs;
   if (a.iterations) o.iterations = a.iterations;
   if (a.alpha_iterations) o.alpha_iterations = a.alpha_iterations;
+  if (a.gail_iterations) o.gail_iterations = a.gail_iterations;
   if (a.learning_rate) o.learning_rate = a.learning_rate;
   o.eval_rollouts = a.eval_rollouts;
   o.num_weights = a.weights;
@@ -62,9 +63,8 @@ void apply_policy_args(const Args& a, Options& o) {
 
 // The progress callback of the policy-model experiments, on one line.
 auto policy_progress(ProgressLine& progress) {
-  return [&progress](const std::string& learner, int it, int total, double objective, double best, double pareto_min) {
-    progress.update(it, total,
-                    fmt::format("{}  objective {:.4f}  best {:.4f}  Pareto min {:.2f}", learner, objective, best, pareto_min));
+  return [&progress](const std::string& learner, int it, int total, const std::string& detail) {
+    progress.update(it, total, learner + "  " + detail);
   };
 }
 
@@ -83,15 +83,15 @@ Runner add_reproduce(CLI::App& app) {
     bool quick = false;
     int jobs = 0, splits = 100, weights = 1000;
     double broil_lambda = 0.5, broil_alpha = 0.95;
-    int iterations = 0, alpha_iterations = 0, eval_rollouts = 1000;  // 0: the experiment's default
+    int iterations = 0, alpha_iterations = 0, gail_iterations = 0, eval_rollouts = 1000;  // 0: the experiment's default
     double learning_rate = 0;
     double lambda = 0;
     bool resume = false;
   };
   auto args = std::make_shared<Args>();
   app.add_option("experiment", args->experiment,
-                 "Experiment to run: lava-world (Table 1, Figures 4-6), pointbot (Table 2's Point Bot rows, Figures 8, 12) "
-                 "or reacher (Table 2's Reacher rows)")
+                 "Experiment to run: lava-world (Table 1, Figures 4-6), pointbot (Table 2's Point Bot rows, Figures 8, 11, 12) "
+                 "or reacher (Table 2's Reacher rows and Figure 8's Reacher panels)")
       ->required()
       ->check(CLI::IsMember({"lava-world", "pointbot", "reacher"}));
   app.add_option("--out", args->out, "Output folder (default results/<experiment> in the working directory)");
@@ -105,6 +105,8 @@ Runner add_reproduce(CLI::App& app) {
   app.add_option("--broil-alpha", args->broil_alpha, "lava-world: BROIL's CVaR level in [0, 1)")->capture_default_str();
   app.add_option("--iterations", args->iterations, "pointbot, reacher: PSD iterations of Algorithm 1 (default 2000 / 400)");
   app.add_option("--alpha-iterations", args->alpha_iterations, "pointbot, reacher: PSD-alpha* iterations (default 4000 / 1000)");
+  app.add_option("--gail-iterations", args->gail_iterations,
+                 "pointbot, reacher: iterations of GAIL, RAIL and each InfoGAIL* mode (default 1000 / 300)");
   app.add_option("--learning-rate", args->learning_rate, "pointbot, reacher: Adam learning rate of the policy (default 3e-4 / 3e-3)");
   app.add_option("--eval-rollouts", args->eval_rollouts, "pointbot, reacher: rollouts per policy for the evaluation")->capture_default_str();
   app.add_flag("--resume", args->resume, "pointbot, reacher: continue from the checkpoints in <out>/checkpoints");

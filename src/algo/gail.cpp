@@ -153,8 +153,36 @@ double discounted_count(double gamma, int k) { return gamma == 1 ? k : gamma * (
 
 constexpr const char* kFormat = "psd-gail-checkpoint-1";
 
+nlohmann::json log_json(const GailIterationLog& l) {
+  return {{"iteration", l.iteration}, {"discriminator_loss", l.discriminator_loss}, {"policy_accuracy", l.policy_accuracy},
+          {"expert_accuracy", l.expert_accuracy}, {"mean_cost", l.mean_cost}, {"cvar_cost", l.cvar_cost},
+          {"pareto_min", l.pareto_min}, {"pareto_avg", l.pareto_avg}, {"mean_return", l.ppo.mean_return},
+          {"approx_kl", l.ppo.approx_kl}, {"policy_steps", l.ppo.policy_steps}, {"clip_fraction", l.ppo.clip_fraction},
+          {"value_loss", l.ppo.value_loss}, {"mean_features", checkpoint::to_std(l.mean_features)}, {"seconds", l.seconds}};
+}
+
+GailIterationLog log_from_json(const nlohmann::json& j) {
+  GailIterationLog l;
+  l.iteration = j.at("iteration");
+  l.discriminator_loss = j.at("discriminator_loss");
+  l.policy_accuracy = j.at("policy_accuracy");
+  l.expert_accuracy = j.at("expert_accuracy");
+  l.mean_cost = j.at("mean_cost");
+  l.cvar_cost = j.at("cvar_cost");
+  l.pareto_min = j.at("pareto_min");
+  l.pareto_avg = j.at("pareto_avg");
+  l.ppo.mean_return = j.at("mean_return");
+  l.ppo.approx_kl = j.at("approx_kl");
+  l.ppo.policy_steps = j.at("policy_steps");
+  l.ppo.clip_fraction = j.at("clip_fraction");
+  l.ppo.value_loss = j.at("value_loss");
+  l.mean_features = checkpoint::vector_d(j.at("mean_features"));
+  l.seconds = j.at("seconds");
+  return l;
+}
+
 void write_checkpoint(const std::string& path, int next_iteration, const GaussianMlp& policy, PpoUpdater& ppo,
-                      Discriminator& disc) {
+                      Discriminator& disc, const std::vector<GailIterationLog>& log) {
   nlohmann::json j;
   j["format"] = kFormat;
   j["iteration"] = next_iteration;
@@ -164,10 +192,13 @@ void write_checkpoint(const std::string& path, int next_iteration, const Gaussia
   j["policy_adam"] = checkpoint::adam_json(ppo.policy_adam());
   j["value_adam"] = checkpoint::adam_json(ppo.value_adam());
   j["discriminator_adam"] = checkpoint::adam_json(disc.adam());
+  j["log"] = nlohmann::json::array();
+  for (const auto& l : log) j["log"].push_back(log_json(l));
   io::write_file_atomic(path, j.dump());
 }
 
-int read_checkpoint(const std::string& path, GaussianMlp& policy, PpoUpdater& ppo, Discriminator& disc) {
+int read_checkpoint(const std::string& path, GaussianMlp& policy, PpoUpdater& ppo, Discriminator& disc,
+                    std::vector<GailIterationLog>& log) {
   const nlohmann::json j = checkpoint::read_file(path, kFormat);
   try {
     auto same_shape = [](const VectorF& a, const VectorF& b) {
@@ -184,6 +215,8 @@ int read_checkpoint(const std::string& path, GaussianMlp& policy, PpoUpdater& pp
     checkpoint::read_adam(j.at("policy_adam"), ppo.policy_adam());
     checkpoint::read_adam(j.at("value_adam"), ppo.value_adam());
     checkpoint::read_adam(j.at("discriminator_adam"), disc.adam());
+    log.clear();
+    for (const auto& l : j.at("log")) log.push_back(log_from_json(l));
     return j.at("iteration").get<int>();
   } catch (const std::exception& e) {
     throw InputError(path, 0, 0, e.what());
@@ -211,10 +244,10 @@ GailResult train_gail(const env::Environment& env, const std::vector<Trajectory>
   GaussianMlp policy = initial;
   Discriminator disc(expert_steps.inputs, options.discriminator_hidden, options.discriminator_learning_rate, init_rng);
   PpoUpdater ppo(policy, options.ppo, init_rng);
-  int first = 0;
-  if (!options.resume_from.empty()) first = read_checkpoint(options.resume_from, policy, ppo, disc);
-
   GailResult result{policy, disc.network(), {}};
+  int first = 0;
+  if (!options.resume_from.empty()) first = read_checkpoint(options.resume_from, policy, ppo, disc, result.log);
+
   std::vector<VectorF> rewards;
   const auto gamma = options.ppo.gamma;
   for (int it = first; it < options.iterations; ++it) {
@@ -266,7 +299,7 @@ GailResult train_gail(const env::Environment& env, const std::vector<Trajectory>
     if (on_iteration) on_iteration(log);
     result.log.push_back(std::move(log));
     if (options.checkpoint_every > 0 && !options.checkpoint_path.empty() && (it + 1) % options.checkpoint_every == 0)
-      write_checkpoint(options.checkpoint_path, it + 1, policy, ppo, disc);
+      write_checkpoint(options.checkpoint_path, it + 1, policy, ppo, disc, result.log);
   }
   result.policy = policy;
   result.discriminator = disc.network();

@@ -50,11 +50,36 @@ struct TrainerState {
   int best_iteration = 0;
   VectorF best_params;
   Vector best_alpha;
+  std::vector<IterationLog> log;  // every iteration so far, restored on resume
 };
+
+nlohmann::json log_json(const IterationLog& l) {
+  return {{"iteration", l.iteration}, {"objective", l.objective}, {"matched", l.matched}, {"best_objective", l.best_objective},
+          {"pareto_min", l.pareto_min}, {"pareto_avg", l.pareto_avg}, {"marginal_error", l.marginal_error},
+          {"mean_features", to_std(l.mean_features)}, {"alpha", to_std(l.alpha)}, {"rollout_seconds", l.rollout_seconds},
+          {"matching_seconds", l.matching_seconds}, {"update_seconds", l.update_seconds}};
+}
+
+IterationLog log_from_json(const nlohmann::json& j) {
+  IterationLog l;
+  l.iteration = j.at("iteration");
+  l.objective = j.at("objective");
+  l.matched = j.at("matched");
+  l.best_objective = j.at("best_objective");
+  l.pareto_min = j.at("pareto_min");
+  l.pareto_avg = j.at("pareto_avg");
+  l.marginal_error = j.at("marginal_error");
+  l.mean_features = checkpoint::vector_d(j.at("mean_features"));
+  l.alpha = checkpoint::vector_d(j.at("alpha"));
+  l.rollout_seconds = j.at("rollout_seconds");
+  l.matching_seconds = j.at("matching_seconds");
+  l.update_seconds = j.at("update_seconds");
+  return l;
+}
 
 void write_checkpoint(const std::string& path, const GaussianMlp& policy, const TrainerState& s) {
   nlohmann::json j;
-  j["format"] = "psd-trainer-checkpoint-1";
+  j["format"] = "psd-trainer-checkpoint-2";
   j["iteration"] = s.iteration;
   j["policy"] = nlohmann::json::parse(policy.to_json());
   j["alpha"] = to_std(s.alpha);
@@ -64,11 +89,13 @@ void write_checkpoint(const std::string& path, const GaussianMlp& policy, const 
   j["best_iteration"] = s.best_iteration;
   j["best_params"] = to_std(s.best_params);
   j["best_alpha"] = to_std(s.best_alpha);
+  j["log"] = nlohmann::json::array();
+  for (const auto& l : s.log) j["log"].push_back(log_json(l));
   io::write_file_atomic(path, j.dump());
 }
 
 void read_checkpoint(const std::string& path, GaussianMlp& policy, TrainerState& s) {
-  const nlohmann::json j = checkpoint::read_file(path, "psd-trainer-checkpoint-1");
+  const nlohmann::json j = checkpoint::read_file(path, "psd-trainer-checkpoint-2");
   try {
     GaussianMlp loaded = GaussianMlp::from_json(j.at("policy").dump());
     if (loaded.num_parameters() != policy.num_parameters()) throw InvalidArgument("checkpoint policy has another shape");
@@ -81,6 +108,8 @@ void read_checkpoint(const std::string& path, GaussianMlp& policy, TrainerState&
     s.best_iteration = j.at("best_iteration");
     s.best_params = checkpoint::vector_f(j.at("best_params"));
     s.best_alpha = checkpoint::vector_d(j.at("best_alpha"));
+    s.log.clear();
+    for (const auto& l : j.at("log")) s.log.push_back(log_from_json(l));
   } catch (const std::exception& e) {
     throw InputError(path, 0, 0, e.what());
   }
@@ -99,7 +128,7 @@ PsdTrainResult train_psd(const env::Environment& env, const SampleSet& demos, co
 
   GaussianMlp policy = initial;
   TrainerState st{0, Vector::Constant(k, 1.0 / k), Adam(policy.num_parameters(), options.learning_rate),
-                  Adam(k, options.alpha_learning_rate), INFINITY, 0, policy.parameters(), Vector::Constant(k, 1.0 / k)};
+                  Adam(k, options.alpha_learning_rate), INFINITY, 0, policy.parameters(), Vector::Constant(k, 1.0 / k), {}};
   if (!options.resume_from.empty()) read_checkpoint(options.resume_from, policy, st);
 
   PsdTrainResult result{policy, policy, st.best_alpha, st.best_iteration, st.best_objective, {}};
@@ -167,13 +196,14 @@ PsdTrainResult train_psd(const env::Environment& env, const SampleSet& demos, co
     }
     log.update_seconds = since(t0);
     if (on_iteration) on_iteration(log);
-    result.log.push_back(std::move(log));
+    st.log.push_back(std::move(log));
     if (options.checkpoint_every > 0 && !options.checkpoint_path.empty() && (st.iteration + 1) % options.checkpoint_every == 0) {
       TrainerState saved = st;
       ++saved.iteration;  // the next iteration to run
       write_checkpoint(options.checkpoint_path, policy, saved);
     }
   }
+  result.log = std::move(st.log);
   result.final_policy = policy;
   result.best_policy = policy;
   result.best_policy.parameters() = st.best_params;

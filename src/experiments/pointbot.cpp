@@ -1,4 +1,5 @@
-// `psd reproduce pointbot`: BC, PSD (eq. 10 signal) and PSD-alpha* on Point Bot.
+// `psd reproduce pointbot`: BC, GAIL, RAIL, InfoGAIL*, PSD (eq. 10 signal),
+// PSD-alpha* and subdominance minimisation on Point Bot.
 #include "psd/experiments/pointbot.hpp"
 
 #include <fmt/format.h>
@@ -18,13 +19,14 @@
 #include "psd/experiments/pointbot_data.hpp"
 #include "psd/io/csv.hpp"
 #include "pointbot_figures.hpp"
+#include "policy_baselines.hpp"
 #include "policy_runs.hpp"
 #include "policy_tables.hpp"
 
 namespace psd::experiments {
 
 void PointBotOptions::validate() const {
-  if (iterations < 1 || alpha_iterations < 1 || eval_rollouts < 1 || num_weights < 1 || jobs < 0)
+  if (iterations < 1 || alpha_iterations < 1 || gail_iterations < 1 || eval_rollouts < 1 || num_weights < 1 || jobs < 0)
     throw InvalidArgument("PointBotOptions: iterations, alpha_iterations, eval_rollouts and num_weights must be >= 1");
   if (!(learning_rate > 0) || !(alpha_learning_rate > 0)) throw InvalidArgument("PointBotOptions: learning rates must be > 0");
 }
@@ -34,6 +36,9 @@ namespace {
 // Table 2, Point Bot columns of the paper (Pareto min, avg, max; stochastic), typed in for comparison
 const std::vector<PaperRow> kPaper{{"Demonstrations", 0.000, 0.222, 0.444, 0.000},
                                    {"Behavior Cloning", 0.001, 0.180, 0.353, 0.000},
+                                   {"GAIL", 0.000, 0.015, 0.031, 0.002},
+                                   {"RAIL", 0.000, 0.004, 0.031, 0.000},
+                                   {"InfoGAIL*", 0.000, 0.227, 0.496, 0.000},
                                    {"PSD", 0.070, 0.326, 0.493, 0.420},
                                    {"PSD-alpha*", 0.080, 0.387, 0.642, 0.657}};
 constexpr const char* kExtraColumn = "obstacle_free_fraction";
@@ -56,6 +61,7 @@ PointBotReport run_pointbot(const PointBotOptions& in) {
   o.validate();
   if (o.quick) {
     o.iterations = o.alpha_iterations = 20;
+    o.gail_iterations = 5;
     o.eval_rollouts = 100;
     o.num_weights = 200;
   }
@@ -99,6 +105,18 @@ PointBotReport run_pointbot(const PointBotOptions& in) {
   sub.trainer.signal = algo::PsdSignal::kAverageSubdominance;
   sub.seed_stream = 13;
   trained.push_back(std::move(train_psd_runs(bot, {runs[3]}, sub).front()));
+  // GAIL, RAIL and InfoGAIL* (per-mode behaviour cloning, then GAIL per mode)
+  BaselineSettings base;
+  base.gail.iterations = o.gail_iterations;
+  base.gail.rollouts = 30;
+  base.gail.ppo.policy_learning_rate = 1e-4;
+  base.bc = bc_opt;
+  base.seed = o.seed;
+  base.checkpoint_dir = settings.checkpoint_dir;
+  base.resume = o.resume;
+  base.jobs = o.jobs;
+  base.on_progress = o.on_progress;
+  const BaselineResults baselines = train_baselines(bot, demos.trajectories, demos.labels, bc.policy, base);
 
   // evaluation with fresh rollouts (seeded apart from training)
   PointBotReport rep;
@@ -109,9 +127,16 @@ PointBotReport run_pointbot(const PointBotOptions& in) {
   auto eval_rollouts = [&](const algo::GaussianMlp& p, std::uint64_t stream) {
     return evaluation_rollouts(bot, p, o.eval_rollouts, Rng::child(o.seed, 1000 + stream).next_u64());
   };
-  const auto bc_roll = eval_rollouts(bc.policy, 1), psd_roll = eval_rollouts(trained[0].best_policy, 2),
-             alpha_roll = eval_rollouts(trained[1].best_policy, 3), bcn_roll = eval_rollouts(bc_noisy.policy, 4),
-             psdn_roll = eval_rollouts(trained[2].best_policy, 5), sub_roll = eval_rollouts(trained[3].best_policy, 6);
+  PointBotRollouts roll;
+  roll.bc = eval_rollouts(bc.policy, 1);
+  roll.psd = eval_rollouts(trained[0].best_policy, 2);
+  roll.psd_alpha = eval_rollouts(trained[1].best_policy, 3);
+  roll.bc_noisy = eval_rollouts(bc_noisy.policy, 4);
+  roll.psd_noisy = eval_rollouts(trained[2].best_policy, 5);
+  roll.subdominance = eval_rollouts(trained[3].best_policy, 6);
+  roll.gail = eval_rollouts(baselines.gail.policy, 7);
+  roll.rail = eval_rollouts(baselines.rail.policy, 8);
+  roll.infogail = mixture_evaluation_rollouts(bot, baselines.infogail.mixture, o.eval_rollouts, Rng::child(o.seed, 1009).next_u64());
   rep.table.push_back(evaluate("Demonstrations", demo_set, demo_set, thetas));
   {
     // the demonstrations' Pareto row leaves each one out: how often does another demonstration dominate it
@@ -121,12 +146,18 @@ PointBotReport run_pointbot(const PointBotOptions& in) {
     d.pareto_avg = pl.avg;
     d.pareto_max = pl.max;
   }
-  rep.table.push_back(evaluate("Behavior Cloning", algo::feature_set(bot, bc_roll), demo_set, thetas));
-  rep.table.push_back(evaluate("PSD", algo::feature_set(bot, psd_roll), demo_set, thetas));
-  rep.table.push_back(evaluate("PSD-alpha*", algo::feature_set(bot, alpha_roll), demo_set, thetas));
-  rep.table.push_back(evaluate("Subdominance minimisation", algo::feature_set(bot, sub_roll), demo_set, thetas));
-  const PolicyRow bcn = evaluate("Behavior Cloning (noisy demos)", algo::feature_set(bot, bcn_roll), noisy_set, thetas);
-  const PolicyRow psdn = evaluate("PSD (noisy demos)", algo::feature_set(bot, psdn_roll), noisy_set, thetas);
+  auto row = [&](const std::string& name, const std::vector<algo::Trajectory>& r) {
+    rep.table.push_back(evaluate(name, algo::feature_set(bot, r), demo_set, thetas));
+  };
+  row("Behavior Cloning", roll.bc);
+  row("GAIL", roll.gail);
+  row("RAIL", roll.rail);
+  row("InfoGAIL*", roll.infogail);
+  row("PSD", roll.psd);
+  row("PSD-alpha*", roll.psd_alpha);
+  row("Subdominance minimisation", roll.subdominance);
+  const PolicyRow bcn = evaluate("Behavior Cloning (noisy demos)", algo::feature_set(bot, roll.bc_noisy), noisy_set, thetas);
+  const PolicyRow psdn = evaluate("PSD (noisy demos)", algo::feature_set(bot, roll.psd_noisy), noisy_set, thetas);
 
   write("table2_pointbot.csv", table_csv(rep.table, kExtraColumn));
   write("table2_pointbot.md", table_markdown(rep.table, "obstacle-free rollouts"));
@@ -135,17 +166,19 @@ PointBotReport run_pointbot(const PointBotOptions& in) {
     write(runs[r].file + ".json", trained[r].best_policy.to_json());
   }
   write("bc.json", bc.policy.to_json());
-  for (const auto& f : write_pointbot_figures(o.out_dir, bot, demos, noisy, bc_roll, psd_roll, alpha_roll, bcn_roll,
-                                              psdn_roll, sub_roll, {&trained[0].log, &trained[1].log}))
-    rep.files.push_back(f);
+  for (const auto& f : write_baseline_files(o.out_dir, bot, baselines)) rep.files.push_back(f);
+  std::vector<plot::Panel> curves{training_curve_panel(runs[0].name, trained[0].log), training_curve_panel(runs[1].name, trained[1].log)};
+  for (const auto& c : baseline_curve_panels(baselines)) curves.push_back(c);
+  for (const auto& f : write_pointbot_figures(o.out_dir, bot, demos, noisy, roll, curves)) rep.files.push_back(f);
 
   // summary: what holds
-  const PolicyRow &b = rep.table[1], &p = rep.table[2], &a = rep.table[3];
+  const PolicyRow &b = rep.table[1], &p = rep.table[5], &a = rep.table[6];
   auto holds = [](bool x) { return x ? "holds" : "does not hold"; };
   std::string s = "# Point Bot (Section 4.3): what holds here\n\n";
   s += fmt::format("Seed {}{}; {} evaluation rollouts per policy, {} random reward weights. PSD: {} iterations, PSD-alpha*: {}, "
-                   "Adam learning rate {}.\n\n", o.seed, o.quick ? " (--quick)" : "", o.eval_rollouts, o.num_weights,
-                   o.iterations, o.alpha_iterations, o.learning_rate);
+                   "Adam learning rate {}; GAIL, RAIL and each InfoGAIL* mode: {} iterations.\n\n", o.seed,
+                   o.quick ? " (--quick)" : "", o.eval_rollouts, o.num_weights, o.iterations, o.alpha_iterations, o.learning_rate,
+                   o.gail_iterations);
   s += table_markdown(rep.table, "obstacle-free rollouts") + "\n";
   s += fmt::format("- PSD and PSD-alpha* keep both modes (share of obstacle-free rollouts {:.2f} and {:.2f}; the demonstrations: {:.2f}): {}.\n",
                    p.mode_share, a.mode_share, rep.table[0].mode_share,
@@ -154,6 +187,7 @@ PointBotReport run_pointbot(const PointBotOptions& in) {
                    a.pareto_min, b.pareto_min, holds(p.pareto_min > 0 && a.pareto_min > 0 && p.pareto_min > b.pareto_min && a.pareto_min > b.pareto_min));
   s += fmt::format("- Their (strict) stochastic-dominance rate is far above BC's ({:.3f}, {:.3f} vs {:.3f}): {}.\n", p.strict_rate,
                    a.strict_rate, b.strict_rate, holds(p.strict_rate > b.strict_rate + 0.1 && a.strict_rate > b.strict_rate + 0.1));
+  s += baseline_claims(rep.table, "obstacle-free share");
   s += fmt::format("- Figure 12 (noisy demonstrations): BC min/avg Pareto {:.3f}/{:.3f}, PSD {:.3f}/{:.3f}; stochastic {:.3f} vs {:.3f}.\n",
                    bcn.pareto_min, bcn.pareto_avg, psdn.pareto_min, psdn.pareto_avg, bcn.dominance_rate, psdn.dominance_rate);
   s += "\nOur demonstrations are scripted (docs/pointbot.md), not the paper's human ones, so the numbers differ; the paper's "

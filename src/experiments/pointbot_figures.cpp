@@ -14,14 +14,30 @@ using plot::Series;
 
 constexpr int kShown = 30;  // trajectories drawn per panel
 
-Panel map_panel(const env::PointBot& bot, const std::string& title, const std::vector<algo::Trajectory>& trajectories,
-                const std::vector<std::string>& labels) {
+// The frame of every map: the arena around start, goal and obstacles,
+// widened to show every drawn trajectory whole.
+struct Frame {
+  double x_min = -185, x_max = 20, y_min = -145, y_max = 20;
+  void include(const std::vector<algo::Trajectory>& trajectories) {
+    const std::size_t shown = std::min<std::size_t>(kShown, trajectories.size());
+    for (std::size_t i = 0; i < shown; ++i)
+      for (std::size_t k = 0; k + 1 < trajectories[i].positions.size(); k += 2) {
+        x_min = std::min(x_min, trajectories[i].positions[k] - 5);
+        x_max = std::max(x_max, trajectories[i].positions[k] + 5);
+        y_min = std::min(y_min, trajectories[i].positions[k + 1] - 5);
+        y_max = std::max(y_max, trajectories[i].positions[k + 1] + 5);
+      }
+  }
+};
+
+Panel map_panel(const env::PointBot& bot, const Frame& frame, const std::string& title,
+                const std::vector<algo::Trajectory>& trajectories, const std::vector<std::string>& labels) {
   Panel p;
   p.title = title;
-  p.x_min = -185;
-  p.x_max = 20;
-  p.y_min = -145;
-  p.y_max = 20;
+  p.x_min = frame.x_min;
+  p.x_max = frame.x_max;
+  p.y_min = frame.y_min;
+  p.y_max = frame.y_max;
   p.x_label = "x";
   p.y_label = "y";
   for (const auto& o : bot.spec().obstacles) p.cells.push_back({o.x0, o.y0, o.x1, o.y1, {150, 150, 150}});
@@ -49,33 +65,40 @@ Panel map_panel(const env::PointBot& bot, const std::string& title, const std::v
 }  // namespace
 
 std::vector<std::string> write_pointbot_figures(const std::string& dir, const env::PointBot& bot, const PointBotDemos& demos,
-                                                const PointBotDemos& noisy, const std::vector<algo::Trajectory>& bc,
-                                                const std::vector<algo::Trajectory>& psd,
-                                                const std::vector<algo::Trajectory>& psd_alpha,
-                                                const std::vector<algo::Trajectory>& bc_noisy,
-                                                const std::vector<algo::Trajectory>& psd_noisy,
-                                                const std::vector<algo::Trajectory>& subdominance,
-                                                const std::vector<const std::vector<algo::IterationLog>*>& logs) {
+                                                const PointBotDemos& noisy, const PointBotRollouts& r,
+                                                const std::vector<plot::Panel>& curves) {
   std::vector<std::string> files;
   auto save = [&](const std::string& name, const std::vector<Panel>& panels, int columns, int w, int h) {
     plot::save_figure(dir + "/" + name, panels, columns, w, h);
     files.push_back(dir + "/" + name + ".png");
     files.push_back(dir + "/" + name + ".svg");
   };
+  // one frame per figure, wide enough for all of its panels
+  Frame frame;
+  for (const auto* t : {&demos.trajectories, &r.bc, &r.gail, &r.rail, &r.infogail, &r.psd, &r.psd_alpha, &r.subdominance})
+    frame.include(*t);
+  auto map = [&](const std::string& title, const std::vector<algo::Trajectory>& t, const std::vector<std::string>& labels) {
+    return map_panel(bot, frame, title, t, labels);
+  };
+  // (a)-(e) as in the paper's Figure 8, then the rows the paper shows only in Table 2 or Figure 11
   save("figure8",
-       {map_panel(bot, "(a) demonstrations", demos.trajectories, demos.labels), map_panel(bot, "(b) behaviour cloning", bc, {}),
-        map_panel(bot, "(c) PSD", psd, {}), map_panel(bot, "(d) PSD-alpha*", psd_alpha, {})},
-       4, 1800, 480);
+       {map("(a) demonstrations", demos.trajectories, demos.labels), map("(b) behaviour cloning", r.bc, {}),
+        map("(c) GAIL", r.gail, {}), map("(d) InfoGAIL*", r.infogail, {}), map("(e) PSD", r.psd, {}),
+        map("(f) PSD-alpha*", r.psd_alpha, {}), map("(g) RAIL", r.rail, {}),
+        map("(h) subdominance minimisation", r.subdominance, {})},
+       4, 1800, 960);
+  frame = Frame();
+  for (const auto* t : {&noisy.trajectories, &r.bc_noisy, &r.psd_noisy}) frame.include(*t);
   save("figure12",
-       {map_panel(bot, "noisy demonstrations", noisy.trajectories, noisy.labels),
-        map_panel(bot, "behaviour cloning", bc_noisy, {}), map_panel(bot, "PSD", psd_noisy, {})},
+       {map("noisy demonstrations", noisy.trajectories, noisy.labels),
+        map("behaviour cloning", r.bc_noisy, {}), map("PSD", r.psd_noisy, {})},
        3, 1400, 480);
-  save("figure11", {map_panel(bot, "subdominance minimisation", subdominance, {})}, 1, 520, 480);
-  // training curves: the matching objective and the best so far
-  std::vector<Panel> curves;
-  const char* names[] = {"PSD", "PSD-alpha*"};
-  for (std::size_t r = 0; r < logs.size(); ++r) curves.push_back(training_curve_panel(names[r], *logs[r]));
-  save("training_curves", curves, 2, 1200, 450);
+  frame = Frame();
+  frame.include(r.subdominance);
+  save("figure11", {map("subdominance minimisation", r.subdominance, {})}, 1, 520, 480);
+  const int columns = std::min<int>(3, static_cast<int>(curves.size()));
+  const int rows = (static_cast<int>(curves.size()) + columns - 1) / std::max(1, columns);
+  if (!curves.empty()) save("training_curves", curves, columns, 600 * columns, 450 * rows);
   return files;
 }
 

@@ -1,20 +1,22 @@
 #pragma once
-// Internal: Figures 8 and 12 and the training curves of `psd reproduce pointbot`.
+// Internal: Figures 8, 11 and 12 and the training curves of `psd reproduce pointbot`.
 #include <string>
 #include <vector>
 
 #include "psd/algo/psd_policy_gradient.hpp"
 #include "psd/experiments/pointbot_data.hpp"
+#include "psd/plot/figure.hpp"
 
 namespace psd::experiments {
 
+// The evaluation rollouts of each learner.
+struct PointBotRollouts {
+  std::vector<algo::Trajectory> bc, gail, rail, infogail, psd, psd_alpha, subdominance, bc_noisy, psd_noisy;
+};
+
+// Figures 8, 11 and 12 and the training curves; returns the files written.
 std::vector<std::string> write_pointbot_figures(const std::string& dir, const env::PointBot& bot, const PointBotDemos& demos,
-                                                const PointBotDemos& noisy, const std::vector<algo::Trajectory>& bc,
-                                                const std::vector<algo::Trajectory>& psd,
-                                                const std::vector<algo::Trajectory>& psd_alpha,
-                                                const std::vector<algo::Trajectory>& bc_noisy,
-                                                const std::vector<algo::Trajectory>& psd_noisy,
-                                                const std::vector<algo::Trajectory>& subdominance,
-                                                const std::vector<const std::vector<algo::IterationLog>*>& logs);
+                                                const PointBotDemos& noisy, const PointBotRollouts& rollouts,
+                                                const std::vector<plot::Panel>& curves);
 
 }  // namespace psd::experiments

@@ -3,6 +3,8 @@
 #include "psd/algo/common/batched_rollout.hpp"
 #include "psd/core/parallel.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <filesystem>
 #include <mutex>
@@ -25,7 +27,8 @@ std::vector<algo::PsdTrainResult> train_psd_runs(const env::Environment& env, co
     trained[r] = algo::train_psd(env, *runs[r].demos, *runs[r].init, t, [&](const algo::IterationLog& l) {
       std::lock_guard<std::mutex> lock(mutex);
       if (settings.on_progress)
-        settings.on_progress(runs[r].name, l.iteration + 1, runs[r].iterations, l.objective, l.best_objective, l.pareto_min);
+        settings.on_progress(runs[r].name, l.iteration + 1, runs[r].iterations,
+                             fmt::format("objective {:.4f}  best {:.4f}  Pareto min {:.2f}", l.objective, l.best_objective, l.pareto_min));
     });
   });
   std::vector<algo::PsdTrainResult> out;

@@ -20,8 +20,8 @@ struct PsdRun {
   int iterations;
 };
 
-using RunProgress = std::function<void(const std::string& learner, int done, int total, double objective, double best,
-                                       double pareto_min)>;
+// learner, iterations done, total, and a short description of the last one
+using RunProgress = std::function<void(const std::string& learner, int done, int total, const std::string& detail)>;
 
 struct PsdRunSettings {
   algo::PsdTrainerOptions trainer;  // shared settings; iterations, learn_alpha, seed and checkpoints are set per run

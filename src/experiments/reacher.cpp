@@ -1,4 +1,5 @@
-// `psd reproduce reacher`: BC, PSD and PSD-alpha* on the two-target Reacher.
+// `psd reproduce reacher`: BC, GAIL, RAIL, InfoGAIL*, PSD, PSD-alpha* and
+// subdominance minimisation on the two-target Reacher.
 #include "psd/experiments/reacher.hpp"
 
 #include <fmt/format.h>
@@ -9,6 +10,7 @@
 #include <optional>
 #include <thread>
 
+#include "policy_baselines.hpp"
 #include "policy_runs.hpp"
 #include "policy_tables.hpp"
 #include "psd/algo/behavior_cloning.hpp"
@@ -24,7 +26,7 @@ namespace psd::experiments {
 
 void ReacherOptions::validate() const {
   if (data_dir.empty()) throw InvalidArgument("ReacherOptions.data_dir: the demonstrations folder is required (psd generate reacher)");
-  if (iterations < 1 || alpha_iterations < 1 || eval_rollouts < 1 || num_weights < 1 || rollouts < 1 || jobs < 0)
+  if (iterations < 1 || alpha_iterations < 1 || gail_iterations < 1 || eval_rollouts < 1 || num_weights < 1 || rollouts < 1 || jobs < 0)
     throw InvalidArgument("ReacherOptions: iterations, rollouts and evaluation sizes must be >= 1");
   if (!(learning_rate > 0) || !(alpha_learning_rate > 0) || !(lambda > 0))
     throw InvalidArgument("ReacherOptions: learning rates and lambda must be > 0");
@@ -35,6 +37,9 @@ namespace {
 // Table 2, Reacher columns of the paper, typed in for comparison
 const std::vector<PaperRow> kPaper{{"Demonstrations", 0.000, 0.144, 0.333, 0.000},
                                    {"Behavior Cloning", 0.001, 0.154, 0.290, 0.000},
+                                   {"GAIL", 0.000, 0.005, 0.023, 0.425},
+                                   {"RAIL", 0.000, 0.000, 0.000, 0.000},
+                                   {"InfoGAIL*", 0.409, 0.474, 0.500, 0.071},
                                    {"PSD", 0.452, 0.498, 0.547, 0.561},
                                    {"PSD-alpha*", 0.466, 0.500, 0.534, 0.662}};
 
@@ -89,6 +94,7 @@ ReacherReport run_reacher(const ReacherOptions& in) {
   o.validate();
   if (o.quick) {
     o.iterations = o.alpha_iterations = 10;
+    o.gail_iterations = 5;
     o.eval_rollouts = 100;
     o.num_weights = 200;
   }
@@ -105,7 +111,8 @@ ReacherReport run_reacher(const ReacherOptions& in) {
   const auto bc = algo::behavior_cloning(demos.trajectories, env.observation_size(), env.action_size(), bc_opt);
 
   const std::vector<PsdRun> runs{{"PSD", "psd", &demo_set, &bc.policy, false, o.iterations},
-                                 {"PSD-alpha*", "psd_alpha", &demo_set, &bc.policy, true, o.alpha_iterations}};
+                                 {"PSD-alpha*", "psd_alpha", &demo_set, &bc.policy, true, o.alpha_iterations},
+                                 {"Subdominance minimisation", "subdominance", &demo_set, &bc.policy, false, o.iterations}};
   PsdRunSettings settings;
   settings.trainer.rollouts = o.rollouts;
   settings.trainer.learning_rate = o.learning_rate;
@@ -119,7 +126,24 @@ ReacherReport run_reacher(const ReacherOptions& in) {
   settings.resume = o.resume;
   settings.jobs = o.jobs;
   settings.on_progress = o.on_progress;
-  const std::vector<algo::PsdTrainResult> trained = train_psd_runs(env, runs, settings);
+  std::vector<algo::PsdTrainResult> trained = train_psd_runs(env, {runs.begin(), runs.begin() + 2}, settings);
+  // subdominance minimisation (Ziebart et al. 2022): the same loop without the transport matching
+  PsdRunSettings sub = settings;
+  sub.trainer.signal = algo::PsdSignal::kAverageSubdominance;
+  sub.seed_stream = 23;
+  trained.push_back(std::move(train_psd_runs(env, {runs[2]}, sub).front()));
+  // GAIL, RAIL and InfoGAIL* (red / yellow modes)
+  BaselineSettings base;
+  base.gail.iterations = o.gail_iterations;
+  base.gail.rollouts = o.rollouts;
+  base.bc = bc_opt;
+  base.seed = o.seed;
+  base.seed_stream = 50;
+  base.checkpoint_dir = settings.checkpoint_dir;
+  base.resume = o.resume;
+  base.jobs = o.jobs;
+  base.on_progress = o.on_progress;
+  const BaselineResults baselines = train_baselines(env, demos.trajectories, demos.labels, bc.policy, base);
 
   ReacherReport rep;
   auto write = [&](const std::string& name, const std::string& text) {
@@ -130,15 +154,24 @@ ReacherReport run_reacher(const ReacherOptions& in) {
     return evaluation_rollouts(env, p, o.eval_rollouts, Rng::child(o.seed, 2000 + stream).next_u64());
   };
   const auto bc_roll = eval_rollouts(bc.policy, 1), psd_roll = eval_rollouts(trained[0].best_policy, 2),
-             alpha_roll = eval_rollouts(trained[1].best_policy, 3);
+             alpha_roll = eval_rollouts(trained[1].best_policy, 3), sub_roll = eval_rollouts(trained[2].best_policy, 4),
+             gail_roll = eval_rollouts(baselines.gail.policy, 5), rail_roll = eval_rollouts(baselines.rail.policy, 6);
+  const auto info_roll = mixture_evaluation_rollouts(env, baselines.infogail.mixture, o.eval_rollouts, Rng::child(o.seed, 2007).next_u64());
   rep.table.push_back(evaluate_samples("Demonstrations", demo_set, demo_set, thetas, red_share(env, demos.trajectories), kPaper));
   const auto loo = leave_one_out_pareto(demo_set);
   rep.table.back().pareto_min = loo.min;
   rep.table.back().pareto_avg = loo.avg;
   rep.table.back().pareto_max = loo.max;
-  rep.table.push_back(evaluate_samples("Behavior Cloning", algo::feature_set(env, bc_roll), demo_set, thetas, red_share(env, bc_roll), kPaper));
-  rep.table.push_back(evaluate_samples("PSD", algo::feature_set(env, psd_roll), demo_set, thetas, red_share(env, psd_roll), kPaper));
-  rep.table.push_back(evaluate_samples("PSD-alpha*", algo::feature_set(env, alpha_roll), demo_set, thetas, red_share(env, alpha_roll), kPaper));
+  auto row = [&](const std::string& name, const std::vector<algo::Trajectory>& r) {
+    rep.table.push_back(evaluate_samples(name, algo::feature_set(env, r), demo_set, thetas, red_share(env, r), kPaper));
+  };
+  row("Behavior Cloning", bc_roll);
+  row("GAIL", gail_roll);
+  row("RAIL", rail_roll);
+  row("InfoGAIL*", info_roll);
+  row("PSD", psd_roll);
+  row("PSD-alpha*", alpha_roll);
+  row("Subdominance minimisation", sub_roll);
   write("table2_reacher.csv", table_csv(rep.table, "red_target_fraction"));
   write("table2_reacher.md", table_markdown(rep.table, "red-target rollouts"));
   for (std::size_t r = 0; r < runs.size(); ++r) {
@@ -146,22 +179,26 @@ ReacherReport run_reacher(const ReacherOptions& in) {
     write(runs[r].file + ".json", trained[r].best_policy.to_json());
   }
   write("bc.json", bc.policy.to_json());
+  for (const auto& f : write_baseline_files(o.out_dir, env, baselines)) rep.files.push_back(f);
   plot::save_figure(o.out_dir + "/figure_reacher",
                     {path_panel(env, "(a) demonstrations", demos.trajectories), path_panel(env, "(b) behaviour cloning", bc_roll),
-                     path_panel(env, "(c) PSD", psd_roll), path_panel(env, "(d) PSD-alpha*", alpha_roll)},
-                    4, 1800, 480);
+                     path_panel(env, "(c) GAIL", gail_roll), path_panel(env, "(d) InfoGAIL*", info_roll),
+                     path_panel(env, "(e) PSD", psd_roll), path_panel(env, "(f) PSD-alpha*", alpha_roll),
+                     path_panel(env, "(g) RAIL", rail_roll), path_panel(env, "(h) subdominance minimisation", sub_roll)},
+                    4, 1800, 960);
   for (const char* ext : {".png", ".svg"}) rep.files.push_back(o.out_dir + "/figure_reacher" + ext);
-  plot::save_figure(o.out_dir + "/training_curves",
-                    {training_curve_panel(runs[0].name, trained[0].log), training_curve_panel(runs[1].name, trained[1].log)},
-                    2, 1200, 450);
+  std::vector<plot::Panel> curves{training_curve_panel(runs[0].name, trained[0].log), training_curve_panel(runs[1].name, trained[1].log)};
+  for (const auto& c : baseline_curve_panels(baselines)) curves.push_back(c);
+  plot::save_figure(o.out_dir + "/training_curves", curves, 3, 1800, 900);
   for (const char* ext : {".png", ".svg"}) rep.files.push_back(o.out_dir + "/training_curves" + ext);
 
-  const PolicyRow &d = rep.table[0], &b = rep.table[1], &p = rep.table[2], &a = rep.table[3];
+  const PolicyRow &d = rep.table[0], &b = rep.table[1], &p = rep.table[5], &a = rep.table[6];
   auto holds = [](bool x) { return x ? "holds" : "does not hold"; };
   std::string s = "# Reacher (Section 4.3): what holds here\n\n";
   s += fmt::format("Seed {}{}; {} evaluation rollouts per policy, {} random reward weights. PSD: {} iterations, PSD-alpha*: {}, "
-                   "lr {}, lambda {}, {} rollouts per iteration.\n\n", o.seed, o.quick ? " (--quick)" : "", o.eval_rollouts,
-                   o.num_weights, o.iterations, o.alpha_iterations, o.learning_rate, o.lambda, o.rollouts);
+                   "lr {}, lambda {}, {} rollouts per iteration; GAIL, RAIL and each InfoGAIL* mode: {} iterations.\n\n", o.seed,
+                   o.quick ? " (--quick)" : "", o.eval_rollouts, o.num_weights, o.iterations, o.alpha_iterations, o.learning_rate,
+                   o.lambda, o.rollouts, o.gail_iterations);
   s += table_markdown(rep.table, "red-target rollouts") + "\n";
   s += fmt::format("- PSD serves both targets in about the demonstrated proportion (red share {:.2f}; demonstrations {:.2f}): {}.\n",
                    p.mode_share, d.mode_share, holds(std::abs(p.mode_share - d.mode_share) < 0.2));
@@ -169,6 +206,7 @@ ReacherReport run_reacher(const ReacherOptions& in) {
                    b.pareto_min, a.pareto_min, holds(p.pareto_min > b.pareto_min + 0.1));
   s += fmt::format("- Its (strict) stochastic-dominance rate is above BC's ({:.3f} vs {:.3f}; PSD-alpha* {:.3f}): {}.\n",
                    p.strict_rate, b.strict_rate, a.strict_rate, holds(p.strict_rate > b.strict_rate));
+  s += baseline_claims(rep.table, "red-target share");
   s += "\nOur experts, targets and demonstrations are our own (docs/reacher.md); the paper's values are typed in from its "
        "Table 2 for comparison.\n";
   rep.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -116,7 +116,9 @@ TEST(Gail, MovesThePolicyTowardsTheDemonstrationsAndResumes) {
   GailOptions c = opt;
   c.iterations = 6;
   const GailResult resumed = train_gail(env, demos, init, b), uninterrupted = train_gail(env, demos, init, c);
-  EXPECT_EQ(resumed.log.size(), 2u);
+  ASSERT_EQ(resumed.log.size(), 6u);  // four restored from the checkpoint, two run
+  EXPECT_EQ(resumed.log[3].discriminator_loss, uninterrupted.log[3].discriminator_loss);
+  EXPECT_EQ(resumed.log[5].pareto_avg, uninterrupted.log[5].pareto_avg);
   EXPECT_EQ(resumed.policy.parameters(), uninterrupted.policy.parameters());
   EXPECT_EQ(straight.log.size(), 4u);
 }

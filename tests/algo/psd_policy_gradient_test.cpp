@@ -121,8 +121,13 @@ TEST(PsdTrainer, ResumingFromACheckpointReproducesTheRun) {
   PsdTrainerOptions second = o;
   second.resume_from = ckpt;
   const PsdTrainResult resumed = train_psd(fx.bot, fx.demo_set, fx.init, second);
-  ASSERT_EQ(resumed.log.size(), 3u);
-  EXPECT_EQ(resumed.log.front().iteration, 3);
+  // the log covers the whole run: the first three iterations come back from the checkpoint
+  ASSERT_EQ(resumed.log.size(), 6u);
+  for (std::size_t i = 0; i < 6; ++i) {
+    EXPECT_EQ(resumed.log[i].iteration, static_cast<int>(i));
+    EXPECT_EQ(resumed.log[i].objective, straight.log[i].objective) << i;
+    EXPECT_EQ(resumed.log[i].alpha, straight.log[i].alpha) << i;
+  }
   EXPECT_EQ(resumed.final_policy.parameters(), straight.final_policy.parameters());
   EXPECT_EQ(resumed.best_objective, straight.best_objective);
 }

@@ -45,16 +45,27 @@ TEST(PointBotExperiment, QuickRunWritesTheOutputs) {
   const auto rep = run_pointbot(o);
   for (const char* f : {"table2_pointbot.csv", "summary.md", "figure8.png", "figure8.svg", "figure12.png", "figure12.svg",
                         "training_curves.png", "figure11.png", "figure11.svg", "psd.json", "bc.json", "progress_psd.csv",
-                        "progress_subdominance.csv"})
+                        "progress_subdominance.csv", "progress_gail.csv", "progress_rail.csv", "progress_infogail_avoid.csv",
+                        "progress_infogail_oblivious.csv", "gail.json", "rail.json", "infogail.json"})
     EXPECT_TRUE(std::filesystem::file_size(dir + "/" + f) > 0) << f;
-  ASSERT_EQ(rep.table.size(), 5u);
-  EXPECT_EQ(rep.table.back().method, "Subdominance minimisation");
+  // every row of the paper's Table 2, in its order, then subdominance minimisation
+  const std::vector<std::string> methods{"Demonstrations", "Behavior Cloning", "GAIL", "RAIL", "InfoGAIL*",
+                                         "PSD", "PSD-alpha*", "Subdominance minimisation"};
+  ASSERT_EQ(rep.table.size(), methods.size());
+  for (std::size_t r = 0; r < methods.size(); ++r) EXPECT_EQ(rep.table[r].method, methods[r]);
+  EXPECT_DOUBLE_EQ(rep.table[4].paper_avg, 0.227);  // InfoGAIL*'s row carries the paper's values
   EXPECT_TRUE(std::isnan(rep.table.back().paper_min));  // not in the paper's Table 2
   const std::string t = test::read_text(dir + "/table2_pointbot.csv");
   EXPECT_EQ(t.substr(0, t.find(',')), "method");
-  EXPECT_EQ(std::count(t.begin(), t.end(), '\n'), 6);
+  EXPECT_EQ(std::count(t.begin(), t.end(), '\n'), 9);
   const std::string progress = test::read_text(dir + "/progress_psd.csv");
   EXPECT_EQ(std::count(progress.begin(), progress.end(), '\n'), 21);  // header + 20 iterations
+  const std::string gail = test::read_text(dir + "/progress_gail.csv");
+  EXPECT_EQ(std::count(gail.begin(), gail.end(), '\n'), 6);  // header + 5 iterations
+  // the InfoGAIL* mixture file carries both modes, weighted by their five demonstrations each
+  const std::string mixture = test::read_text(dir + "/infogail.json");
+  EXPECT_NE(mixture.find("\"avoid\""), std::string::npos);
+  EXPECT_NE(mixture.find("[0.5,0.5]"), std::string::npos);
 }
 
 }  // namespace psd::experiments

@@ -98,7 +98,7 @@ struct GailIterationLog {
 struct GailResult {
   GaussianMlp policy;  // after the last iteration (GAIL has no objective to pick a best one by)
   Mlp discriminator;
-  std::vector<GailIterationLog> log;  // the iterations run in this call
+  std::vector<GailIterationLog> log;  // every iteration, those before a resume restored from the checkpoint
 };
 
 using GailCallback = std::function<void(const GailIterationLog&)>;

@@ -56,7 +56,7 @@ struct PsdTrainResult {
   Vector best_alpha;
   int best_iteration = 0;
   double best_objective = 0;
-  std::vector<IterationLog> log;  // the iterations run in this call
+  std::vector<IterationLog> log;  // every iteration, those before a resume restored from the checkpoint
 };
 
 using IterationCallback = std::function<void(const IterationLog&)>;

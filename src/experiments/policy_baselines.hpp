@@ -1,0 +1,63 @@
+#pragma once
+// Internal: the adversarial baselines of the policy-model experiments —
+// GAIL, RAIL and InfoGAIL* — trained with checkpoints, their training logs
+// and their curves.
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "psd/algo/gail.hpp"
+#include "psd/algo/infogail_oracle.hpp"
+#include "policy_runs.hpp"
+#include "psd/experiments/policy_row.hpp"
+#include "psd/plot/figure.hpp"
+
+namespace psd::experiments {
+
+struct BaselineSettings {
+  algo::GailOptions gail;           // shared by the runs; seed, checkpoints and the CVaR weight are set per run
+  double rail_cvar_weight = 0.5;    // RAIL's weight of CVaR_alpha (alpha: gail.cvar_alpha)
+  algo::BehaviorCloningOptions bc;  // InfoGAIL*'s per-mode initialisation
+  std::uint64_t seed = 0;           // GAIL, RAIL and InfoGAIL* train with Rng::child(seed, stream + 0, 1, 2)
+  std::uint64_t seed_stream = 40;
+  std::string checkpoint_dir;       // gail.json, rail.json, infogail_<mode>.json
+  bool resume = false;
+  int jobs = 0;
+  RunProgress on_progress;
+};
+
+struct BaselineResults {
+  algo::GailResult gail, rail;
+  algo::OracleInfoGailResult infogail;
+  std::vector<std::string> infogail_names;  // "InfoGAIL* (<mode>)"
+};
+
+// GAIL and RAIL from `bc_policy`; InfoGAIL* from per-mode behaviour cloning.
+BaselineResults train_baselines(const env::Environment& env, const std::vector<algo::Trajectory>& demos,
+                                const std::vector<std::string>& labels, const algo::GaussianMlp& bc_policy,
+                                const BaselineSettings& settings);
+
+// progress_gail.csv, progress_rail.csv, progress_infogail_<mode>.csv and the
+// policies (gail.json, rail.json, infogail.json: the mode mixture) in dir.
+std::vector<std::string> write_baseline_files(const std::string& dir, const env::Environment& env, const BaselineResults& b);
+
+// The Pareto-dominance curves of GAIL, RAIL and each InfoGAIL* mode.
+std::vector<plot::Panel> baseline_curve_panels(const BaselineResults& b);
+
+// `count` sampled rollouts of a mode mixture for evaluation, seeded by `seed`.
+std::vector<algo::Trajectory> mixture_evaluation_rollouts(const env::Environment& env, const algo::ModeMixture& mixture,
+                                                          int count, std::uint64_t seed);
+
+// The summary lines on the baselines of Table 2: GAIL and RAIL collapse to
+// one mode, InfoGAIL* keeps the modes' proportions but not the best
+// demonstrations, PSD is ahead of every baseline on every column.
+// `share_name` describes PolicyRow::mode_share (e.g. "obstacle-free share").
+std::string baseline_claims(const std::vector<PolicyRow>& table, const std::string& share_name);
+
+// progress_<learner>.csv of an adversarial run: one row per iteration.
+std::string gail_progress_csv(const std::vector<algo::GailIterationLog>& log, const std::vector<std::string>& feature_names);
+
+// The rollouts' average Pareto dominance of the demonstrations per iteration.
+plot::Panel gail_curve_panel(const std::string& name, const std::vector<algo::GailIterationLog>& log);
+
+}  // namespace psd::experiments
