@@ -8,6 +8,7 @@
 
 #include "commands.hpp"
 #include "psd/algo/common/batched_rollout.hpp"
+#include "psd/algo/infogail_oracle.hpp"
 #include "psd/core/error.hpp"
 #include "psd/env/point_bot.hpp"
 #include "psd/io/csv.hpp"
@@ -22,7 +23,8 @@ Runner add_rollout(CLI::App& app) {
     bool deterministic = false;
   };
   auto args = std::make_shared<Args>();
-  app.add_option("--policy", args->policy, "Policy file (psd-gaussian-mlp-1 JSON, e.g. results/pointbot/psd.json)")->required();
+  app.add_option("--policy", args->policy, "Policy file: psd-gaussian-mlp-1 JSON (e.g. results/pointbot/psd.json) or a psd-mode-mixture-1 "
+                 "mixture (results/pointbot/infogail.json)")->required();
   app.add_option("--env", args->env, "Environment: pointbot")->check(CLI::IsMember({"pointbot"}))->capture_default_str();
   app.add_option("-n", args->n, "Number of rollouts")->capture_default_str();
   app.add_option("--seed", args->seed, "Seed of the environments and the action noise")->capture_default_str();
@@ -35,20 +37,22 @@ Runner add_rollout(CLI::App& app) {
     if (!in) throw InputError(args->policy, 0, 0, "cannot open policy file");
     std::stringstream text;
     text << in.rdbuf();
-    algo::GaussianMlp policy = [&] {
-      try {
-        return algo::GaussianMlp::from_json(text.str());
-      } catch (const InvalidArgument& e) {
-        throw InputError(args->policy, 0, 0, e.what());
-      }
-    }();
     const env::PointBot bot;
     algo::RolloutBatchOptions o;
     o.count = args->n;
     o.seed = args->seed;
     o.deterministic = args->deterministic;
     o.record_positions = !args->states.empty();
-    const auto rollouts = algo::collect_rollouts(bot, policy, o);
+    // a single policy, or a mode mixture (InfoGAIL*'s infogail.json)
+    const bool mixture = text.str().find("\"psd-mode-mixture-1\"") != std::string::npos;
+    const auto rollouts = [&] {
+      try {
+        if (mixture) return algo::collect_mixture_rollouts(bot, algo::ModeMixture::from_json(text.str()), o);
+        return algo::collect_rollouts(bot, algo::GaussianMlp::from_json(text.str()), o);
+      } catch (const InvalidArgument& e) {
+        throw InputError(args->policy, 0, 0, e.what());
+      }
+    }();
     io::write_sample_set_csv(args->out, algo::feature_set(bot, rollouts));
     if (!args->states.empty()) {
       std::ostringstream s;

@@ -47,8 +47,9 @@ MatrixF Discriminator::standardise(const MatrixF& inputs) const {
 
 VectorF Discriminator::logits(const MatrixF& inputs) const { return net_.predict(standardise(inputs)).col(0); }
 
-VectorF Discriminator::costs(const MatrixF& inputs) const {
+VectorF Discriminator::costs(const MatrixF& inputs, GailCost form) const {
   VectorF l = logits(inputs);
+  if (form == GailCost::kLogit) return l;
   for (Eigen::Index i = 0; i < l.size(); ++i) l[i] = -softplus(-l[i]);  // log sigmoid(l)
   return l;
 }
@@ -215,6 +216,7 @@ int read_checkpoint(const std::string& path, GaussianMlp& policy, PpoUpdater& pp
     checkpoint::read_adam(j.at("policy_adam"), ppo.policy_adam());
     checkpoint::read_adam(j.at("value_adam"), ppo.value_adam());
     checkpoint::read_adam(j.at("discriminator_adam"), disc.adam());
+    ppo.set_value_fitted(j.at("iteration").get<int>() > 0);
     log.clear();
     for (const auto& l : j.at("log")) log.push_back(log_from_json(l));
     return j.at("iteration").get<int>();
@@ -265,13 +267,14 @@ GailResult train_gail(const env::Environment& env, const std::vector<Trajectory>
       const double loss = disc.train_step(steps.inputs, steps.weights, expert.inputs, expert.weights);
       if (s == 0) log.discriminator_loss = loss;
     }
-    const VectorF cost = disc.costs(steps.inputs);
+    const VectorF cost = disc.costs(steps.inputs, options.cost);
     const VectorF expert_logits = disc.logits(expert.inputs);
-    log.policy_accuracy = steps.weights.dot((cost.array() > std::log(0.5f)).cast<float>().matrix()) / steps.weights.sum();
+    const VectorF policy_logits = disc.logits(steps.inputs);
+    log.policy_accuracy = steps.weights.dot((policy_logits.array() > 0).cast<float>().matrix()) / steps.weights.sum();
     log.expert_accuracy = expert.weights.dot((expert_logits.array() < 0).cast<float>().matrix()) / expert.weights.sum();
     // rewards -log D per step; an absorbing tail of k steps adds gamma (1 + ... + gamma^(k-1)) (-log D_abs)
     // to the last step. The trajectory cost C = sum_t log D, absorbing steps included.
-    const float absorbing_cost = absorbing_row ? disc.costs(absorbing.transpose()).coeff(0) : 0.0f;
+    const float absorbing_cost = absorbing_row ? disc.costs(absorbing.transpose(), options.cost).coeff(0) : 0.0f;
     rewards.assign(rollouts.size(), VectorF());
     std::vector<double> trajectory_cost(rollouts.size());
     Eigen::Index row = 0;

@@ -14,7 +14,8 @@ void PpoOptions::validate() const {
   if (!(clip_ratio > 0 && clip_ratio < 1)) throw InvalidArgument("PpoOptions: clip_ratio must be in (0, 1)");
   if (!(gamma > 0 && gamma <= 1) || !(gae_lambda >= 0 && gae_lambda <= 1))
     throw InvalidArgument("PpoOptions: need gamma in (0, 1] and gae_lambda in [0, 1]");
-  if (policy_epochs < 1 || value_epochs < 0 || !(target_kl > 0)) throw InvalidArgument("PpoOptions: need policy_epochs >= 1, value_epochs >= 0, target_kl > 0");
+  if (policy_epochs < 1 || value_epochs < 0 || value_warmup_epochs < 0 || !(target_kl > 0))
+    throw InvalidArgument("PpoOptions: need policy_epochs >= 1, value_epochs >= 0, value_warmup_epochs >= 0, target_kl > 0");
 }
 
 void gae_advantages(const float* rewards, const float* values, int steps, double gamma, double lambda, float* advantages,
@@ -55,17 +56,26 @@ PpoStats PpoUpdater::update(GaussianMlp& policy, const std::vector<Trajectory>& 
   stack_steps(rollouts, std::vector<double>(rollouts.size(), 1.0), no, na, obs, act, unused);
   const auto n = obs.rows();
   // advantages and returns per episode from the current value estimates
-  const VectorF values = value_.forward(obs, value_ws_).col(0);
   VectorF advantages(n), returns(n);
   PpoStats stats;
-  Eigen::Index row = 0;
-  for (std::size_t i = 0; i < rollouts.size(); ++i) {
-    const int steps = rollouts[i].steps;
-    if (rewards[i].size() != steps) throw InvalidArgument("PpoUpdater: rewards[" + std::to_string(i) + "] has the wrong length");
-    gae_advantages(rewards[i].data(), values.data() + row, steps, options_.gamma, options_.gae_lambda, advantages.data() + row,
-                   returns.data() + row);
-    stats.mean_return += rewards[i].cast<double>().sum() / static_cast<double>(rollouts.size());
-    row += steps;
+  auto estimate = [&] {
+    const VectorF values = value_.forward(obs, value_ws_).col(0);
+    stats.mean_return = 0;
+    Eigen::Index row = 0;
+    for (std::size_t i = 0; i < rollouts.size(); ++i) {
+      const int steps = rollouts[i].steps;
+      if (rewards[i].size() != steps) throw InvalidArgument("PpoUpdater: rewards[" + std::to_string(i) + "] has the wrong length");
+      gae_advantages(rewards[i].data(), values.data() + row, steps, options_.gamma, options_.gae_lambda,
+                     advantages.data() + row, returns.data() + row);
+      stats.mean_return += rewards[i].cast<double>().sum() / static_cast<double>(rollouts.size());
+      row += steps;
+    }
+  };
+  estimate();
+  if (!value_fitted_) {
+    // an untrained value net would make the first advantages mostly a function of time: fit it first
+    fit_value(obs, returns, options_.value_warmup_epochs);
+    estimate();
   }
   // normalised advantages (Spinning Up's advantage normalisation)
   const float mean = advantages.mean();
@@ -96,18 +106,25 @@ PpoStats PpoUpdater::update(GaussianMlp& policy, const std::vector<Trajectory>& 
     policy_adam_.step(policy.parameters(), grad);
     ++stats.policy_steps;
   }
-  // value: minimise mean (V(s_t) - G_t)^2
+  fit_value(obs, returns, options_.value_epochs);
+  value_fitted_ = true;
+  stats.value_loss = (value_.forward(obs, value_ws_).col(0) - returns).cast<double>().squaredNorm() / static_cast<double>(n);
+  return stats;
+}
+
+void PpoUpdater::fit_value(const MatrixF& obs, const VectorF& returns, int epochs) {
+  // minimise mean (V(s_t) - G_t)^2
+  const auto n = obs.rows();
+  const float inv_n = 1.0f / static_cast<float>(n);
   VectorF vgrad(value_.num_parameters());
   MatrixF dv(n, 1);
-  for (int epoch = 0; epoch < options_.value_epochs; ++epoch) {
+  for (int epoch = 0; epoch < epochs; ++epoch) {
     const Eigen::Map<MatrixF> v = value_.forward(obs, value_ws_);
     dv.col(0) = 2.0f * inv_n * (v.col(0) - returns);
     vgrad.setZero();
     value_.backward(dv, value_ws_, vgrad);
     value_adam_.step(value_.parameters(), vgrad);
   }
-  stats.value_loss = (value_.forward(obs, value_ws_).col(0) - returns).cast<double>().squaredNorm() / static_cast<double>(n);
-  return stats;
 }
 
 PpoTrainResult train_ppo(const env::Environment& env, const GaussianMlp& initial, const StepRewardFunction& reward,

@@ -136,6 +136,8 @@ ReacherReport run_reacher(const ReacherOptions& in) {
   BaselineSettings base;
   base.gail.iterations = o.gail_iterations;
   base.gail.rollouts = o.rollouts;
+  base.gail.discriminator_steps = 1;
+  base.gail.ppo.policy_learning_rate = 1e-4;
   base.bc = bc_opt;
   base.seed = o.seed;
   base.seed_stream = 50;

@@ -44,6 +44,12 @@ TEST(Discriminator, SeparatesTwoWellSeparatedClouds) {
   // the cost log D is <= 0 and higher where the discriminator recognises the policy
   EXPECT_LE(d.costs(p2).maxCoeff(), 0.0f);
   EXPECT_GT(d.costs(p2).mean(), d.costs(e2).mean());
+  // the two cost forms: log D = log sigmoid(logit), and the logit itself
+  const VectorF l = d.logits(p2.topRows(5)), c = d.costs(p2.topRows(5)), logit = d.costs(p2.topRows(5), GailCost::kLogit);
+  for (int i = 0; i < 5; ++i) {
+    EXPECT_NEAR(c[i], std::log(1.0 / (1.0 + std::exp(-static_cast<double>(l[i])))), 1e-5);
+    EXPECT_EQ(logit[i], l[i]);
+  }
 }
 
 TEST(Rail, CvarTermMatchesTheHandComputedTail) {
@@ -93,7 +99,7 @@ TEST(Gail, MovesThePolicyTowardsTheDemonstrationsAndResumes) {
   Rng rng(2);
   const GaussianMlp init(1, 1, {16, 16}, rng, 0.5f);
   GailOptions opt;
-  opt.iterations = 40;
+  opt.iterations = 80;
   opt.rollouts = 16;
   opt.discriminator_learning_rate = 1e-3;
   opt.ppo.policy_learning_rate = 3e-3;

@@ -106,6 +106,10 @@ check "rollout features evaluate" expect_exit 0 "$PSD" evaluate --demos "$EXAMPL
 check "rollout rows" $PY -c "
 import csv; rows=list(csv.DictReader(open('$tmp/roll.csv'))); assert len(rows)==50, len(rows)
 assert set(['gray_steps','white_steps','goal_distance','weight']) <= set(rows[0])"
+check "rollout mixture" expect_exit 0 "$PSD" rollout --policy "$pb/infogail.json" -n 20 --out "$tmp/roll_mix.csv"
+check "rollout mixture rows" $PY -c "
+import csv; rows=list(csv.DictReader(open('$tmp/roll_mix.csv'))); assert len(rows)==20, len(rows)"
+check "pointbot bad gail iterations" expect_exit 2 "$PSD" reproduce pointbot --gail-iterations -3
 printf 'not json' >"$tmp/bad_policy.json"
 check "rollout bad policy" expect_exit 2 "$PSD" rollout --policy "$tmp/bad_policy.json" --out "$tmp/r2.csv"
 check "rollout bad policy message" one_line_error "bad_policy.json"

@@ -25,6 +25,12 @@
 
 namespace psd::algo {
 
+// The per-step cost made from the discriminator's output D = sigmoid(logit).
+enum class GailCost {
+  kLogD,   // log D (Ho & Ermon 2016); the reward -log D vanishes where D is near 1
+  kLogit,  // log D - log(1 - D) = logit (the f-divergence / AIRL form), which does not
+};
+
 // D(s, a) = sigmoid(logit), the probability that a step is the policy's.
 class Discriminator {
  public:
@@ -38,8 +44,9 @@ class Discriminator {
   double train_step(const MatrixF& policy_inputs, const VectorF& policy_weights, const MatrixF& expert_inputs,
                     const VectorF& expert_weights);
   VectorF logits(const MatrixF& inputs) const;
-  // per-step cost log D (<= 0, near 0 where the discriminator is sure a step is the policy's)
-  VectorF costs(const MatrixF& inputs) const;
+  // per-step cost: log D (<= 0, near 0 where the discriminator is sure a step
+  // is the policy's) or the logit
+  VectorF costs(const MatrixF& inputs, GailCost form = GailCost::kLogD) const;
 
   const Mlp& network() const { return net_; }
   Mlp& network() { return net_; }
@@ -71,6 +78,7 @@ struct GailOptions {
   std::vector<int> discriminator_hidden{64, 64};
   double discriminator_learning_rate = 3e-4;
   int discriminator_steps = 5;                // Adam steps per iteration, full batch
+  GailCost cost = GailCost::kLogD;
   // RAIL: cvar_weight > 0 adds cvar_weight * CVaR_alpha of the trajectory cost
   double cvar_weight = 0;
   double cvar_alpha = 0.9;

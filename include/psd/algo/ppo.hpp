@@ -25,6 +25,7 @@ struct PpoOptions {
   int policy_epochs = 20;              // full-batch policy steps per update, stopped early when
   double target_kl = 0.01;             //   the approximate KL to the rollout policy exceeds 1.5 target_kl
   int value_epochs = 40;               // full-batch value steps per update
+  int value_warmup_epochs = 200;       // value steps on the first batch before its advantages are computed
   std::vector<int> value_hidden{64, 64};
   void validate() const;
 };
@@ -52,6 +53,9 @@ class PpoUpdater {
   PpoStats update(GaussianMlp& policy, const std::vector<Trajectory>& rollouts, const std::vector<VectorF>& rewards);
 
   const Mlp& value() const { return value_; }
+  // true once the value net has been fitted (after the first update, or when restored from a checkpoint)
+  bool value_fitted() const { return value_fitted_; }
+  void set_value_fitted(bool fitted) { value_fitted_ = fitted; }
   // for checkpoints
   Mlp& value() { return value_; }
   Adam& policy_adam() { return policy_adam_; }
@@ -62,6 +66,8 @@ class PpoUpdater {
   Mlp value_;
   Adam policy_adam_, value_adam_;
   MlpWorkspace policy_ws_, value_ws_;
+  bool value_fitted_ = false;
+  void fit_value(const MatrixF& obs, const VectorF& returns, int epochs);
 };
 
 // rewards[i] for each rollout i (rollouts[i].steps entries each)
