@@ -16,13 +16,6 @@ namespace psd::algo {
 
 namespace {
 
-std::vector<int> discriminator_sizes(int inputs, const std::vector<int>& hidden) {
-  std::vector<int> sizes{inputs};
-  sizes.insert(sizes.end(), hidden.begin(), hidden.end());
-  sizes.push_back(1);
-  return sizes;
-}
-
 // log(1 + e^x) without overflow
 float softplus(float x) { return x > 0 ? x + std::log1p(std::exp(-x)) : std::log1p(std::exp(x)); }
 float sigmoid(float x) { return 1.0f / (1.0f + std::exp(-x)); }
@@ -30,7 +23,7 @@ float sigmoid(float x) { return 1.0f / (1.0f + std::exp(-x)); }
 }  // namespace
 
 Discriminator::Discriminator(const MatrixF& reference, std::vector<int> hidden, double learning_rate, Rng& rng)
-    : net_(discriminator_sizes(static_cast<int>(reference.cols()), hidden), rng), adam_(net_.num_parameters(), learning_rate) {
+    : net_(mlp_sizes(static_cast<int>(reference.cols()), hidden, 1), rng), adam_(net_.num_parameters(), learning_rate) {
   if (reference.rows() < 1) throw InvalidArgument("Discriminator: no reference steps");
   shift_ = reference.colwise().mean().transpose();
   scale_.resize(reference.cols());

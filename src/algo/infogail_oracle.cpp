@@ -36,13 +36,7 @@ std::string ModeMixture::to_json() const {
 }
 
 ModeMixture ModeMixture::from_json(const std::string& text) {
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(text);
-  } catch (const std::exception& e) {
-    throw InvalidArgument(std::string("mixture file is not JSON: ") + e.what());
-  }
-  if (j.value("format", "") != "psd-mode-mixture-1") throw InvalidArgument("mixture file: unknown format (want psd-mode-mixture-1)");
+  const nlohmann::json j = parse_model_json(text, "mixture file", "psd-mode-mixture-1");
   ModeMixture m;
   try {
     m.modes = j.at("modes").get<std::vector<std::string>>();

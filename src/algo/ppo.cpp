@@ -31,18 +31,9 @@ void gae_advantages(const float* rewards, const float* values, int steps, double
   }
 }
 
-namespace {
-std::vector<int> value_sizes(int observation_size, const std::vector<int>& hidden) {
-  std::vector<int> sizes{observation_size};
-  sizes.insert(sizes.end(), hidden.begin(), hidden.end());
-  sizes.push_back(1);
-  return sizes;
-}
-}  // namespace
-
 PpoUpdater::PpoUpdater(const GaussianMlp& policy, const PpoOptions& options, Rng& rng)
     : options_(options),
-      value_(value_sizes(policy.observation_size(), options.value_hidden), rng),
+      value_(mlp_sizes(policy.observation_size(), options.value_hidden, 1), rng),
       policy_adam_(policy.num_parameters(), options.policy_learning_rate),
       value_adam_(value_.num_parameters(), options.value_learning_rate) {
   options_.validate();

@@ -100,22 +100,9 @@ PointBotReport run_pointbot(const PointBotOptions& in) {
   settings.jobs = o.jobs;
   settings.on_progress = o.on_progress;
   std::vector<algo::PsdTrainResult> trained = train_psd_runs(bot, {runs.begin(), runs.begin() + 3}, settings);
-  // subdominance minimisation (Ziebart et al. 2022): the same loop without the transport matching
-  PsdRunSettings sub = settings;
-  sub.trainer.signal = algo::PsdSignal::kAverageSubdominance;
-  sub.seed_stream = 13;
-  trained.push_back(std::move(train_psd_runs(bot, {runs[3]}, sub).front()));
+  trained.push_back(train_subdominance_run(bot, runs[3], settings, 13));
   // GAIL, RAIL and InfoGAIL* (per-mode behaviour cloning, then GAIL per mode)
-  BaselineSettings base;
-  base.gail.iterations = o.gail_iterations;
-  base.gail.rollouts = 30;
-  base.gail.ppo.policy_learning_rate = 1e-4;
-  base.bc = bc_opt;
-  base.seed = o.seed;
-  base.checkpoint_dir = settings.checkpoint_dir;
-  base.resume = o.resume;
-  base.jobs = o.jobs;
-  base.on_progress = o.on_progress;
+  const BaselineSettings base = baseline_settings(settings, bc_opt, o.gail_iterations, 30, 40);
   const BaselineResults baselines = train_baselines(bot, demos.trajectories, demos.labels, bc.policy, base);
 
   // evaluation with fresh rollouts (seeded apart from training)

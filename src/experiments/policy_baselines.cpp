@@ -20,6 +20,22 @@ std::string detail(const algo::GailIterationLog& l) {
 }
 }  // namespace
 
+BaselineSettings baseline_settings(const PsdRunSettings& psd, const algo::BehaviorCloningOptions& bc, int iterations,
+                                   int rollouts, std::uint64_t seed_stream) {
+  BaselineSettings b;
+  b.gail.iterations = iterations;
+  b.gail.rollouts = rollouts;
+  b.gail.ppo.policy_learning_rate = 1e-4;  // docs/baselines.md
+  b.bc = bc;
+  b.seed = psd.seed;
+  b.seed_stream = seed_stream;
+  b.checkpoint_dir = psd.checkpoint_dir;
+  b.resume = psd.resume;
+  b.jobs = psd.jobs;
+  b.on_progress = psd.on_progress;
+  return b;
+}
+
 BaselineResults train_baselines(const env::Environment& env, const std::vector<algo::Trajectory>& demos,
                                 const std::vector<std::string>& labels, const algo::GaussianMlp& bc_policy,
                                 const BaselineSettings& settings) {

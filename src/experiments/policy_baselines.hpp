@@ -26,6 +26,11 @@ struct BaselineSettings {
   RunProgress on_progress;
 };
 
+// Baseline settings sharing the PSD runs' seed, checkpoint folder, resume
+// flag, jobs and progress; `iterations` and `rollouts` per run.
+BaselineSettings baseline_settings(const PsdRunSettings& psd, const algo::BehaviorCloningOptions& bc, int iterations,
+                                   int rollouts, std::uint64_t seed_stream);
+
 struct BaselineResults {
   algo::GailResult gail, rail;
   algo::OracleInfoGailResult infogail;

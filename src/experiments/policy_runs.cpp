@@ -36,6 +36,14 @@ std::vector<algo::PsdTrainResult> train_psd_runs(const env::Environment& env, co
   return out;
 }
 
+algo::PsdTrainResult train_subdominance_run(const env::Environment& env, const PsdRun& run, const PsdRunSettings& settings,
+                                            std::uint64_t seed_stream) {
+  PsdRunSettings sub = settings;
+  sub.trainer.signal = algo::PsdSignal::kAverageSubdominance;  // no transport matching
+  sub.seed_stream = seed_stream;
+  return std::move(train_psd_runs(env, {run}, sub).front());
+}
+
 std::vector<algo::Trajectory> evaluation_rollouts(const env::Environment& env, const algo::GaussianMlp& policy, int count,
                                                   std::uint64_t seed) {
   algo::RolloutBatchOptions ro;

@@ -37,6 +37,11 @@ struct PsdRunSettings {
 std::vector<algo::PsdTrainResult> train_psd_runs(const env::Environment& env, const std::vector<PsdRun>& runs,
                                                  const PsdRunSettings& settings);
 
+// Subdominance minimisation (Ziebart et al. 2022): `run` trained by the same
+// loop with PsdSignal::kAverageSubdominance, seeded from stream `seed_stream`.
+algo::PsdTrainResult train_subdominance_run(const env::Environment& env, const PsdRun& run, const PsdRunSettings& settings,
+                                            std::uint64_t seed_stream);
+
 // `count` sampled rollouts of a policy for evaluation, seeded by `seed`.
 std::vector<algo::Trajectory> evaluation_rollouts(const env::Environment& env, const algo::GaussianMlp& policy, int count,
                                                   std::uint64_t seed);

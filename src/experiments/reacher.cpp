@@ -127,24 +127,9 @@ ReacherReport run_reacher(const ReacherOptions& in) {
   settings.jobs = o.jobs;
   settings.on_progress = o.on_progress;
   std::vector<algo::PsdTrainResult> trained = train_psd_runs(env, {runs.begin(), runs.begin() + 2}, settings);
-  // subdominance minimisation (Ziebart et al. 2022): the same loop without the transport matching
-  PsdRunSettings sub = settings;
-  sub.trainer.signal = algo::PsdSignal::kAverageSubdominance;
-  sub.seed_stream = 23;
-  trained.push_back(std::move(train_psd_runs(env, {runs[2]}, sub).front()));
+  trained.push_back(train_subdominance_run(env, runs[2], settings, 23));
   // GAIL, RAIL and InfoGAIL* (red / yellow modes)
-  BaselineSettings base;
-  base.gail.iterations = o.gail_iterations;
-  base.gail.rollouts = o.rollouts;
-  base.gail.discriminator_steps = 1;
-  base.gail.ppo.policy_learning_rate = 1e-4;
-  base.bc = bc_opt;
-  base.seed = o.seed;
-  base.seed_stream = 50;
-  base.checkpoint_dir = settings.checkpoint_dir;
-  base.resume = o.resume;
-  base.jobs = o.jobs;
-  base.on_progress = o.on_progress;
+  const BaselineSettings base = baseline_settings(settings, bc_opt, o.gail_iterations, o.rollouts, 50);
   const BaselineResults baselines = train_baselines(env, demos.trajectories, demos.labels, bc.policy, base);
 
   ReacherReport rep;

@@ -88,9 +88,14 @@ TEST(ReacherExperiment, QuickRunWritesTheOutputs) {
   o.data_dir = kShipped;
   o.quick = true;
   const auto rep = experiments::run_reacher(o);
-  ASSERT_EQ(rep.table.size(), 4u);
+  const std::vector<std::string> methods{"Demonstrations", "Behavior Cloning", "GAIL", "RAIL", "InfoGAIL*",
+                                         "PSD", "PSD-alpha*", "Subdominance minimisation"};
+  ASSERT_EQ(rep.table.size(), methods.size());
+  for (std::size_t r = 0; r < methods.size(); ++r) EXPECT_EQ(rep.table[r].method, methods[r]);
+  EXPECT_DOUBLE_EQ(rep.table[4].paper_min, 0.409);  // InfoGAIL*'s Reacher row of the paper
   for (const char* f : {"table2_reacher.csv", "summary.md", "figure_reacher.png", "figure_reacher.svg", "psd.json",
-                        "progress_psd.csv"})
+                        "progress_psd.csv", "progress_gail.csv", "progress_rail.csv", "progress_infogail_red.csv",
+                        "progress_infogail_yellow.csv", "progress_subdominance.csv", "infogail.json"})
     EXPECT_TRUE(std::filesystem::file_size(dir + "/" + f) > 0) << f;
   const std::string progress = test::read_text(dir + "/progress_psd.csv");
   EXPECT_EQ(std::count(progress.begin(), progress.end(), '\n'), 11);  // header + 10 iterations

@@ -108,13 +108,7 @@ std::string GaussianMlp::to_json() const {
 }
 
 GaussianMlp GaussianMlp::from_json(const std::string& text) {
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(text);
-  } catch (const std::exception& e) {
-    throw InvalidArgument(std::string("policy file is not JSON: ") + e.what());
-  }
-  if (j.value("format", "") != "psd-gaussian-mlp-1") throw InvalidArgument("policy file: unknown format (want psd-gaussian-mlp-1)");
+  const nlohmann::json j = parse_model_json(text, "policy file", "psd-gaussian-mlp-1");
   GaussianMlp p;
   try {
     p.mean_net_ = DenseLayers(j.at("layer_sizes").get<std::vector<int>>());

@@ -7,6 +7,24 @@
 
 namespace psd::algo {
 
+std::vector<int> mlp_sizes(int inputs, const std::vector<int>& hidden, int outputs) {
+  std::vector<int> sizes{inputs};
+  sizes.insert(sizes.end(), hidden.begin(), hidden.end());
+  sizes.push_back(outputs);
+  return sizes;
+}
+
+nlohmann::json parse_model_json(const std::string& text, const std::string& what, const std::string& format) {
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(text);
+  } catch (const std::exception& e) {
+    throw InvalidArgument(what + " is not JSON: " + e.what());
+  }
+  if (!j.is_object() || j.value("format", "") != format) throw InvalidArgument(what + ": unknown format (want " + format + ")");
+  return j;
+}
+
 DenseLayers::DenseLayers(std::vector<int> sizes) : sizes_(std::move(sizes)) {
   if (sizes_.size() < 2) throw InvalidArgument("DenseLayers: need an input and an output size");
   for (int s : sizes_)
@@ -130,13 +148,7 @@ std::string Mlp::to_json() const {
 }
 
 Mlp Mlp::from_json(const std::string& text) {
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(text);
-  } catch (const std::exception& e) {
-    throw InvalidArgument(std::string("network file is not JSON: ") + e.what());
-  }
-  if (j.value("format", "") != "psd-mlp-1") throw InvalidArgument("network file: unknown format (want psd-mlp-1)");
+  const nlohmann::json j = parse_model_json(text, "network file", "psd-mlp-1");
   Mlp m;
   try {
     m.layers_ = DenseLayers(j.at("layer_sizes").get<std::vector<int>>());

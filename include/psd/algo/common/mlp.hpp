@@ -4,6 +4,7 @@
 // shared arithmetic (the Gaussian policy's mean network uses it too); Mlp is a
 // plain network with its own parameters, for value functions and GAIL's
 // discriminator.
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -21,6 +22,13 @@ struct MlpWorkspace {
   std::vector<std::vector<float>> activations;  // per layer, rows x width
   std::vector<float> grad_out, grad_hidden;
 };
+
+// {inputs, hidden..., outputs}
+std::vector<int> mlp_sizes(int inputs, const std::vector<int>& hidden, int outputs);
+
+// The parsed model file `text`; InvalidArgument "<what> is not JSON: ..." or
+// "<what>: unknown format (want <format>)" otherwise.
+nlohmann::json parse_model_json(const std::string& text, const std::string& what, const std::string& format);
 
 class DenseLayers {
  public:
