@@ -162,9 +162,9 @@ std::string baseline_claims(const std::vector<PolicyRow>& table, const std::stri
 
 plot::Panel gail_curve_panel(const std::string& name, const std::vector<algo::GailIterationLog>& log) {
   plot::Panel p;
-  p.title = name + ": rollouts vs demonstrations";
+  p.title = name;
   p.x_label = "iteration";
-  p.y_label = "Pareto dominance";
+  p.y_label = "Pareto dominance of the demos";
   plot::Series avg{{}, {}, {}, "average", plot::kRed, plot::Style::kLine, 1.5};
   plot::Series mn{{}, {}, {}, "minimum", plot::Color{31, 119, 180}, plot::Style::kLine, 1.5};
   for (const auto& l : log) {

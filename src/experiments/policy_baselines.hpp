@@ -62,7 +62,7 @@ std::string baseline_claims(const std::vector<PolicyRow>& table, const std::stri
 // progress_<learner>.csv of an adversarial run: one row per iteration.
 std::string gail_progress_csv(const std::vector<algo::GailIterationLog>& log, const std::vector<std::string>& feature_names);
 
-// The rollouts' average Pareto dominance of the demonstrations per iteration.
+// The rollouts' average and minimum Pareto dominance of the demonstrations per iteration.
 plot::Panel gail_curve_panel(const std::string& name, const std::vector<algo::GailIterationLog>& log);
 
 }  // namespace psd::experiments
