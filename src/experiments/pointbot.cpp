@@ -27,7 +27,7 @@ namespace psd::experiments {
 
 void PointBotOptions::validate() const {
   if (iterations < 1 || alpha_iterations < 1 || gail_iterations < 1 || eval_rollouts < 1 || num_weights < 1 || jobs < 0)
-    throw InvalidArgument("PointBotOptions: iterations, alpha_iterations, eval_rollouts and num_weights must be >= 1");
+    throw InvalidArgument("PointBotOptions: iterations, alpha_iterations, gail_iterations, eval_rollouts and num_weights must be >= 1");
   if (!(learning_rate > 0) || !(alpha_learning_rate > 0)) throw InvalidArgument("PointBotOptions: learning rates must be > 0");
 }
 

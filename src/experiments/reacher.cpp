@@ -27,7 +27,7 @@ namespace psd::experiments {
 void ReacherOptions::validate() const {
   if (data_dir.empty()) throw InvalidArgument("ReacherOptions.data_dir: the demonstrations folder is required (psd generate reacher)");
   if (iterations < 1 || alpha_iterations < 1 || gail_iterations < 1 || eval_rollouts < 1 || num_weights < 1 || rollouts < 1 || jobs < 0)
-    throw InvalidArgument("ReacherOptions: iterations, rollouts and evaluation sizes must be >= 1");
+    throw InvalidArgument("ReacherOptions: iterations, alpha_iterations, gail_iterations, rollouts and evaluation sizes must be >= 1");
   if (!(learning_rate > 0) || !(alpha_learning_rate > 0) || !(lambda > 0))
     throw InvalidArgument("ReacherOptions: learning rates and lambda must be > 0");
 }
