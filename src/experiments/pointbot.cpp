@@ -44,14 +44,15 @@ const std::vector<PaperRow> kPaper{{"Demonstrations", 0.000, 0.222, 0.444, 0.000
 constexpr const char* kExtraColumn = "obstacle_free_fraction";
 
 // share of trajectories that never enter gray
-double obstacle_free(const SampleSet& s) {
+double obstacle_free(const std::vector<algo::Trajectory>& trajectories) {
   double free = 0;
-  for (int i = 0; i < s.size(); ++i) free += (s.features()(i, 0) == 0 ? 1.0 : 0.0) * s.weights()[i];
-  return free;
+  for (const auto& t : trajectories) free += t.features[0] == 0 ? 1.0 : 0.0;
+  return free / static_cast<double>(trajectories.size());
 }
 
-PolicyRow evaluate(const std::string& method, const SampleSet& samples, const SampleSet& demos, const Matrix& thetas) {
-  return evaluate_samples(method, samples, demos, thetas, obstacle_free(samples), kPaper);
+PolicyRow evaluate(const env::PointBot& bot, const std::string& method, const std::vector<algo::Trajectory>& trajectories,
+                   const SampleSet& demos, const Matrix& thetas) {
+  return evaluate_samples(method, algo::feature_set(bot, trajectories), demos, thetas, obstacle_free(trajectories), kPaper);
 }
 
 }  // namespace
@@ -115,48 +116,25 @@ PointBotReport run_pointbot(const PointBotOptions& in) {
     return evaluation_rollouts(bot, p, o.eval_rollouts, Rng::child(o.seed, 1000 + stream).next_u64());
   };
   PointBotRollouts roll;
-  roll.bc = eval_rollouts(bc.policy, 1);
-  roll.psd = eval_rollouts(trained[0].best_policy, 2);
-  roll.psd_alpha = eval_rollouts(trained[1].best_policy, 3);
+  roll.learners.bc = eval_rollouts(bc.policy, 1);
+  roll.learners.psd = eval_rollouts(trained[0].best_policy, 2);
+  roll.learners.psd_alpha = eval_rollouts(trained[1].best_policy, 3);
   roll.bc_noisy = eval_rollouts(bc_noisy.policy, 4);
   roll.psd_noisy = eval_rollouts(trained[2].best_policy, 5);
-  roll.subdominance = eval_rollouts(trained[3].best_policy, 6);
-  roll.gail = eval_rollouts(baselines.gail.policy, 7);
-  roll.rail = eval_rollouts(baselines.rail.policy, 8);
-  roll.infogail = mixture_evaluation_rollouts(bot, baselines.infogail.mixture, o.eval_rollouts, Rng::child(o.seed, 1009).next_u64());
-  rep.table.push_back(evaluate("Demonstrations", demo_set, demo_set, thetas));
-  {
-    // the demonstrations' Pareto row leaves each one out: how often does another demonstration dominate it
-    PolicyRow& d = rep.table.back();
-    const auto pl = leave_one_out_pareto(demo_set);
-    d.pareto_min = pl.min;
-    d.pareto_avg = pl.avg;
-    d.pareto_max = pl.max;
-  }
-  auto row = [&](const std::string& name, const std::vector<algo::Trajectory>& r) {
-    rep.table.push_back(evaluate(name, algo::feature_set(bot, r), demo_set, thetas));
-  };
-  row("Behavior Cloning", roll.bc);
-  row("GAIL", roll.gail);
-  row("RAIL", roll.rail);
-  row("InfoGAIL*", roll.infogail);
-  row("PSD", roll.psd);
-  row("PSD-alpha*", roll.psd_alpha);
-  row("Subdominance minimisation", roll.subdominance);
-  const PolicyRow bcn = evaluate("Behavior Cloning (noisy demos)", algo::feature_set(bot, roll.bc_noisy), noisy_set, thetas);
-  const PolicyRow psdn = evaluate("PSD (noisy demos)", algo::feature_set(bot, roll.psd_noisy), noisy_set, thetas);
+  roll.learners.subdominance = eval_rollouts(trained[3].best_policy, 6);
+  roll.learners.gail = eval_rollouts(baselines.gail.policy, 7);
+  roll.learners.rail = eval_rollouts(baselines.rail.policy, 8);
+  roll.learners.infogail =
+      mixture_evaluation_rollouts(bot, baselines.infogail.mixture, o.eval_rollouts, Rng::child(o.seed, 1009).next_u64());
+  rep.table = table2_rows(bot, demos.trajectories, roll.learners, thetas, obstacle_free, kPaper);
+  const PolicyRow bcn = evaluate(bot, "Behavior Cloning (noisy demos)", roll.bc_noisy, noisy_set, thetas);
+  const PolicyRow psdn = evaluate(bot, "PSD (noisy demos)", roll.psd_noisy, noisy_set, thetas);
 
   write("table2_pointbot.csv", table_csv(rep.table, kExtraColumn));
   write("table2_pointbot.md", table_markdown(rep.table, "obstacle-free rollouts"));
-  for (std::size_t r = 0; r < runs.size(); ++r) {
-    write("progress_" + runs[r].file + ".csv", progress_csv(trained[r].log, bot.feature_names()));
-    write(runs[r].file + ".json", trained[r].best_policy.to_json());
-  }
-  write("bc.json", bc.policy.to_json());
-  for (const auto& f : write_baseline_files(o.out_dir, bot, baselines)) rep.files.push_back(f);
-  std::vector<plot::Panel> curves{training_curve_panel(runs[0].name, trained[0].log), training_curve_panel(runs[1].name, trained[1].log)};
-  for (const auto& c : baseline_curve_panels(baselines)) curves.push_back(c);
-  for (const auto& f : write_pointbot_figures(o.out_dir, bot, demos, noisy, roll, curves)) rep.files.push_back(f);
+  for (auto& f : write_learner_files(o.out_dir, bot, runs, trained, bc.policy, baselines)) rep.files.push_back(std::move(f));
+  for (auto& f : write_pointbot_figures(o.out_dir, bot, demos, noisy, roll, learner_curves(runs, trained, baselines)))
+    rep.files.push_back(std::move(f));
 
   // summary: what holds
   const PolicyRow &b = rep.table[1], &p = rep.table[5], &a = rep.table[6];

@@ -65,8 +65,9 @@ Panel map_panel(const env::PointBot& bot, const Frame& frame, const std::string&
 }  // namespace
 
 std::vector<std::string> write_pointbot_figures(const std::string& dir, const env::PointBot& bot, const PointBotDemos& demos,
-                                                const PointBotDemos& noisy, const PointBotRollouts& r,
+                                                const PointBotDemos& noisy, const PointBotRollouts& rollouts,
                                                 const std::vector<plot::Panel>& curves) {
+  const LearnerRollouts& r = rollouts.learners;
   std::vector<std::string> files;
   auto save = [&](const std::string& name, const std::vector<Panel>& panels, int columns, int w, int h) {
     plot::save_figure(dir + "/" + name, panels, columns, w, h);
@@ -88,10 +89,10 @@ std::vector<std::string> write_pointbot_figures(const std::string& dir, const en
         map("(h) subdominance minimisation", r.subdominance, {})},
        4, 1800, 960);
   frame = Frame();
-  for (const auto* t : {&noisy.trajectories, &r.bc_noisy, &r.psd_noisy}) frame.include(*t);
+  for (const auto* t : {&noisy.trajectories, &rollouts.bc_noisy, &rollouts.psd_noisy}) frame.include(*t);
   save("figure12",
        {map("noisy demonstrations", noisy.trajectories, noisy.labels),
-        map("behaviour cloning", r.bc_noisy, {}), map("PSD", r.psd_noisy, {})},
+        map("behaviour cloning", rollouts.bc_noisy, {}), map("PSD", rollouts.psd_noisy, {})},
        3, 1400, 480);
   frame = Frame();
   frame.include(r.subdominance);

@@ -6,12 +6,14 @@
 #include "psd/algo/psd_policy_gradient.hpp"
 #include "psd/experiments/pointbot_data.hpp"
 #include "psd/plot/figure.hpp"
+#include "policy_tables.hpp"
 
 namespace psd::experiments {
 
-// The evaluation rollouts of each learner.
+// The evaluation rollouts of each learner, and of BC and PSD trained on the noisy demonstrations.
 struct PointBotRollouts {
-  std::vector<algo::Trajectory> bc, gail, rail, infogail, psd, psd_alpha, subdominance, bc_noisy, psd_noisy;
+  LearnerRollouts learners;
+  std::vector<algo::Trajectory> bc_noisy, psd_noisy;
 };
 
 // Figures 8, 11 and 12 and the training curves; returns the files written.

@@ -11,6 +11,7 @@
 #include "psd/core/error.hpp"
 #include "psd/core/parallel.hpp"
 #include "psd/io/csv.hpp"
+#include "policy_tables.hpp"
 
 namespace psd::experiments {
 
@@ -114,8 +115,27 @@ std::vector<std::string> write_baseline_files(const std::string& dir, const env:
   return files;
 }
 
-std::vector<plot::Panel> baseline_curve_panels(const BaselineResults& b) {
-  std::vector<plot::Panel> panels{gail_curve_panel("GAIL", b.gail.log), gail_curve_panel("RAIL", b.rail.log)};
+std::vector<std::string> write_learner_files(const std::string& dir, const env::Environment& env,
+                                             const std::vector<PsdRun>& runs, const std::vector<algo::PsdTrainResult>& trained,
+                                             const algo::GaussianMlp& bc, const BaselineResults& b) {
+  std::vector<std::string> files;
+  auto write = [&](const std::string& name, const std::string& text) {
+    io::write_file_atomic(dir + "/" + name, text);
+    files.push_back(dir + "/" + name);
+  };
+  for (std::size_t r = 0; r < runs.size(); ++r) {
+    write("progress_" + runs[r].file + ".csv", progress_csv(trained[r].log, env.feature_names()));
+    write(runs[r].file + ".json", trained[r].best_policy.to_json());
+  }
+  write("bc.json", bc.to_json());
+  for (auto& f : write_baseline_files(dir, env, b)) files.push_back(std::move(f));
+  return files;
+}
+
+std::vector<plot::Panel> learner_curves(const std::vector<PsdRun>& runs, const std::vector<algo::PsdTrainResult>& trained,
+                                        const BaselineResults& b) {
+  std::vector<plot::Panel> panels{training_curve_panel(runs[0].name, trained[0].log), training_curve_panel(runs[1].name, trained[1].log),
+                                  gail_curve_panel("GAIL", b.gail.log), gail_curve_panel("RAIL", b.rail.log)};
   for (std::size_t m = 0; m < b.infogail.runs.size(); ++m) panels.push_back(gail_curve_panel(b.infogail_names[m], b.infogail.runs[m].log));
   return panels;
 }

@@ -46,8 +46,16 @@ BaselineResults train_baselines(const env::Environment& env, const std::vector<a
 // policies (gail.json, rail.json, infogail.json: the mode mixture) in dir.
 std::vector<std::string> write_baseline_files(const std::string& dir, const env::Environment& env, const BaselineResults& b);
 
-// The Pareto-dominance curves of GAIL, RAIL and each InfoGAIL* mode.
-std::vector<plot::Panel> baseline_curve_panels(const BaselineResults& b);
+// Every learner's files in dir: progress_<file>.csv and <file>.json of each
+// PSD run, bc.json, then write_baseline_files(); returns the paths written.
+std::vector<std::string> write_learner_files(const std::string& dir, const env::Environment& env,
+                                             const std::vector<PsdRun>& runs, const std::vector<algo::PsdTrainResult>& trained,
+                                             const algo::GaussianMlp& bc, const BaselineResults& b);
+
+// The training curves: PSD and PSD-alpha* (runs 0 and 1), then the
+// Pareto-dominance curves of GAIL, RAIL and each InfoGAIL* mode.
+std::vector<plot::Panel> learner_curves(const std::vector<PsdRun>& runs, const std::vector<algo::PsdTrainResult>& trained,
+                                        const BaselineResults& b);
 
 // `count` sampled rollouts of a mode mixture for evaluation, seeded by `seed`.
 std::vector<algo::Trajectory> mixture_evaluation_rollouts(const env::Environment& env, const algo::ModeMixture& mixture,

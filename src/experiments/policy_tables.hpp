@@ -1,9 +1,11 @@
 #pragma once
 // Internal: the evaluation rows, tables and training logs shared by the
 // policy-model experiments (Point Bot, Reacher).
+#include <functional>
 #include <string>
 #include <vector>
 
+#include "psd/algo/common/rollout.hpp"
 #include "psd/algo/psd_policy_gradient.hpp"
 #include "psd/core/sample_set.hpp"
 #include "psd/dominance/pareto.hpp"
@@ -21,6 +23,20 @@ struct PaperRow {
 // environment-specific column (obstacle-free share, red-target share, ...).
 PolicyRow evaluate_samples(const std::string& method, const SampleSet& samples, const SampleSet& demos,
                            const Matrix& thetas, double extra, const std::vector<PaperRow>& paper);
+
+// The evaluation rollouts of the learners of Table 2.
+struct LearnerRollouts {
+  std::vector<algo::Trajectory> bc, gail, rail, infogail, psd, psd_alpha, subdominance;
+};
+
+// Table 2's rows in the paper's order (Demonstrations, Behavior Cloning,
+// GAIL, RAIL, InfoGAIL*, PSD, PSD-alpha*), then subdominance minimisation.
+// The demonstrations' Pareto columns leave each one out (how often another
+// demonstration dominates it); share(trajectories) fills PolicyRow::mode_share.
+std::vector<PolicyRow> table2_rows(const env::Environment& env, const std::vector<algo::Trajectory>& demos,
+                                   const LearnerRollouts& rollouts, const Matrix& thetas,
+                                   const std::function<double(const std::vector<algo::Trajectory>&)>& share,
+                                   const std::vector<PaperRow>& paper);
 
 // Pareto dominance of each demonstration by the other demonstrations.
 dominance::ParetoDominance leave_one_out_pareto(const SampleSet& demos);

@@ -140,43 +140,27 @@ ReacherReport run_reacher(const ReacherOptions& in) {
   auto eval_rollouts = [&](const algo::GaussianMlp& p, std::uint64_t stream) {
     return evaluation_rollouts(env, p, o.eval_rollouts, Rng::child(o.seed, 2000 + stream).next_u64());
   };
-  const auto bc_roll = eval_rollouts(bc.policy, 1), psd_roll = eval_rollouts(trained[0].best_policy, 2),
-             alpha_roll = eval_rollouts(trained[1].best_policy, 3), sub_roll = eval_rollouts(trained[2].best_policy, 4),
-             gail_roll = eval_rollouts(baselines.gail.policy, 5), rail_roll = eval_rollouts(baselines.rail.policy, 6);
-  const auto info_roll = mixture_evaluation_rollouts(env, baselines.infogail.mixture, o.eval_rollouts, Rng::child(o.seed, 2007).next_u64());
-  rep.table.push_back(evaluate_samples("Demonstrations", demo_set, demo_set, thetas, red_share(env, demos.trajectories), kPaper));
-  const auto loo = leave_one_out_pareto(demo_set);
-  rep.table.back().pareto_min = loo.min;
-  rep.table.back().pareto_avg = loo.avg;
-  rep.table.back().pareto_max = loo.max;
-  auto row = [&](const std::string& name, const std::vector<algo::Trajectory>& r) {
-    rep.table.push_back(evaluate_samples(name, algo::feature_set(env, r), demo_set, thetas, red_share(env, r), kPaper));
-  };
-  row("Behavior Cloning", bc_roll);
-  row("GAIL", gail_roll);
-  row("RAIL", rail_roll);
-  row("InfoGAIL*", info_roll);
-  row("PSD", psd_roll);
-  row("PSD-alpha*", alpha_roll);
-  row("Subdominance minimisation", sub_roll);
+  LearnerRollouts roll;
+  roll.bc = eval_rollouts(bc.policy, 1);
+  roll.psd = eval_rollouts(trained[0].best_policy, 2);
+  roll.psd_alpha = eval_rollouts(trained[1].best_policy, 3);
+  roll.subdominance = eval_rollouts(trained[2].best_policy, 4);
+  roll.gail = eval_rollouts(baselines.gail.policy, 5);
+  roll.rail = eval_rollouts(baselines.rail.policy, 6);
+  roll.infogail = mixture_evaluation_rollouts(env, baselines.infogail.mixture, o.eval_rollouts, Rng::child(o.seed, 2007).next_u64());
+  const auto share = [&env](const std::vector<algo::Trajectory>& t) { return red_share(env, t); };
+  rep.table = table2_rows(env, demos.trajectories, roll, thetas, share, kPaper);
   write("table2_reacher.csv", table_csv(rep.table, "red_target_fraction"));
   write("table2_reacher.md", table_markdown(rep.table, "red-target rollouts"));
-  for (std::size_t r = 0; r < runs.size(); ++r) {
-    write("progress_" + runs[r].file + ".csv", progress_csv(trained[r].log, env.feature_names()));
-    write(runs[r].file + ".json", trained[r].best_policy.to_json());
-  }
-  write("bc.json", bc.policy.to_json());
-  for (const auto& f : write_baseline_files(o.out_dir, env, baselines)) rep.files.push_back(f);
+  for (auto& f : write_learner_files(o.out_dir, env, runs, trained, bc.policy, baselines)) rep.files.push_back(std::move(f));
   plot::save_figure(o.out_dir + "/figure_reacher",
-                    {path_panel(env, "(a) demonstrations", demos.trajectories), path_panel(env, "(b) behaviour cloning", bc_roll),
-                     path_panel(env, "(c) GAIL", gail_roll), path_panel(env, "(d) InfoGAIL*", info_roll),
-                     path_panel(env, "(e) PSD", psd_roll), path_panel(env, "(f) PSD-alpha*", alpha_roll),
-                     path_panel(env, "(g) RAIL", rail_roll), path_panel(env, "(h) subdominance minimisation", sub_roll)},
+                    {path_panel(env, "(a) demonstrations", demos.trajectories), path_panel(env, "(b) behaviour cloning", roll.bc),
+                     path_panel(env, "(c) GAIL", roll.gail), path_panel(env, "(d) InfoGAIL*", roll.infogail),
+                     path_panel(env, "(e) PSD", roll.psd), path_panel(env, "(f) PSD-alpha*", roll.psd_alpha),
+                     path_panel(env, "(g) RAIL", roll.rail), path_panel(env, "(h) subdominance minimisation", roll.subdominance)},
                     4, 1800, 960);
   for (const char* ext : {".png", ".svg"}) rep.files.push_back(o.out_dir + "/figure_reacher" + ext);
-  std::vector<plot::Panel> curves{training_curve_panel(runs[0].name, trained[0].log), training_curve_panel(runs[1].name, trained[1].log)};
-  for (const auto& c : baseline_curve_panels(baselines)) curves.push_back(c);
-  plot::save_figure(o.out_dir + "/training_curves", curves, 3, 1800, 900);
+  plot::save_figure(o.out_dir + "/training_curves", learner_curves(runs, trained, baselines), 3, 1800, 900);
   for (const char* ext : {".png", ".svg"}) rep.files.push_back(o.out_dir + "/training_curves" + ext);
 
   const PolicyRow &d = rep.table[0], &b = rep.table[1], &p = rep.table[5], &a = rep.table[6];
