@@ -86,7 +86,7 @@ std::vector<std::string> write_pointbot_figures(const std::string& dir, const en
        {map("(a) demonstrations", demos.trajectories, demos.labels), map("(b) behaviour cloning", r.bc, {}),
         map("(c) GAIL", r.gail, {}), map("(d) InfoGAIL*", r.infogail, {}), map("(e) PSD", r.psd, {}),
         map("(f) PSD-alpha*", r.psd_alpha, {}), map("(g) RAIL", r.rail, {}),
-        map("(h) subdominance minimisation", r.subdominance, {})},
+        map("(h) subdominance min.", r.subdominance, {})},
        4, 1800, 960);
   frame = Frame();
   for (const auto* t : {&noisy.trajectories, &rollouts.bc_noisy, &rollouts.psd_noisy}) frame.include(*t);

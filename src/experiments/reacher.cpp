@@ -157,7 +157,7 @@ ReacherReport run_reacher(const ReacherOptions& in) {
                     {path_panel(env, "(a) demonstrations", demos.trajectories), path_panel(env, "(b) behaviour cloning", roll.bc),
                      path_panel(env, "(c) GAIL", roll.gail), path_panel(env, "(d) InfoGAIL*", roll.infogail),
                      path_panel(env, "(e) PSD", roll.psd), path_panel(env, "(f) PSD-alpha*", roll.psd_alpha),
-                     path_panel(env, "(g) RAIL", roll.rail), path_panel(env, "(h) subdominance minimisation", roll.subdominance)},
+                     path_panel(env, "(g) RAIL", roll.rail), path_panel(env, "(h) subdominance min.", roll.subdominance)},
                     4, 1800, 960);
   for (const char* ext : {".png", ".svg"}) rep.files.push_back(o.out_dir + "/figure_reacher" + ext);
   plot::save_figure(o.out_dir + "/training_curves", learner_curves(runs, trained, baselines), 3, 1800, 900);
