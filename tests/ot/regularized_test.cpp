@@ -45,7 +45,11 @@ TEST(QuadraticOT, ApproachesExactOTAsLambdaShrinks) {
   const double exact = solve_exact(a, b, c).value;
   const TransportResult r = solve_quadratic(a, b, c, {.lambda = 1e-6});
   EXPECT_NEAR(r.value, exact, 1e-5);
-  EXPECT_GE(r.value, exact - 1e-12);
+  // a plan whose marginals are off by e (in L1) can undercut the exact value
+  // by at most max|C| * e: moving mass e repairs the marginals at cost <= max|C| e
+  const double slack = c.cwiseAbs().maxCoeff() * (r.plan.rowwise().sum() - a).cwiseAbs().sum() +
+                       c.cwiseAbs().maxCoeff() * (r.plan.colwise().sum().transpose() - b).cwiseAbs().sum();
+  EXPECT_GE(r.value, exact - slack - 1e-12) << "marginal error " << r.marginal_error;
 }
 
 TEST(SinkhornOT, SatisfiesMarginalsAndApproachesExactOT) {
