@@ -15,9 +15,6 @@ option(PSD_WERROR "Treat warnings as errors" OFF)
 # psd is built on the machine that runs it; the transport pricing loop is
 # about 1.4x faster with the host's vector instructions.
 option(PSD_NATIVE "Compile for the host CPU (-march=native)" ON)
-if(PSD_NATIVE)
-  add_compile_options(-march=native)
-endif()
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(warnings)
@@ -25,6 +22,7 @@ include(dependencies)
 
 add_subdirectory(src)
 add_subdirectory(apps/psd)
+include(install)
 
 if(PSD_BUILD_TESTS)
   enable_testing()

@@ -23,12 +23,12 @@ struct Setup {
 const Setup& setup() {
   static const Setup s = [] {
     psd::env::PointBot bot;
-    std::vector<psd::algo::Trajectory> demos;
+    std::vector<psd::env::Trajectory> demos;
     for (auto& d : psd::env::pointbot_demonstrations(bot, 7, false)) demos.push_back(d.trajectory);
     psd::Rng rng(0);
     // an untrained policy: its episodes run the full 100 steps (the worst case)
     psd::algo::GaussianMlp policy(4, 2, {64, 64, 64, 64}, rng);
-    return Setup{bot, psd::algo::feature_set(bot, demos), policy};
+    return Setup{bot, psd::env::feature_set(bot, demos), policy};
   }();
   return s;
 }
@@ -58,7 +58,7 @@ BENCHMARK(BM_PsdRollouts)->Unit(benchmark::kMillisecond);
 void BM_PsdMatching(benchmark::State& state) {
   const Setup& s = setup();
   const auto r = psd::algo::collect_rollouts(s.bot, s.policy, batch(1));
-  const psd::SampleSet samples = psd::algo::feature_set(s.bot, r);
+  const psd::SampleSet samples = psd::env::feature_set(s.bot, r);
   const psd::Vector alpha = psd::algo::default_feature_scale(s.demos) / 3.0;
   const bool exact = state.range(0) == 1;
   for (auto _ : state) {

@@ -13,6 +13,4 @@ if(PSD_BUILD_BENCH)
   find_package(benchmark REQUIRED)
 endif()
 pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot)
-# libtorch only for the autograd cross-check of the Eigen policy (tests).
-find_package(Torch QUIET)
 find_package(mujoco QUIET)

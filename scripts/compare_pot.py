@@ -1,13 +1,20 @@
 #!/usr/bin/python3
-"""Cross-check psd's exact transport against POT's ot.emd and time ot.emd.
+"""Cross-check psd's exact transport against POT's ot.emd and time both end to end.
 
 Checking only (never a runtime dependency). Needs Debian's Python with POT:
-  apt-get install python3-pot
+  scripts/deps.sh --compare
 Usage: /usr/bin/python3 scripts/compare_pot.py build/bin/psd [N]
-Writes two N-row feature files (K = 3, uniform in [0,1), seed 0), runs
-`psd match` on them (cost sense, alpha = 1, margin 0: the subdominance cost of
-eq. 7) and compares its value with ot.emd2 on the same cost matrix; then times
-ot.emd on that matrix (best of 3, numItermax 1e7 so that it finishes).
+
+Writes two N-row feature files (K = 3, uniform in [0,1), seed 0). Then times,
+the same way (a fresh process, wall clock, best of 3), the two commands a user
+would run on them, each reading both CSV files, solving the matched
+subdominance transport of eq. (8) (cost sense, alpha = 1, margin 0) and
+writing the non-zero plan entries as CSV rows i,j,mass:
+  - `psd match --demos demo.csv --imitator imit.csv --out plan.csv`;
+  - a Python script: numpy.loadtxt both files, the cost matrix, ot.emd
+    (numItermax 1e7 so that it finishes), numpy.savetxt of the entries.
+It also prints the time of ot.emd alone (inside the script) and compares the
+two optimal values.
 """
 import csv
 import subprocess
@@ -16,14 +23,39 @@ import tempfile
 import time
 
 import numpy as np
+
+POT_SCRIPT = r"""
+import sys, time
+import numpy as np
 import ot
+d = sys.argv[1]
+x = np.loadtxt(d + "/imit.csv", delimiter=",", skiprows=1)
+y = np.loadtxt(d + "/demo.csv", delimiter=",", skiprows=1)
+cost = np.maximum(x[:, None, :] - y[None, :, :], 0).sum(axis=2)
+a = np.full(len(x), 1.0 / len(x))
+b = np.full(len(y), 1.0 / len(y))
+t0 = time.perf_counter()
+plan = ot.emd(a, b, cost, numItermax=10_000_000)
+solve = time.perf_counter() - t0
+i, j = np.nonzero(plan)
+np.savetxt(d + "/pot_plan.csv", np.column_stack([i, j, plan[i, j]]), fmt=["%d", "%d", "%.17g"], delimiter=",")
+print(f"{float((plan * cost).sum())!r} {solve!r} {ot.__version__}")
+"""
+
+
+def best_of(command, runs=3):
+    best, out = float("inf"), ""
+    for _ in range(runs):
+        t0 = time.perf_counter()
+        out = subprocess.run(command, check=True, capture_output=True, text=True).stdout
+        best = min(best, time.perf_counter() - t0)
+    return best, out
+
 
 psd = sys.argv[1]
 n = int(sys.argv[2]) if len(sys.argv) > 2 else 1000
 rng = np.random.default_rng(0)
 x, y = rng.random((n, 3)), rng.random((n, 3))
-cost = np.maximum(x[:, None, :] - y[None, :, :], 0).sum(axis=2)
-a = np.full(n, 1.0 / n)
 
 with tempfile.TemporaryDirectory() as d:
     for name, f in (("imit", x), ("demo", y)):
@@ -31,16 +63,15 @@ with tempfile.TemporaryDirectory() as d:
             w = csv.writer(fh)
             w.writerow(["f0", "f1", "f2"])
             w.writerows([[repr(v) for v in row] for row in f])
-    out = subprocess.run([psd, "match", "--demos", f"{d}/demo.csv", "--imitator", f"{d}/imit.csv",
-                          "--out", f"{d}/plan.csv"], check=True, capture_output=True, text=True).stdout
+    with open(f"{d}/pot_match.py", "w") as fh:
+        fh.write(POT_SCRIPT)
+    psd_time, out = best_of([psd, "match", "--demos", f"{d}/demo.csv", "--imitator", f"{d}/imit.csv", "--out", f"{d}/plan.csv"])
     psd_value = float(out.split(":")[1].split()[0])
+    pot_time, out = best_of([sys.executable, f"{d}/pot_match.py", d])
+    pot_value, pot_solve, version = out.split()
+    pot_value, pot_solve = float(pot_value), float(pot_solve)
 
-best = float("inf")
-for _ in range(3):
-    t0 = time.perf_counter()
-    plan = ot.emd(a, a, cost, numItermax=10_000_000)
-    best = min(best, time.perf_counter() - t0)
-pot_value = float((plan * cost).sum())
-print(f"N = {n}: psd value {psd_value:.12g}, POT value {pot_value:.12g}, "
-      f"difference {abs(psd_value - pot_value):.2e}")
-print(f"POT {ot.__version__} ot.emd: {best * 1000:.1f} ms (best of 3)")
+print(f"N = {n}: psd value {psd_value:.12g}, POT value {pot_value:.12g}, difference {abs(psd_value - pot_value):.2e}")
+print(f"end to end (CSV in, plan out, best of 3): psd match {psd_time * 1000:.0f} ms, "
+      f"numpy + POT {version} {pot_time * 1000:.0f} ms (ratio psd / POT {psd_time / pot_time:.2f}); "
+      f"ot.emd alone {pot_solve * 1000:.1f} ms")

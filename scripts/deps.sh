@@ -17,7 +17,6 @@ packages=(
   libgtest-dev libgmock-dev  # unit tests
   libbenchmark-dev         # micro benchmarks
   libplplot-dev plplot-driver-cairo  # figures (PNG and SVG through cairo)
-  libtorch-dev libopenblas0-pthread  # libtorch: SAC experts and the autograd check of the policy gradients
   libmujoco-dev            # MuJoCo 2.2: the two-target Reacher
 )
 if [ "${1:-}" = "--compare" ]; then

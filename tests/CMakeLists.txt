@@ -14,8 +14,13 @@ psd_test(dominance_test dominance/subdominance_test.cpp dominance/pareto_test.cp
 psd_test(io_test io/csv_test.cpp)
 
 # CLI tests run the built binary on examples/ and on malformed files.
+if(TARGET psd_reacher)
+  set(PSD_CLI_WITH_REACHER 1)
+else()
+  set(PSD_CLI_WITH_REACHER 0)
+endif()
 add_test(NAME cli_test COMMAND ${CMAKE_COMMAND} -E env PSD=$<TARGET_FILE:psd> EXAMPLES=${PROJECT_SOURCE_DIR}/examples
-         bash ${PROJECT_SOURCE_DIR}/tests/cli/cli_test.sh)
+         WITH_REACHER=${PSD_CLI_WITH_REACHER} bash ${PROJECT_SOURCE_DIR}/tests/cli/cli_test.sh)
 
 function(psd_grid_test name)
   psd_test(${name} ${ARGN})
@@ -26,14 +31,9 @@ psd_grid_test(env_test env/grid_world_test.cpp)
 psd_grid_test(algo_test algo/grid_baselines_test.cpp algo/fully_realizable_psd_test.cpp)
 psd_grid_test(experiments_test experiments/lava_world_test.cpp)
 
-psd_test(policy_test algo/gaussian_mlp_test.cpp algo/mlp_test.cpp algo/ppo_test.cpp algo/gail_test.cpp env/point_bot_test.cpp)
+psd_test(policy_test algo/gaussian_mlp_test.cpp algo/mlp_test.cpp algo/ppo_test.cpp algo/gail_test.cpp algo/sac_test.cpp
+         env/point_bot_test.cpp)
 target_link_libraries(policy_test PRIVATE psd_policy_env)
-if(Torch_FOUND)
-  add_executable(policy_torch_test algo/gaussian_mlp_torch_test.cpp)
-  target_link_libraries(policy_torch_test PRIVATE psd_policy_env GTest::gtest GTest::gtest_main ${TORCH_LIBRARIES})
-  target_include_directories(policy_torch_test PRIVATE ${PROJECT_SOURCE_DIR}/include)
-  gtest_discover_tests(policy_torch_test DISCOVERY_TIMEOUT 120)
-endif()
 target_sources(policy_test PRIVATE algo/psd_policy_gradient_test.cpp)
 psd_grid_test(pointbot_experiment_test experiments/pointbot_test.cpp)
 if(TARGET psd_mujoco)
@@ -41,6 +41,10 @@ if(TARGET psd_mujoco)
   target_link_libraries(mujoco_test PRIVATE psd_mujoco)
 endif()
 if(TARGET psd_reacher)
-  psd_grid_test(reacher_test algo/sac_test.cpp)
+  psd_grid_test(reacher_test experiments/reacher_test.cpp)
   target_link_libraries(reacher_test PRIVATE psd_reacher)
 endif()
+
+# The installed tree: headers, libraries, psdConfig.cmake and the CLI, used by
+# a project outside this tree.
+add_test(NAME install_test COMMAND bash ${PROJECT_SOURCE_DIR}/tests/install/install_test.sh ${PROJECT_BINARY_DIR})

@@ -7,6 +7,7 @@
 #include "commands.hpp"
 #include "progress.hpp"
 #include "psd/dominance/evaluation.hpp"
+#include "psd/core/file.hpp"
 #include "psd/io/csv.hpp"
 #include "psd/io/json.hpp"
 
@@ -113,7 +114,7 @@ Runner add_evaluate(CLI::App& app) {
       std::cout << json;
     } else {
       print_summary(std::cout, report);
-      if (!args->json.empty()) io::write_file_atomic(args->json, json);
+      if (!args->json.empty()) write_file_atomic(args->json, json);
     }
     return 0;
   };

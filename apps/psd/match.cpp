@@ -6,6 +6,7 @@
 
 #include "commands.hpp"
 #include "psd/dominance/subdominance.hpp"
+#include "psd/core/file.hpp"
 #include "psd/io/csv.hpp"
 #include "psd/ot/quadratic.hpp"
 #include "psd/ot/sinkhorn.hpp"
@@ -58,7 +59,7 @@ Runner add_match(CLI::App& app) {
     for (Eigen::Index i = 0; i < r.plan.rows(); ++i)
       for (Eigen::Index j = 0; j < r.plan.cols(); ++j)
         if (r.plan(i, j) > 0) csv << i << "," << j << "," << io::format_double(r.plan(i, j)) << "\n";
-    io::write_file_atomic(args->out, csv.str());
+    write_file_atomic(args->out, csv.str());
     std::cout << fmt::format("matched subdominance ({}): {:.10g}\n", args->solver, r.value);
     if (args->solver != "exact") std::cout << fmt::format("regularised objective: {:.10g}\n", r.objective);
     std::cout << fmt::format("status: {}  marginal error: {:.2e}  iterations: {}\n", ot::to_string(r.status),

@@ -2,12 +2,14 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <iostream>
 
 #include "commands.hpp"
 #include "progress.hpp"
 #include "psd/experiments/lava_world.hpp"
+#include "psd/core/file.hpp"
 #include "psd/experiments/lava_world_data.hpp"
 #include "psd/experiments/pointbot.hpp"
 #include "psd/experiments/pointbot_data.hpp"
@@ -41,141 +43,108 @@ std::string find_data_dir(const std::string& name) {
   return "";
 }
 
-// Copies the options shared by the policy-model experiments (pointbot,
-// reacher) into their options struct; zero means "the experiment's default".
-template <class Args, class Options>
-void apply_policy_args(const Args& a, Options& o) {
-  if (a.iterations < 0 || a.alpha_iterations < 0 || a.gail_iterations < 0 || a.eval_rollouts < 1 || a.weights < 1)
-    throw UsageError("--iterations, --alpha-iterations and --gail-iterations must be >= 1, --eval-rollouts and --weights >= 1");
-  if (a.learning_rate < 0) throw UsageError("--learning-rate must be > 0");
-  if (a.jobs < 0) throw UsageError("--jobs must be >= 0");
-  o.seed = a.seed;
-  o.quick = a.quick;
-  o.jobs = a.jobs;
-  if (a.iterations) o.iterations = a.iterations;
-  if (a.alpha_iterations) o.alpha_iterations = a.alpha_iterations;
-  if (a.gail_iterations) o.gail_iterations = a.gail_iterations;
-  if (a.learning_rate) o.learning_rate = a.learning_rate;
-  o.eval_rollouts = a.eval_rollouts;
-  o.num_weights = a.weights;
-  o.resume = a.resume;
-}
-
-// The progress callback of the policy-model experiments, on one line.
-auto policy_progress(ProgressLine& progress) {
-  return [&progress](const std::string& learner, int it, int total, const std::string& detail) {
-    progress.update(it, total, learner + "  " + detail);
-  };
-}
-
 void print_report(const std::string& summary, const std::vector<std::string>& files) {
   std::cout << summary << "\nwrote:";
   for (const auto& f : files) std::cout << " " << f;
   std::cout << "\n";
 }
 
+// The options of a policy-model experiment (pointbot, reacher), bound into
+// its options struct with CLI11's validators; defaults are the experiment's.
+void add_policy_options(CLI::App& app, experiments::PolicyExperimentOptions& o) {
+  app.add_option("--out", o.out_dir, "Output folder")->capture_default_str();
+  app.add_option("--data", o.data_dir, "Folder with the demonstration files (default: the shipped data/)")
+      ->check(CLI::ExistingDirectory);
+  app.add_option("--seed", o.seed, "Seed of every random choice (named child streams)")->capture_default_str();
+  app.add_flag("--quick", o.quick, "Reduced budgets that finish in seconds");
+  app.add_option("--jobs", o.jobs, "Learners trained at once (0: all cores); results do not depend on it")
+      ->check(CLI::NonNegativeNumber)->capture_default_str();
+  app.add_option("--iterations", o.iterations, "PSD and subdominance-minimisation iterations of Algorithm 1")
+      ->check(CLI::PositiveNumber)->capture_default_str();
+  app.add_option("--alpha-iterations", o.alpha_iterations, "PSD-alpha* iterations")->check(CLI::PositiveNumber)->capture_default_str();
+  app.add_option("--gail-iterations", o.gail_iterations, "Iterations of GAIL, RAIL and each InfoGAIL* mode")
+      ->check(CLI::PositiveNumber)->capture_default_str();
+  app.add_option("--learning-rate", o.learning_rate, "Adam learning rate of the policy (PSD runs)")
+      ->check(CLI::PositiveNumber)->capture_default_str();
+  app.add_option("--alpha-learning-rate", o.alpha_learning_rate, "Adam learning rate of alpha (PSD-alpha*)")
+      ->check(CLI::PositiveNumber)->capture_default_str();
+  app.add_option("--lambda", o.lambda, "Quadratic regularisation of the matching")->check(CLI::PositiveNumber)->capture_default_str();
+  app.add_option("--rollouts", o.rollouts, "Rollouts per PSD iteration")->check(CLI::PositiveNumber)->capture_default_str();
+  app.add_option("--eval-rollouts", o.eval_rollouts, "Rollouts per policy for the evaluation")
+      ->check(CLI::PositiveNumber)->capture_default_str();
+  app.add_option("--weights", o.num_weights, "Random simplex reward weights for the dominance rate")
+      ->check(CLI::PositiveNumber)->capture_default_str();
+  app.add_flag("--resume", o.resume, "Continue from the checkpoints in <out>/checkpoints");
+}
+
+// Runs a policy-model experiment with a progress line and prints its summary.
+template <class Run>
+int run_policy(const std::string& name, experiments::PolicyExperimentOptions o, const Run& run) {
+  std::cerr << name << ": data " << (o.data_dir.empty() ? "regenerated in memory" : o.data_dir) << ", output " << o.out_dir << "\n";
+  ProgressLine progress(name);
+  o.on_progress = [&progress](const std::string& learner, int it, int total, const std::string& detail) {
+    progress.update(it, total, learner + "  " + detail);
+  };
+  const auto rep = run(o);
+  progress.finish();
+  print_report(rep.summary, rep.files);
+  return 0;
+}
+
+
 }  // namespace
 
 Runner add_reproduce(CLI::App& app) {
-  struct Args {
-    std::string experiment, out, data;
-    std::uint64_t seed = 0;
-    bool quick = false;
-    int jobs = 0, splits = 100, weights = 1000;
-    double broil_lambda = 0.5, broil_alpha = 0.95;
-    int iterations = 0, alpha_iterations = 0, gail_iterations = 0, eval_rollouts = 1000;  // 0: the experiment's default
-    double learning_rate = 0;
-    double lambda = 0;
-    bool resume = false;
-  };
-  auto args = std::make_shared<Args>();
-  app.add_option("experiment", args->experiment,
-                 "Experiment to run: lava-world (Table 1, Figures 4-6), pointbot (Table 2's Point Bot rows, Figures 8, 11, 12) "
-                 "or reacher (Table 2's Reacher rows and Figure 8's Reacher panels)")
-      ->required()
-      ->check(CLI::IsMember({"lava-world", "pointbot", "reacher"}));
-  app.add_option("--out", args->out, "Output folder (default results/<experiment> in the working directory)");
-  app.add_option("--data", args->data, "Folder with the experiment's data (default: the shipped data/, else regenerated)");
-  app.add_option("--seed", args->seed, "Seed of splits, random reward weights and MCMC chains")->capture_default_str();
-  app.add_flag("--quick", args->quick, "Reduced budget that finishes in seconds (3 splits, 200 weights)");
-  app.add_option("--jobs", args->jobs, "Worker threads (0: all cores); results do not depend on it")->capture_default_str();
-  app.add_option("--splits", args->splits, "lava-world: random 12 + 12 train/test splits")->capture_default_str();
-  app.add_option("--weights", args->weights, "Random simplex reward weights for the dominance rate")->capture_default_str();
-  app.add_option("--broil-lambda", args->broil_lambda, "lava-world: BROIL's weight of the expected return in [0, 1]")->capture_default_str();
-  app.add_option("--broil-alpha", args->broil_alpha, "lava-world: BROIL's CVaR level in [0, 1)")->capture_default_str();
-  app.add_option("--iterations", args->iterations, "pointbot, reacher: PSD iterations of Algorithm 1 (default 2000 / 400)");
-  app.add_option("--alpha-iterations", args->alpha_iterations, "pointbot, reacher: PSD-alpha* iterations (default 4000 / 1000)");
-  app.add_option("--gail-iterations", args->gail_iterations,
-                 "pointbot, reacher: iterations of GAIL, RAIL and each InfoGAIL* mode (default 1000 / 300)");
-  app.add_option("--learning-rate", args->learning_rate, "pointbot, reacher: Adam learning rate of the policy (default 3e-4 / 3e-3)");
-  app.add_option("--eval-rollouts", args->eval_rollouts, "pointbot, reacher: rollouts per policy for the evaluation")->capture_default_str();
-  app.add_flag("--resume", args->resume, "pointbot, reacher: continue from the checkpoints in <out>/checkpoints");
-  app.add_option("--lambda", args->lambda, "reacher: quadratic regularisation of the matching (default 0.01; the paper: 1000)");
-  return [args]() {
-    if (args->experiment == "pointbot") {
-      experiments::PointBotOptions o;
-      o.out_dir = args->out.empty() ? "results/pointbot" : args->out;
-      o.data_dir = args->data.empty() ? find_data_dir("pointbot") : args->data;
-      if (!args->data.empty() && !std::filesystem::exists(args->data + "/demos.csv"))
-        throw UsageError("--data: " + args->data + "/demos.csv does not exist");
-      apply_policy_args(*args, o);
-      std::cerr << "pointbot: data " << (o.data_dir.empty() ? "regenerated in memory" : o.data_dir) << ", output "
-                << o.out_dir << "\n";
-      ProgressLine progress("pointbot");
-      o.on_progress = policy_progress(progress);
-      const auto rep = experiments::run_pointbot(o);
-      progress.finish();
-      print_report(rep.summary, rep.files);
-      return 0;
+  app.require_subcommand(1);
+  auto lava = std::make_shared<experiments::LavaWorldOptions>();
+  auto pointbot = std::make_shared<experiments::PolicyExperimentOptions>(experiments::pointbot_options());
+  auto reacher = std::make_shared<experiments::PolicyExperimentOptions>(experiments::reacher_options());
+
+  auto* lw = app.add_subcommand("lava-world", "Table 1 and Figures 4-6 (Section 4.2): PSD against MaxEnt IRL, LPAL and BROIL");
+  lava->out_dir = "results/lava_world";
+  lw->add_option("--out", lava->out_dir, "Output folder")->capture_default_str();
+  lw->add_option("--data", lava->data_dir, "Folder with candidates.csv and demos.csv (default: the shipped data/)")
+      ->check(CLI::ExistingDirectory);
+  lw->add_option("--seed", lava->seed, "Seed of splits, random reward weights and MCMC chains")->capture_default_str();
+  lw->add_flag("--quick", lava->quick, "Reduced budget that finishes in seconds (3 splits, 200 weights)");
+  lw->add_option("--jobs", lava->jobs, "Worker threads (0: all cores); results do not depend on it")
+      ->check(CLI::NonNegativeNumber)->capture_default_str();
+  lw->add_option("--splits", lava->splits, "Random 12 + 12 train/test splits")->check(CLI::PositiveNumber)->capture_default_str();
+  lw->add_option("--weights", lava->num_weights, "Random simplex reward weights for the dominance rate")
+      ->check(CLI::PositiveNumber)->capture_default_str();
+  lw->add_option("--broil-lambda", lava->broil_lambda, "BROIL's weight of the expected return")
+      ->check(CLI::Range(0.0, 1.0))->capture_default_str();
+  lw->add_option("--broil-alpha", lava->broil_alpha, "BROIL's CVaR level in [0, 1)")
+      ->check(CLI::Range(0.0, std::nextafter(1.0, 0.0)))->capture_default_str();
+  auto* pb = app.add_subcommand("pointbot", "Table 2's Point Bot rows, Figures 8, 11 and 12 (Section 4.3)");
+  add_policy_options(*pb, *pointbot);
+  auto* re = app.add_subcommand("reacher", "Table 2's Reacher rows and Figure 8's Reacher panels (Section 4.3)");
+  add_policy_options(*re, *reacher);
+
+  return [=]() {
+    if (pb->parsed()) {
+      if (pointbot->data_dir.empty()) pointbot->data_dir = find_data_dir("pointbot");
+      return run_policy("pointbot", *pointbot, experiments::run_pointbot);
     }
-    if (args->experiment == "reacher") {
+    if (re->parsed()) {
 #ifdef PSD_WITH_REACHER
-      experiments::ReacherOptions o;
-      o.out_dir = args->out.empty() ? "results/reacher" : args->out;
-      o.data_dir = args->data.empty() ? find_data_dir("reacher") : args->data;
-      if (o.data_dir.empty() || !std::filesystem::exists(o.data_dir + "/demos.csv"))
+      if (reacher->data_dir.empty()) reacher->data_dir = find_data_dir("reacher");
+      if (reacher->data_dir.empty() || !std::filesystem::exists(reacher->data_dir + "/demos.csv"))
         throw UsageError("reacher: no demonstrations found (data/reacher/demos.csv); run psd generate reacher or pass --data");
-      apply_policy_args(*args, o);
-      if (args->lambda < 0) throw UsageError("--lambda must be > 0");
-      if (args->lambda) o.lambda = args->lambda;
-      std::cerr << "reacher: data " << o.data_dir << ", output " << o.out_dir << "\n";
-      ProgressLine progress("reacher");
-      o.on_progress = policy_progress(progress);
-      const auto rep = experiments::run_reacher(o);
-      progress.finish();
-      print_report(rep.summary, rep.files);
-      return 0;
+      return run_policy("reacher", *reacher, experiments::run_reacher);
 #else
-      throw UsageError("reacher: this psd was built without MuJoCo or libtorch (install libmujoco-dev and libtorch-dev)");
+      throw UsageError("reacher: this psd was built without MuJoCo (install libmujoco-dev)");
 #endif
     }
-    experiments::LavaWorldOptions o;
-    o.out_dir = args->out.empty() ? "results/lava_world" : args->out;
-    o.data_dir = args->data.empty() ? find_data_dir("lava_world") : args->data;
-    if (!args->data.empty() && !std::filesystem::exists(args->data + "/demos.csv"))
-      throw UsageError("--data: " + args->data + "/demos.csv does not exist");
-    if (args->splits < 1) throw UsageError("--splits must be >= 1");
-    if (args->weights < 1) throw UsageError("--weights must be >= 1");
-    if (args->jobs < 0) throw UsageError("--jobs must be >= 0");
-    if (!(args->broil_lambda >= 0 && args->broil_lambda <= 1)) throw UsageError("--broil-lambda must be in [0, 1]");
-    if (!(args->broil_alpha >= 0 && args->broil_alpha < 1)) throw UsageError("--broil-alpha must be in [0, 1)");
-    o.seed = args->seed;
-    o.quick = args->quick;
-    o.jobs = args->jobs;
-    o.splits = args->splits;
-    o.num_weights = args->weights;
-    o.broil_lambda = args->broil_lambda;
-    o.broil_alpha = args->broil_alpha;
+    experiments::LavaWorldOptions o = *lava;
+    if (o.data_dir.empty()) o.data_dir = find_data_dir("lava_world");
     std::cerr << "lava-world: data " << (o.data_dir.empty() ? "regenerated in memory" : o.data_dir) << ", output "
               << o.out_dir << "\n";
     ProgressLine progress("lava-world splits");
     o.on_progress = [&progress](int done, int total) { progress.update(done, total); };
     const auto rep = experiments::run_lava_world(o);
     progress.finish();
-    std::cout << rep.summary;
-    std::cout << "\nwrote:";
-    for (const auto& f : rep.files) std::cout << " " << f;
-    std::cout << "\n";
+    print_report(rep.summary, rep.files);
     return 0;
   };
 }
@@ -202,17 +171,16 @@ Runner add_generate(CLI::App& app) {
       const std::string dir = args->out.empty() ? "data/reacher" : args->out;
       std::filesystem::create_directories(dir);
       const env::Reacher env;
-      const int h = experiments::kReacherExpertHidden;
-      std::vector<learn::SacActor> experts;
+      std::vector<algo::SacActor> experts;
       std::string report = "target,episode,final_distance\n";
       for (int target = 0; target < 2; ++target) {
-        const std::string path = dir + (target == 0 ? "/expert_red.pt" : "/expert_yellow.pt");
+        const std::string path = dir + (target == 0 ? "/expert_red.json" : "/expert_yellow.json");
         if (args->reuse_experts) {
-          experts.push_back(learn::SacActor::load(path, env.observation_size(), env.action_size(), h));
+          experts.push_back(algo::SacActor::load(path));
         } else {
           ProgressLine progress(std::string("SAC expert ") + (target == 0 ? "red" : "yellow"));
           auto r = experiments::train_reacher_expert(env, target, args->seed + static_cast<std::uint64_t>(target),
-                                                     args->expert_steps, [&](const learn::SacProgress& p) {
+                                                     args->expert_steps, [&](const algo::SacProgress& p) {
             progress.update(p.step, args->expert_steps, fmt::format("return {:.2f}  alpha {:.3f}", p.last_return, p.alpha));
           });
           progress.finish();
@@ -226,19 +194,19 @@ Runner add_generate(CLI::App& app) {
         std::cout << fmt::format("expert {}: final distance median {:.4f}, 90% {:.4f}, max {:.4f} (100 episodes)\n",
                                  target == 0 ? "red" : "yellow", sorted[50], sorted[90], sorted.back());
       }
-      io::write_file_atomic(dir + "/expert_final_distances.csv", report);
-      experiments::write_reacher_demos(experiments::make_reacher_demos(env, experts[0], experts[1], args->seed), env, dir);
-      std::cout << "wrote " << dir << "/expert_red.pt, expert_yellow.pt, expert_final_distances.csv, demos.csv, demos_steps.csv\n";
+      write_file_atomic(dir + "/expert_final_distances.csv", report);
+      experiments::write_demonstrations(experiments::make_reacher_demos(env, experts[0], experts[1], args->seed), env, dir, "demos");
+      std::cout << "wrote " << dir << "/expert_red.json, expert_yellow.json, expert_final_distances.csv, demos.csv, demos_steps.csv\n";
       return 0;
 #else
-      throw UsageError("reacher: this psd was built without MuJoCo or libtorch");
+      throw UsageError("reacher: this psd was built without MuJoCo (install libmujoco-dev)");
 #endif
     }
     if (args->data_set == "pointbot") {
       const std::string dir = args->out.empty() ? "data/pointbot" : args->out;
       const env::PointBot bot;
-      experiments::write_pointbot_demos(experiments::make_pointbot_demos(bot, args->seed, false), bot, dir, "demos");
-      experiments::write_pointbot_demos(experiments::make_pointbot_demos(bot, args->seed, true), bot, dir, "demos_noisy");
+      experiments::write_demonstrations(experiments::make_pointbot_demos(bot, args->seed, false), bot, dir, "demos");
+      experiments::write_demonstrations(experiments::make_pointbot_demos(bot, args->seed, true), bot, dir, "demos_noisy");
       std::cout << "wrote " << dir << "/demos.csv, demos_steps.csv, demos_noisy.csv, demos_noisy_steps.csv\n";
       return 0;
     }

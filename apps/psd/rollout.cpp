@@ -8,6 +8,7 @@
 
 #include "commands.hpp"
 #include "psd/algo/common/batched_rollout.hpp"
+#include "psd/core/file.hpp"
 #include "psd/algo/infogail_oracle.hpp"
 #include "psd/core/error.hpp"
 #include "psd/env/point_bot.hpp"
@@ -53,7 +54,7 @@ Runner add_rollout(CLI::App& app) {
         throw InputError(args->policy, 0, 0, e.what());
       }
     }();
-    io::write_sample_set_csv(args->out, algo::feature_set(bot, rollouts));
+    io::write_sample_set_csv(args->out, env::feature_set(bot, rollouts));
     if (!args->states.empty()) {
       std::ostringstream s;
       s << "rollout,t,x,y\n";
@@ -61,7 +62,7 @@ Runner add_rollout(CLI::App& app) {
         for (std::size_t k = 0; k + 1 < rollouts[i].positions.size(); k += 2)
           s << i << "," << k / 2 << "," << io::format_double(rollouts[i].positions[k]) << ","
             << io::format_double(rollouts[i].positions[k + 1]) << "\n";
-      io::write_file_atomic(args->states, s.str());
+      write_file_atomic(args->states, s.str());
     }
     int reached = 0;
     for (const auto& r : rollouts) reached += r.terminated;

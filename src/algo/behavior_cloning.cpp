@@ -11,7 +11,7 @@ void BehaviorCloningOptions::validate() const {
     throw InvalidArgument("BehaviorCloningOptions: need iterations >= 0, batch_size >= 1, learning_rate > 0");
 }
 
-BehaviorCloningResult behavior_cloning(const std::vector<Trajectory>& demos, int observation_size, int action_size,
+BehaviorCloningResult behavior_cloning(const std::vector<env::Trajectory>& demos, int observation_size, int action_size,
                                        const BehaviorCloningOptions& options) {
   options.validate();
   if (demos.empty()) throw InvalidArgument("behavior_cloning: no demonstrations");

@@ -6,6 +6,8 @@
 #include <cmath>
 
 #include "common/checkpoint.hpp"
+#include "common/iteration_loop.hpp"
+#include "psd/core/file.hpp"
 #include "psd/algo/common/batched_rollout.hpp"
 #include "psd/core/error.hpp"
 #include "psd/dominance/pareto.hpp"
@@ -108,6 +110,11 @@ void GailOptions::validate() const {
   ppo.validate();
 }
 
+// the checkpoint's log entries, keyed by the member names
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(PpoStats, mean_return, approx_kl, policy_steps, clip_fraction, value_loss)
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(GailIterationLog, iteration, discriminator_loss, policy_accuracy, expert_accuracy, mean_cost,
+                                   cvar_cost, pareto_min, pareto_avg, ppo, mean_features, seconds)
+
 namespace {
 
 using Clock = std::chrono::steady_clock;
@@ -121,7 +128,7 @@ struct StepRows {
   std::vector<int> absorbing_steps;  // per trajectory
 };
 
-StepRows step_rows(const std::vector<Trajectory>& trajectories, int no, int na, int horizon, const VectorF* absorbing_row) {
+StepRows step_rows(const std::vector<env::Trajectory>& trajectories, int no, int na, int horizon, const VectorF* absorbing_row) {
   MatrixF obs, act;
   VectorF unused;
   stack_steps(trajectories, std::vector<double>(trajectories.size(), 1.0), no, na, obs, act, unused);
@@ -145,35 +152,7 @@ StepRows step_rows(const std::vector<Trajectory>& trajectories, int no, int na, 
 // gamma + gamma^2 + ... + gamma^k
 double discounted_count(double gamma, int k) { return gamma == 1 ? k : gamma * (1 - std::pow(gamma, k)) / (1 - gamma); }
 
-constexpr const char* kFormat = "psd-gail-checkpoint-1";
-
-nlohmann::json log_json(const GailIterationLog& l) {
-  return {{"iteration", l.iteration}, {"discriminator_loss", l.discriminator_loss}, {"policy_accuracy", l.policy_accuracy},
-          {"expert_accuracy", l.expert_accuracy}, {"mean_cost", l.mean_cost}, {"cvar_cost", l.cvar_cost},
-          {"pareto_min", l.pareto_min}, {"pareto_avg", l.pareto_avg}, {"mean_return", l.ppo.mean_return},
-          {"approx_kl", l.ppo.approx_kl}, {"policy_steps", l.ppo.policy_steps}, {"clip_fraction", l.ppo.clip_fraction},
-          {"value_loss", l.ppo.value_loss}, {"mean_features", checkpoint::to_std(l.mean_features)}, {"seconds", l.seconds}};
-}
-
-GailIterationLog log_from_json(const nlohmann::json& j) {
-  GailIterationLog l;
-  l.iteration = j.at("iteration");
-  l.discriminator_loss = j.at("discriminator_loss");
-  l.policy_accuracy = j.at("policy_accuracy");
-  l.expert_accuracy = j.at("expert_accuracy");
-  l.mean_cost = j.at("mean_cost");
-  l.cvar_cost = j.at("cvar_cost");
-  l.pareto_min = j.at("pareto_min");
-  l.pareto_avg = j.at("pareto_avg");
-  l.ppo.mean_return = j.at("mean_return");
-  l.ppo.approx_kl = j.at("approx_kl");
-  l.ppo.policy_steps = j.at("policy_steps");
-  l.ppo.clip_fraction = j.at("clip_fraction");
-  l.ppo.value_loss = j.at("value_loss");
-  l.mean_features = checkpoint::vector_d(j.at("mean_features"));
-  l.seconds = j.at("seconds");
-  return l;
-}
+constexpr const char* kFormat = "psd-gail-checkpoint-2";  // 2: the PPO statistics nested under "ppo"
 
 void write_checkpoint(const std::string& path, int next_iteration, const GaussianMlp& policy, PpoUpdater& ppo,
                       Discriminator& disc, const std::vector<GailIterationLog>& log) {
@@ -186,9 +165,8 @@ void write_checkpoint(const std::string& path, int next_iteration, const Gaussia
   j["policy_adam"] = checkpoint::adam_json(ppo.policy_adam());
   j["value_adam"] = checkpoint::adam_json(ppo.value_adam());
   j["discriminator_adam"] = checkpoint::adam_json(disc.adam());
-  j["log"] = nlohmann::json::array();
-  for (const auto& l : log) j["log"].push_back(log_json(l));
-  io::write_file_atomic(path, j.dump());
+  j["log"] = log;
+  write_file_atomic(path, j.dump());
 }
 
 int read_checkpoint(const std::string& path, GaussianMlp& policy, PpoUpdater& ppo, Discriminator& disc,
@@ -210,8 +188,7 @@ int read_checkpoint(const std::string& path, GaussianMlp& policy, PpoUpdater& pp
     checkpoint::read_adam(j.at("value_adam"), ppo.value_adam());
     checkpoint::read_adam(j.at("discriminator_adam"), disc.adam());
     ppo.set_value_fitted(j.at("iteration").get<int>() > 0);
-    log.clear();
-    for (const auto& l : j.at("log")) log.push_back(log_from_json(l));
+    log = j.at("log").get<std::vector<GailIterationLog>>();
     return j.at("iteration").get<int>();
   } catch (const std::exception& e) {
     throw InputError(path, 0, 0, e.what());
@@ -220,14 +197,14 @@ int read_checkpoint(const std::string& path, GaussianMlp& policy, PpoUpdater& pp
 
 }  // namespace
 
-GailResult train_gail(const env::Environment& env, const std::vector<Trajectory>& demos, const GaussianMlp& initial,
+GailResult train_gail(const env::Environment& env, const std::vector<env::Trajectory>& demos, const GaussianMlp& initial,
                       const GailOptions& options, const GailCallback& on_iteration) {
   options.validate();
   if (demos.empty()) throw InvalidArgument("train_gail: no demonstrations");
   const int no = env.observation_size(), na = env.action_size();
   if (initial.observation_size() != no || initial.action_size() != na)
     throw InvalidArgument("train_gail: the policy's sizes differ from the environment's");
-  const SampleSet demo_features = feature_set(env, demos);
+  const SampleSet demo_features = env::feature_set(env, demos);
   const StepRows expert_steps = step_rows(demos, no, na, env.max_steps(), nullptr);
   // the absorbing state's input: the demonstrations' mean step with the flag set
   VectorF absorbing = expert_steps.inputs.colwise().mean().transpose();
@@ -245,7 +222,7 @@ GailResult train_gail(const env::Environment& env, const std::vector<Trajectory>
 
   std::vector<VectorF> rewards;
   const auto gamma = options.ppo.gamma;
-  for (int it = first; it < options.iterations; ++it) {
+  const auto step = [&](int it) {
     const auto t0 = Clock::now();
     GailIterationLog log;
     log.iteration = it;
@@ -253,7 +230,7 @@ GailResult train_gail(const env::Environment& env, const std::vector<Trajectory>
     ro.count = options.rollouts;
     ro.seed = Rng::child(options.seed, static_cast<std::uint64_t>(it)).next_u64();
     ro.record_positions = false;
-    const std::vector<Trajectory> rollouts = collect_rollouts(env, policy, ro);
+    const std::vector<env::Trajectory> rollouts = collect_rollouts(env, policy, ro);
     const StepRows steps = step_rows(rollouts, no, na, env.max_steps(), absorbing_row);
     // discriminator
     for (int s = 0; s < options.discriminator_steps; ++s) {
@@ -284,7 +261,7 @@ GailResult train_gail(const env::Environment& env, const std::vector<Trajectory>
       const auto extra = cvar_terminal_rewards(trajectory_cost, options.cvar_alpha, options.cvar_weight);
       for (std::size_t i = 0; i < rollouts.size(); ++i) rewards[i][rollouts[i].steps - 1] += static_cast<float>(extra[i]);
     }
-    const SampleSet samples = feature_set(env, rollouts);
+    const SampleSet samples = env::feature_set(env, rollouts);
     const auto pareto = dominance::pareto_dominance(samples, demo_features, env.sense());
     log.pareto_min = pareto.min;
     log.pareto_avg = pareto.avg;
@@ -292,11 +269,13 @@ GailResult train_gail(const env::Environment& env, const std::vector<Trajectory>
     // policy
     log.ppo = ppo.update(policy, rollouts, rewards);
     log.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
-    if (on_iteration) on_iteration(log);
-    result.log.push_back(std::move(log));
-    if (options.checkpoint_every > 0 && !options.checkpoint_path.empty() && (it + 1) % options.checkpoint_every == 0)
-      write_checkpoint(options.checkpoint_path, it + 1, policy, ppo, disc, result.log);
-  }
+    return log;
+  };
+  const auto save = [&](int done, const std::vector<GailIterationLog>& log) {
+    write_checkpoint(options.checkpoint_path, done, policy, ppo, disc, log);
+  };
+  run_iterations(first, options.iterations, result.log, CheckpointCadence{options.checkpoint_every, options.checkpoint_path},
+                 step, on_iteration, save);
   result.policy = policy;
   result.discriminator = disc.network();
   return result;

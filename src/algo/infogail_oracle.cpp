@@ -1,5 +1,8 @@
 // InfoGAIL* (the paper's oracle InfoGAIL): per-mode GAIL and their mixture.
+
 #include "psd/algo/infogail_oracle.hpp"
+
+#include "common/model_json.hpp"
 
 #include <filesystem>
 #include <mutex>
@@ -62,27 +65,27 @@ std::vector<int> sample_modes(const std::vector<double>& weights, int count, std
   return modes;
 }
 
-std::vector<Trajectory> collect_mixture_rollouts(const env::Environment& env, const ModeMixture& mixture,
+std::vector<env::Trajectory> collect_mixture_rollouts(const env::Environment& env, const ModeMixture& mixture,
                                                  const RolloutBatchOptions& options, std::vector<int>* modes_out) {
   mixture.validate();
   if (options.count < 1) throw InvalidArgument("collect_mixture_rollouts: count must be >= 1");
   // the modes draw from a stream of their own, apart from the episodes'
   const std::vector<int> modes = sample_modes(mixture.weights, options.count, Rng::child(options.seed, 0x40DE).next_u64());
-  std::vector<Trajectory> out(static_cast<std::size_t>(options.count));
+  std::vector<env::Trajectory> out(static_cast<std::size_t>(options.count));
   for (std::size_t m = 0; m < mixture.policies.size(); ++m) {
     RolloutBatchOptions ro = options;
     ro.episodes.clear();
     for (int i = 0; i < options.count; ++i)
       if (modes[static_cast<std::size_t>(i)] == static_cast<int>(m)) ro.episodes.push_back(static_cast<std::uint64_t>(i));
     if (ro.episodes.empty()) continue;
-    std::vector<Trajectory> part = collect_rollouts(env, mixture.policies[m], ro);
+    std::vector<env::Trajectory> part = collect_rollouts(env, mixture.policies[m], ro);
     for (std::size_t k = 0; k < part.size(); ++k) out[ro.episodes[k]] = std::move(part[k]);
   }
   if (modes_out) *modes_out = modes;
   return out;
 }
 
-ModeSplit split_by_mode(const std::vector<Trajectory>& demos, const std::vector<std::string>& labels) {
+ModeSplit split_by_mode(const std::vector<env::Trajectory>& demos, const std::vector<std::string>& labels) {
   if (demos.empty()) throw InvalidArgument("split_by_mode: no demonstrations");
   if (labels.size() != demos.size()) throw InvalidArgument("split_by_mode: need one label per demonstration");
   ModeSplit split;
@@ -116,7 +119,7 @@ std::string file_safe(const std::string& label) {
 }
 }  // namespace
 
-OracleInfoGailResult train_infogail_oracle(const env::Environment& env, const std::vector<Trajectory>& demos,
+OracleInfoGailResult train_infogail_oracle(const env::Environment& env, const std::vector<env::Trajectory>& demos,
                                            const std::vector<std::string>& labels, const OracleInfoGailOptions& options,
                                            const std::function<void(int, const GailIterationLog&)>& on_iteration) {
   options.validate();

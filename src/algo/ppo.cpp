@@ -39,7 +39,7 @@ PpoUpdater::PpoUpdater(const GaussianMlp& policy, const PpoOptions& options, Rng
   options_.validate();
 }
 
-PpoStats PpoUpdater::update(GaussianMlp& policy, const std::vector<Trajectory>& rollouts, const std::vector<VectorF>& rewards) {
+PpoStats PpoUpdater::update(GaussianMlp& policy, const std::vector<env::Trajectory>& rollouts, const std::vector<VectorF>& rewards) {
   if (rollouts.empty() || rewards.size() != rollouts.size()) throw InvalidArgument("PpoUpdater: need one reward vector per rollout");
   const int no = policy.observation_size(), na = policy.action_size();
   MatrixF obs, act;
@@ -130,7 +130,7 @@ PpoTrainResult train_ppo(const env::Environment& env, const GaussianMlp& initial
     ro.count = options.rollouts;
     ro.seed = Rng::child(options.seed, static_cast<std::uint64_t>(it)).next_u64();
     ro.record_positions = false;
-    const std::vector<Trajectory> rollouts = collect_rollouts(env, result.policy, ro);
+    const std::vector<env::Trajectory> rollouts = collect_rollouts(env, result.policy, ro);
     rewards.assign(rollouts.size(), VectorF());
     reward(rollouts, rewards);
     result.log.push_back(updater.update(result.policy, rollouts, rewards));

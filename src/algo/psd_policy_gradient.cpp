@@ -5,6 +5,8 @@
 #include <nlohmann/json.hpp>
 
 #include "common/checkpoint.hpp"
+#include "common/iteration_loop.hpp"
+#include "psd/core/file.hpp"
 #include "psd/algo/common/batched_rollout.hpp"
 #include "psd/core/error.hpp"
 #include "psd/dominance/pareto.hpp"
@@ -53,29 +55,13 @@ struct TrainerState {
   std::vector<IterationLog> log;  // every iteration so far, restored on resume
 };
 
-nlohmann::json log_json(const IterationLog& l) {
-  return {{"iteration", l.iteration}, {"objective", l.objective}, {"matched", l.matched}, {"best_objective", l.best_objective},
-          {"pareto_min", l.pareto_min}, {"pareto_avg", l.pareto_avg}, {"marginal_error", l.marginal_error},
-          {"mean_features", to_std(l.mean_features)}, {"alpha", to_std(l.alpha)}, {"rollout_seconds", l.rollout_seconds},
-          {"matching_seconds", l.matching_seconds}, {"update_seconds", l.update_seconds}};
-}
+}  // namespace
 
-IterationLog log_from_json(const nlohmann::json& j) {
-  IterationLog l;
-  l.iteration = j.at("iteration");
-  l.objective = j.at("objective");
-  l.matched = j.at("matched");
-  l.best_objective = j.at("best_objective");
-  l.pareto_min = j.at("pareto_min");
-  l.pareto_avg = j.at("pareto_avg");
-  l.marginal_error = j.at("marginal_error");
-  l.mean_features = checkpoint::vector_d(j.at("mean_features"));
-  l.alpha = checkpoint::vector_d(j.at("alpha"));
-  l.rollout_seconds = j.at("rollout_seconds");
-  l.matching_seconds = j.at("matching_seconds");
-  l.update_seconds = j.at("update_seconds");
-  return l;
-}
+// the checkpoint's log entries: one JSON object per iteration, keyed by the member names
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(IterationLog, iteration, objective, matched, best_objective, pareto_min, pareto_avg,
+                                   marginal_error, mean_features, alpha, rollout_seconds, matching_seconds, update_seconds)
+
+namespace {
 
 void write_checkpoint(const std::string& path, const GaussianMlp& policy, const TrainerState& s) {
   nlohmann::json j;
@@ -89,9 +75,8 @@ void write_checkpoint(const std::string& path, const GaussianMlp& policy, const 
   j["best_iteration"] = s.best_iteration;
   j["best_params"] = to_std(s.best_params);
   j["best_alpha"] = to_std(s.best_alpha);
-  j["log"] = nlohmann::json::array();
-  for (const auto& l : s.log) j["log"].push_back(log_json(l));
-  io::write_file_atomic(path, j.dump());
+  j["log"] = s.log;
+  write_file_atomic(path, j.dump());
 }
 
 void read_checkpoint(const std::string& path, GaussianMlp& policy, TrainerState& s) {
@@ -108,8 +93,7 @@ void read_checkpoint(const std::string& path, GaussianMlp& policy, TrainerState&
     s.best_iteration = j.at("best_iteration");
     s.best_params = checkpoint::vector_f(j.at("best_params"));
     s.best_alpha = checkpoint::vector_d(j.at("best_alpha"));
-    s.log.clear();
-    for (const auto& l : j.at("log")) s.log.push_back(log_from_json(l));
+    s.log = j.at("log").get<std::vector<IterationLog>>();
   } catch (const std::exception& e) {
     throw InputError(path, 0, 0, e.what());
   }
@@ -140,17 +124,18 @@ PsdTrainResult train_psd(const env::Environment& env, const SampleSet& demos, co
   const SampleSet demo_set(demos.features(), demos.weights(), env.feature_names());
   ot::QuadraticOptions qopt;
   qopt.lambda = options.lambda;
-  for (; st.iteration < options.iterations; ++st.iteration) {
+  const auto step = [&](int it) {
+    st.iteration = it;
     IterationLog log;
-    log.iteration = st.iteration;
+    log.iteration = it;
     // 1. rollouts
     auto t0 = Clock::now();
     RolloutBatchOptions ro;
     ro.count = options.rollouts;
     ro.seed = Rng::child(options.seed, static_cast<std::uint64_t>(st.iteration)).next_u64();
     ro.record_positions = false;
-    const std::vector<Trajectory> rollouts = collect_rollouts(env, policy, ro);
-    const SampleSet samples = feature_set(env, rollouts);
+    const std::vector<env::Trajectory> rollouts = collect_rollouts(env, policy, ro);
+    const SampleSet samples = env::feature_set(env, rollouts);
     log.rollout_seconds = since(t0);
     // 2. matching with the subdominance cost (eq. 8), quadratically regularised
     t0 = Clock::now();
@@ -195,14 +180,15 @@ PsdTrainResult train_psd(const env::Environment& env, const SampleSet& demos, co
       st.alpha = project_alpha(a.cast<double>(), options.alpha_floor);
     }
     log.update_seconds = since(t0);
-    if (on_iteration) on_iteration(log);
-    st.log.push_back(std::move(log));
-    if (options.checkpoint_every > 0 && !options.checkpoint_path.empty() && (st.iteration + 1) % options.checkpoint_every == 0) {
-      TrainerState saved = st;
-      ++saved.iteration;  // the next iteration to run
-      write_checkpoint(options.checkpoint_path, policy, saved);
-    }
-  }
+    return log;
+  };
+  const auto save = [&](int done, const std::vector<IterationLog>&) {
+    TrainerState saved = st;
+    saved.iteration = done;  // the next iteration to run
+    write_checkpoint(options.checkpoint_path, policy, saved);
+  };
+  run_iterations(st.iteration, options.iterations, st.log, CheckpointCadence{options.checkpoint_every, options.checkpoint_path},
+                 step, on_iteration, save);
   result.log = std::move(st.log);
   result.final_policy = policy;
   result.best_policy = policy;

@@ -1,6 +1,7 @@
 #include "psd/core/parallel.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <exception>
 #include <mutex>
 #include <thread>
@@ -8,26 +9,33 @@
 
 namespace psd {
 
+int resolve_jobs(int jobs) { return jobs > 0 ? jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency())); }
+
 void run_in_parallel(std::size_t count, int jobs, const std::function<void(std::size_t)>& task) {
-  const auto width = static_cast<std::size_t>(jobs > 0 ? jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
+  const auto width = std::min(count, static_cast<std::size_t>(resolve_jobs(jobs)));
   std::mutex mutex;
   std::exception_ptr failure;
-  auto guarded = [&](std::size_t i) {
-    try {
-      task(i);
-    } catch (...) {
-      std::lock_guard<std::mutex> lock(mutex);
-      if (!failure) failure = std::current_exception();
+  std::size_t failed_index = count;
+  std::atomic<std::size_t> next{0};
+  auto worker = [&] {
+    for (std::size_t i = next++; i < count; i = next++) {
+      try {
+        task(i);
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(mutex);
+        if (i < failed_index) {
+          failed_index = i;
+          failure = std::current_exception();
+        }
+      }
     }
   };
-  if (width == 1) {
-    for (std::size_t i = 0; i < count; ++i) guarded(i);
+  if (width <= 1) {
+    worker();
   } else {
-    for (std::size_t first = 0; first < count; first += width) {
-      std::vector<std::thread> pool;
-      for (std::size_t i = first; i < std::min(count, first + width); ++i) pool.emplace_back(guarded, i);
-      for (auto& t : pool) t.join();
-    }
+    std::vector<std::thread> pool;
+    for (std::size_t w = 0; w < width; ++w) pool.emplace_back(worker);
+    for (auto& t : pool) t.join();
   }
   if (failure) std::rethrow_exception(failure);
 }

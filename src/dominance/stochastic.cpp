@@ -10,6 +10,7 @@
 #include <fmt/format.h>
 
 #include "psd/core/error.hpp"
+#include "psd/core/parallel.hpp"
 
 namespace psd::dominance {
 
@@ -118,24 +119,21 @@ DominanceRate dominance_rate(const SampleSet& imitator, const SampleSet& demos, 
   DominanceRate out;
   out.num_weights = count;
   out.per_weight.resize(count);
-  if (threads <= 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  threads = std::max(1, std::min(threads, count / 64 + 1));
+  // chunks of 64 weights from the work queue, each with its own buffers
+  constexpr int kChunk = 64;
   const double sign = reward_sign(sense);
-  auto work = [&](int begin, int end) {
+  run_in_parallel(static_cast<std::size_t>((count + kChunk - 1) / kChunk), threads, [&](std::size_t chunk) {
     std::vector<Atom> imit, demo;
     std::vector<std::uint64_t> keys;
     Vector scores, theta;
+    const int begin = static_cast<int>(chunk) * kChunk, end = std::min(count, begin + kChunk);
     for (int t = begin; t < end; ++t) {
       theta = thetas.row(t).transpose();
       sorted_rewards(imitator, theta, sign, imit, keys, scores);
       sorted_rewards(demos, theta, sign, demo, keys, scores);
       out.per_weight[t] = compare_cdfs(imit, demo);
     }
-  };
-  std::vector<std::thread> pool;
-  for (int w = 1; w < threads; ++w) pool.emplace_back(work, count * w / threads, count * (w + 1) / threads);
-  work(0, count / threads);
-  for (auto& th : pool) th.join();
+  });
   int weak = 0, strict = 0;
   for (const auto& d : out.per_weight) {
     weak += d.weak;

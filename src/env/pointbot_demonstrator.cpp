@@ -47,7 +47,7 @@ Demonstration demonstrate(const PointBot& env, const std::string& route, std::ui
     action[1] = static_cast<float>(std::clamp(wy - keep * vy + options.action_noise * rng.normal(), -max_force, max_force));
   };
   Demonstration demo{route, route == "avoid" || route == "avoid-first" ? "avoid" : "oblivious", {}};
-  demo.trajectory = algo::rollout(env, Rng::child(seed, 2).next_u64(), act);
+  demo.trajectory = env::rollout(env, Rng::child(seed, 2).next_u64(), act);
   return demo;
 }
 

@@ -1,8 +1,8 @@
-#include "psd/algo/common/rollout.hpp"
+#include "psd/env/trajectory.hpp"
 
 #include "psd/core/error.hpp"
 
-namespace psd::algo {
+namespace psd::env {
 
 Trajectory rollout(const env::Environment& env, std::uint64_t seed, const ActFunction& act) {
   const int no = env.observation_size(), na = env.action_size();
@@ -40,4 +40,4 @@ SampleSet feature_set(const env::Environment& env, const std::vector<Trajectory>
   return SampleSet(f, {}, env.feature_names(), std::move(labels));
 }
 
-}  // namespace psd::algo
+}  // namespace psd::env

@@ -14,6 +14,8 @@
 #include <thread>
 
 #include "lava_world_figures.hpp"
+#include "psd/core/file.hpp"
+#include "psd/core/parallel.hpp"
 #include "psd/algo/broil.hpp"
 #include "psd/algo/fully_realizable_psd.hpp"
 #include "psd/algo/lpal.hpp"
@@ -189,31 +191,16 @@ LavaWorldReport run_lava_world(const LavaWorldOptions& options_in) {
                   dominance::random_simplex_weights(o.num_weights, 2, weight_rng), mcmc,
                   algo::BroilOptions{o.broil_lambda, o.broil_alpha}};
 
-  // splits in parallel; each result lands in its own slot
+  // splits from the work queue; each result lands in its own slot
   std::vector<SplitResult> results(o.splits);
-  std::atomic<int> next{0}, done{0};
+  std::atomic<int> done{0};
   std::mutex progress_mutex;
-  const int jobs = o.jobs > 0 ? o.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  std::exception_ptr failure;
-  auto worker = [&]() {
-    try {
-      for (int s = next++; s < o.splits; s = next++) {
-        results[s] = run_split(c, o.seed, s);
-        const int d = ++done;
-        std::lock_guard<std::mutex> lock(progress_mutex);
-        if (o.on_progress) o.on_progress(d, o.splits);
-      }
-    } catch (...) {
-      std::lock_guard<std::mutex> lock(progress_mutex);
-      failure = std::current_exception();
-      next = o.splits;
-    }
-  };
-  std::vector<std::thread> pool;
-  for (int w = 1; w < std::min(jobs, o.splits); ++w) pool.emplace_back(worker);
-  worker();
-  for (auto& t : pool) t.join();
-  if (failure) std::rethrow_exception(failure);
+  run_in_parallel(static_cast<std::size_t>(o.splits), o.jobs, [&](std::size_t s) {
+    results[s] = run_split(c, o.seed, static_cast<int>(s));
+    const int d = ++done;
+    std::lock_guard<std::mutex> lock(progress_mutex);
+    if (o.on_progress) o.on_progress(d, o.splits);
+  });
 
   // aggregate
   LavaWorldReport rep;
@@ -249,7 +236,7 @@ LavaWorldReport run_lava_world(const LavaWorldOptions& options_in) {
   // tidy outputs
   std::filesystem::create_directories(o.out_dir);
   auto write = [&](const std::string& name, const std::string& text) {
-    io::write_file_atomic(o.out_dir + "/" + name, text);
+    write_file_atomic(o.out_dir + "/" + name, text);
     rep.files.push_back(o.out_dir + "/" + name);
   };
   std::ostringstream t1, f6, sp;
@@ -290,7 +277,7 @@ LavaWorldReport run_lava_world(const LavaWorldOptions& options_in) {
       rep.files.push_back(f);
   }
   rep.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  rep.summary = summary_text(rep, o) + fmt::format("\nRun time: {:.1f} s with {} worker threads.\n", rep.seconds, jobs);
+  rep.summary = summary_text(rep, o) + fmt::format("\nRun time: {:.1f} s with {} worker threads.\n", rep.seconds, std::min(resolve_jobs(o.jobs), o.splits));
   write("summary.md", rep.summary);
   return rep;
 }

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 
-#include "policy_runs.hpp"
 #include "psd/plot/figure.hpp"
 
 namespace psd::experiments {
@@ -18,7 +17,7 @@ constexpr int kShown = 30;  // trajectories drawn per panel
 // widened to show every drawn trajectory whole.
 struct Frame {
   double x_min = -185, x_max = 20, y_min = -145, y_max = 20;
-  void include(const std::vector<algo::Trajectory>& trajectories) {
+  void include(const std::vector<env::Trajectory>& trajectories) {
     const std::size_t shown = std::min<std::size_t>(kShown, trajectories.size());
     for (std::size_t i = 0; i < shown; ++i)
       for (std::size_t k = 0; k + 1 < trajectories[i].positions.size(); k += 2) {
@@ -31,7 +30,7 @@ struct Frame {
 };
 
 Panel map_panel(const env::PointBot& bot, const Frame& frame, const std::string& title,
-                const std::vector<algo::Trajectory>& trajectories, const std::vector<std::string>& labels) {
+                const std::vector<env::Trajectory>& trajectories, const std::vector<std::string>& labels) {
   Panel p;
   p.title = title;
   p.x_min = frame.x_min;
@@ -64,10 +63,9 @@ Panel map_panel(const env::PointBot& bot, const Frame& frame, const std::string&
 
 }  // namespace
 
-std::vector<std::string> write_pointbot_figures(const std::string& dir, const env::PointBot& bot, const PointBotDemos& demos,
-                                                const PointBotDemos& noisy, const PointBotRollouts& rollouts,
-                                                const std::vector<plot::Panel>& curves) {
-  const LearnerRollouts& r = rollouts.learners;
+std::vector<std::string> write_pointbot_figures(const std::string& dir, const env::PointBot& bot, const Demonstrations& demos,
+                                                const Demonstrations& noisy, const PolicyExperimentRollouts& rollouts) {
+  const PolicyExperimentRollouts& r = rollouts;
   std::vector<std::string> files;
   auto save = [&](const std::string& name, const std::vector<Panel>& panels, int columns, int w, int h) {
     plot::save_figure(dir + "/" + name, panels, columns, w, h);
@@ -78,7 +76,7 @@ std::vector<std::string> write_pointbot_figures(const std::string& dir, const en
   Frame frame;
   for (const auto* t : {&demos.trajectories, &r.bc, &r.gail, &r.rail, &r.infogail, &r.psd, &r.psd_alpha, &r.subdominance})
     frame.include(*t);
-  auto map = [&](const std::string& title, const std::vector<algo::Trajectory>& t, const std::vector<std::string>& labels) {
+  auto map = [&](const std::string& title, const std::vector<env::Trajectory>& t, const std::vector<std::string>& labels) {
     return map_panel(bot, frame, title, t, labels);
   };
   // (a)-(e) as in the paper's Figure 8, then the rows the paper shows only in Table 2 or Figure 11
@@ -97,9 +95,6 @@ std::vector<std::string> write_pointbot_figures(const std::string& dir, const en
   frame = Frame();
   frame.include(r.subdominance);
   save("figure11", {map("subdominance minimisation", r.subdominance, {})}, 1, 520, 480);
-  const int columns = std::min<int>(3, static_cast<int>(curves.size()));
-  const int rows = (static_cast<int>(curves.size()) + columns - 1) / std::max(1, columns);
-  if (!curves.empty()) save("training_curves", curves, columns, 600 * columns, 450 * rows);
   return files;
 }
 

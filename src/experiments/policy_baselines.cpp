@@ -8,6 +8,7 @@
 #include <optional>
 #include <sstream>
 
+#include "psd/core/file.hpp"
 #include "psd/core/error.hpp"
 #include "psd/core/parallel.hpp"
 #include "psd/io/csv.hpp"
@@ -37,7 +38,7 @@ BaselineSettings baseline_settings(const PsdRunSettings& psd, const algo::Behavi
   return b;
 }
 
-BaselineResults train_baselines(const env::Environment& env, const std::vector<algo::Trajectory>& demos,
+BaselineResults train_baselines(const env::Environment& env, const std::vector<env::Trajectory>& demos,
                                 const std::vector<std::string>& labels, const algo::GaussianMlp& bc_policy,
                                 const BaselineSettings& settings) {
   std::filesystem::create_directories(settings.checkpoint_dir);
@@ -102,7 +103,7 @@ std::string gail_progress_csv(const std::vector<algo::GailIterationLog>& log, co
 std::vector<std::string> write_baseline_files(const std::string& dir, const env::Environment& env, const BaselineResults& b) {
   std::vector<std::string> files;
   auto write = [&](const std::string& name, const std::string& text) {
-    io::write_file_atomic(dir + "/" + name, text);
+    write_file_atomic(dir + "/" + name, text);
     files.push_back(dir + "/" + name);
   };
   write("progress_gail.csv", gail_progress_csv(b.gail.log, env.feature_names()));
@@ -120,7 +121,7 @@ std::vector<std::string> write_learner_files(const std::string& dir, const env::
                                              const algo::GaussianMlp& bc, const BaselineResults& b) {
   std::vector<std::string> files;
   auto write = [&](const std::string& name, const std::string& text) {
-    io::write_file_atomic(dir + "/" + name, text);
+    write_file_atomic(dir + "/" + name, text);
     files.push_back(dir + "/" + name);
   };
   for (std::size_t r = 0; r < runs.size(); ++r) {
@@ -140,7 +141,7 @@ std::vector<plot::Panel> learner_curves(const std::vector<PsdRun>& runs, const s
   return panels;
 }
 
-std::vector<algo::Trajectory> mixture_evaluation_rollouts(const env::Environment& env, const algo::ModeMixture& mixture,
+std::vector<env::Trajectory> mixture_evaluation_rollouts(const env::Environment& env, const algo::ModeMixture& mixture,
                                                           int count, std::uint64_t seed) {
   algo::RolloutBatchOptions ro;
   ro.count = count;

@@ -38,7 +38,7 @@ struct BaselineResults {
 };
 
 // GAIL and RAIL from `bc_policy`; InfoGAIL* from per-mode behaviour cloning.
-BaselineResults train_baselines(const env::Environment& env, const std::vector<algo::Trajectory>& demos,
+BaselineResults train_baselines(const env::Environment& env, const std::vector<env::Trajectory>& demos,
                                 const std::vector<std::string>& labels, const algo::GaussianMlp& bc_policy,
                                 const BaselineSettings& settings);
 
@@ -58,7 +58,7 @@ std::vector<plot::Panel> learner_curves(const std::vector<PsdRun>& runs, const s
                                         const BaselineResults& b);
 
 // `count` sampled rollouts of a mode mixture for evaluation, seeded by `seed`.
-std::vector<algo::Trajectory> mixture_evaluation_rollouts(const env::Environment& env, const algo::ModeMixture& mixture,
+std::vector<env::Trajectory> mixture_evaluation_rollouts(const env::Environment& env, const algo::ModeMixture& mixture,
                                                           int count, std::uint64_t seed);
 
 // The summary lines on the baselines of Table 2: GAIL and RAIL collapse to

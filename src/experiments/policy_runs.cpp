@@ -44,7 +44,7 @@ algo::PsdTrainResult train_subdominance_run(const env::Environment& env, const P
   return std::move(train_psd_runs(env, {run}, sub).front());
 }
 
-std::vector<algo::Trajectory> evaluation_rollouts(const env::Environment& env, const algo::GaussianMlp& policy, int count,
+std::vector<env::Trajectory> evaluation_rollouts(const env::Environment& env, const algo::GaussianMlp& policy, int count,
                                                   std::uint64_t seed) {
   algo::RolloutBatchOptions ro;
   ro.count = count;

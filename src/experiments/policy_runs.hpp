@@ -5,8 +5,9 @@
 #include <string>
 #include <vector>
 
-#include "psd/algo/common/rollout.hpp"
+#include "psd/env/trajectory.hpp"
 #include "psd/algo/psd_policy_gradient.hpp"
+#include "psd/experiments/policy_experiment.hpp"
 #include "psd/plot/figure.hpp"
 
 namespace psd::experiments {
@@ -19,9 +20,6 @@ struct PsdRun {
   bool learn_alpha;
   int iterations;
 };
-
-// learner, iterations done, total, and a short description of the last one
-using RunProgress = std::function<void(const std::string& learner, int done, int total, const std::string& detail)>;
 
 struct PsdRunSettings {
   algo::PsdTrainerOptions trainer;  // shared settings; iterations, learn_alpha, seed and checkpoints are set per run
@@ -43,7 +41,7 @@ algo::PsdTrainResult train_subdominance_run(const env::Environment& env, const P
                                             std::uint64_t seed_stream);
 
 // `count` sampled rollouts of a policy for evaluation, seeded by `seed`.
-std::vector<algo::Trajectory> evaluation_rollouts(const env::Environment& env, const algo::GaussianMlp& policy, int count,
+std::vector<env::Trajectory> evaluation_rollouts(const env::Environment& env, const algo::GaussianMlp& policy, int count,
                                                   std::uint64_t seed);
 
 // The matching objective per iteration and the best so far.

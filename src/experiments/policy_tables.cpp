@@ -72,21 +72,21 @@ namespace {
 std::string paper(double v, bool csv) { return std::isnan(v) ? (csv ? "" : "—") : fmt::format("{:.3f}", v); }
 }  // namespace
 
-std::vector<PolicyRow> table2_rows(const env::Environment& env, const std::vector<algo::Trajectory>& demos,
-                                   const LearnerRollouts& r, const Matrix& thetas,
-                                   const std::function<double(const std::vector<algo::Trajectory>&)>& share,
+std::vector<PolicyRow> table2_rows(const env::Environment& env, const std::vector<env::Trajectory>& demos,
+                                   const PolicyExperimentRollouts& r, const Matrix& thetas,
+                                   const std::function<double(const std::vector<env::Trajectory>&)>& share,
                                    const std::vector<PaperRow>& paper) {
-  const SampleSet demo_set = algo::feature_set(env, demos);
+  const SampleSet demo_set = env::feature_set(env, demos);
   std::vector<PolicyRow> rows{evaluate_samples("Demonstrations", demo_set, demo_set, thetas, share(demos), paper)};
   const auto loo = leave_one_out_pareto(demo_set);
   rows.back().pareto_min = loo.min;
   rows.back().pareto_avg = loo.avg;
   rows.back().pareto_max = loo.max;
-  const std::pair<const char*, const std::vector<algo::Trajectory>*> learners[] = {
+  const std::pair<const char*, const std::vector<env::Trajectory>*> learners[] = {
       {"Behavior Cloning", &r.bc}, {"GAIL", &r.gail}, {"RAIL", &r.rail}, {"InfoGAIL*", &r.infogail},
       {"PSD", &r.psd}, {"PSD-alpha*", &r.psd_alpha}, {"Subdominance minimisation", &r.subdominance}};
   for (const auto& [name, trajectories] : learners)
-    rows.push_back(evaluate_samples(name, algo::feature_set(env, *trajectories), demo_set, thetas, share(*trajectories), paper));
+    rows.push_back(evaluate_samples(name, env::feature_set(env, *trajectories), demo_set, thetas, share(*trajectories), paper));
   return rows;
 }
 

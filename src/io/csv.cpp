@@ -9,6 +9,7 @@
 #include <map>
 #include <sstream>
 
+#include "psd/core/file.hpp"
 #include "psd/core/error.hpp"
 
 namespace psd::io {
@@ -233,24 +234,6 @@ void write_sample_set_csv(const std::string& path, const SampleSet& set) {
     out << "\n";
   }
   write_file_atomic(path, out.str());
-}
-
-void write_file_atomic(const std::string& path, const std::string& content) {
-  const std::string tmp = path + ".tmp." + std::to_string(::getpid());
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw InputError(path, 0, 0, "cannot write file");
-    out << content;
-    out.flush();
-    if (!out) {
-      std::remove(tmp.c_str());
-      throw InputError(path, 0, 0, "write failed");
-    }
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    std::remove(tmp.c_str());
-    throw InputError(path, 0, 0, "cannot rename temporary file into place");
-  }
 }
 
 }  // namespace psd::io

@@ -19,8 +19,8 @@ MatrixF gaussian_cloud(Rng& rng, int n, float centre) {
 }
 
 // demonstrations of LineEnv: every action equals `action`
-std::vector<Trajectory> line_demos(const test::LineEnv& env, int count, float action) {
-  std::vector<Trajectory> out;
+std::vector<env::Trajectory> line_demos(const test::LineEnv& env, int count, float action) {
+  std::vector<env::Trajectory> out;
   for (int i = 0; i < count; ++i)
     out.push_back(rollout(env, static_cast<std::uint64_t>(i), [&](const float*, float* a) { a[0] = action; }));
   return out;

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 namespace psd::algo {
 
 TEST(GaussianMlp, JsonRoundTripGivesIdenticalActions) {
@@ -16,6 +18,35 @@ TEST(GaussianMlp, JsonRoundTripGivesIdenticalActions) {
   EXPECT_EQ(a[0], b[0]);
   EXPECT_EQ(a[1], b[1]);
   EXPECT_THROW(GaussianMlp::from_json("{\"format\": \"other\"}"), std::exception);
+}
+
+TEST(GaussianMlp, WeightedLogProbGradientMatchesCentralDifferences) {
+  // sum_b w_b log pi(a_b | s_b) of the paper's 4 x 64 tanh policy: every
+  // parameter's derivative (weights, biases, log std) by central differences in double
+  Rng rng(5);
+  GaussianMlp policy(4, 2, {64, 64, 64, 64}, rng, 0.7f);
+  const int b = 37;
+  MatrixF obs(b, 4), act(b, 2);
+  VectorF w(b);
+  for (int r = 0; r < b; ++r) {
+    for (int c = 0; c < 4; ++c) obs(r, c) = static_cast<float>(2 * rng.uniform() - 1);
+    for (int c = 0; c < 2; ++c) act(r, c) = static_cast<float>(rng.normal());
+    w[r] = static_cast<float>(rng.normal());
+  }
+  VectorF grad = VectorF::Zero(policy.num_parameters());
+  policy.weighted_log_prob(obs, act, w, &grad);
+  // a random sample of parameters (all of the last layers and log std), h large enough for float
+  const float h = 2e-3f;
+  int checked = 0;
+  for (int p = 0; p < policy.num_parameters(); p += (p > policy.num_parameters() - 200 ? 1 : 37)) {
+    GaussianMlp plus = policy, minus = policy;
+    plus.parameters()[p] += h;
+    minus.parameters()[p] -= h;
+    const double numeric = (plus.weighted_log_prob(obs, act, w, nullptr) - minus.weighted_log_prob(obs, act, w, nullptr)) / (2 * h);
+    EXPECT_NEAR(grad[p], numeric, 5e-3 * std::max(1.0, std::abs(numeric))) << "parameter " << p;
+    ++checked;
+  }
+  EXPECT_GT(checked, 400);
 }
 
 TEST(GaussianMlp, ReinforceStepMovesTheMeanTowardsLowCostActions) {

@@ -36,6 +36,40 @@ TEST(Mlp, BackwardMatchesCentralDifferences) {
   }
 }
 
+TEST(Mlp, ReluBackwardAndInputGradientMatchCentralDifferences) {
+  // L = sum(G .* net(X)): parameter and input gradients of a ReLU network
+  Rng rng(13);
+  Mlp net({4, 6, 5, 2}, rng, Activation::kRelu);
+  const MatrixF x = random_matrix(rng, 5, 4), g = random_matrix(rng, 5, 2);
+  MlpWorkspace ws;
+  net.forward(x, ws);
+  VectorF grad = VectorF::Zero(net.num_parameters());
+  net.backward(g, ws, grad);
+  net.forward(x, ws);
+  MatrixF gx(5, 4);
+  net.backward_input(g, ws, gx.data());
+  auto loss = [&](const Mlp& m, const MatrixF& in) { return static_cast<double>((m.predict(in).array() * g.array()).sum()); };
+  const float h = 1e-3f;
+  for (int p = 0; p < net.num_parameters(); ++p) {
+    Mlp plus = net, minus = net;
+    plus.parameters()[p] += h;
+    minus.parameters()[p] -= h;
+    const double numeric = (loss(plus, x) - loss(minus, x)) / (2 * h);
+    EXPECT_NEAR(grad[p], numeric, 2e-3 * std::max(1.0, std::abs(numeric))) << "parameter " << p;
+  }
+  for (int i = 0; i < 5; ++i)
+    for (int j = 0; j < 4; ++j) {
+      MatrixF plus = x, minus = x;
+      plus(i, j) += h;
+      minus(i, j) -= h;
+      const double numeric = (loss(net, plus) - loss(net, minus)) / (2 * h);
+      EXPECT_NEAR(gx(i, j), numeric, 2e-3 * std::max(1.0, std::abs(numeric))) << "input " << i << ", " << j;
+    }
+  // the activation is part of the file
+  EXPECT_EQ(Mlp::from_json(net.to_json()).predict(x), net.predict(x));
+  EXPECT_THROW(parse_activation("sigmoid"), InvalidArgument);
+}
+
 TEST(Mlp, JsonRoundTripAndErrors) {
   Rng rng(4);
   const Mlp net({2, 8, 1}, rng);

@@ -26,7 +26,7 @@ TEST(Ppo, ImprovesTheReturnOnAOneDimensionalTask) {
   const test::LineEnv env(5);
   Rng rng(11);
   const GaussianMlp initial(1, 1, {16, 16}, rng, 0.5f);
-  const StepRewardFunction reward = [](const std::vector<Trajectory>& rollouts, std::vector<VectorF>& rewards) {
+  const StepRewardFunction reward = [](const std::vector<env::Trajectory>& rollouts, std::vector<VectorF>& rewards) {
     for (std::size_t i = 0; i < rollouts.size(); ++i) {
       rewards[i].resize(rollouts[i].steps);
       for (int t = 0; t < rollouts[i].steps; ++t) rewards[i][t] = -std::pow(rollouts[i].actions[t] - 1.0f, 2.0f);

@@ -70,15 +70,15 @@ TEST(PsdSignal, AlphaGradientIsTheSubgradientOfTheMatchedCost) {
 namespace {
 struct Fixture {
   env::PointBot bot;
-  std::vector<Trajectory> demos;
+  std::vector<env::Trajectory> demos;
   SampleSet demo_set;
   GaussianMlp init;
 };
 Fixture make_fixture() {
   env::PointBot bot;
-  std::vector<Trajectory> demos;
+  std::vector<env::Trajectory> demos;
   for (auto& d : env::pointbot_demonstrations(bot, 7, false)) demos.push_back(d.trajectory);
-  SampleSet set = feature_set(bot, demos);
+  SampleSet set = env::feature_set(bot, demos);
   BehaviorCloningOptions bc;
   bc.iterations = 300;
   GaussianMlp init = behavior_cloning(demos, 4, 2, bc).policy;

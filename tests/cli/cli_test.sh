@@ -114,11 +114,16 @@ printf 'not json' >"$tmp/bad_policy.json"
 check "rollout bad policy" expect_exit 2 "$PSD" rollout --policy "$tmp/bad_policy.json" --out "$tmp/r2.csv"
 check "rollout bad policy message" one_line_error "bad_policy.json"
 
-# reacher (when psd was built with MuJoCo and libtorch)
-if "$PSD" reproduce --help | grep -q reacher && [ -s "$EXAMPLES/../data/reacher/demos.csv" ]; then
+# reacher: CMake sets WITH_REACHER=1 when psd was built with MuJoCo; then the
+# shipped demonstrations must be there and the case runs
+if [ "${WITH_REACHER:-0}" = 1 ]; then
+  check "reacher data shipped" test -s "$EXAMPLES/../data/reacher/demos.csv"
   check "reproduce reacher quick" bash -c "cd '$tmp/work' && '$PSD' reproduce reacher --quick >/dev/null 2>&1"
   check "reacher outputs" test -s "$tmp/work/results/reacher/table2_reacher.csv" -a -s "$tmp/work/results/reacher/figure_reacher.png"
   check "reacher bad lambda" expect_exit 2 "$PSD" reproduce reacher --lambda -1
+else
+  echo "skip: reacher (psd built without MuJoCo)"
+  check "reacher unavailable" expect_exit 2 "$PSD" reproduce reacher --quick
 fi
 
 # bound

@@ -9,6 +9,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "psd/core/error.hpp"
 #include "psd/experiments/pointbot_data.hpp"
 
 namespace psd::experiments {
@@ -20,25 +21,49 @@ const std::string kShipped = std::string(PSD_SOURCE_DIR) + "/data/pointbot";
 TEST(PointBotData, ShippedFilesEqualRegeneratedOnes) {
   const auto dir = (std::filesystem::temp_directory_path() / "psd_pointbot_regen").string();
   const env::PointBot bot;
-  write_pointbot_demos(make_pointbot_demos(bot, 7, false), bot, dir, "demos");
-  write_pointbot_demos(make_pointbot_demos(bot, 7, true), bot, dir, "demos_noisy");
+  write_demonstrations(make_pointbot_demos(bot, 7, false), bot, dir, "demos");
+  write_demonstrations(make_pointbot_demos(bot, 7, true), bot, dir, "demos_noisy");
   for (const char* f : {"demos.csv", "demos_steps.csv", "demos_noisy.csv", "demos_noisy_steps.csv"}) {
     const std::string shipped = test::read_text(kShipped + "/" + f);
     ASSERT_FALSE(shipped.empty()) << f;
     EXPECT_EQ(test::read_text(dir + "/" + f), shipped) << f;
   }
-  // and they read back into trajectories with the same features
-  const PointBotDemos back = read_pointbot_demos(bot, kShipped, "demos");
-  const PointBotDemos made = make_pointbot_demos(bot, 7, false);
+  // and they read back into the same trajectories
+  const Demonstrations back = read_demonstrations(bot, kShipped, "demos");
+  const Demonstrations made = make_pointbot_demos(bot, 7, false);
   ASSERT_EQ(back.trajectories.size(), 10u);
-  EXPECT_EQ(back.trajectories[0].steps, made.trajectories[0].steps);
+  for (std::size_t d = 0; d < 10; ++d) {
+    const auto &b = back.trajectories[d], &m = made.trajectories[d];
+    EXPECT_EQ(b.steps, m.steps);
+    EXPECT_EQ(b.observations, m.observations);
+    EXPECT_EQ(b.actions, m.actions);
+    EXPECT_EQ(b.features, m.features);
+    EXPECT_EQ(b.terminated, m.terminated);
+    EXPECT_EQ(std::vector<double>(m.positions.begin(), m.positions.end() - 2), b.positions);  // the position after the last step is not stored
+  }
   EXPECT_EQ(back.labels, made.labels);
+  EXPECT_EQ(back.ids, made.ids);
+}
+
+TEST(Demonstrations, MalformedStepFilesAreInputErrorsNamingTheFile) {
+  const auto dir = (std::filesystem::temp_directory_path() / "psd_demos_bad").string();
+  const env::PointBot bot;
+  write_demonstrations(make_pointbot_demos(bot, 7, false), bot, dir, "demos");
+  std::string steps = test::read_text(dir + "/demos_steps.csv");
+  const auto second = steps.find('\n', steps.find('\n') + 1);
+  std::ofstream(dir + "/demos_steps.csv") << steps.substr(0, second + 1) << "0,5" << steps.substr(steps.find(',', second + 3));
+  try {
+    read_demonstrations(bot, dir, "demos");
+    FAIL() << "a gap in the step index was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("demos_steps.csv:3:2"), std::string::npos) << e.what();
+  }
 }
 
 TEST(PointBotExperiment, QuickRunWritesTheOutputs) {
   const auto dir = (std::filesystem::temp_directory_path() / "psd_pointbot_quick").string();
   std::filesystem::remove_all(dir);
-  PointBotOptions o;
+  PolicyExperimentOptions o = pointbot_options();
   o.out_dir = dir;
   o.data_dir = kShipped;
   o.quick = true;

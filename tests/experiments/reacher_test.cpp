@@ -1,81 +1,34 @@
-// SAC on a one-dimensional toy task, and the Reacher data and experiment.
+// The Reacher data (experts and demonstrations) and the quick experiment.
 #include <gtest/gtest.h>
 
 #include "test_util.hpp"
 
 #include <filesystem>
-#include <fstream>
-#include <numeric>
-#include <sstream>
 
-#include "psd/core/rng.hpp"
 #include "psd/experiments/reacher.hpp"
+#include "psd/io/csv.hpp"
 #include "psd/experiments/reacher_data.hpp"
-#include "psd/learn/sac.hpp"
 
 namespace psd {
 
 namespace {
-
-// x in [-1, 1], action moves it by 0.2 a; the reward is -|x - 0.5|; 20 steps
-struct ToyState : env::EnvState {
-  double x = 0;
-};
-class Toy : public env::Environment {
- public:
-  std::string name() const override { return "toy"; }
-  int observation_size() const override { return 1; }
-  int action_size() const override { return 1; }
-  int max_steps() const override { return 20; }
-  std::vector<std::string> feature_names() const override { return {"distance"}; }
-  std::unique_ptr<env::EnvState> new_state() const override { return std::make_unique<ToyState>(); }
-  void reset(env::EnvState& s, std::uint64_t seed, float* obs) const override {
-    auto& t = static_cast<ToyState&>(s);
-    Rng rng(seed);
-    t.x = -0.5 + 0.2 * (rng.uniform() - 0.5);
-    t.t = 0;
-    obs[0] = static_cast<float>(t.x);
-  }
-  env::StepOutcome step(env::EnvState& s, const float* a, float* obs, double* f) const override {
-    auto& t = static_cast<ToyState&>(s);
-    t.x = std::clamp(t.x + 0.2 * std::clamp(static_cast<double>(a[0]), -1.0, 1.0), -1.0, 1.0);
-    ++t.t;
-    f[0] += std::abs(t.x - 0.5);
-    obs[0] = static_cast<float>(t.x);
-    return {false, t.t >= 20};
-  }
-};
-
 const std::string kShipped = std::string(PSD_SOURCE_DIR) + "/data/reacher";
-
 }  // namespace
-
-TEST(Sac, ImprovesTheReturnOnAOneDimensionalTask) {
-  const Toy toy;
-  learn::SacOptions o;
-  o.total_steps = 1600;
-  o.start_steps = 200;
-  o.update_after = 200;
-  o.hidden = 32;
-  o.batch_size = 64;
-  o.learning_rate = 3e-3;
-  o.seed = 1;
-  const auto r = learn::train_sac(toy, [](const float*, const float*, const double* f) { return -f[0]; }, o);
-  ASSERT_GE(r.episode_returns.size(), 20u);
-  const double first = std::accumulate(r.episode_returns.begin(), r.episode_returns.begin() + 5, 0.0) / 5;
-  const double last = std::accumulate(r.episode_returns.end() - 5, r.episode_returns.end(), 0.0) / 5;
-  EXPECT_GT(last, first + 2.0) << "first " << first << " last " << last;
-}
 
 TEST(ReacherData, RegeneratingFromTheShippedExpertsReproducesTheFeatures) {
   const env::Reacher env;
-  const int h = experiments::kReacherExpertHidden;
-  const auto red = learn::SacActor::load(kShipped + "/expert_red.pt", 10, 2, h);
-  const auto yellow = learn::SacActor::load(kShipped + "/expert_yellow.pt", 10, 2, h);
+  const auto red = algo::SacActor::load(kShipped + "/expert_red.json");
+  const auto yellow = algo::SacActor::load(kShipped + "/expert_yellow.json");
   const auto dir = (std::filesystem::temp_directory_path() / "psd_reacher_regen").string();
-  experiments::write_reacher_demos(experiments::make_reacher_demos(env, red, yellow, 7), env, dir);
-  EXPECT_EQ(test::read_text(dir + "/demos.csv"), test::read_text(kShipped + "/demos.csv"));
-  const auto demos = experiments::read_reacher_demos(env, kShipped);
+  experiments::write_demonstrations(experiments::make_reacher_demos(env, red, yellow, 7), env, dir, "demos");
+  // the same features up to float rounding: a machine with other vector
+  // instructions may round the actor's products differently, and the
+  // demonstrations do not branch on the state, so differences stay small
+  const SampleSet made = io::read_sample_set_csv(dir + "/demos.csv"), shipped = io::read_sample_set_csv(kShipped + "/demos.csv");
+  ASSERT_EQ(made.size(), shipped.size());
+  EXPECT_EQ(made.ids(), shipped.ids());
+  EXPECT_LE((made.features() - shipped.features()).cwiseAbs().maxCoeff(), 1e-6 * shipped.features().cwiseAbs().maxCoeff());
+  const auto demos = experiments::read_demonstrations(env, kShipped, "demos");
   ASSERT_EQ(demos.trajectories.size(), 30u);
   EXPECT_EQ(std::count(demos.labels.begin(), demos.labels.end(), "red"), 15);
 }
@@ -83,7 +36,7 @@ TEST(ReacherData, RegeneratingFromTheShippedExpertsReproducesTheFeatures) {
 TEST(ReacherExperiment, QuickRunWritesTheOutputs) {
   const auto dir = (std::filesystem::temp_directory_path() / "psd_reacher_quick").string();
   std::filesystem::remove_all(dir);
-  experiments::ReacherOptions o;
+  experiments::PolicyExperimentOptions o = experiments::reacher_options();
   o.out_dir = dir;
   o.data_dir = kShipped;
   o.quick = true;

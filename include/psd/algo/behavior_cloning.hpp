@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "psd/algo/common/gaussian_mlp.hpp"
-#include "psd/algo/common/rollout.hpp"
+#include "psd/env/trajectory.hpp"
 
 namespace psd::algo {
 
@@ -25,7 +25,7 @@ struct BehaviorCloningResult {
   double final_log_likelihood = 0;  // mean log pi(a | s) over all pairs
 };
 
-BehaviorCloningResult behavior_cloning(const std::vector<Trajectory>& demos, int observation_size, int action_size,
+BehaviorCloningResult behavior_cloning(const std::vector<env::Trajectory>& demos, int observation_size, int action_size,
                                        const BehaviorCloningOptions& options = {});
 
 }  // namespace psd::algo

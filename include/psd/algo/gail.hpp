@@ -19,7 +19,7 @@
 
 #include "psd/algo/common/gaussian_mlp.hpp"
 #include "psd/algo/common/mlp.hpp"
-#include "psd/algo/common/rollout.hpp"
+#include "psd/env/trajectory.hpp"
 #include "psd/algo/ppo.hpp"
 #include "psd/env/environment.hpp"
 
@@ -113,7 +113,7 @@ using GailCallback = std::function<void(const GailIterationLog&)>;
 
 // demos: demonstration trajectories (observations, actions and features);
 // initial: the starting policy (Section 4.3: behaviour cloning).
-GailResult train_gail(const env::Environment& env, const std::vector<Trajectory>& demos, const GaussianMlp& initial,
+GailResult train_gail(const env::Environment& env, const std::vector<env::Trajectory>& demos, const GaussianMlp& initial,
                       const GailOptions& options, const GailCallback& on_iteration = {});
 
 }  // namespace psd::algo

@@ -32,16 +32,16 @@ std::vector<int> sample_modes(const std::vector<double>& weights, int count, std
 // options.count episodes of the mixture: episode i runs the policy of mode
 // sample_modes(weights, count, seed)[i] with the episode seeds that
 // collect_rollouts gives episode i. `modes`, when given, receives those modes.
-std::vector<Trajectory> collect_mixture_rollouts(const env::Environment& env, const ModeMixture& mixture,
+std::vector<env::Trajectory> collect_mixture_rollouts(const env::Environment& env, const ModeMixture& mixture,
                                                  const RolloutBatchOptions& options, std::vector<int>* modes = nullptr);
 
 // The demonstrations of each label, labels in order of first appearance.
 struct ModeSplit {
   std::vector<std::string> modes;
-  std::vector<std::vector<Trajectory>> demos;  // per mode
+  std::vector<std::vector<env::Trajectory>> demos;  // per mode
   std::vector<double> weights;                 // demonstrations of the mode / all
 };
-ModeSplit split_by_mode(const std::vector<Trajectory>& demos, const std::vector<std::string>& labels);
+ModeSplit split_by_mode(const std::vector<env::Trajectory>& demos, const std::vector<std::string>& labels);
 
 struct OracleInfoGailOptions {
   BehaviorCloningOptions bc;  // the per-mode initialisation
@@ -59,7 +59,7 @@ struct OracleInfoGailResult {
 };
 
 // on_iteration(mode index, log) is called from the training threads, one call at a time.
-OracleInfoGailResult train_infogail_oracle(const env::Environment& env, const std::vector<Trajectory>& demos,
+OracleInfoGailResult train_infogail_oracle(const env::Environment& env, const std::vector<env::Trajectory>& demos,
                                            const std::vector<std::string>& labels, const OracleInfoGailOptions& options,
                                            const std::function<void(int, const GailIterationLog&)>& on_iteration = {});
 

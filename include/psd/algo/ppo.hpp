@@ -11,7 +11,7 @@
 
 #include "psd/algo/common/gaussian_mlp.hpp"
 #include "psd/algo/common/mlp.hpp"
-#include "psd/algo/common/rollout.hpp"
+#include "psd/env/trajectory.hpp"
 #include "psd/env/environment.hpp"
 
 namespace psd::algo {
@@ -50,7 +50,7 @@ class PpoUpdater {
   PpoUpdater(const GaussianMlp& policy, const PpoOptions& options, Rng& rng);
   // One PPO update of `policy` from its own rollouts and their per-step
   // rewards (rewards[i] has rollouts[i].steps entries).
-  PpoStats update(GaussianMlp& policy, const std::vector<Trajectory>& rollouts, const std::vector<VectorF>& rewards);
+  PpoStats update(GaussianMlp& policy, const std::vector<env::Trajectory>& rollouts, const std::vector<VectorF>& rewards);
 
   const Mlp& value() const { return value_; }
   // true once the value net has been fitted (after the first update, or when restored from a checkpoint)
@@ -71,7 +71,7 @@ class PpoUpdater {
 };
 
 // rewards[i] for each rollout i (rollouts[i].steps entries each)
-using StepRewardFunction = std::function<void(const std::vector<Trajectory>& rollouts, std::vector<VectorF>& rewards)>;
+using StepRewardFunction = std::function<void(const std::vector<env::Trajectory>& rollouts, std::vector<VectorF>& rewards)>;
 
 struct PpoTrainOptions {
   int iterations = 100;

@@ -1,11 +1,17 @@
 #pragma once
-// Independent tasks 0..count-1 on up to `jobs` threads at once (0: the
-// hardware concurrency). Every task runs even if another fails; the first
-// exception is then rethrown.
+// psd's one work queue: independent tasks 0..count-1 taken from a shared
+// counter by up to `jobs` worker threads (0: the hardware concurrency), so a
+// long task never holds the others back as a wave would. Every task runs even
+// if another fails; then the exception of the lowest failing index is
+// rethrown in the caller's thread. Results are the caller's: a task writes
+// its own slot, so the outcome does not depend on the thread count.
 #include <cstddef>
 #include <functional>
 
 namespace psd {
+
+// The number of workers run_in_parallel uses for `jobs` (>= 1).
+int resolve_jobs(int jobs);
 
 void run_in_parallel(std::size_t count, int jobs, const std::function<void(std::size_t)>& task);
 

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "psd/algo/common/rollout.hpp"
+#include "psd/env/trajectory.hpp"
 #include "psd/env/point_bot.hpp"
 
 namespace psd::env {
@@ -21,7 +21,7 @@ struct DemonstratorOptions {
 struct Demonstration {
   std::string route;  // avoid | straight | avoid-first | avoid-second
   std::string label;  // mode label: "avoid" or "oblivious"
-  algo::Trajectory trajectory;
+  env::Trajectory trajectory;
 };
 
 // One demonstration along `route`; seed drives the jitter, the action noise

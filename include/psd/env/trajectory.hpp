@@ -1,6 +1,8 @@
 #pragma once
-// Rollouts of a policy in an Environment, with everything the learners need:
-// observations, actions, positions (for figures) and the trajectory features.
+// A trajectory of an Environment and one rollout of a policy, with everything
+// the learners need:
+// observations, actions, positions (for figures) and the trajectory features
+// f(xi) of the paper.
 #include <cstdint>
 #include <functional>
 #include <vector>
@@ -8,7 +10,7 @@
 #include "psd/core/sample_set.hpp"
 #include "psd/env/environment.hpp"
 
-namespace psd::algo {
+namespace psd::env {
 
 struct Trajectory {
   int steps = 0;
@@ -29,4 +31,4 @@ Trajectory rollout(const env::Environment& env, std::uint64_t seed, const ActFun
 SampleSet feature_set(const env::Environment& env, const std::vector<Trajectory>& trajectories,
                       std::vector<std::string> labels = {});
 
-}  // namespace psd::algo
+}  // namespace psd::env

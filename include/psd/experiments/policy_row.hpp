@@ -8,6 +8,12 @@ namespace psd::experiments {
 
 inline constexpr double kNoValue = std::numeric_limits<double>::quiet_NaN();
 
+// One paper row of Table 2 (Pareto min, avg, max; stochastic), typed in for comparison.
+struct PaperRow {
+  const char* method;
+  double min, avg, max, stochastic;
+};
+
 struct PolicyRow {
   std::string method;
   double pareto_min = 0, pareto_avg = 0, pareto_max = 0, dominance_rate = 0, strict_rate = 0;

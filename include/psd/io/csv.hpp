@@ -22,10 +22,6 @@ Matrix read_weights_csv(const std::string& path, const std::vector<std::string>&
 // write_file_atomic().
 void write_sample_set_csv(const std::string& path, const SampleSet& set);
 
-// Writes content to path.tmp.<pid> and renames it onto path, so readers never
-// see a half-written file. Throws InputError naming the path on failure.
-void write_file_atomic(const std::string& path, const std::string& content);
-
 // Shortest text that reads back as the same double ("%.17g" trimmed).
 std::string format_double(double value);
 

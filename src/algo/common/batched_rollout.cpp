@@ -1,32 +1,36 @@
 #include "psd/algo/common/batched_rollout.hpp"
 
+#include <algorithm>
+
 #include "psd/core/error.hpp"
 
 namespace psd::algo {
 
-std::vector<Trajectory> collect_rollouts(const env::Environment& env, const GaussianMlp& policy,
-                                         const RolloutBatchOptions& options) {
-  if (options.episodes.empty() && options.count < 1) throw InvalidArgument("collect_rollouts: count must be >= 1");
-  if (policy.observation_size() != env.observation_size() || policy.action_size() != env.action_size())
-    throw InvalidArgument("collect_rollouts: the policy's sizes do not match the environment " + env.name());
-  const int n = options.episodes.empty() ? options.count : static_cast<int>(options.episodes.size()), no = env.observation_size(), na = env.action_size();
+namespace {
+
+// Episodes [first, first + n) of the batch in lockstep: one environment state
+// each, the policy's forward pass on the live ones.
+void run_block(const env::Environment& env, const GaussianMlp& policy, const RolloutBatchOptions& options, int first, int n,
+               std::vector<env::Trajectory>& out) {
+  const int no = env.observation_size(), na = env.action_size();
   const auto nf = static_cast<Eigen::Index>(env.feature_names().size());
   std::vector<std::unique_ptr<env::EnvState>> states;
   std::vector<Rng> noise;
-  std::vector<Trajectory> out(n);
-  MatrixF obs(n, no), next(1, no);
+  MatrixF obs(n, no);
   for (int i = 0; i < n; ++i) {
-    const std::uint64_t episode = options.episodes.empty() ? static_cast<std::uint64_t>(i) : options.episodes[static_cast<std::size_t>(i)];
+    const std::size_t slot = static_cast<std::size_t>(first + i);
+    const std::uint64_t episode = options.episodes.empty() ? slot : options.episodes[slot];
     states.push_back(env.new_state());
     env.reset(*states[i], Rng::child(options.seed, 2 * episode).next_u64(), obs.row(i).data());
     noise.push_back(Rng::child(options.seed, 2 * episode + 1));
-    out[i].features = Vector::Zero(nf);
-    out[i].observations.reserve(static_cast<std::size_t>(env.max_steps()) * no);
-    out[i].actions.reserve(static_cast<std::size_t>(env.max_steps()) * na);
+    env::Trajectory& tr = out[slot];
+    tr.features = Vector::Zero(nf);
+    tr.observations.reserve(static_cast<std::size_t>(env.max_steps()) * no);
+    tr.actions.reserve(static_cast<std::size_t>(env.max_steps()) * na);
     double xy[2];
     if (options.record_positions && env.position(*states[i], xy)) {
-      out[i].positions.reserve(2 * (static_cast<std::size_t>(env.max_steps()) + 1));
-      out[i].positions.assign(xy, xy + 2);
+      tr.positions.reserve(2 * (static_cast<std::size_t>(env.max_steps()) + 1));
+      tr.positions.assign(xy, xy + 2);
     }
   }
   const Eigen::Map<const VectorF> log_std = policy.log_std();
@@ -46,7 +50,7 @@ std::vector<Trajectory> collect_rollouts(const env::Environment& env, const Gaus
     still.clear();
     for (std::size_t r = 0; r < live.size(); ++r) {
       const int i = live[r];
-      Trajectory& tr = out[i];
+      env::Trajectory& tr = out[static_cast<std::size_t>(first + i)];
       for (int k = 0; k < na; ++k)
         action[k] = mu(static_cast<Eigen::Index>(r), k) +
                     (options.deterministic ? 0.0f : sigma[k] * static_cast<float>(noise[i].normal()));
@@ -61,10 +65,25 @@ std::vector<Trajectory> collect_rollouts(const env::Environment& env, const Gaus
     }
     std::swap(live, still);
   }
+}
+
+}  // namespace
+
+std::vector<env::Trajectory> collect_rollouts(const env::Environment& env, const GaussianMlp& policy,
+                                         const RolloutBatchOptions& options) {
+  if (options.episodes.empty() && options.count < 1) throw InvalidArgument("collect_rollouts: count must be >= 1");
+  if (options.max_live < 1) throw InvalidArgument("collect_rollouts: max_live must be >= 1");
+  if (policy.observation_size() != env.observation_size() || policy.action_size() != env.action_size())
+    throw InvalidArgument("collect_rollouts: the policy's sizes do not match the environment " + env.name());
+  const int n = options.episodes.empty() ? options.count : static_cast<int>(options.episodes.size());
+  std::vector<env::Trajectory> out(static_cast<std::size_t>(n));
+  // at most max_live environment states exist at once (a MuJoCo state is a few MB)
+  for (int first = 0; first < n; first += options.max_live)
+    run_block(env, policy, options, first, std::min(options.max_live, n - first), out);
   return out;
 }
 
-void stack_steps(const std::vector<Trajectory>& trajectories, const std::vector<double>& step_weight, int obs_size,
+void stack_steps(const std::vector<env::Trajectory>& trajectories, const std::vector<double>& step_weight, int obs_size,
                  int act_size, MatrixF& observations, MatrixF& actions, VectorF& weights) {
   Eigen::Index total = 0;
   for (const auto& t : trajectories) total += t.steps;

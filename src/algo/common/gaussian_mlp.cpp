@@ -1,5 +1,7 @@
 #include "psd/algo/common/gaussian_mlp.hpp"
 
+#include "model_json.hpp"
+
 #include <cmath>
 #include <nlohmann/json.hpp>
 #include <numbers>
@@ -97,12 +99,7 @@ void GaussianMlp::sample(const float* observation, float* action, Rng& rng) cons
 }
 
 std::string GaussianMlp::to_json() const {
-  nlohmann::json j;
-  j["format"] = "psd-gaussian-mlp-1";
-  j["layer_sizes"] = mean_net_.sizes();
-  j["activation"] = "tanh";
-  j["weights"] = mean_net_.weights(params_.data());  // each row-major out x in, like torch.nn.Linear.weight
-  j["biases"] = mean_net_.biases(params_.data());
+  nlohmann::json j = layers_json("psd-gaussian-mlp-1", mean_net_, params_.data());
   j["log_std"] = std::vector<float>(params_.data() + offset_log_std_, params_.data() + params_.size());
   return j.dump();
 }
@@ -110,14 +107,12 @@ std::string GaussianMlp::to_json() const {
 GaussianMlp GaussianMlp::from_json(const std::string& text) {
   const nlohmann::json j = parse_model_json(text, "policy file", "psd-gaussian-mlp-1");
   GaussianMlp p;
+  p.mean_net_ = read_layers(j, "policy file", p.params_);
+  p.offset_log_std_ = p.mean_net_.num_parameters();
   try {
-    p.mean_net_ = DenseLayers(j.at("layer_sizes").get<std::vector<int>>());
-    p.offset_log_std_ = p.mean_net_.num_parameters();
-    p.params_ = VectorF::Zero(p.offset_log_std_ + p.action_size());
-    p.mean_net_.assign(p.params_.data(), j.at("weights").get<std::vector<std::vector<float>>>(),
-                       j.at("biases").get<std::vector<std::vector<float>>>());
     const auto ls = j.at("log_std").get<std::vector<float>>();
     if (static_cast<int>(ls.size()) != p.action_size()) throw InvalidArgument("log_std has the wrong size");
+    p.params_.conservativeResize(p.offset_log_std_ + p.action_size());
     std::copy(ls.begin(), ls.end(), p.params_.data() + p.offset_log_std_);
   } catch (const nlohmann::json::exception& e) {
     throw InvalidArgument(std::string("policy file: ") + e.what());

@@ -1,5 +1,7 @@
 #include "psd/algo/common/mlp.hpp"
 
+#include "model_json.hpp"
+
 #include <cmath>
 #include <nlohmann/json.hpp>
 
@@ -25,7 +27,15 @@ nlohmann::json parse_model_json(const std::string& text, const std::string& what
   return j;
 }
 
-DenseLayers::DenseLayers(std::vector<int> sizes) : sizes_(std::move(sizes)) {
+std::string to_string(Activation a) { return a == Activation::kRelu ? "relu" : "tanh"; }
+
+Activation parse_activation(const std::string& text) {
+  if (text == "tanh") return Activation::kTanh;
+  if (text == "relu") return Activation::kRelu;
+  throw InvalidArgument("unknown activation '" + text + "' (want tanh or relu)");
+}
+
+DenseLayers::DenseLayers(std::vector<int> sizes, Activation activation) : sizes_(std::move(sizes)), activation_(activation) {
   if (sizes_.size() < 2) throw InvalidArgument("DenseLayers: need an input and an output size");
   for (int s : sizes_)
     if (s < 1) throw InvalidArgument("DenseLayers: layer sizes must be >= 1");
@@ -66,27 +76,41 @@ Eigen::Map<MatrixF> DenseLayers::forward(const float* params, const Eigen::Ref<c
     const Eigen::Map<const VectorF> b(params + L.offset_b, L.out);
     out.noalias() = in * w.transpose();
     out.rowwise() += b.transpose();
-    if (l < last) out = out.array().tanh();
+    if (l < last) {
+      if (activation_ == Activation::kTanh)
+        out = out.array().tanh();
+      else
+        out = out.array().max(0.0f);
+    }
   }
   return {ws.activations.back().data(), rows, output_size()};
 }
 
-void DenseLayers::backward(const float* params, Eigen::Index rows, MlpWorkspace& ws, float* grad) const {
+void DenseLayers::backward(const float* params, Eigen::Index rows, MlpWorkspace& ws, float* grad, float* grad_input) const {
   std::vector<float>* upstream = &ws.grad_out;
   for (int l = num_layers() - 1; l >= 0; --l) {
     const Layer& L = layers_[static_cast<std::size_t>(l)];
     const Eigen::Map<const MatrixF> gl(upstream->data(), rows, L.out);
     const Eigen::Map<const MatrixF> in(ws.activations[static_cast<std::size_t>(l)].data(), rows, L.in);
-    Eigen::Map<MatrixF> gw(grad + L.offset_w, L.out, L.in);
-    Eigen::Map<VectorF> gb(grad + L.offset_b, L.out);
-    gw.noalias() += gl.transpose() * in;
-    gb += gl.colwise().sum().transpose();
+    const Eigen::Map<const MatrixF> w(params + L.offset_w, L.out, L.in);
+    if (grad) {
+      Eigen::Map<MatrixF> gw(grad + L.offset_w, L.out, L.in);
+      Eigen::Map<VectorF> gb(grad + L.offset_b, L.out);
+      gw.noalias() += gl.transpose() * in;
+      gb += gl.colwise().sum().transpose();
+    }
     if (l > 0) {
+      // through this layer's weights and the previous layer's nonlinearity
       std::vector<float>& next = upstream == &ws.grad_out ? ws.grad_hidden : ws.grad_out;
       Eigen::Map<MatrixF> gh(grow(next, rows * L.in), rows, L.in);
-      gh.noalias() = gl * Eigen::Map<const MatrixF>(params + L.offset_w, L.out, L.in);
-      gh = gh.array() * (1.0f - in.array().square());  // tanh' = 1 - tanh^2
+      gh.noalias() = gl * w;
+      if (activation_ == Activation::kTanh)
+        gh = gh.array() * (1.0f - in.array().square());  // tanh' = 1 - tanh^2
+      else
+        gh = (in.array() > 0.0f).select(gh.array(), 0.0f);  // relu' = [x > 0]
       upstream = &next;
+    } else if (grad_input) {
+      Eigen::Map<MatrixF>(grad_input, rows, L.in).noalias() = gl * w;
     }
   }
 }
@@ -116,7 +140,8 @@ void DenseLayers::assign(float* params, const std::vector<std::vector<float>>& w
   }
 }
 
-Mlp::Mlp(std::vector<int> sizes, Rng& rng) : layers_(std::move(sizes)), params_(VectorF::Zero(layers_.num_parameters())) {
+Mlp::Mlp(std::vector<int> sizes, Rng& rng, Activation activation)
+    : layers_(std::move(sizes), activation), params_(VectorF::Zero(layers_.num_parameters())) {
   layers_.initialise(params_.data(), rng);
 }
 
@@ -132,34 +157,46 @@ MatrixF Mlp::predict(const Eigen::Ref<const MatrixF>& input) const {
 
 void Mlp::backward(const Eigen::Ref<const MatrixF>& grad_output, MlpWorkspace& ws, VectorF& gradient) const {
   const auto rows = grad_output.rows();
-  if (ws.grad_out.size() < static_cast<std::size_t>(rows * output_size())) ws.grad_out.resize(static_cast<std::size_t>(rows * output_size()));
-  Eigen::Map<MatrixF>(ws.grad_out.data(), rows, output_size()) = grad_output;
+  Eigen::Map<MatrixF>(grow(ws.grad_out, rows * output_size()), rows, output_size()) = grad_output;
   layers_.backward(params_.data(), rows, ws, gradient.data());
 }
 
-std::string Mlp::to_json() const {
-  nlohmann::json j;
-  j["format"] = "psd-mlp-1";
-  j["layer_sizes"] = layers_.sizes();
-  j["activation"] = "tanh";
-  j["weights"] = layers_.weights(params_.data());
-  j["biases"] = layers_.biases(params_.data());
-  return j.dump();
+void Mlp::backward_input(const Eigen::Ref<const MatrixF>& grad_output, MlpWorkspace& ws, float* grad_input) const {
+  const auto rows = grad_output.rows();
+  Eigen::Map<MatrixF>(grow(ws.grad_out, rows * output_size()), rows, output_size()) = grad_output;
+  layers_.backward(params_.data(), rows, ws, nullptr, grad_input);
 }
+
+nlohmann::json layers_json(const std::string& format, const DenseLayers& layers, const float* params) {
+  nlohmann::json j;
+  j["format"] = format;
+  j["layer_sizes"] = layers.sizes();
+  j["activation"] = to_string(layers.activation());
+  j["weights"] = layers.weights(params);  // each row-major out x in, like torch.nn.Linear.weight
+  j["biases"] = layers.biases(params);
+  return j;
+}
+
+DenseLayers read_layers(const nlohmann::json& j, const std::string& what, VectorF& params) {
+  try {
+    DenseLayers layers(j.at("layer_sizes").get<std::vector<int>>(), parse_activation(j.value("activation", "tanh")));
+    params = VectorF::Zero(layers.num_parameters());
+    layers.assign(params.data(), j.at("weights").get<std::vector<std::vector<float>>>(),
+                  j.at("biases").get<std::vector<std::vector<float>>>());
+    return layers;
+  } catch (const nlohmann::json::exception& e) {
+    throw InvalidArgument(what + ": " + e.what());
+  } catch (const InvalidArgument& e) {
+    throw InvalidArgument(what + ": " + e.what());
+  }
+}
+
+std::string Mlp::to_json() const { return layers_json("psd-mlp-1", layers_, params_.data()).dump(); }
 
 Mlp Mlp::from_json(const std::string& text) {
   const nlohmann::json j = parse_model_json(text, "network file", "psd-mlp-1");
   Mlp m;
-  try {
-    m.layers_ = DenseLayers(j.at("layer_sizes").get<std::vector<int>>());
-    m.params_ = VectorF::Zero(m.layers_.num_parameters());
-    m.layers_.assign(m.params_.data(), j.at("weights").get<std::vector<std::vector<float>>>(),
-                     j.at("biases").get<std::vector<std::vector<float>>>());
-  } catch (const nlohmann::json::exception& e) {
-    throw InvalidArgument(std::string("network file: ") + e.what());
-  } catch (const InvalidArgument& e) {
-    throw InvalidArgument(std::string("network file: ") + e.what());
-  }
+  m.layers_ = read_layers(j, "network file", m.params_);
   return m;
 }
 

@@ -1,11 +1,12 @@
 #pragma once
 // Many rollouts of a Gaussian MLP policy at once: the environments step in
-// lockstep and the policy's forward pass runs on the batch of live episodes.
+// lockstep, in blocks of at most max_live episodes, and the policy's forward
+// pass runs on the batch of live episodes.
 #include <cstdint>
 #include <vector>
 
 #include "psd/algo/common/gaussian_mlp.hpp"
-#include "psd/algo/common/rollout.hpp"
+#include "psd/env/trajectory.hpp"
 
 namespace psd::algo {
 
@@ -17,16 +18,19 @@ struct RolloutBatchOptions {
   // when not empty: run only these episode indices (count is then ignored),
   // each with its child streams as above; a mixture of policies uses this
   std::vector<std::uint64_t> episodes;
+  // episodes stepped together: at most this many environment states are alive
+  // at once (memory), the rest follow in later blocks; results do not depend on it
+  int max_live = 64;
 };
 
 // Episode i is identical to a single rollout with the same child seeds,
 // whatever the batch size.
-std::vector<Trajectory> collect_rollouts(const env::Environment& env, const GaussianMlp& policy,
+std::vector<env::Trajectory> collect_rollouts(const env::Environment& env, const GaussianMlp& policy,
                                          const RolloutBatchOptions& options);
 
 // Stacks the observations and actions of trajectories into matrices, with a
 // per-step weight equal to step_weight[i] for trajectory i.
-void stack_steps(const std::vector<Trajectory>& trajectories, const std::vector<double>& step_weight, int obs_size,
+void stack_steps(const std::vector<env::Trajectory>& trajectories, const std::vector<double>& step_weight, int obs_size,
                  int act_size, MatrixF& observations, MatrixF& actions, VectorF& weights);
 
 }  // namespace psd::algo

@@ -2,8 +2,8 @@
 // Gaussian MLP policy: tanh hidden layers, a linear mean head and a
 // state-independent log standard deviation per action dimension (the
 // Spinning Up MLPGaussianActor form the paper builds on). Plain Eigen float
-// with a hand-written backward pass (checked against libtorch's autograd in
-// tests/algo/gaussian_mlp_torch_test.cpp).
+// with a hand-written backward pass (checked by central differences in
+// tests/algo/gaussian_mlp_test.cpp).
 #include <cstdint>
 #include <string>
 #include <vector>

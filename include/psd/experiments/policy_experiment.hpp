@@ -1,0 +1,97 @@
+#pragma once
+// The policy-model experiments of Section 4.3 (Point Bot, Reacher) as one
+// runner: an experiment is a description (environment, demonstrations,
+// budgets, signal, seed streams, the paper's rows, its figures and claims)
+// given to run_policy_experiment, which trains behaviour cloning, PSD and
+// PSD-alpha* (Algorithm 1), subdominance minimisation, GAIL, RAIL and
+// InfoGAIL*, evaluates each on fresh rollouts against the demonstrations and
+// writes Table 2's rows, the learners' files, training logs and figures.
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "psd/algo/common/psd_signal.hpp"
+#include "psd/experiments/demonstrations.hpp"
+#include "psd/experiments/policy_row.hpp"
+
+namespace psd::experiments {
+
+// learner, iterations done, total, and a short description of the last one
+using RunProgress = std::function<void(const std::string& learner, int done, int total, const std::string& detail)>;
+
+// What a user sets on the command line; the defaults of each experiment come
+// from pointbot_options() / reacher_options().
+struct PolicyExperimentOptions {
+  std::string out_dir;
+  std::string data_dir;          // folder with the demonstration files; empty: the experiment's own (or regenerated)
+  std::uint64_t seed = 0;        // every random choice derives from it through the experiment's seed streams
+  bool quick = false;            // the experiment's reduced budgets: seconds
+  int jobs = 0;                  // learners trained at once (0: hardware concurrency); results do not depend on it
+  int iterations = 1;            // PSD and subdominance minimisation (Algorithm 1 iterations)
+  int alpha_iterations = 1;      // PSD-alpha*
+  int gail_iterations = 1;       // GAIL, RAIL and each InfoGAIL* mode
+  double learning_rate = 3e-4;   // Adam on the policy (PSD runs)
+  double alpha_learning_rate = 5e-4;  // Adam on alpha (PSD-alpha*)
+  double lambda = 1e-3;          // quadratic regularisation of the matching
+  int rollouts = 30;             // per PSD iteration
+  int eval_rollouts = 1000;      // per learner, for Table 2
+  int num_weights = 1000;        // random simplex reward weights for the dominance rates
+  bool resume = false;           // continue from the checkpoints in out_dir/checkpoints
+  RunProgress on_progress;       // after each iteration of each learner
+  void validate() const;         // InvalidArgument naming the field and the constraint
+};
+
+struct PolicyExperimentReport {
+  std::vector<PolicyRow> table;  // Demonstrations, BC, GAIL, RAIL, InfoGAIL*, PSD, PSD-alpha*, subdominance min.
+  std::vector<std::string> files;
+  std::string summary;
+  double seconds = 0;
+};
+
+// Child streams of --seed, one per random choice of a run, by name.
+struct SeedStreams {
+  std::uint64_t psd = 10;             // PSD run r (PSD, PSD-alpha*, PSD on the noisy set): psd + r
+  std::uint64_t subdominance = 13;
+  std::uint64_t baselines = 40;       // GAIL, RAIL, InfoGAIL*: baselines + 0, 1, 2
+  // the evaluation rollouts of each learner
+  std::uint64_t eval_bc = 1001, eval_psd = 1002, eval_psd_alpha = 1003, eval_subdominance = 1006, eval_gail = 1007,
+                eval_rail = 1008, eval_infogail = 1009, eval_bc_noisy = 1004, eval_psd_noisy = 1005;
+};
+
+// The reduced budgets of --quick.
+struct QuickBudget {
+  int iterations = 20, gail_iterations = 5, bc_iterations = 200, eval_rollouts = 100, num_weights = 200;
+};
+
+// The evaluation rollouts, for the figures.
+struct PolicyExperimentRollouts {
+  std::vector<env::Trajectory> bc, gail, rail, infogail, psd, psd_alpha, subdominance;
+  std::vector<env::Trajectory> bc_noisy, psd_noisy;  // when the experiment has a noisy set
+};
+
+struct PolicyExperiment {
+  std::string title;                  // "Point Bot": the summary's title
+  const env::Environment* env = nullptr;
+  Demonstrations demos;
+  std::optional<Demonstrations> noisy;  // a second, noisier set for BC and PSD (Point Bot's Figure 12)
+  algo::PsdSignal signal = algo::PsdSignal::kDemoNormalization;
+  int checkpoint_every = 100;         // iterations between checkpoints of the PSD runs
+  int baseline_rollouts = 30;         // rollouts per GAIL iteration
+  SeedStreams streams;
+  QuickBudget quick;
+  std::vector<PaperRow> paper;        // Table 2 of the paper, typed in for comparison
+  std::string table_stem;             // table2_<stem>.csv / .md
+  std::string share_column, share_label, share_name;  // PolicyRow::mode_share in CSV, Markdown and prose
+  std::function<double(const std::vector<env::Trajectory>&)> share;
+  // the environment's figures; returns the files written
+  std::function<std::vector<std::string>(const std::string& dir, const PolicyExperimentRollouts& rollouts)> figures;
+  // the summary's claims about PSD (before the claims about the baselines, which are shared)
+  std::function<std::string(const std::vector<PolicyRow>& table)> claims;
+  std::string closing_note;           // the summary's last paragraph
+};
+
+PolicyExperimentReport run_policy_experiment(const PolicyExperiment& experiment, const PolicyExperimentOptions& options);
+
+}  // namespace psd::experiments
