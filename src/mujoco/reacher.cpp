@@ -49,6 +49,7 @@ std::string Reacher::mjcf(const ReacherSpec& s) {
     <geom contype="0" conaffinity="0" friction="1 0.1 0.1" rgba="0.7 0.7 0 1"/>
   </default>
   <option gravity="0 0 -9.81" integrator="RK4" timestep="0.01"/>
+  <size njmax="50" nconmax="10" nstack="20000"/>
   <worldbody>
     <geom name="ground" type="plane" pos="0 0 0" size="1 1 10" rgba="0.9 0.9 0.9 1"/>
     <body name="body0" pos="0 0 0.01">

@@ -7,8 +7,10 @@
 // with two fixed targets, red and yellow (docs/reacher.md).
 // Observation (10): cos q0, cos q1, sin q0, sin q1, dq0, dq1, fingertip - red
 // (x, y), fingertip - yellow (x, y). Cost features: the sum over steps of the
-// fingertip's distance to the red and to the yellow target. This header does
-// not include MuJoCo.
+// fingertip's distance to the red and to the yellow target. The model sizes
+// MuJoCo's arena for what it needs (no contacts, 2 joints): an mjData takes
+// 0.17 MB instead of the 10 MB of MuJoCo 2.2's default. This header does not
+// include MuJoCo.
 #include <array>
 #include <memory>
 #include <string>
