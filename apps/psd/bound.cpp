@@ -15,8 +15,8 @@ Runner add_bound(CLI::App& app) {
     double epsilon = 0, confidence = 0;
   };
   auto args = std::make_shared<Args>();
-  app.add_option("--n", args->n, "Number N of IID demonstrations")->required()->check(CLI::PositiveNumber);
-  app.add_option("--k", args->k, "Number K of reward features")->required()->check(CLI::PositiveNumber);
+  app.add_option("--n", args->n, "Number N of IID demonstrations")->required()->check(kPositive);
+  app.add_option("--k", args->k, "Number K of reward features")->required()->check(kPositive);
   auto* e = app.add_option("--epsilon", args->epsilon, "CMF shift epsilon > 0: print the confidence");
   auto* c = app.add_option("--confidence", args->confidence, "Confidence in (0,1): print the smallest epsilon");
   e->excludes(c);

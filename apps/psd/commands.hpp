@@ -42,4 +42,11 @@ Vector parse_alpha(const std::string& text, int k);
 
 Sense parse_sense_option(const std::string& text);
 
+// CLI11 validators with one-line messages ("must be > 0, got -1"); CLI11's
+// own PositiveNumber prints the whole double range.
+extern const CLI::Validator kPositive;     // a number > 0
+extern const CLI::Validator kNonNegative;  // a number >= 0
+// a number in [low, high] (or [low, high) when open_high)
+CLI::Validator in_range(double low, double high, bool open_high = false);
+
 }  // namespace psd::cli

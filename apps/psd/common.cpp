@@ -1,5 +1,8 @@
+#include <fmt/format.h>
+
 #include <charconv>
 #include <cmath>
+#include <functional>
 
 #include "commands.hpp"
 #include "psd/core/error.hpp"
@@ -57,6 +60,35 @@ Sense parse_sense_option(const std::string& text) {
   } catch (const InvalidArgument& e) {
     throw UsageError(std::string("--sense: ") + e.what());
   }
+}
+
+namespace {
+// the number in text, or an error message
+std::string check_number(const std::string& text, const std::function<bool(double)>& ok, const std::string& want) {
+  double v = 0;
+  try {
+    std::size_t used = 0;
+    v = std::stod(text, &used);
+    if (used != text.size()) return "must be a number, got " + text;
+  } catch (const std::exception&) {
+    return "must be a number, got " + text;
+  }
+  return ok(v) ? std::string() : "must be " + want + ", got " + text;
+}
+}  // namespace
+
+const CLI::Validator kPositive(
+    [](std::string& t) { return check_number(t, [](double v) { return v > 0; }, "> 0"); }, "POSITIVE");
+const CLI::Validator kNonNegative(
+    [](std::string& t) { return check_number(t, [](double v) { return v >= 0; }, ">= 0"); }, "NONNEGATIVE");
+
+CLI::Validator in_range(double low, double high, bool open_high) {
+  const std::string want = fmt::format("in [{}, {}{}", low, high, open_high ? ")" : "]");
+  return CLI::Validator(
+      [=](std::string& t) {
+        return check_number(t, [=](double v) { return v >= low && (open_high ? v < high : v <= high); }, want);
+      },
+      want);
 }
 
 }  // namespace psd::cli

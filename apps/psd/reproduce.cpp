@@ -2,7 +2,6 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <cmath>
 #include <filesystem>
 #include <iostream>
 
@@ -58,22 +57,22 @@ void add_policy_options(CLI::App& app, experiments::PolicyExperimentOptions& o) 
   app.add_option("--seed", o.seed, "Seed of every random choice (named child streams)")->capture_default_str();
   app.add_flag("--quick", o.quick, "Reduced budgets that finish in seconds");
   app.add_option("--jobs", o.jobs, "Learners trained at once (0: all cores); results do not depend on it")
-      ->check(CLI::NonNegativeNumber)->capture_default_str();
+      ->check(kNonNegative)->capture_default_str();
   app.add_option("--iterations", o.iterations, "PSD and subdominance-minimisation iterations of Algorithm 1")
-      ->check(CLI::PositiveNumber)->capture_default_str();
-  app.add_option("--alpha-iterations", o.alpha_iterations, "PSD-alpha* iterations")->check(CLI::PositiveNumber)->capture_default_str();
+      ->check(kPositive)->capture_default_str();
+  app.add_option("--alpha-iterations", o.alpha_iterations, "PSD-alpha* iterations")->check(kPositive)->capture_default_str();
   app.add_option("--gail-iterations", o.gail_iterations, "Iterations of GAIL, RAIL and each InfoGAIL* mode")
-      ->check(CLI::PositiveNumber)->capture_default_str();
+      ->check(kPositive)->capture_default_str();
   app.add_option("--learning-rate", o.learning_rate, "Adam learning rate of the policy (PSD runs)")
-      ->check(CLI::PositiveNumber)->capture_default_str();
+      ->check(kPositive)->capture_default_str();
   app.add_option("--alpha-learning-rate", o.alpha_learning_rate, "Adam learning rate of alpha (PSD-alpha*)")
-      ->check(CLI::PositiveNumber)->capture_default_str();
-  app.add_option("--lambda", o.lambda, "Quadratic regularisation of the matching")->check(CLI::PositiveNumber)->capture_default_str();
-  app.add_option("--rollouts", o.rollouts, "Rollouts per PSD iteration")->check(CLI::PositiveNumber)->capture_default_str();
+      ->check(kPositive)->capture_default_str();
+  app.add_option("--lambda", o.lambda, "Quadratic regularisation of the matching")->check(kPositive)->capture_default_str();
+  app.add_option("--rollouts", o.rollouts, "Rollouts per PSD iteration")->check(kPositive)->capture_default_str();
   app.add_option("--eval-rollouts", o.eval_rollouts, "Rollouts per policy for the evaluation")
-      ->check(CLI::PositiveNumber)->capture_default_str();
+      ->check(kPositive)->capture_default_str();
   app.add_option("--weights", o.num_weights, "Random simplex reward weights for the dominance rate")
-      ->check(CLI::PositiveNumber)->capture_default_str();
+      ->check(kPositive)->capture_default_str();
   app.add_flag("--resume", o.resume, "Continue from the checkpoints in <out>/checkpoints");
 }
 
@@ -108,14 +107,14 @@ Runner add_reproduce(CLI::App& app) {
   lw->add_option("--seed", lava->seed, "Seed of splits, random reward weights and MCMC chains")->capture_default_str();
   lw->add_flag("--quick", lava->quick, "Reduced budget that finishes in seconds (3 splits, 200 weights)");
   lw->add_option("--jobs", lava->jobs, "Worker threads (0: all cores); results do not depend on it")
-      ->check(CLI::NonNegativeNumber)->capture_default_str();
-  lw->add_option("--splits", lava->splits, "Random 12 + 12 train/test splits")->check(CLI::PositiveNumber)->capture_default_str();
+      ->check(kNonNegative)->capture_default_str();
+  lw->add_option("--splits", lava->splits, "Random 12 + 12 train/test splits")->check(kPositive)->capture_default_str();
   lw->add_option("--weights", lava->num_weights, "Random simplex reward weights for the dominance rate")
-      ->check(CLI::PositiveNumber)->capture_default_str();
+      ->check(kPositive)->capture_default_str();
   lw->add_option("--broil-lambda", lava->broil_lambda, "BROIL's weight of the expected return")
-      ->check(CLI::Range(0.0, 1.0))->capture_default_str();
+      ->check(in_range(0.0, 1.0))->capture_default_str();
   lw->add_option("--broil-alpha", lava->broil_alpha, "BROIL's CVaR level in [0, 1)")
-      ->check(CLI::Range(0.0, std::nextafter(1.0, 0.0)))->capture_default_str();
+      ->check(in_range(0.0, 1.0, true))->capture_default_str();
   auto* pb = app.add_subcommand("pointbot", "Table 2's Point Bot rows, Figures 8, 11 and 12 (Section 4.3)");
   add_policy_options(*pb, *pointbot);
   auto* re = app.add_subcommand("reacher", "Table 2's Reacher rows and Figure 8's Reacher panels (Section 4.3)");
