@@ -32,6 +32,7 @@ psd_grid_test(algo_test algo/grid_baselines_test.cpp algo/fully_realizable_psd_t
 psd_grid_test(experiments_test experiments/lava_world_test.cpp)
 
 psd_test(policy_test algo/gaussian_mlp_test.cpp algo/mlp_test.cpp algo/ppo_test.cpp algo/gail_test.cpp algo/sac_test.cpp
+         algo/batched_rollout_test.cpp
          env/point_bot_test.cpp)
 target_link_libraries(policy_test PRIVATE psd_policy_env)
 target_sources(policy_test PRIVATE algo/psd_policy_gradient_test.cpp)

@@ -19,12 +19,15 @@ struct RolloutBatchOptions {
   // each with its child streams as above; a mixture of policies uses this
   std::vector<std::uint64_t> episodes;
   // episodes stepped together: at most this many environment states are alive
-  // at once (memory), the rest follow in later blocks; results do not depend on it
+  // at once (memory), the rest follow in later blocks
   int max_live = 64;
 };
 
-// Episode i is identical to a single rollout with the same child seeds,
-// whatever the batch size.
+// Episode i uses only its own child seeds, so it is the same episode whatever
+// the batch: the same numbers for the same options, and up to the float
+// rounding of the policy's products otherwise (Eigen rounds the rows of a
+// product's remainder panel differently, so a row's place in a block can
+// move its last bits).
 std::vector<env::Trajectory> collect_rollouts(const env::Environment& env, const GaussianMlp& policy,
                                          const RolloutBatchOptions& options);
 
