@@ -157,7 +157,8 @@ Runner add_generate(CLI::App& app) {
   };
   auto args = std::make_shared<Args>();
   app.add_option("data_set", args->data_set,
-                 "Data set to regenerate: lava-world (candidates.csv, demos.csv) or pointbot (demos*.csv)")
+                 "Data set to regenerate: lava-world (candidates.csv, demos.csv), pointbot (demos*.csv) or reacher "
+                 "(SAC experts expert_*.json, demos*.csv)")
       ->required()
       ->check(CLI::IsMember({"lava-world", "pointbot", "reacher"}));
   app.add_option("--out", args->out, "Output folder (default data/<data set>)");
