@@ -16,13 +16,16 @@ class ProgressLine {
         start_(std::chrono::steady_clock::now()) {}
   ~ProgressLine() { finish(); }
 
-  // done of total units; `detail` is appended (e.g. the current objective)
-  void update(long done, long total, const std::string& detail = "") {
+  // done of total units; `detail` is appended (e.g. the current objective).
+  // eta_seconds < 0: estimated from the whole line's elapsed time and done / total.
+  void update(long done, long total, const std::string& detail = "", double eta_seconds = -1) {
     const double elapsed = seconds();
     if (elapsed < delay_) return;
     if (!tty_ && done < total && elapsed - last_print_ < min_interval_) return;
     last_print_ = elapsed;
-    const double eta = done > 0 ? elapsed / static_cast<double>(done) * static_cast<double>(total - done) : 0.0;
+    const double eta = eta_seconds >= 0 ? eta_seconds
+                       : done > 0       ? elapsed / static_cast<double>(done) * static_cast<double>(total - done)
+                                        : 0.0;
     std::fprintf(stderr, "%s%s: %ld/%ld%s%s  elapsed %.1fs  ETA %.1fs%s", tty_ ? "\r\033[K" : "", label_.c_str(), done,
                  total, detail.empty() ? "" : "  ", detail.c_str(), elapsed, eta, tty_ ? "" : "\n");
     std::fflush(stderr);

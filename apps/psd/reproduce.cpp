@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <filesystem>
 #include <iostream>
+#include <map>
+#include <mutex>
 
 #include "commands.hpp"
 #include "progress.hpp"
@@ -81,8 +83,18 @@ template <class Run>
 int run_policy(const std::string& name, experiments::PolicyExperimentOptions o, const Run& run) {
   std::cerr << name << ": data " << (o.data_dir.empty() ? "regenerated in memory" : o.data_dir) << ", output " << o.out_dir << "\n";
   ProgressLine progress(name);
-  o.on_progress = [&progress](const std::string& learner, int it, int total, const std::string& detail) {
-    progress.update(it, total, learner + "  " + detail);
+  // each learner's ETA from its own rate since its first report (learners run one after another or side by side)
+  struct Seen {
+    double seconds;
+    int done;
+  };
+  std::map<std::string, Seen> first;
+  std::mutex mutex;
+  o.on_progress = [&](const std::string& learner, int it, int total, const std::string& detail) {
+    std::lock_guard<std::mutex> lock(mutex);
+    const Seen& f = first.try_emplace(learner, Seen{progress.seconds(), it}).first->second;
+    const double eta = it > f.done ? (progress.seconds() - f.seconds) / (it - f.done) * (total - it) : 0.0;
+    progress.update(it, total, learner + "  " + detail, eta);
   };
   const auto rep = run(o);
   progress.finish();
