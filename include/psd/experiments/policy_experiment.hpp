@@ -50,7 +50,9 @@ struct PolicyExperimentReport {
   double seconds = 0;
 };
 
-// Child streams of --seed, one per random choice of a run, by name.
+// Child streams of --seed, one per random choice of a run, by name. The
+// defaults are Point Bot's streams; the Reacher description sets its own
+// (20, 23, 50, 2001...), kept from before so that old runs reproduce.
 struct SeedStreams {
   std::uint64_t psd = 10;             // PSD run r (PSD, PSD-alpha*, PSD on the noisy set): psd + r
   std::uint64_t subdominance = 13;
