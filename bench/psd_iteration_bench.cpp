@@ -59,7 +59,7 @@ void BM_PsdMatching(benchmark::State& state) {
   const Setup& s = setup();
   const auto r = psd::algo::collect_rollouts(s.bot, s.policy, batch(1));
   const psd::SampleSet samples = psd::env::feature_set(s.bot, r);
-  const psd::Vector alpha = psd::algo::default_feature_scale(s.demos) / 3.0;
+  const psd::Vector alpha = psd::algo::standardized_feature_scale(s.demos) / 3.0;
   const bool exact = state.range(0) == 1;
   for (auto _ : state) {
     const psd::Matrix cost = psd::dominance::subdominance_matrix(samples, s.demos, alpha, 1e-3, psd::Sense::kCost);

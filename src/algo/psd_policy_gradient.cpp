@@ -24,7 +24,7 @@ void PsdTrainerOptions::validate() const {
   if (checkpoint_every < 0) throw InvalidArgument("PsdTrainerOptions: checkpoint_every must be >= 0");
 }
 
-Vector default_feature_scale(const SampleSet& demos) {
+Vector standardized_feature_scale(const SampleSet& demos) {
   const Matrix& f = demos.features();
   const auto k = f.cols();
   Vector scale(k);
@@ -35,6 +35,14 @@ Vector default_feature_scale(const SampleSet& demos) {
     scale[c] = static_cast<double>(k) / spread;
   }
   return scale;
+}
+
+Vector step_alpha(const Vector& alpha, const Vector& gradient, AlphaUpdate update, double floor, Adam& adam) {
+  if (gradient.size() != alpha.size()) throw InvalidArgument("step_alpha: gradient and alpha differ in size");
+  VectorF a = alpha.cast<float>();
+  const VectorF g = (update == AlphaUpdate::kAscent ? -gradient : gradient).cast<float>();
+  adam.step(a, g);  // Adam descends: ascent passes the negated gradient
+  return project_alpha(a.cast<double>(), floor);
 }
 
 namespace {
@@ -58,14 +66,14 @@ struct TrainerState {
 }  // namespace
 
 // the checkpoint's log entries: one JSON object per iteration, keyed by the member names
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(IterationLog, iteration, objective, matched, best_objective, pareto_min, pareto_avg,
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(IterationLog, iteration, objective, matched, selection_objective, best_objective, pareto_min, pareto_avg,
                                    marginal_error, mean_features, alpha, rollout_seconds, matching_seconds, update_seconds)
 
 namespace {
 
 void write_checkpoint(const std::string& path, const GaussianMlp& policy, const TrainerState& s) {
   nlohmann::json j;
-  j["format"] = "psd-trainer-checkpoint-2";
+  j["format"] = "psd-trainer-checkpoint-3";
   j["iteration"] = s.iteration;
   j["policy"] = nlohmann::json::parse(policy.to_json());
   j["alpha"] = to_std(s.alpha);
@@ -80,7 +88,7 @@ void write_checkpoint(const std::string& path, const GaussianMlp& policy, const 
 }
 
 void read_checkpoint(const std::string& path, GaussianMlp& policy, TrainerState& s) {
-  const nlohmann::json j = checkpoint::read_file(path, "psd-trainer-checkpoint-2");
+  const nlohmann::json j = checkpoint::read_file(path, "psd-trainer-checkpoint-3");
   try {
     GaussianMlp loaded = GaussianMlp::from_json(j.at("policy").dump());
     if (loaded.num_parameters() != policy.num_parameters()) throw InvalidArgument("checkpoint policy has another shape");
@@ -106,12 +114,13 @@ PsdTrainResult train_psd(const env::Environment& env, const SampleSet& demos, co
   options.validate();
   const auto k = static_cast<int>(env.feature_names().size());
   if (demos.num_features() != k) throw InvalidArgument("train_psd: the demonstrations have another number of features");
-  const Vector scale = options.feature_scale.size() ? options.feature_scale : default_feature_scale(demos);
+  const Vector scale = options.feature_scale.size() ? options.feature_scale : Vector::Ones(k);
   if (scale.size() != k || (scale.array() <= 0).any()) throw InvalidArgument("train_psd: feature_scale needs K entries > 0");
   if (options.alpha_floor * k > 1) throw InvalidArgument("train_psd: alpha_floor * K exceeds 1");
 
   GaussianMlp policy = initial;
-  TrainerState st{0, Vector::Constant(k, 1.0 / k), Adam(policy.num_parameters(), options.learning_rate),
+  const Vector reference_alpha = Vector::Constant(k, 1.0 / k);  // alpha's start and the model-selection weighting
+  TrainerState st{0, reference_alpha, Adam(policy.num_parameters(), options.learning_rate),
                   Adam(k, options.alpha_learning_rate), INFINITY, 0, policy.parameters(), Vector::Constant(k, 1.0 / k), {}};
   if (!options.resume_from.empty()) read_checkpoint(options.resume_from, policy, st);
 
@@ -152,13 +161,20 @@ PsdTrainResult train_psd(const env::Environment& env, const SampleSet& demos, co
     log.objective = match.objective;
     log.matched = match.value;
     log.marginal_error = match.marginal_error;
+    // model selection at the reference alpha, so that objectives of different iterations compare
+    log.selection_objective = log.objective;
+    if (options.learn_alpha && options.signal != PsdSignal::kAverageSubdominance) {
+      const Matrix reference_cost =
+          dominance::subdominance_matrix(samples, demo_set, reference_alpha.cwiseProduct(scale), options.margin, Sense::kCost);
+      log.selection_objective = ot::solve_quadratic(samples.weights(), demo_set.weights(), reference_cost, qopt).objective;
+    }
     const auto pareto = dominance::pareto_dominance(samples, demo_set, Sense::kCost);
     log.pareto_min = pareto.min;
     log.pareto_avg = pareto.avg;
     log.mean_features = samples.features().colwise().mean().transpose();
     log.alpha = st.alpha;
-    if (log.objective < st.best_objective) {
-      st.best_objective = log.objective;
+    if (log.selection_objective < st.best_objective) {
+      st.best_objective = log.selection_objective;
       st.best_iteration = st.iteration;
       st.best_params = policy.parameters();
       st.best_alpha = st.alpha;
@@ -175,9 +191,7 @@ PsdTrainResult train_psd(const env::Environment& env, const SampleSet& demos, co
     st.policy_adam.step(policy.parameters(), grad);
     if (options.learn_alpha) {
       const Vector g = alpha_gradient(match.plan, samples.features(), demo_set.features(), st.alpha, scale, options.margin);
-      VectorF a = st.alpha.cast<float>();
-      st.alpha_adam.step(a, g.cast<float>());
-      st.alpha = project_alpha(a.cast<double>(), options.alpha_floor);
+      st.alpha = step_alpha(st.alpha, g, options.alpha_update, options.alpha_floor, st.alpha_adam);
     }
     log.update_seconds = since(t0);
     return log;

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 
 #include "psd/algo/behavior_cloning.hpp"
@@ -68,6 +70,42 @@ TEST(PsdSignal, AlphaGradientIsTheSubgradientOfTheMatchedCost) {
 }
 
 namespace {
+// sum_ij gamma_ij subdom_{alpha, beta}(rollout_i, demo_j), cost sense
+double matched_cost(const Matrix& gamma, const Matrix& f, const Matrix& g, const Vector& alpha, double beta) {
+  double c = 0;
+  for (Eigen::Index i = 0; i < f.rows(); ++i)
+    for (Eigen::Index j = 0; j < g.rows(); ++j)
+      for (Eigen::Index k = 0; k < f.cols(); ++k) c += gamma(i, j) * std::max(0.0, alpha[k] * (f(i, k) - g(j, k)) + beta);
+  return c;
+}
+}  // namespace
+
+TEST(PsdAlpha, OneAscentStepRaisesTheMatchedCostAtAFixedPlanAndDescentLowersIt) {
+  // 3 rollouts x 2 demonstrations, 3 features; the imitator lags on feature 0 only
+  // (Adam's first step has the gradient's sign in each coordinate, so the
+  // other two must have a zero subgradient for the step to move alpha at all)
+  Matrix f(3, 3), g(2, 3), gamma(3, 2);
+  f << 5.0, 0.5, 0.5, 4.0, 0.2, 0.3, 6.0, 0.1, 0.4;
+  g << 1.0, 1.5, 1.0, 2.0, 1.0, 2.0;
+  gamma << 0.2, 0.1333333333, 0.1, 0.2333333333, 0.2, 0.1333333333;
+  const Vector alpha = Vector::Constant(3, 1.0 / 3), scale = Vector::Ones(3);
+  const double beta = 0.001, before = matched_cost(gamma, f, g, alpha, beta);
+  const Vector grad = alpha_gradient(gamma, f, g, alpha, scale, beta);
+  Adam up(3, 0.05), down(3, 0.05);
+  const Vector raised = step_alpha(alpha, grad, AlphaUpdate::kAscent, 0.1, up);
+  const Vector lowered = step_alpha(alpha, grad, AlphaUpdate::kDescent, 0.1, down);
+  EXPECT_GT(matched_cost(gamma, f, g, raised, beta), before + 1e-3);
+  EXPECT_LT(matched_cost(gamma, f, g, lowered, beta), before - 1e-3);
+  // ascent moves weight to the feature where the imitator lags (feature 0) and stays on the constraint set
+  EXPECT_GT(raised[0], alpha[0]);
+  EXPECT_LT(lowered[0], alpha[0]);
+  for (const Vector* a : {&raised, &lowered}) {
+    EXPECT_NEAR(a->sum(), 1.0, 1e-6);
+    EXPECT_GE(a->minCoeff(), 0.1 - 1e-9);
+  }
+}
+
+namespace {
 struct Fixture {
   env::PointBot bot;
   std::vector<env::Trajectory> demos;
@@ -100,6 +138,28 @@ TEST(PsdTrainer, SmokeRunLowersTheMatchedObjective) {
   EXPECT_LT(last, first);
   for (const auto& l : r.log) EXPECT_LE(l.marginal_error, 1e-8);  // the regularised matching has its marginals
   EXPECT_LE(r.best_objective, r.log.front().objective);
+}
+
+TEST(PsdTrainer, AlphaStarSelectsByTheObjectiveAtTheReferenceAlpha) {
+  const Fixture fx = make_fixture();
+  PsdTrainerOptions o;
+  o.iterations = 8;
+  o.learning_rate = 1e-3;
+  o.learn_alpha = true;
+  o.alpha_learning_rate = 0.05;  // alpha leaves the uniform start at once
+  o.seed = 6;
+  const PsdTrainResult r = train_psd(fx.bot, fx.demo_set, fx.init, o);
+  ASSERT_EQ(r.log.size(), 8u);
+  // alpha moved, so the selection objective (at uniform alpha) differs from the objective at alpha
+  EXPECT_GT((r.log.back().alpha - Vector::Constant(3, 1.0 / 3)).norm(), 1e-3);
+  EXPECT_NE(r.log.back().selection_objective, r.log.back().objective);
+  EXPECT_EQ(r.log.front().selection_objective, r.log.front().objective);  // iteration 0 runs at the uniform alpha
+  double lowest = INFINITY;
+  int at = -1;
+  for (const auto& l : r.log)
+    if (l.selection_objective < lowest) lowest = l.selection_objective, at = l.iteration;
+  EXPECT_EQ(r.best_objective, lowest);
+  EXPECT_EQ(r.best_iteration, at);
 }
 
 TEST(PsdTrainer, ResumingFromACheckpointReproducesTheRun) {

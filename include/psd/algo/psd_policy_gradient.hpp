@@ -4,7 +4,11 @@
 // subdominance cost (eq. 8 with the paper's MOSEK lambda), turns the matching
 // into per-rollout signals (eq. 10 or 11) and takes a REINFORCE step on
 // sum_i a_i sum_t log pi(a_t | s_t). Optionally alpha is learned jointly
-// (PSD-alpha*). The best policy by the lowest matching objective is kept.
+// (PSD-alpha*, Section 3.3): by default alpha ascends the matched cost, the
+// adversarial weighting of the maximum over theta in eqs. (5)-(6) and Lemma
+// B.1 (docs/pointbot.md). The kept policy is the one with the lowest
+// regularised matching objective at the reference alpha (uniform) on its own
+// iteration's rollouts; for a fixed alpha that is the paper's rule.
 #include <cstdint>
 #include <functional>
 #include <string>
@@ -17,6 +21,12 @@
 
 namespace psd::algo {
 
+// How PSD-alpha* moves alpha after each matching, the plan held fixed: one
+// Adam step up (ascent, the adversarial reading) or down (descent, kept as an
+// ablation) the subgradient of the matched cost, then the projection onto
+// {sum alpha = 1, alpha >= floor}.
+enum class AlphaUpdate { kAscent, kDescent };
+
 struct PsdTrainerOptions {
   int iterations = 2000;          // Algorithm 1 iterations (C.2: 2000; PSD-alpha*: 4000)
   int rollouts = 30;              // rollouts per iteration (C.2: 30)
@@ -27,9 +37,10 @@ struct PsdTrainerOptions {
   bool learn_alpha = false;       // PSD-alpha*
   double alpha_learning_rate = 5e-4;  // Adam on alpha (C.2: 5e-4)
   double alpha_floor = 0.1;       // alpha kept on {sum alpha = 1, alpha >= floor}
-  // per-feature normalisation of the subdominance: alpha_eff = alpha * scale.
-  // Empty: scale_k = K / spread_k with spread the demonstrations' standard
-  // deviation of feature k (their mean absolute value if it is zero).
+  AlphaUpdate alpha_update = AlphaUpdate::kAscent;
+  // per-feature scale of the subdominance: alpha_eff = alpha * scale. Empty:
+  // all ones, the raw features as the paper uses them;
+  // standardized_feature_scale() gives the K / sigma_k alternative.
   Vector feature_scale;
   std::uint64_t seed = 0;
   int checkpoint_every = 100;     // iterations between checkpoints (0: never)
@@ -40,9 +51,10 @@ struct PsdTrainerOptions {
 
 struct IterationLog {
   int iteration = 0;
-  double objective = 0;       // regularised matching objective <gamma, C> + lambda ||gamma||^2
+  double objective = 0;       // regularised matching objective <gamma, C> + lambda ||gamma||^2 at this iteration's alpha
   double matched = 0;         // <gamma, C>
-  double best_objective = 0;
+  double selection_objective = 0;  // the same objective at the reference (uniform) alpha: what model selection compares
+  double best_objective = 0;  // lowest selection_objective so far
   double pareto_min = 0, pareto_avg = 0;  // of this iteration's rollouts against the demos
   double marginal_error = 0;  // of the regularised matching
   Vector mean_features;
@@ -55,7 +67,7 @@ struct PsdTrainResult {
   GaussianMlp final_policy;
   Vector best_alpha;
   int best_iteration = 0;
-  double best_objective = 0;
+  double best_objective = 0;      // its selection_objective
   std::vector<IterationLog> log;  // every iteration, those before a resume restored from the checkpoint
 };
 
@@ -65,7 +77,13 @@ using IterationCallback = std::function<void(const IterationLog&)>;
 PsdTrainResult train_psd(const env::Environment& env, const SampleSet& demos, const GaussianMlp& initial,
                          const PsdTrainerOptions& options, const IterationCallback& on_iteration = {});
 
-// The default feature scale described in PsdTrainerOptions::feature_scale.
-Vector default_feature_scale(const SampleSet& demos);
+// scale_k = K / sigma_k with sigma_k the demonstrations' standard deviation
+// of feature k (their mean absolute value, at least 1, if it is zero).
+Vector standardized_feature_scale(const SampleSet& demos);
+
+// One PSD-alpha* step: Adam on -gradient (ascent) or +gradient (descent),
+// then the Euclidean projection onto {sum alpha = 1, alpha >= floor}.
+// gradient: alpha_gradient() of the matched cost at the current plan.
+Vector step_alpha(const Vector& alpha, const Vector& gradient, AlphaUpdate update, double floor, Adam& adam);
 
 }  // namespace psd::algo
