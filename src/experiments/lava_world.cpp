@@ -46,7 +46,8 @@ constexpr int kTrainHalf = 12;
 constexpr int kMinTrain = 2;
 
 struct SplitResult {
-  std::vector<std::vector<double>> rate;  // [method][train size - kMinTrain]
+  std::vector<std::vector<double>> rate;  // strict stochastic-dominance rate [method][train size - kMinTrain]
+  std::vector<double> weak_rate;          // [method], full training half
   std::vector<dominance::ParetoDominance> pareto;  // [method], full training half
   std::vector<double> matched;                     // [method]
 };
@@ -95,8 +96,10 @@ SplitResult run_split(const Context& c, std::uint64_t seed, int split) {
     const std::uint64_t mcmc_seed = Rng::child(seed, 1000003ULL * (split + 1) + n).next_u64();
     const auto imitators = fit_all(c, train, mcmc_seed);
     for (std::size_t m = 0; m < kMethods.size(); ++m) {
-      r.rate[m][n - kMinTrain] = dominance::dominance_rate(imitators[m], test, c.thetas, Sense::kCost, 1).rate;
+      const auto d = dominance::dominance_rate(imitators[m], test, c.thetas, Sense::kCost, 1);
+      r.rate[m][n - kMinTrain] = d.strict_rate;
       if (n == kTrainHalf) {
+        r.weak_rate.push_back(d.rate);
         r.pareto.push_back(dominance::pareto_dominance(imitators[m], test, Sense::kCost));
         r.matched.push_back(
             dominance::matched_subdominance(imitators[m], test, Vector::Ones(2), 0.0, Sense::kCost).value);
@@ -108,11 +111,11 @@ SplitResult run_split(const Context& c, std::uint64_t seed, int split) {
 
 std::string table_markdown(const std::vector<MethodRow>& rows) {
   std::string md =
-      "| Policy | min | avg | max | dominance rate | eq. (8) value | certified splits | paper min | paper avg | paper max |\n"
-      "|---|---|---|---|---|---|---|---|---|---|\n";
+      "| Policy | min | avg | max | strict dominance rate | weak | eq. (8) value | certified splits | paper min | paper avg | paper max |\n"
+      "|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& r : rows)
-    md += fmt::format("| {} | {:.3f} | {:.3f} | {:.3f} | {:.3f} | {:.3f} | {:.2f} | {:.2f} | {:.2f} | {:.2f} |\n", r.method,
-                      r.pareto_min, r.pareto_avg, r.pareto_max, r.dominance_rate, r.matched_subdominance,
+    md += fmt::format("| {} | {:.3f} | {:.3f} | {:.3f} | {:.3f} | {:.3f} | {:.3f} | {:.2f} | {:.2f} | {:.2f} | {:.2f} |\n", r.method,
+                      r.pareto_min, r.pareto_avg, r.pareto_max, r.dominance_rate, r.weak_rate, r.matched_subdominance,
                       r.certified_fraction, r.paper_min, r.paper_avg, r.paper_max);
   return md;
 }
@@ -150,7 +153,7 @@ std::string summary_text(const LavaWorldReport& rep, const LavaWorldOptions& o) 
                    min_only_psd ? "" : " Above zero here:" + min_others);
   s += fmt::format("- PSD's average Pareto dominance is the highest: {} (PSD {:.3f}).{}\n",
                    avg_best ? "holds" : "does not hold", psd.pareto_avg, avg_best ? "" : " At least as high:" + avg_others);
-  s += fmt::format("- PSD's dominance rate is the highest at every training size (Figure 6): {}.{}\n",
+  s += fmt::format("- PSD's (strict) dominance rate is the highest at every training size (Figure 6): {}.{}\n",
                    rate_best_everywhere ? "holds" : "does not hold",
                    rate_best_everywhere ? "" : " Exceptions:" + rate_losses);
   s += "\nOur layout differs from the paper's (docs/lava_world.md), so the numbers differ; the paper's values are "
@@ -220,6 +223,7 @@ LavaWorldReport run_lava_world(const LavaWorldOptions& options_in) {
       row.pareto_avg += r.pareto[m].avg / ns;
       row.pareto_max += r.pareto[m].max / ns;
       row.dominance_rate += r.rate[m].back() / ns;
+      row.weak_rate += r.weak_rate[m] / ns;
       row.matched_subdominance += r.matched[m] / ns;
       row.certified_fraction += (r.matched[m] <= 1e-12 ? 1.0 : 0.0) / ns;
     }
@@ -240,22 +244,22 @@ LavaWorldReport run_lava_world(const LavaWorldOptions& options_in) {
     rep.files.push_back(o.out_dir + "/" + name);
   };
   std::ostringstream t1, f6, sp;
-  t1 << "method,pareto_min,pareto_avg,pareto_max,dominance_rate,matched_subdominance,certified_fraction,"
+  t1 << "method,pareto_min,pareto_avg,pareto_max,strict_rate,weak_rate,matched_subdominance,certified_fraction,"
         "paper_pareto_min,paper_pareto_avg,paper_pareto_max\n";
   for (const auto& r : rep.table)
-    t1 << fmt::format("{},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{:.4f},{:.2f},{:.2f},{:.2f}\n", r.method, r.pareto_min,
-                      r.pareto_avg, r.pareto_max, r.dominance_rate, r.matched_subdominance, r.certified_fraction,
+    t1 << fmt::format("{},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{:.4f},{:.2f},{:.2f},{:.2f}\n", r.method, r.pareto_min,
+                      r.pareto_avg, r.pareto_max, r.dominance_rate, r.weak_rate, r.matched_subdominance, r.certified_fraction,
                       r.paper_min, r.paper_avg, r.paper_max);
-  f6 << "method,n_train,rate_mean,rate_stderr,splits\n";
+  f6 << "method,n_train,strict_rate_mean,strict_rate_stderr,splits\n";
   for (std::size_t m = 0; m < nm; ++m)
     for (int s = 0; s < nsizes; ++s)
       f6 << fmt::format("{},{},{:.6f},{:.6f},{}\n", kMethods[m], rep.train_sizes[s], rep.rate_mean[m][s],
                         rep.rate_stderr[m][s], o.splits);
-  sp << "split,method,pareto_min,pareto_avg,pareto_max,dominance_rate,matched_subdominance\n";
+  sp << "split,method,pareto_min,pareto_avg,pareto_max,strict_rate,weak_rate,matched_subdominance\n";
   for (int s = 0; s < o.splits; ++s)
     for (std::size_t m = 0; m < nm; ++m)
-      sp << fmt::format("{},{},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f}\n", s, kMethods[m], results[s].pareto[m].min,
-                        results[s].pareto[m].avg, results[s].pareto[m].max, results[s].rate[m].back(),
+      sp << fmt::format("{},{},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f}\n", s, kMethods[m], results[s].pareto[m].min,
+                        results[s].pareto[m].avg, results[s].pareto[m].max, results[s].rate[m].back(), results[s].weak_rate[m],
                         results[s].matched[m]);
   write("table1.csv", t1.str());
   write("table1.md", table_markdown(rep.table));
@@ -272,7 +276,7 @@ LavaWorldReport run_lava_world(const LavaWorldOptions& options_in) {
     const auto test_match = dominance::matched_subdominance(psd_fit.imitator, test, Vector::Ones(2), 0.0, Sense::kCost);
     for (const auto& f : write_lava_world_figures(o.out_dir, c.world, train, test, psd_fit, test_match.match.plan,
                                                   {test, imitators[4], imitators[1], imitators[3]},
-                                                  {"demos (withheld)", "PSD", "MaxEnt IRL", "BROIL (Regret)"},
+                                                  {"demos (test)", "PSD", "MaxEnt IRL", "BROIL (Regret)"},
                                                   kMethods, rep.train_sizes, rep.rate_mean, rep.rate_stderr))
       rep.files.push_back(f);
   }

@@ -90,7 +90,7 @@ Panel matching_panel(const std::string& title, const SampleSet& imitator, const 
                        fmt::format("{:.2f}", imitator.weights()[i]), plot::kRed});
   }
   p.series = {d, c};
-  p.legend_x = 0.55;
+  p.legend_x = 0.44;
   p.legend_y = 0.95;
   return p;
 }
@@ -139,7 +139,7 @@ std::vector<std::string> write_lava_world_figures(
     theta << tw, tr;
     double x_max = 0;
     for (const auto& s : curves) x_max = std::max(x_max, (s.features() * theta).maxCoeff());
-    x_max = 1.5 * x_max + 0.5;  // room on the right for the legend
+    x_max = 2.2 * x_max + 0.5;  // room on the right for the legend, below the curves (every CDF is 1 there)
     Panel p;
     p.title = fmt::format("cost = {:.1f} white + {:.1f} red", tw, tr);
     p.x_label = "cost threshold c";
@@ -148,8 +148,8 @@ std::vector<std::string> write_lava_world_figures(
     p.x_max = x_max;
     p.y_min = 0;
     p.y_max = 1.05;
-    p.legend_x = 0.50;
-    p.legend_y = 0.55;
+    p.legend_x = 0.47;
+    p.legend_y = 0.45;
     for (std::size_t k = 0; k < curves.size(); ++k) p.series.push_back(cost_cdf(curves[k], theta, curve_names[k], colors[k % colors.size()], x_max));
     f5.push_back(p);
   }
@@ -158,7 +158,7 @@ std::vector<std::string> write_lava_world_figures(
   Panel p6;
   p6.title = "Stochastic dominance of the withheld demonstrations";
   p6.x_label = "training demonstrations";
-  p6.y_label = "dominance rate (mean, standard error)";
+  p6.y_label = "strict dominance rate (mean, standard error)";
   p6.x_min = sizes.front() - 0.5;
   p6.x_max = sizes.back() + 0.5;
   p6.y_min = 0;

@@ -43,7 +43,7 @@ TEST(LavaWorldExperiment, QuickRunWritesEveryOutputWithItsColumns) {
     EXPECT_TRUE(std::filesystem::file_size(dir + "/" + f) > 0) << f;
   const std::string table = test::read_text(dir + "/table1.csv");
   EXPECT_EQ(table.substr(0, table.find('\n')),
-            "method,pareto_min,pareto_avg,pareto_max,dominance_rate,matched_subdominance,certified_fraction,"
+            "method,pareto_min,pareto_avg,pareto_max,strict_rate,weak_rate,matched_subdominance,certified_fraction,"
             "paper_pareto_min,paper_pareto_avg,paper_pareto_max");
   EXPECT_EQ(std::count(table.begin(), table.end(), '\n'), 6);
   ASSERT_EQ(rep.table.size(), 5u);
