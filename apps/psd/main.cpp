@@ -16,6 +16,8 @@ int main(int argc, char** argv) {
       "reproduces the paper's experiments. See docs/math.md."};
   app.require_subcommand(1);
   app.set_version_flag("--version", "psd 0.1.0");
+  // usage errors on one line, as every other error
+  app.failure_message([](const CLI::App*, const CLI::Error& e) { return std::string("psd: error: ") + e.what() + " (see --help)\n"; });
   psd::cli::Runner runner;
   auto* evaluate = app.add_subcommand("evaluate", "Evaluate an imitator sample set against demonstrations");
   auto run_evaluate = psd::cli::add_evaluate(*evaluate);
