@@ -57,6 +57,8 @@ void add_policy_options(CLI::App& app, experiments::PolicyExperimentOptions& o) 
   app.add_option("--data", o.data_dir, "Folder with the demonstration files (default: the shipped data/)")
       ->check(CLI::ExistingDirectory);
   app.add_option("--seed", o.seed, "Seed of every random choice (named child streams)")->capture_default_str();
+  app.add_option("--seeds", o.seeds, "Runs with seeds S, S+1, ...: the table holds their mean and standard deviation")
+      ->check(kPositive)->capture_default_str();
   app.add_flag("--quick", o.quick, "Reduced budgets that finish in seconds");
   app.add_option("--jobs", o.jobs, "Learners trained at once (0: all cores); results do not depend on it")
       ->check(kNonNegative)->capture_default_str();
@@ -69,6 +71,12 @@ void add_policy_options(CLI::App& app, experiments::PolicyExperimentOptions& o) 
       ->check(kPositive)->capture_default_str();
   app.add_option("--alpha-learning-rate", o.alpha_learning_rate, "Adam learning rate of alpha (PSD-alpha*)")
       ->check(kPositive)->capture_default_str();
+  app.add_option_function<std::string>(
+         "--alpha-update",
+         [&o](const std::string& v) { o.alpha_update = v == "ascent" ? algo::AlphaUpdate::kAscent : algo::AlphaUpdate::kDescent; },
+         "PSD-alpha*'s step on alpha: ascent (adversarial, the default) or descent; the ablation row has the other")
+      ->check(CLI::IsMember({"ascent", "descent"}))
+      ->default_str("ascent");
   app.add_option("--lambda", o.lambda, "Quadratic regularisation of the matching")->check(kPositive)->capture_default_str();
   app.add_option("--rollouts", o.rollouts, "Rollouts per PSD iteration")->check(kPositive)->capture_default_str();
   app.add_option("--eval-rollouts", o.eval_rollouts, "Rollouts per policy for the evaluation")
@@ -164,8 +172,11 @@ Runner add_generate(CLI::App& app) {
   struct Args {
     std::string data_set, out;
     std::uint64_t seed = 7;
-    int expert_steps = 20000;
-    bool reuse_experts = false;
+    int expert_steps = 30000;
+    bool reuse_experts = false, calibrate = false;
+#ifdef PSD_WITH_REACHER
+    experiments::ReacherDemoOptions reacher;
+#endif
   };
   auto args = std::make_shared<Args>();
   app.add_option("data_set", args->data_set,
@@ -177,6 +188,23 @@ Runner add_generate(CLI::App& app) {
   app.add_option("--seed", args->seed, "pointbot, reacher: seed of the demonstrator (and of the SAC experts)")->capture_default_str();
   app.add_option("--expert-steps", args->expert_steps, "reacher: SAC environment steps per expert")->capture_default_str();
   app.add_flag("--reuse-experts", args->reuse_experts, "reacher: keep the experts already in the folder, regenerate only the demonstrations");
+#ifdef PSD_WITH_REACHER
+  app.add_option("--p-max", args->reacher.p_max, "reacher: expert probability of the first demonstration of a target")
+      ->check(CLI::Range(0.0, 1.0))->capture_default_str();
+  app.add_option("--p-min", args->reacher.p_min, "reacher: expert probability of the last demonstration of a target")
+      ->check(CLI::Range(0.0, 1.0))->capture_default_str();
+  app.add_option_function<std::string>(
+         "--mixing",
+         [args](const std::string& v) {
+           args->reacher.mixing = v == "per-step" ? experiments::ReacherMixing::kPerStep : experiments::ReacherMixing::kPerTrajectory;
+         },
+         "reacher: expert or random per step or per demonstration")
+      ->check(CLI::IsMember({"per-step", "per-trajectory"}))
+      ->default_str(experiments::to_string(experiments::ReacherDemoOptions{}.mixing));
+  app.add_flag("--sampled-expert", args->reacher.sampled_expert, "reacher: sample the expert's Gaussian instead of its mean action");
+  app.add_flag("--calibrate", args->calibrate,
+               "reacher: also write calibration.csv, the demonstration statistics of the generator's grid (docs/reacher.md)");
+#endif
   return [args]() {
     if (args->data_set == "reacher") {
 #ifdef PSD_WITH_REACHER
@@ -207,8 +235,25 @@ Runner add_generate(CLI::App& app) {
                                  target == 0 ? "red" : "yellow", sorted[50], sorted[90], sorted.back());
       }
       write_file_atomic(dir + "/expert_final_distances.csv", report);
-      experiments::write_demonstrations(experiments::make_reacher_demos(env, experts[0], experts[1], args->seed), env, dir, "demos");
-      std::cout << "wrote " << dir << "/expert_red.json, expert_yellow.json, expert_final_distances.csv, demos.csv, demos_steps.csv\n";
+      if (args->reacher.p_min > args->reacher.p_max) throw UsageError("--p-min: must be <= --p-max");
+      if (args->calibrate) {
+        const std::vector<std::pair<double, double>> schedules{{1.0, 0.0}, {1.0, 0.2}, {1.0, 0.5}, {0.8, 0.2}, {0.8, 0.5},
+                                                               {0.6, 0.0}, {0.3, 0.3}, {0.5, 0.5}, {0.7, 0.7}, {0.9, 0.9}};
+        const auto grid = experiments::calibrate_reacher_demos(env, experts[0], experts[1], schedules, 1000, 5);
+        write_file_atomic(dir + "/calibration.csv", experiments::calibration_csv(grid));
+        const auto& best = grid.front();
+        std::cout << fmt::format("calibration: nearest to the paper's Demonstrations row (0, .144, .333): p {}..{}, {}, {} "
+                                 "expert actions: Pareto {:.3f} / {:.3f} / {:.3f}; wrote {}/calibration.csv\n",
+                                 best.options.p_max, best.options.p_min, to_string(best.options.mixing),
+                                 best.options.sampled_expert ? "sampled" : "mean", best.mean.pareto_min, best.mean.pareto_avg,
+                                 best.mean.pareto_max, dir);
+      }
+      experiments::write_demonstrations(experiments::make_reacher_demos(env, experts[0], experts[1], args->seed, args->reacher),
+                                        env, dir, "demos");
+      experiments::write_demonstrations(
+          experiments::make_reacher_demos(env, experts[0], experts[1], args->seed + 1, args->reacher), env, dir, "demos_withheld");
+      std::cout << "wrote " << dir << "/expert_red.json, expert_yellow.json, expert_final_distances.csv, demos.csv, "
+                   "demos_withheld.csv (seed + 1) and their _steps.csv\n";
       return 0;
 #else
       throw UsageError("reacher: this psd was built without MuJoCo (install libmujoco-dev)");
@@ -218,8 +263,9 @@ Runner add_generate(CLI::App& app) {
       const std::string dir = args->out.empty() ? "data/pointbot" : args->out;
       const env::PointBot bot;
       experiments::write_demonstrations(experiments::make_pointbot_demos(bot, args->seed, false), bot, dir, "demos");
+      experiments::write_demonstrations(experiments::make_pointbot_demos(bot, args->seed + 1, false), bot, dir, "demos_withheld");
       experiments::write_demonstrations(experiments::make_pointbot_demos(bot, args->seed, true), bot, dir, "demos_noisy");
-      std::cout << "wrote " << dir << "/demos.csv, demos_steps.csv, demos_noisy.csv, demos_noisy_steps.csv\n";
+      std::cout << "wrote " << dir << "/demos.csv, demos_withheld.csv (seed + 1), demos_noisy.csv and their _steps.csv\n";
       return 0;
     }
     const std::string dir = args->out.empty() ? "data/lava_world" : args->out;

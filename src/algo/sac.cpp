@@ -301,6 +301,16 @@ void SacActor::act(const float* observation, float* action, MlpWorkspace& ws) co
   for (int k = 0; k < action_size(); ++k) action[k] = std::tanh(head(0, k));
 }
 
+void SacActor::sample(const float* observation, float* action, Rng& rng, MlpWorkspace& ws) const {
+  const Eigen::Map<const MatrixF> obs(observation, 1, observation_size());
+  const Eigen::Map<MatrixF> head = net_.forward(params_.data(), obs, ws);
+  const int na = action_size();
+  for (int k = 0; k < na; ++k) {
+    const float sd = std::exp(std::clamp(head(0, na + k), kLogStdMin, kLogStdMax));
+    action[k] = std::tanh(head(0, k) + sd * static_cast<float>(rng.normal()));
+  }
+}
+
 void SacActor::act(const float* observation, float* action) const {
   MlpWorkspace ws;
   act(observation, action, ws);

@@ -14,7 +14,7 @@ PolicyExperimentOptions pointbot_options() {
   o.iterations = 2000;          // C.2: 2000
   o.alpha_iterations = 4000;    // C.2: 4000
   o.gail_iterations = 1000;     // docs/baselines.md
-  o.learning_rate = 3e-4;       // C.2: 3e-5 (docs/pointbot.md explains ours)
+  o.learning_rate = 3e-5;       // C.2: 3e-5
   o.alpha_learning_rate = 5e-4;  // C.2: 5e-4
   o.lambda = 1e-3;              // C.2: 0.001
   o.rollouts = 30;              // C.2: 30
@@ -39,33 +39,39 @@ double obstacle_free(const std::vector<env::Trajectory>& trajectories) {
   return free / static_cast<double>(trajectories.size());
 }
 
-std::string pointbot_claims(const std::vector<PolicyRow>& table) {
-  const PolicyRow &d = table[0], &b = table[1], &p = table[5], &a = table[6];
-  auto holds = [](bool x) { return x ? "holds" : "does not hold"; };
-  std::string s;
-  s += fmt::format("- PSD and PSD-alpha* keep both modes (share of obstacle-free rollouts {:.2f} and {:.2f}; the demonstrations: {:.2f}): {}.\n",
-                   p.mode_share, a.mode_share, d.mode_share,
-                   holds(p.mode_share > 0.1 && p.mode_share < 0.9 && a.mode_share > 0.1 && a.mode_share < 0.9));
-  s += fmt::format("- Their minimum Pareto dominance is above zero and above BC's ({:.3f}, {:.3f} vs {:.3f}): {}.\n", p.pareto_min,
-                   a.pareto_min, b.pareto_min,
-                   holds(p.pareto_min > 0 && a.pareto_min > 0 && p.pareto_min > b.pareto_min && a.pareto_min > b.pareto_min));
-  s += fmt::format("- Their (strict) stochastic-dominance rate is far above BC's ({:.3f}, {:.3f} vs {:.3f}): {}.\n", p.strict_rate,
-                   a.strict_rate, b.strict_rate, holds(p.strict_rate > b.strict_rate + 0.1 && a.strict_rate > b.strict_rate + 0.1));
-  return s;
+std::vector<Claim> pointbot_claims(const std::vector<PolicyRow>& table) {
+  const PolicyRow &d = table[0], &b = table[1], &p = table[5], &a = table[6], &sub = table[7];
+  std::vector<Claim> c;
+  c.push_back({fmt::format("PSD and PSD-alpha* keep both modes (share of obstacle-free rollouts {:.2f} and {:.2f}; the "
+                           "demonstrations: {:.2f})", p.mode_share, a.mode_share, d.mode_share),
+               p.mode_share > 0.1 && p.mode_share < 0.9 && a.mode_share > 0.1 && a.mode_share < 0.9});
+  c.push_back({fmt::format("Their minimum Pareto dominance is above zero and above BC's ({:.3f}, {:.3f} vs {:.3f})", p.pareto_min,
+                           a.pareto_min, b.pareto_min),
+               p.pareto_min > 0 && a.pareto_min > 0 && p.pareto_min > b.pareto_min && a.pareto_min > b.pareto_min});
+  c.push_back({fmt::format("Their strict stochastic-dominance rate is far above BC's ({:.3f}, {:.3f} vs {:.3f})", p.strict_rate,
+                           a.strict_rate, b.strict_rate),
+               p.strict_rate > b.strict_rate + 0.1 && a.strict_rate > b.strict_rate + 0.1});
+  c.push_back({fmt::format("PSD-alpha* is ahead of PSD on average Pareto dominance and the strict rate ({:.3f} vs {:.3f}, {:.3f} "
+                           "vs {:.3f}; the paper: .387 vs .326, .657 vs .420)", a.pareto_avg, p.pareto_avg, a.strict_rate, p.strict_rate),
+               a.pareto_avg >= p.pareto_avg && a.strict_rate >= p.strict_rate});
+  c.push_back({fmt::format("Subdominance minimisation keeps one mode (Figure 11; obstacle-free share {:.2f})", sub.mode_share),
+               sub.mode_share < 0.1 || sub.mode_share > 0.9});
+  return c;
 }
 
 }  // namespace
 
 PolicyExperimentReport run_pointbot(const PolicyExperimentOptions& options) {
   static const env::PointBot bot;
-  const auto load = [&](const std::string& stem, bool noisy) {
-    return options.data_dir.empty() ? make_pointbot_demos(bot, 7, noisy) : read_demonstrations(bot, options.data_dir, stem);
+  const auto load = [&](const std::string& stem, bool noisy, std::uint64_t seed) {
+    return options.data_dir.empty() ? make_pointbot_demos(bot, seed, noisy) : read_demonstrations(bot, options.data_dir, stem);
   };
   PolicyExperiment x;
   x.title = "Point Bot";
   x.env = &bot;
-  x.demos = load("demos", false);
-  x.noisy = load("demos_noisy", true);
+  x.demos = load("demos", false, kPointBotTrainingSeed);
+  x.withheld = load("demos_withheld", false, kPointBotWithheldSeed);
+  x.noisy = load("demos_noisy", true, kPointBotTrainingSeed);
   x.signal = algo::PsdSignal::kDemoNormalization;  // Section 4.3 for Point Bot
   x.checkpoint_every = 100;
   x.baseline_rollouts = 30;

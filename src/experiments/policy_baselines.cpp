@@ -157,17 +157,17 @@ const PolicyRow& find_row(const std::vector<PolicyRow>& table, const std::string
 }
 }  // namespace
 
-std::string baseline_claims(const std::vector<PolicyRow>& table, const std::string& share_name) {
+std::vector<Claim> baseline_claims(const std::vector<PolicyRow>& table, const std::string& share_name) {
   const PolicyRow &demo = find_row(table, "Demonstrations"), &gail = find_row(table, "GAIL"), &rail = find_row(table, "RAIL"),
                   &info = find_row(table, "InfoGAIL*"), &psd = find_row(table, "PSD");
-  auto holds = [](bool x) { return x ? "holds" : "does not hold"; };
   auto one_mode = [](const PolicyRow& r) { return r.mode_share < 0.1 || r.mode_share > 0.9; };
-  std::string s;
-  s += fmt::format("- GAIL and RAIL collapse to one mode ({} {:.2f} and {:.2f}; the demonstrations: {:.2f}): {}.\n", share_name,
-                   gail.mode_share, rail.mode_share, demo.mode_share, holds(one_mode(gail) && one_mode(rail)));
-  s += fmt::format("- InfoGAIL* keeps the modes' proportions ({} {:.2f}) but not the best demonstrations (minimum Pareto "
-                   "dominance {:.3f} vs PSD's {:.3f}): {}.\n", share_name, info.mode_share, info.pareto_min, psd.pareto_min,
-                   holds(std::abs(info.mode_share - demo.mode_share) < 0.15 && info.pareto_min < psd.pareto_min));
+  std::vector<Claim> c;
+  c.push_back({fmt::format("GAIL and RAIL collapse to one mode ({} {:.2f} and {:.2f}; the demonstrations: {:.2f})", share_name,
+                           gail.mode_share, rail.mode_share, demo.mode_share),
+               one_mode(gail) && one_mode(rail)});
+  c.push_back({fmt::format("InfoGAIL* keeps the modes' proportions ({} {:.2f}) but not the best demonstrations (minimum Pareto "
+                           "dominance {:.3f} vs PSD's {:.3f})", share_name, info.mode_share, info.pareto_min, psd.pareto_min),
+               std::abs(info.mode_share - demo.mode_share) < 0.15 && info.pareto_min < psd.pareto_min});
   std::vector<std::string> behind;
   for (const char* name : {"Behavior Cloning", "GAIL", "RAIL", "InfoGAIL*"}) {
     const PolicyRow& b = find_row(table, name);
@@ -176,9 +176,10 @@ std::string baseline_claims(const std::vector<PolicyRow>& table, const std::stri
     for (const auto& [column, ok] : columns)
       if (!ok) behind.push_back(fmt::format("{} of {}", column, name));
   }
-  s += fmt::format("- PSD is at least as good as every baseline on Pareto min, avg, max and the strict rate: {}{}.\n",
-                   holds(behind.empty()), behind.empty() ? "" : " (behind on " + fmt::format("{}", fmt::join(behind, ", ")) + ")");
-  return s;
+  c.push_back({"PSD is at least as good as every baseline on Pareto min, avg, max and the strict rate" +
+                   (behind.empty() ? std::string() : fmt::format(" (behind on {})", fmt::join(behind, ", "))),
+               behind.empty()});
+  return c;
 }
 
 plot::Panel gail_curve_panel(const std::string& name, const std::vector<algo::GailIterationLog>& log) {

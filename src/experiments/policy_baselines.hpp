@@ -65,7 +65,7 @@ std::vector<env::Trajectory> mixture_evaluation_rollouts(const env::Environment&
 // one mode, InfoGAIL* keeps the modes' proportions but not the best
 // demonstrations, PSD is ahead of every baseline on every column.
 // `share_name` describes PolicyRow::mode_share (e.g. "obstacle-free share").
-std::string baseline_claims(const std::vector<PolicyRow>& table, const std::string& share_name);
+std::vector<Claim> baseline_claims(const std::vector<PolicyRow>& table, const std::string& share_name);
 
 // progress_<learner>.csv of an adversarial run: one row per iteration.
 std::string gail_progress_csv(const std::vector<algo::GailIterationLog>& log, const std::vector<std::string>& feature_names);

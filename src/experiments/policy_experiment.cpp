@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 #include <chrono>
+#include <filesystem>
 #include <optional>
 
 #include "policy_baselines.hpp"
@@ -18,9 +19,10 @@
 namespace psd::experiments {
 
 void PolicyExperimentOptions::validate() const {
-  if (iterations < 1 || alpha_iterations < 1 || gail_iterations < 1 || rollouts < 1 || eval_rollouts < 1 || num_weights < 1)
-    throw InvalidArgument("PolicyExperimentOptions: iterations, alpha_iterations, gail_iterations, rollouts, eval_rollouts "
-                          "and num_weights must be >= 1");
+  if (iterations < 1 || alpha_iterations < 1 || gail_iterations < 1 || rollouts < 1 || eval_rollouts < 1 || num_weights < 1 ||
+      seeds < 1)
+    throw InvalidArgument("PolicyExperimentOptions: seeds, iterations, alpha_iterations, gail_iterations, rollouts, "
+                          "eval_rollouts and num_weights must be >= 1");
   if (jobs < 0) throw InvalidArgument("PolicyExperimentOptions.jobs must be >= 0");
   if (!(learning_rate > 0) || !(alpha_learning_rate > 0) || !(lambda > 0))
     throw InvalidArgument("PolicyExperimentOptions: learning_rate, alpha_learning_rate and lambda must be > 0");
@@ -30,35 +32,36 @@ void PolicyExperimentOptions::validate() const {
 namespace {
 
 std::string training_summary(const PolicyExperiment& x, const PolicyExperimentOptions& o) {
-  return fmt::format("Seed {}{}; {} evaluation rollouts per policy, {} random reward weights. PSD: {} iterations, PSD-alpha*: "
-                     "{}, Adam learning rate {}, lambda {}, {} rollouts per iteration; GAIL, RAIL and each InfoGAIL* mode: {} "
-                     "iterations of {} rollouts.\n\n",
-                     o.seed, o.quick ? " (--quick)" : "", o.eval_rollouts, o.num_weights, o.iterations, o.alpha_iterations,
-                     o.learning_rate, o.lambda, o.rollouts, o.gail_iterations, x.baseline_rollouts);
+  return fmt::format(
+      "Seeds {}..{}{}; {} evaluation rollouts per policy scored against {} withheld demonstrations (training: {}), {} random "
+      "reward weights. PSD: {} iterations, PSD-alpha*: {} (alpha {}, learning rate {}), Adam learning rate {}, lambda {}, {} "
+      "rollouts per iteration, raw features; GAIL, RAIL and each InfoGAIL* mode: {} iterations of {} rollouts. Table cells "
+      "are means ± standard deviations over the seeds; the figures show seed {}.\n\n",
+      o.seed, o.seed + static_cast<std::uint64_t>(o.seeds) - 1, o.quick ? " (--quick)" : "", o.eval_rollouts,
+      x.withheld.trajectories.size(), x.demos.trajectories.size(), o.num_weights, o.iterations, o.alpha_iterations,
+      o.alpha_update == algo::AlphaUpdate::kAscent ? "ascended" : "descended", o.alpha_learning_rate, o.learning_rate, o.lambda,
+      o.rollouts, o.gail_iterations, x.baseline_rollouts, o.seed);
 }
 
-}  // namespace
+// One seed's run: every learner trained and evaluated, its files in `dir`.
+struct SeedRun {
+  std::vector<PolicyRow> table, noisy;  // noisy: BC and PSD trained on the noisy set
+  PolicyExperimentRollouts rollouts;
+  std::vector<std::string> files;
+  std::vector<plot::Panel> curves;
+};
 
-PolicyExperimentReport run_policy_experiment(const PolicyExperiment& x, const PolicyExperimentOptions& in) {
-  PolicyExperimentOptions o = in;
-  o.validate();
-  if (!x.env || !x.share || x.demos.trajectories.empty())
-    throw InvalidArgument("PolicyExperiment: needs an environment, demonstrations and a share function");
-  if (o.quick) {
-    o.iterations = o.alpha_iterations = x.quick.iterations;
-    o.gail_iterations = x.quick.gail_iterations;
-    o.eval_rollouts = x.quick.eval_rollouts;
-    o.num_weights = x.quick.num_weights;
-  }
-  const auto start = std::chrono::steady_clock::now();
+SeedRun run_seed(const PolicyExperiment& x, const PolicyExperimentOptions& o, std::uint64_t seed, const std::string& dir,
+                 const std::string& label) {
   const env::Environment& env = *x.env;
   const SampleSet demo_set = env::feature_set(env, x.demos.trajectories, x.demos.labels);
-  Rng weight_rng(o.seed);
+  const SampleSet withheld_set = env::feature_set(env, x.withheld.trajectories, x.withheld.labels);
+  Rng weight_rng(seed);
   const Matrix thetas = dominance::random_simplex_weights(o.num_weights, demo_set.num_features(), weight_rng);
 
   // behaviour cloning: a row of Table 2 and the initial policy of every other learner
   algo::BehaviorCloningOptions bc_opt;
-  bc_opt.seed = o.seed;
+  bc_opt.seed = seed;
   if (o.quick) bc_opt.iterations = x.quick.bc_iterations;
   const auto clone = [&](const Demonstrations& d) {
     return algo::behavior_cloning(d.trajectories, env.observation_size(), env.action_size(), bc_opt);
@@ -71,9 +74,13 @@ PolicyExperimentReport run_policy_experiment(const PolicyExperiment& x, const Po
     noisy_set = env::feature_set(env, x.noisy->trajectories, x.noisy->labels);
   }
 
-  // Algorithm 1: PSD, PSD-alpha* (and PSD on the noisy set) side by side, then subdominance minimisation
+  // Algorithm 1: PSD, PSD-alpha*, its descent ablation (and PSD on the noisy set) side by side, then subdominance minimisation
+  const algo::AlphaUpdate ablation =
+      o.alpha_update == algo::AlphaUpdate::kAscent ? algo::AlphaUpdate::kDescent : algo::AlphaUpdate::kAscent;
   std::vector<PsdRun> runs{{"PSD", "psd", &demo_set, &bc.policy, false, o.iterations},
-                           {"PSD-alpha*", "psd_alpha", &demo_set, &bc.policy, true, o.alpha_iterations}};
+                           {"PSD-alpha*", "psd_alpha", &demo_set, &bc.policy, true, o.alpha_iterations, o.alpha_update},
+                           {"PSD-alpha* (descent alpha, ablation)", "psd_alpha_descent", &demo_set, &bc.policy, true,
+                            o.alpha_iterations, ablation}};
   if (x.noisy) runs.push_back({"PSD (noisy demos)", "psd_noisy", &*noisy_set, &bc_noisy->policy, false, o.iterations});
   PsdRunSettings settings;
   settings.trainer.rollouts = o.rollouts;
@@ -82,18 +89,18 @@ PolicyExperimentReport run_policy_experiment(const PolicyExperiment& x, const Po
   settings.trainer.lambda = o.lambda;
   settings.trainer.signal = x.signal;
   settings.trainer.checkpoint_every = x.checkpoint_every;
-  settings.seed = o.seed;
+  settings.seed = seed;
   settings.seed_stream = x.streams.psd;
-  settings.checkpoint_dir = o.out_dir + "/checkpoints";
+  settings.checkpoint_dir = dir + "/checkpoints";
   settings.resume = o.resume;
   settings.jobs = o.jobs;
-  settings.on_progress = o.on_progress;
+  if (o.on_progress)
+    settings.on_progress = [&](const std::string& learner, int done, int total, const std::string& detail) {
+      o.on_progress(label + learner, done, total, detail);
+    };
   std::vector<algo::PsdTrainResult> trained = train_psd_runs(env, runs, settings);
   runs.push_back({"Subdominance minimisation", "subdominance", &demo_set, &bc.policy, false, o.iterations});
   trained.push_back(train_subdominance_run(env, runs.back(), settings, x.streams.subdominance));
-  const algo::PsdTrainResult& psd = trained[0];
-  const algo::PsdTrainResult& psd_alpha = trained[1];
-  const algo::PsdTrainResult& subdominance = trained.back();
   // GAIL, RAIL and InfoGAIL* (per-mode behaviour cloning, then GAIL per mode)
   const BaselineSettings base = baseline_settings(settings, bc_opt, o.gail_iterations, x.baseline_rollouts, x.streams.baselines);
   const BaselineResults baselines = train_baselines(env, x.demos.trajectories, x.demos.labels, bc.policy, base);
@@ -101,54 +108,108 @@ PolicyExperimentReport run_policy_experiment(const PolicyExperiment& x, const Po
   // evaluation on fresh rollouts, each learner with its own stream
   const SeedStreams& s = x.streams;
   const auto eval = [&](const algo::GaussianMlp& p, std::uint64_t stream) {
-    return evaluation_rollouts(env, p, o.eval_rollouts, Rng::child(o.seed, stream).next_u64());
+    return evaluation_rollouts(env, p, o.eval_rollouts, Rng::child(seed, stream).next_u64());
   };
-  PolicyExperimentRollouts roll;
+  SeedRun out;
+  PolicyExperimentRollouts& roll = out.rollouts;
   roll.bc = eval(bc.policy, s.eval_bc);
-  roll.psd = eval(psd.best_policy, s.eval_psd);
-  roll.psd_alpha = eval(psd_alpha.best_policy, s.eval_psd_alpha);
+  roll.psd = eval(trained[0].best_policy, s.eval_psd);
+  roll.psd_alpha = eval(trained[1].best_policy, s.eval_psd_alpha);
+  roll.psd_alpha_descent = eval(trained[2].best_policy, s.eval_psd_alpha_descent);
   if (x.noisy) {
     roll.bc_noisy = eval(bc_noisy->policy, s.eval_bc_noisy);
-    roll.psd_noisy = eval(trained[2].best_policy, s.eval_psd_noisy);
+    roll.psd_noisy = eval(trained[3].best_policy, s.eval_psd_noisy);
+    for (const auto& [name, t] : {std::pair{"Behavior Cloning (noisy demos)", &roll.bc_noisy}, {"PSD (noisy demos)", &roll.psd_noisy}})
+      out.noisy.push_back(evaluate_samples(name, env::feature_set(env, *t), withheld_set, thetas, x.share(*t), x.paper));
   }
-  roll.subdominance = eval(subdominance.best_policy, s.eval_subdominance);
+  roll.subdominance = eval(trained.back().best_policy, s.eval_subdominance);
   roll.gail = eval(baselines.gail.policy, s.eval_gail);
   roll.rail = eval(baselines.rail.policy, s.eval_rail);
   roll.infogail = mixture_evaluation_rollouts(env, baselines.infogail.mixture, o.eval_rollouts,
-                                              Rng::child(o.seed, s.eval_infogail).next_u64());
+                                              Rng::child(seed, s.eval_infogail).next_u64());
+  out.table = table2_rows(env, x.demos, x.withheld, roll, thetas, x.share, x.paper);
+  out.files = write_learner_files(dir, env, runs, trained, bc.policy, baselines);
+  out.curves = learner_curves(runs, trained, baselines);
+  return out;
+}
+
+// "holds on the mean; on 2 of 3 seeds"
+std::string claim_lines(const std::vector<Claim>& mean, const std::vector<std::vector<Claim>>& seeds) {
+  std::string s;
+  for (std::size_t c = 0; c < mean.size(); ++c) {
+    int held = 0;
+    for (const auto& seed : seeds) held += seed[c].holds ? 1 : 0;
+    s += fmt::format("- {}: {} on the mean; holds on {} of {} seeds.\n", mean[c].text, mean[c].holds ? "holds" : "does not hold",
+                     held, seeds.size());
+  }
+  return s;
+}
+
+}  // namespace
+
+PolicyExperimentReport run_policy_experiment(const PolicyExperiment& x, const PolicyExperimentOptions& in) {
+  PolicyExperimentOptions o = in;
+  o.validate();
+  if (!x.env || !x.share || x.demos.trajectories.empty() || x.withheld.trajectories.empty())
+    throw InvalidArgument("PolicyExperiment: needs an environment, training and withheld demonstrations and a share function");
+  if (o.quick) {
+    o.iterations = o.alpha_iterations = x.quick.iterations;
+    o.gail_iterations = x.quick.gail_iterations;
+    o.eval_rollouts = x.quick.eval_rollouts;
+    o.num_weights = x.quick.num_weights;
+  }
+  const auto start = std::chrono::steady_clock::now();
+  const std::vector<std::string> features = x.env->feature_names();
   PolicyExperimentReport rep;
-  rep.table = table2_rows(env, x.demos.trajectories, roll, thetas, x.share, x.paper);
+  std::vector<SeedRun> seeds;
+  for (int i = 0; i < o.seeds; ++i) {
+    const std::uint64_t seed = o.seed + static_cast<std::uint64_t>(i);
+    // seed 0's files at the top of out_dir (as a one-seed run), the others in seed_<seed>/
+    const std::string dir = i == 0 ? o.out_dir : fmt::format("{}/seed_{}", o.out_dir, seed);
+    std::filesystem::create_directories(dir);
+    seeds.push_back(run_seed(x, o, seed, dir, o.seeds > 1 ? fmt::format("seed {}: ", seed) : ""));
+    rep.per_seed.push_back(seeds.back().table);
+    for (auto& f : seeds.back().files) rep.files.push_back(std::move(f));
+  }
+  rep.table = mean_over_seeds(rep.per_seed);
 
   // outputs
   auto write = [&](const std::string& name, const std::string& text) {
     write_file_atomic(o.out_dir + "/" + name, text);
     rep.files.push_back(o.out_dir + "/" + name);
   };
-  write("table2_" + x.table_stem + ".csv", table_csv(rep.table, x.share_column));
-  write("table2_" + x.table_stem + ".md", table_markdown(rep.table, x.share_label));
-  for (auto& f : write_learner_files(o.out_dir, env, runs, trained, bc.policy, baselines)) rep.files.push_back(std::move(f));
+  write("table2_" + x.table_stem + ".csv", table_csv(rep.table, features, x.share_column));
+  write("table2_" + x.table_stem + ".md", table_markdown(rep.table, features, x.share_label));
+  if (o.seeds > 1)
+    for (int i = 0; i < o.seeds; ++i)
+      write(fmt::format("table2_{}_seed_{}.csv", x.table_stem, o.seed + static_cast<std::uint64_t>(i)),
+            table_csv(rep.per_seed[static_cast<std::size_t>(i)], features, x.share_column));
   if (x.figures)
-    for (auto& f : x.figures(o.out_dir, roll)) rep.files.push_back(std::move(f));
-  const std::vector<plot::Panel> curves = learner_curves(runs, trained, baselines);
+    for (auto& f : x.figures(o.out_dir, seeds.front().rollouts)) rep.files.push_back(std::move(f));
+  const std::vector<plot::Panel>& curves = seeds.front().curves;
   const int columns = std::min<int>(3, static_cast<int>(curves.size()));
   const int rows = (static_cast<int>(curves.size()) + columns - 1) / columns;
   plot::save_figure(o.out_dir + "/training_curves", curves, columns, 600 * columns, 450 * rows);
   for (const char* ext : {".png", ".svg"}) rep.files.push_back(o.out_dir + "/training_curves" + ext);
 
-  // summary: what holds
+  // summary: what holds, on the mean and per seed
   std::string sum = "# " + x.title + " (Section 4.3): what holds here\n\n" + training_summary(x, o);
-  sum += table_markdown(rep.table, x.share_label) + "\n";
-  if (x.claims) sum += x.claims(rep.table);
-  sum += baseline_claims(rep.table, x.share_name);
+  sum += table_markdown(rep.table, features, x.share_label) + "\n";
+  const auto all_claims = [&](const std::vector<PolicyRow>& table) {
+    std::vector<Claim> c = x.claims ? x.claims(table) : std::vector<Claim>{};
+    for (auto& b : baseline_claims(table, x.share_name)) c.push_back(std::move(b));
+    return c;
+  };
+  std::vector<std::vector<Claim>> per_seed_claims;
+  for (const auto& t : rep.per_seed) per_seed_claims.push_back(all_claims(t));
+  sum += claim_lines(all_claims(rep.table), per_seed_claims);
   if (x.noisy) {
-    const auto noisy_row = [&](const char* name, const std::vector<env::Trajectory>& t) {
-      return evaluate_samples(name, env::feature_set(env, t), *noisy_set, thetas, x.share(t), x.paper);
-    };
-    const PolicyRow bcn = noisy_row("Behavior Cloning (noisy demos)", roll.bc_noisy);
-    const PolicyRow psdn = noisy_row("PSD (noisy demos)", roll.psd_noisy);
-    sum += fmt::format("- Noisy demonstrations (Figure 12): BC min/avg Pareto {:.3f}/{:.3f}, PSD {:.3f}/{:.3f}; stochastic {:.3f} "
-                       "vs {:.3f}.\n", bcn.pareto_min, bcn.pareto_avg, psdn.pareto_min, psdn.pareto_avg, bcn.dominance_rate,
-                       psdn.dominance_rate);
+    std::vector<std::vector<PolicyRow>> noisy;
+    for (const auto& s : seeds) noisy.push_back(s.noisy);
+    const std::vector<PolicyRow> n = mean_over_seeds(noisy);
+    sum += fmt::format("- Noisy training demonstrations (Figure 12), scored against the withheld set: BC min/avg Pareto "
+                       "{:.3f}/{:.3f}, PSD {:.3f}/{:.3f}; strict stochastic {:.3f} vs {:.3f} (means over seeds).\n",
+                       n[0].pareto_min, n[0].pareto_avg, n[1].pareto_min, n[1].pareto_avg, n[0].strict_rate, n[1].strict_rate);
   }
   sum += "\n" + x.closing_note + "\n";
   rep.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

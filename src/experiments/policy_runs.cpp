@@ -21,6 +21,7 @@ std::vector<algo::PsdTrainResult> train_psd_runs(const env::Environment& env, co
     algo::PsdTrainerOptions t = settings.trainer;
     t.iterations = runs[r].iterations;
     t.learn_alpha = runs[r].learn_alpha;
+    t.alpha_update = runs[r].alpha_update;
     t.seed = Rng::child(settings.seed, settings.seed_stream + r).next_u64();
     t.checkpoint_path = settings.checkpoint_dir + "/" + runs[r].file + ".json";
     if (settings.resume && std::filesystem::exists(t.checkpoint_path)) t.resume_from = t.checkpoint_path;

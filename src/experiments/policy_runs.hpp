@@ -19,6 +19,7 @@ struct PsdRun {
   const algo::GaussianMlp* init;
   bool learn_alpha;
   int iterations;
+  algo::AlphaUpdate alpha_update = algo::AlphaUpdate::kAscent;  // with learn_alpha
 };
 
 struct PsdRunSettings {

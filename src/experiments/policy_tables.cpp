@@ -5,14 +5,25 @@
 #include <cmath>
 #include <sstream>
 
+#include "psd/core/error.hpp"
 #include "psd/dominance/pareto.hpp"
 #include "psd/dominance/stochastic.hpp"
+#include "psd/experiments/demonstration_statistics.hpp"
 
 namespace psd::experiments {
 
+namespace {
+
+SampleSet scaled(const SampleSet& s, const Vector& inverse_sigma) {
+  return SampleSet(s.features() * inverse_sigma.asDiagonal(), s.weights(), s.names());
+}
+
+}  // namespace
+
 PolicyRow evaluate_samples(const std::string& method, const SampleSet& samples, const SampleSet& demos,
-                           const Matrix& thetas, double extra, const std::vector<PaperRow>& paper) {
-  PolicyRow row{method};
+                           const Matrix& thetas, double share, const std::vector<PaperRow>& paper) {
+  PolicyRow row;
+  row.method = method;
   const auto p = dominance::pareto_dominance(samples, demos, Sense::kCost);
   const auto d = dominance::dominance_rate(samples, demos, thetas, Sense::kCost);
   row.pareto_min = p.min;
@@ -20,7 +31,15 @@ PolicyRow evaluate_samples(const std::string& method, const SampleSet& samples, 
   row.pareto_max = p.max;
   row.dominance_rate = d.rate;
   row.strict_rate = d.strict_rate;
-  row.mode_share = extra;
+  // the same weights on features in units of the withheld demonstrations' spread
+  const Vector inverse_sigma = feature_standard_deviation(demos).cwiseMax(1e-12).cwiseInverse();
+  row.strict_rate_standardized =
+      dominance::dominance_rate(scaled(samples, inverse_sigma), scaled(demos, inverse_sigma), thetas, Sense::kCost).strict_rate;
+  for (int k = 0; k < demos.num_features(); ++k)
+    row.first_order.push_back(
+        dominance::stochastic_dominance(samples, demos, Vector::Unit(demos.num_features(), k), Sense::kCost).strict ? 1.0 : 0.0);
+  row.sd.first_order.assign(row.first_order.size(), 0.0);
+  row.mode_share = share;
   for (const auto& pr : paper)
     if (method == pr.method) {
       row.paper_min = pr.min;
@@ -31,35 +50,79 @@ PolicyRow evaluate_samples(const std::string& method, const SampleSet& samples, 
   return row;
 }
 
-dominance::ParetoDominance leave_one_out_pareto(const SampleSet& demos) {
-  dominance::ParetoDominance out;
-  const auto n = demos.size();
-  out.per_demo = Vector::Zero(n);
-  const Matrix& f = demos.features();
-  for (int j = 0; j < n; ++j) {
-    double hit = 0, mass = 0;
-    for (int i = 0; i < n; ++i) {
-      if (i == j) continue;
-      mass += demos.weights()[i];
-      if ((f.row(i).array() <= f.row(j).array()).all()) hit += demos.weights()[i];
+std::vector<PolicyRow> table2_rows(const env::Environment& env, const Demonstrations& training,
+                                   const Demonstrations& withheld, const PolicyExperimentRollouts& r, const Matrix& thetas,
+                                   const std::function<double(const std::vector<env::Trajectory>&)>& share,
+                                   const std::vector<PaperRow>& paper) {
+  const SampleSet test = env::feature_set(env, withheld.trajectories);
+  std::vector<PolicyRow> rows{
+      evaluate_samples("Demonstrations", env::feature_set(env, training.trajectories), test, thetas, share(training.trajectories), paper)};
+  const std::pair<const char*, const std::vector<env::Trajectory>*> learners[] = {
+      {"Behavior Cloning", &r.bc},     {"GAIL", &r.gail},
+      {"RAIL", &r.rail},               {"InfoGAIL*", &r.infogail},
+      {"PSD", &r.psd},                 {"PSD-alpha*", &r.psd_alpha},
+      {"Subdominance minimisation", &r.subdominance}, {"PSD-alpha* (descent alpha, ablation)", &r.psd_alpha_descent}};
+  for (const auto& [name, trajectories] : learners)
+    rows.push_back(evaluate_samples(name, env::feature_set(env, *trajectories), test, thetas, share(*trajectories), paper));
+  return rows;
+}
+
+namespace {
+
+// the numbers of a PolicyStats in a fixed order, and back
+std::vector<double> flatten(const PolicyStats& s) {
+  std::vector<double> v{s.pareto_min, s.pareto_avg, s.pareto_max, s.dominance_rate, s.strict_rate, s.strict_rate_standardized,
+                        s.mode_share};
+  v.insert(v.end(), s.first_order.begin(), s.first_order.end());
+  return v;
+}
+
+PolicyStats unflatten(const std::vector<double>& v) {
+  PolicyStats s;
+  s.pareto_min = v[0], s.pareto_avg = v[1], s.pareto_max = v[2], s.dominance_rate = v[3], s.strict_rate = v[4];
+  s.strict_rate_standardized = v[5], s.mode_share = v[6];
+  s.first_order.assign(v.begin() + 7, v.end());
+  return s;
+}
+
+}  // namespace
+
+std::vector<PolicyRow> mean_over_seeds(const std::vector<std::vector<PolicyRow>>& per_seed) {
+  if (per_seed.empty()) throw InvalidArgument("mean_over_seeds: no seeds");
+  std::vector<PolicyRow> out = per_seed.front();
+  const double n = static_cast<double>(per_seed.size());
+  for (std::size_t r = 0; r < out.size(); ++r) {
+    std::vector<double> mean = flatten(out[r]);
+    std::fill(mean.begin(), mean.end(), 0.0);
+    std::vector<double> square = mean;
+    for (const auto& table : per_seed) {
+      if (table.size() != out.size() || table[r].method != out[r].method)
+        throw InvalidArgument("mean_over_seeds: the seeds' tables list different methods");
+      const std::vector<double> v = flatten(table[r]);
+      for (std::size_t c = 0; c < v.size(); ++c) mean[c] += v[c] / n;
     }
-    out.per_demo[j] = mass > 0 ? hit / mass : 0.0;
+    for (const auto& table : per_seed) {
+      const std::vector<double> v = flatten(table[r]);
+      for (std::size_t c = 0; c < v.size(); ++c) square[c] += (v[c] - mean[c]) * (v[c] - mean[c]) / n;
+    }
+    for (double& s : square) s = std::sqrt(s);
+    static_cast<PolicyStats&>(out[r]) = unflatten(mean);
+    out[r].sd = unflatten(square);
+    out[r].seeds = static_cast<int>(per_seed.size());
   }
-  out.min = out.per_demo.minCoeff();
-  out.max = out.per_demo.maxCoeff();
-  out.avg = out.per_demo.dot(demos.weights());
   return out;
 }
 
 std::string progress_csv(const std::vector<algo::IterationLog>& log, const std::vector<std::string>& names) {
   std::ostringstream s;
-  s << "iteration,train/objective,train/matched,train/best_objective,train/pareto_min,train/pareto_avg,ot/marginal_error";
+  s << "iteration,train/objective,train/matched,train/selection_objective,train/best_objective,train/pareto_min,"
+       "train/pareto_avg,ot/marginal_error";
   for (const auto& n : names) s << ",train/mean_" << n;
   for (const auto& n : names) s << ",train/alpha_" << n;
   s << ",time/rollout,time/matching,time/update\n";
   for (const auto& l : log) {
-    s << fmt::format("{},{:.8g},{:.8g},{:.8g},{:.4f},{:.4f},{:.3g}", l.iteration, l.objective, l.matched,
-                     l.best_objective, l.pareto_min, l.pareto_avg, l.marginal_error);
+    s << fmt::format("{},{:.8g},{:.8g},{:.8g},{:.8g},{:.4f},{:.4f},{:.3g}", l.iteration, l.objective, l.matched,
+                     l.selection_objective, l.best_objective, l.pareto_min, l.pareto_avg, l.marginal_error);
     for (Eigen::Index k = 0; k < l.mean_features.size(); ++k) s << fmt::format(",{:.6g}", l.mean_features[k]);
     for (Eigen::Index k = 0; k < l.alpha.size(); ++k) s << fmt::format(",{:.4f}", l.alpha[k]);
     s << fmt::format(",{:.6f},{:.6f},{:.6f}\n", l.rollout_seconds, l.matching_seconds, l.update_seconds);
@@ -68,47 +131,53 @@ std::string progress_csv(const std::vector<algo::IterationLog>& log, const std::
 }
 
 namespace {
+
 // a paper value, or a dash (Markdown) / empty field (CSV) where the paper has none
 std::string paper(double v, bool csv) { return std::isnan(v) ? (csv ? "" : "—") : fmt::format("{:.3f}", v); }
-}  // namespace
 
-std::vector<PolicyRow> table2_rows(const env::Environment& env, const std::vector<env::Trajectory>& demos,
-                                   const PolicyExperimentRollouts& r, const Matrix& thetas,
-                                   const std::function<double(const std::vector<env::Trajectory>&)>& share,
-                                   const std::vector<PaperRow>& paper) {
-  const SampleSet demo_set = env::feature_set(env, demos);
-  std::vector<PolicyRow> rows{evaluate_samples("Demonstrations", demo_set, demo_set, thetas, share(demos), paper)};
-  const auto loo = leave_one_out_pareto(demo_set);
-  rows.back().pareto_min = loo.min;
-  rows.back().pareto_avg = loo.avg;
-  rows.back().pareto_max = loo.max;
-  const std::pair<const char*, const std::vector<env::Trajectory>*> learners[] = {
-      {"Behavior Cloning", &r.bc}, {"GAIL", &r.gail}, {"RAIL", &r.rail}, {"InfoGAIL*", &r.infogail},
-      {"PSD", &r.psd}, {"PSD-alpha*", &r.psd_alpha}, {"Subdominance minimisation", &r.subdominance}};
-  for (const auto& [name, trajectories] : learners)
-    rows.push_back(evaluate_samples(name, env::feature_set(env, *trajectories), demo_set, thetas, share(*trajectories), paper));
-  return rows;
+// "0.123" for one seed, "0.123 ± 0.045" for several
+std::string cell(double mean, double sd, int seeds, int digits = 3) {
+  return seeds > 1 ? fmt::format("{:.{}f} ± {:.{}f}", mean, digits, sd, digits) : fmt::format("{:.{}f}", mean, digits);
 }
 
-std::string table_markdown(const std::vector<PolicyRow>& rows, const std::string& extra_column) {
-  std::string md = "| Policy | Pareto min | avg | max | stochastic (weak) | strict | " + extra_column +
-                   " | paper min | paper avg | paper max | paper stochastic |\n|---|---|---|---|---|---|---|---|---|---|---|\n";
-  for (const auto& r : rows)
-    md += fmt::format("| {} | {:.3f} | {:.3f} | {:.3f} | {:.3f} | {:.3f} | {:.2f} | {} | {} | {} | {} |\n", r.method,
-                      r.pareto_min, r.pareto_avg, r.pareto_max, r.dominance_rate, r.strict_rate, r.mode_share,
-                      paper(r.paper_min, false), paper(r.paper_avg, false), paper(r.paper_max, false),
-                      paper(r.paper_stochastic, false));
+}  // namespace
+
+std::string table_markdown(const std::vector<PolicyRow>& rows, const std::vector<std::string>& features,
+                           const std::string& share_label) {
+  std::string md = "| Policy | Pareto min | avg | max | stochastic (weak) | strict | strict, standardised θ | first-order per feature (" +
+                   fmt::format("{}", fmt::join(features, ", ")) + ") | " + share_label +
+                   " | paper min | paper avg | paper max | paper stochastic |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const auto& r : rows) {
+    std::vector<std::string> fo;
+    for (std::size_t k = 0; k < r.first_order.size(); ++k) fo.push_back(fmt::format("{:.2f}", r.first_order[k]));
+    md += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", r.method,
+                      cell(r.pareto_min, r.sd.pareto_min, r.seeds), cell(r.pareto_avg, r.sd.pareto_avg, r.seeds),
+                      cell(r.pareto_max, r.sd.pareto_max, r.seeds), cell(r.dominance_rate, r.sd.dominance_rate, r.seeds),
+                      cell(r.strict_rate, r.sd.strict_rate, r.seeds),
+                      cell(r.strict_rate_standardized, r.sd.strict_rate_standardized, r.seeds), fmt::join(fo, " / "),
+                      cell(r.mode_share, r.sd.mode_share, r.seeds, 2), paper(r.paper_min, false), paper(r.paper_avg, false),
+                      paper(r.paper_max, false), paper(r.paper_stochastic, false));
+  }
   return md;
 }
 
-std::string table_csv(const std::vector<PolicyRow>& rows, const std::string& extra_column) {
+std::string table_csv(const std::vector<PolicyRow>& rows, const std::vector<std::string>& features,
+                      const std::string& share_column) {
+  std::vector<std::string> columns{"pareto_min", "pareto_avg", "pareto_max", "stochastic_rate", "strict_rate",
+                                   "strict_rate_standardized", share_column};
+  for (const auto& f : features) columns.push_back("first_order_" + f);
   std::ostringstream t;
-  t << "method,pareto_min,pareto_avg,pareto_max,stochastic_rate,strict_rate," << extra_column
-    << ",paper_pareto_min,paper_pareto_avg,paper_pareto_max,paper_stochastic\n";
-  for (const auto& r : rows)
-    t << fmt::format("{},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{:.4f},{},{},{},{}\n", r.method, r.pareto_min, r.pareto_avg,
-                     r.pareto_max, r.dominance_rate, r.strict_rate, r.mode_share, paper(r.paper_min, true),
-                     paper(r.paper_avg, true), paper(r.paper_max, true), paper(r.paper_stochastic, true));
+  t << "method";
+  for (const auto& c : columns) t << "," << c;
+  for (const auto& c : columns) t << "," << c << "_sd";
+  t << ",seeds,paper_pareto_min,paper_pareto_avg,paper_pareto_max,paper_stochastic\n";
+  for (const auto& r : rows) {
+    t << r.method;
+    for (double v : flatten(r)) t << fmt::format(",{:.6f}", v);
+    for (double v : flatten(r.sd)) t << fmt::format(",{:.6f}", v);
+    t << fmt::format(",{},{},{},{},{}\n", r.seeds, paper(r.paper_min, true), paper(r.paper_avg, true), paper(r.paper_max, true),
+                     paper(r.paper_stochastic, true));
+  }
   return t.str();
 }
 

@@ -19,7 +19,7 @@ PolicyExperimentOptions reacher_options() {
   o.gail_iterations = 300;      // docs/baselines.md
   o.learning_rate = 3e-3;       // C.2: 3e-3
   o.alpha_learning_rate = 1e-2;  // C.2: 1e-2
-  o.lambda = 0.01;              // C.2: 1000 (docs/reacher.md explains ours)
+  o.lambda = 1000;              // C.2: 1000 (MOSEK's lambda on ||gamma||^2, raw features)
   o.rollouts = 60;              // C.2: 60
   return o;
 }
@@ -80,17 +80,22 @@ plot::Panel path_panel(const env::Reacher& env, const std::string& title, const 
 }
 
 
-std::string reacher_claims(const std::vector<PolicyRow>& table) {
+std::vector<Claim> reacher_claims(const std::vector<PolicyRow>& table) {
   const PolicyRow &d = table[0], &b = table[1], &p = table[5], &a = table[6];
-  auto holds = [](bool x) { return x ? "holds" : "does not hold"; };
-  std::string s;
-  s += fmt::format("- PSD serves both targets in about the demonstrated proportion (red share {:.2f}; demonstrations {:.2f}): {}.\n",
-                   p.mode_share, d.mode_share, holds(std::abs(p.mode_share - d.mode_share) < 0.2));
-  s += fmt::format("- Its minimum Pareto dominance is far above BC's ({:.3f} vs {:.3f}; PSD-alpha* {:.3f}): {}.\n", p.pareto_min,
-                   b.pareto_min, a.pareto_min, holds(p.pareto_min > b.pareto_min + 0.1));
-  s += fmt::format("- Its (strict) stochastic-dominance rate is above BC's ({:.3f} vs {:.3f}; PSD-alpha* {:.3f}): {}.\n",
-                   p.strict_rate, b.strict_rate, a.strict_rate, holds(p.strict_rate > b.strict_rate));
-  return s;
+  std::vector<Claim> c;
+  c.push_back({fmt::format("PSD serves both targets in about the demonstrated proportion (red share {:.2f}; demonstrations {:.2f})",
+                           p.mode_share, d.mode_share),
+               std::abs(p.mode_share - d.mode_share) < 0.2});
+  c.push_back({fmt::format("Its minimum Pareto dominance is far above BC's ({:.3f} vs {:.3f}; PSD-alpha* {:.3f})", p.pareto_min,
+                           b.pareto_min, a.pareto_min),
+               p.pareto_min > b.pareto_min + 0.1});
+  c.push_back({fmt::format("Its strict stochastic-dominance rate is above BC's ({:.3f} vs {:.3f}; PSD-alpha* {:.3f})", p.strict_rate,
+                           b.strict_rate, a.strict_rate),
+               p.strict_rate > b.strict_rate});
+  c.push_back({fmt::format("PSD-alpha* is ahead of PSD on minimum Pareto dominance and the strict rate ({:.3f} vs {:.3f}, {:.3f} "
+                           "vs {:.3f}; the paper: .466 vs .452, .662 vs .561)", a.pareto_min, p.pareto_min, a.strict_rate, p.strict_rate),
+               a.pareto_min >= p.pareto_min && a.strict_rate >= p.strict_rate});
+  return c;
 }
 
 }  // namespace
@@ -103,6 +108,7 @@ PolicyExperimentReport run_reacher(const PolicyExperimentOptions& options) {
   x.title = "Reacher";
   x.env = &env;
   x.demos = read_demonstrations(env, options.data_dir, "demos");
+  x.withheld = read_demonstrations(env, options.data_dir, "demos_withheld");
   x.signal = algo::PsdSignal::kWeightedBestMatch;  // Section 4.3 for Reacher
   x.checkpoint_every = 50;
   x.baseline_rollouts = options.rollouts;
@@ -116,6 +122,7 @@ PolicyExperimentReport run_reacher(const PolicyExperimentOptions& options) {
   x.streams.eval_gail = 2005;
   x.streams.eval_rail = 2006;
   x.streams.eval_infogail = 2007;
+  x.streams.eval_psd_alpha_descent = 2008;
   x.quick = QuickBudget{10, 5, 200, 100, 200};
   x.paper = kPaper;
   x.table_stem = "reacher";

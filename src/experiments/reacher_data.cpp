@@ -1,8 +1,12 @@
 #include "psd/experiments/reacher_data.hpp"
 
+#include <fmt/format.h>
+
+#include <algorithm>
 #include <cmath>
 
 #include "psd/core/error.hpp"
+#include "psd/core/parallel.hpp"
 #include "psd/core/rng.hpp"
 
 namespace psd::experiments {
@@ -33,19 +37,31 @@ std::vector<double> expert_final_distances(const env::Reacher& env, const algo::
   return out;
 }
 
+void ReacherDemoOptions::validate() const {
+  if (!(p_min >= 0 && p_min <= p_max && p_max <= 1)) throw InvalidArgument("ReacherDemoOptions: need 0 <= p_min <= p_max <= 1");
+  if (per_target < 2) throw InvalidArgument("ReacherDemoOptions: per_target must be >= 2");
+}
+
+std::string to_string(ReacherMixing m) { return m == ReacherMixing::kPerStep ? "per-step" : "per-trajectory"; }
+
 Demonstrations make_reacher_demos(const env::Reacher& env, const algo::SacActor& red, const algo::SacActor& yellow,
-                                std::uint64_t seed) {
+                                  std::uint64_t seed, const ReacherDemoOptions& o) {
+  o.validate();
   Demonstrations out;
   for (int target = 0; target < 2; ++target) {
     const algo::SacActor& expert = target == 0 ? red : yellow;
     algo::MlpWorkspace ws;
-    for (int i = 0; i < 15; ++i) {
-      const double p = kReacherExpertProbabilityMax -
-                       (kReacherExpertProbabilityMax - kReacherExpertProbabilityMin) * i / 14.0;
-      Rng rng = Rng::child(seed, 100ULL * target + i);
+    for (int i = 0; i < o.per_target; ++i) {
+      const double p = o.p_max - (o.p_max - o.p_min) * i / static_cast<double>(o.per_target - 1);
+      Rng rng = Rng::child(seed, 100ULL * target + static_cast<std::uint64_t>(i));
+      const bool expert_episode = o.mixing == ReacherMixing::kPerTrajectory && rng.uniform() < p;
       const auto act = [&](const float* obs, float* a) {
-        if (rng.uniform() < p) {
-          expert.act(obs, a, ws);
+        const bool use_expert = o.mixing == ReacherMixing::kPerStep ? rng.uniform() < p : expert_episode;
+        if (use_expert) {
+          if (o.sampled_expert)
+            expert.sample(obs, a, rng, ws);
+          else
+            expert.act(obs, a, ws);
         } else {
           a[0] = static_cast<float>(2 * rng.uniform() - 1);
           a[1] = static_cast<float>(2 * rng.uniform() - 1);
@@ -57,6 +73,59 @@ Demonstrations make_reacher_demos(const env::Reacher& env, const algo::SacActor&
     }
   }
   return out;
+}
+
+std::vector<ReacherCalibrationPoint> calibrate_reacher_demos(const env::Reacher& env, const algo::SacActor& red,
+                                                             const algo::SacActor& yellow,
+                                                             const std::vector<std::pair<double, double>>& schedules,
+                                                             std::uint64_t seed, int pairs) {
+  if (pairs < 1) throw InvalidArgument("calibrate_reacher_demos: pairs must be >= 1");
+  std::vector<ReacherDemoOptions> grid;
+  for (const auto& [p_max, p_min] : schedules)
+    for (ReacherMixing mixing : {ReacherMixing::kPerStep, ReacherMixing::kPerTrajectory})
+      for (bool sampled : {false, true}) grid.push_back({p_max, p_min, mixing, sampled});
+  std::vector<ReacherCalibrationPoint> out(grid.size());
+  // the grid points are independent: one per task of the shared queue
+  run_in_parallel(grid.size(), 0, [&](std::size_t g) {
+    ReacherCalibrationPoint& point = out[g];
+    point.options = grid[g];
+    for (int r = 0; r < pairs; ++r) {
+      const std::uint64_t s = seed + 2ULL * static_cast<std::uint64_t>(r);
+      const Demonstrations train = make_reacher_demos(env, red, yellow, s, grid[g]);
+      const Demonstrations test = make_reacher_demos(env, red, yellow, s + 1, grid[g]);
+      const DemonstrationStatistics st =
+          demonstration_statistics(env::feature_set(env, train.trajectories), train.labels, env::feature_set(env, test.trajectories));
+      if (r == 0) {
+        point.mean = st;
+        point.mean.pareto_min = point.mean.pareto_avg = point.mean.pareto_max = 0;
+        std::fill(point.mean.correlation.begin(), point.mean.correlation.end(), 0.0);
+        std::fill(point.mean.undominated.begin(), point.mean.undominated.end(), 0.0);
+      }
+      point.mean.pareto_min += st.pareto_min / pairs;
+      point.mean.pareto_avg += st.pareto_avg / pairs;
+      point.mean.pareto_max += st.pareto_max / pairs;
+      for (std::size_t m = 0; m < st.modes.size(); ++m) {
+        point.mean.correlation[m] += st.correlation[m] / pairs;
+        point.mean.undominated[m] += st.undominated[m] / pairs;
+      }
+    }
+    point.distance = std::abs(point.mean.pareto_min - kPaperDemonstrationsRow[0]) +
+                     std::abs(point.mean.pareto_avg - kPaperDemonstrationsRow[1]) +
+                     std::abs(point.mean.pareto_max - kPaperDemonstrationsRow[2]);
+  });
+  std::stable_sort(out.begin(), out.end(), [](const auto& a, const auto& b) { return a.distance < b.distance; });
+  return out;
+}
+
+std::string calibration_csv(const std::vector<ReacherCalibrationPoint>& points) {
+  std::string t = "p_max,p_min,mixing,expert_action,pareto_min,pareto_avg,pareto_max,correlation_red,correlation_yellow,"
+                  "undominated_red,undominated_yellow,distance\n";
+  for (const auto& p : points)
+    t += fmt::format("{},{},{},{},{:.4f},{:.4f},{:.4f},{:.3f},{:.3f},{:.3f},{:.3f},{:.4f}\n", p.options.p_max, p.options.p_min,
+                     to_string(p.options.mixing), p.options.sampled_expert ? "sampled" : "mean", p.mean.pareto_min,
+                     p.mean.pareto_avg, p.mean.pareto_max, p.mean.correlation.at(0), p.mean.correlation.at(1),
+                     p.mean.undominated.at(0), p.mean.undominated.at(1), p.distance);
+  return t;
 }
 
 }  // namespace psd::experiments

@@ -98,7 +98,7 @@ check "reproduce unknown" expect_exit 2 "$PSD" reproduce moon-landing
 check "reproduce bad data dir" expect_exit 2 "$PSD" reproduce lava-world --data "$tmp/nowhere"
 
 # pointbot: a quick run, then psd rollout on its policy, read back by psd evaluate
-check "reproduce pointbot quick" bash -c "cd '$tmp/work' && '$PSD' reproduce pointbot --quick >/dev/null 2>&1"
+check "reproduce pointbot quick" bash -c "cd '$tmp/work' && '$PSD' reproduce pointbot --quick --seeds 1 >/dev/null 2>&1"
 pb="$tmp/work/results/pointbot"
 check "pointbot outputs" test -s "$pb/table2_pointbot.csv" -a -s "$pb/figure8.png" -a -s "$pb/psd.json"
 check "rollout" expect_exit 0 "$PSD" rollout --policy "$pb/psd.json" -n 50 --seed 1 --out "$tmp/roll.csv" --states "$tmp/states.csv"
@@ -110,6 +110,9 @@ check "rollout mixture" expect_exit 0 "$PSD" rollout --policy "$pb/infogail.json
 check "rollout mixture rows" $PY -c "
 import csv; rows=list(csv.DictReader(open('$tmp/roll_mix.csv'))); assert len(rows)==20, len(rows)"
 check "pointbot bad gail iterations" expect_exit 2 "$PSD" reproduce pointbot --gail-iterations -3
+check "pointbot bad seeds" expect_exit 2 "$PSD" reproduce pointbot --seeds 0
+check "pointbot bad alpha update" expect_exit 2 "$PSD" reproduce pointbot --alpha-update sideways
+check "pointbot bad alpha update message" one_line_error "--alpha-update"
 printf 'not json' >"$tmp/bad_policy.json"
 check "rollout bad policy" expect_exit 2 "$PSD" rollout --policy "$tmp/bad_policy.json" --out "$tmp/r2.csv"
 check "rollout bad policy message" one_line_error "bad_policy.json"
@@ -118,9 +121,11 @@ check "rollout bad policy message" one_line_error "bad_policy.json"
 # shipped demonstrations must be there and the case runs
 if [ "${WITH_REACHER:-0}" = 1 ]; then
   check "reacher data shipped" test -s "$EXAMPLES/../data/reacher/demos.csv"
-  check "reproduce reacher quick" bash -c "cd '$tmp/work' && '$PSD' reproduce reacher --quick >/dev/null 2>&1"
+  check "reproduce reacher quick" bash -c "cd '$tmp/work' && '$PSD' reproduce reacher --quick --seeds 1 >/dev/null 2>&1"
   check "reacher outputs" test -s "$tmp/work/results/reacher/table2_reacher.csv" -a -s "$tmp/work/results/reacher/figure_reacher.png"
   check "reacher bad lambda" expect_exit 2 "$PSD" reproduce reacher --lambda -1
+  check "generate reacher bad p" expect_exit 2 "$PSD" generate reacher --reuse-experts --out "$tmp/gr" --p-max 1.5
+  check "generate reacher bad mixing" expect_exit 2 "$PSD" generate reacher --reuse-experts --out "$tmp/gr" --mixing sometimes
 else
   echo "skip: reacher (psd built without MuJoCo)"
   check "reacher unavailable" expect_exit 2 "$PSD" reproduce reacher --quick

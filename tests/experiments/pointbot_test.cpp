@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "psd/core/error.hpp"
+#include "psd/experiments/demonstration_statistics.hpp"
 #include "psd/experiments/pointbot_data.hpp"
 
 namespace psd::experiments {
@@ -23,7 +24,9 @@ TEST(PointBotData, ShippedFilesEqualRegeneratedOnes) {
   const env::PointBot bot;
   write_demonstrations(make_pointbot_demos(bot, 7, false), bot, dir, "demos");
   write_demonstrations(make_pointbot_demos(bot, 7, true), bot, dir, "demos_noisy");
-  for (const char* f : {"demos.csv", "demos_steps.csv", "demos_noisy.csv", "demos_noisy_steps.csv"}) {
+  write_demonstrations(make_pointbot_demos(bot, kPointBotWithheldSeed, false), bot, dir, "demos_withheld");
+  for (const char* f : {"demos.csv", "demos_steps.csv", "demos_noisy.csv", "demos_noisy_steps.csv", "demos_withheld.csv",
+                        "demos_withheld_steps.csv"}) {
     const std::string shipped = test::read_text(kShipped + "/" + f);
     ASSERT_FALSE(shipped.empty()) << f;
     EXPECT_EQ(test::read_text(dir + "/" + f), shipped) << f;
@@ -67,22 +70,49 @@ TEST(PointBotExperiment, QuickRunWritesTheOutputs) {
   o.out_dir = dir;
   o.data_dir = kShipped;
   o.quick = true;
+  o.seeds = 2;
   const auto rep = run_pointbot(o);
-  for (const char* f : {"table2_pointbot.csv", "summary.md", "figure8.png", "figure8.svg", "figure12.png", "figure12.svg",
-                        "training_curves.png", "figure11.png", "figure11.svg", "psd.json", "bc.json", "progress_psd.csv",
+  for (const char* f : {"table2_pointbot.csv", "table2_pointbot_seed_0.csv", "table2_pointbot_seed_1.csv", "summary.md",
+                        "figure8.png", "figure8.svg", "figure12.png", "figure12.svg", "training_curves.png", "figure11.png",
+                        "figure11.svg", "psd.json", "bc.json", "progress_psd.csv", "progress_psd_alpha_descent.csv",
                         "progress_subdominance.csv", "progress_gail.csv", "progress_rail.csv", "progress_infogail_avoid.csv",
-                        "progress_infogail_oblivious.csv", "gail.json", "rail.json", "infogail.json"})
-    EXPECT_TRUE(std::filesystem::file_size(dir + "/" + f) > 0) << f;
-  // every row of the paper's Table 2, in its order, then subdominance minimisation
-  const std::vector<std::string> methods{"Demonstrations", "Behavior Cloning", "GAIL", "RAIL", "InfoGAIL*",
-                                         "PSD", "PSD-alpha*", "Subdominance minimisation"};
+                        "progress_infogail_oblivious.csv", "gail.json", "rail.json", "infogail.json", "seed_1/psd.json",
+                        "seed_1/progress_psd_alpha.csv"})
+    EXPECT_TRUE(std::filesystem::exists(dir + "/" + f) && std::filesystem::file_size(dir + "/" + f) > 0) << f;
+  // every row of the paper's Table 2, in its order, then subdominance minimisation and the descent ablation
+  const std::vector<std::string> methods{"Demonstrations", "Behavior Cloning", "GAIL", "RAIL", "InfoGAIL*", "PSD", "PSD-alpha*",
+                                         "Subdominance minimisation", "PSD-alpha* (descent alpha, ablation)"};
   ASSERT_EQ(rep.table.size(), methods.size());
   for (std::size_t r = 0; r < methods.size(); ++r) EXPECT_EQ(rep.table[r].method, methods[r]);
   EXPECT_DOUBLE_EQ(rep.table[4].paper_avg, 0.227);  // InfoGAIL*'s row carries the paper's values
   EXPECT_TRUE(std::isnan(rep.table.back().paper_min));  // not in the paper's Table 2
+  // the table holds the mean and the spread of the two seeds' rows
+  ASSERT_EQ(rep.per_seed.size(), 2u);
+  for (std::size_t r = 0; r < methods.size(); ++r) {
+    const double a = rep.per_seed[0][r].pareto_avg, b = rep.per_seed[1][r].pareto_avg;
+    EXPECT_NEAR(rep.table[r].pareto_avg, (a + b) / 2, 1e-12) << methods[r];
+    EXPECT_NEAR(rep.table[r].sd.pareto_avg, std::abs(a - b) / 2, 1e-12) << methods[r];
+    EXPECT_EQ(rep.table[r].seeds, 2);
+    ASSERT_EQ(rep.table[r].first_order.size(), 3u);
+  }
+  // the Demonstrations row is the training set scored against the withheld one, not against itself
+  const env::PointBot bot;
+  const Demonstrations train = read_demonstrations(bot, kShipped, "demos"), test = read_demonstrations(bot, kShipped, "demos_withheld");
+  const SampleSet train_set = env::feature_set(bot, train.trajectories), test_set = env::feature_set(bot, test.trajectories);
+  const auto withheld = demonstration_statistics(train_set, train.labels, test_set);
+  const auto in_sample = demonstration_statistics(train_set, train.labels, train_set);
+  EXPECT_DOUBLE_EQ(rep.table[0].pareto_avg, withheld.pareto_avg);
+  EXPECT_DOUBLE_EQ(rep.table[0].pareto_min, withheld.pareto_min);
+  EXPECT_GE(in_sample.pareto_min, 0.1);  // each demonstration dominates itself
+  EXPECT_NE(in_sample.pareto_avg, withheld.pareto_avg);
   const std::string t = test::read_text(dir + "/table2_pointbot.csv");
-  EXPECT_EQ(t.substr(0, t.find(',')), "method");
-  EXPECT_EQ(std::count(t.begin(), t.end(), '\n'), 9);
+  EXPECT_EQ(t.substr(0, t.find('\n')),
+            "method,pareto_min,pareto_avg,pareto_max,stochastic_rate,strict_rate,strict_rate_standardized,obstacle_free_fraction,"
+            "first_order_gray_steps,first_order_white_steps,first_order_goal_distance,pareto_min_sd,pareto_avg_sd,pareto_max_sd,"
+            "stochastic_rate_sd,strict_rate_sd,strict_rate_standardized_sd,obstacle_free_fraction_sd,first_order_gray_steps_sd,"
+            "first_order_white_steps_sd,first_order_goal_distance_sd,seeds,paper_pareto_min,paper_pareto_avg,paper_pareto_max,"
+            "paper_stochastic");
+  EXPECT_EQ(std::count(t.begin(), t.end(), '\n'), 10);
   const std::string progress = test::read_text(dir + "/progress_psd.csv");
   EXPECT_EQ(std::count(progress.begin(), progress.end(), '\n'), 21);  // header + 20 iterations
   const std::string gail = test::read_text(dir + "/progress_gail.csv");
@@ -91,6 +121,29 @@ TEST(PointBotExperiment, QuickRunWritesTheOutputs) {
   const std::string mixture = test::read_text(dir + "/infogail.json");
   EXPECT_NE(mixture.find("\"avoid\""), std::string::npos);
   EXPECT_NE(mixture.find("[0.5,0.5]"), std::string::npos);
+  // the summary counts the seeds on which each claim holds
+  EXPECT_NE(test::read_text(dir + "/summary.md").find(" of 2 seeds."), std::string::npos);
+}
+
+TEST(DemonstrationStatistics, HandWorkedSets) {
+  // training: mode a = (1,1), (2,2), (3,0.5); mode b = (0,5); withheld (2,2), (0,6), (4,4)
+  Matrix train(4, 2), test(3, 2);
+  train << 1, 1, 2, 2, 3, 0.5, 0, 5;
+  test << 2, 2, 0, 6, 4, 4;
+  const SampleSet tr(train), te(test);
+  const auto s = demonstration_statistics(tr, {"a", "a", "a", "b"}, te);
+  // (2,2) is dominated by (1,1), (2,2): 2/4; (0,6) by (0,5): 1/4; (4,4) by the three of mode a: 3/4
+  EXPECT_DOUBLE_EQ(s.pareto_min, 0.25);
+  EXPECT_DOUBLE_EQ(s.pareto_avg, 0.5);
+  EXPECT_DOUBLE_EQ(s.pareto_max, 0.75);
+  ASSERT_EQ(s.modes, (std::vector<std::string>{"a", "b"}));
+  // mode a: x = 1, 2, 3 and y = 1, 2, 0.5: Pearson -0.1147 (by hand: dx = -1, 0, 1; dy = -1/6, 5/6, -2/3)
+  EXPECT_NEAR(s.correlation[0], (1.0 / 6 - 2.0 / 3) / std::sqrt(2.0 * (1.0 / 36 + 25.0 / 36 + 4.0 / 9)), 1e-12);
+  // (2,2) is dominated by (1,1); (1,1) and (3,0.5) by no other of mode a
+  EXPECT_DOUBLE_EQ(s.undominated[0], 2.0 / 3);
+  EXPECT_DOUBLE_EQ(s.undominated[1], 1.0);
+  const Vector sd = feature_standard_deviation(tr);
+  EXPECT_NEAR(sd[0], std::sqrt(1.25), 1e-12);  // x = 1, 2, 3, 0: mean 1.5, squares 0.25 0.25 2.25 2.25
 }
 
 }  // namespace psd::experiments

@@ -60,6 +60,8 @@ class SacActor {
   // deterministic action tanh(mean(observation)); `ws` is scratch
   void act(const float* observation, float* action, MlpWorkspace& ws) const;
   void act(const float* observation, float* action) const;
+  // a stochastic action tanh(mean + exp(log_std) * noise), the policy SAC trained
+  void sample(const float* observation, float* action, Rng& rng, MlpWorkspace& ws) const;
 
   // JSON: {"format": "psd-sac-actor-1", "layer_sizes": [obs, hidden, hidden, 2 * actions],
   //        "activation": "relu", "weights": [[...]], "biases": [[...]]}

@@ -3,9 +3,12 @@
 // runner: an experiment is a description (environment, demonstrations,
 // budgets, signal, seed streams, the paper's rows, its figures and claims)
 // given to run_policy_experiment, which trains behaviour cloning, PSD and
-// PSD-alpha* (Algorithm 1), subdominance minimisation, GAIL, RAIL and
-// InfoGAIL*, evaluates each on fresh rollouts against the demonstrations and
-// writes Table 2's rows, the learners' files, training logs and figures.
+// PSD-alpha* (Algorithm 1; alpha ascended, and descended as an ablation),
+// subdominance minimisation, GAIL, RAIL and InfoGAIL* for each of several
+// seeds, evaluates each on fresh rollouts against the withheld
+// demonstrations (Section 4.1's protocol) and writes Table 2's rows (means
+// and standard deviations over seeds), the learners' files, training logs
+// and figures (seed 0's).
 #include <cstdint>
 #include <functional>
 #include <optional>
@@ -13,6 +16,7 @@
 #include <vector>
 
 #include "psd/algo/common/psd_signal.hpp"
+#include "psd/algo/psd_policy_gradient.hpp"
 #include "psd/experiments/demonstrations.hpp"
 #include "psd/experiments/policy_row.hpp"
 
@@ -27,6 +31,7 @@ struct PolicyExperimentOptions {
   std::string out_dir;
   std::string data_dir;          // folder with the demonstration files; empty: the experiment's own (or regenerated)
   std::uint64_t seed = 0;        // every random choice derives from it through the experiment's seed streams
+  int seeds = 3;                 // runs with seeds seed, seed + 1, ...; the table holds their mean and spread
   bool quick = false;            // the experiment's reduced budgets: seconds
   int jobs = 0;                  // learners trained at once (0: hardware concurrency); results do not depend on it
   int iterations = 1;            // PSD and subdominance minimisation (Algorithm 1 iterations)
@@ -34,6 +39,7 @@ struct PolicyExperimentOptions {
   int gail_iterations = 1;       // GAIL, RAIL and each InfoGAIL* mode
   double learning_rate = 3e-4;   // Adam on the policy (PSD runs)
   double alpha_learning_rate = 5e-4;  // Adam on alpha (PSD-alpha*)
+  algo::AlphaUpdate alpha_update = algo::AlphaUpdate::kAscent;  // the PSD-alpha* row (the ablation row has the other)
   double lambda = 1e-3;          // quadratic regularisation of the matching
   int rollouts = 30;             // per PSD iteration
   int eval_rollouts = 1000;      // per learner, for Table 2
@@ -44,7 +50,10 @@ struct PolicyExperimentOptions {
 };
 
 struct PolicyExperimentReport {
-  std::vector<PolicyRow> table;  // Demonstrations, BC, GAIL, RAIL, InfoGAIL*, PSD, PSD-alpha*, subdominance min.
+  // Demonstrations, BC, GAIL, RAIL, InfoGAIL*, PSD, PSD-alpha*, subdominance
+  // minimisation, PSD-alpha* with descent: means over seeds, PolicyRow::sd the spread
+  std::vector<PolicyRow> table;
+  std::vector<std::vector<PolicyRow>> per_seed;
   std::vector<std::string> files;
   std::string summary;
   double seconds = 0;
@@ -59,7 +68,8 @@ struct SeedStreams {
   std::uint64_t baselines = 40;       // GAIL, RAIL, InfoGAIL*: baselines + 0, 1, 2
   // the evaluation rollouts of each learner
   std::uint64_t eval_bc = 1001, eval_psd = 1002, eval_psd_alpha = 1003, eval_subdominance = 1006, eval_gail = 1007,
-                eval_rail = 1008, eval_infogail = 1009, eval_bc_noisy = 1004, eval_psd_noisy = 1005;
+                eval_rail = 1008, eval_infogail = 1009, eval_bc_noisy = 1004, eval_psd_noisy = 1005,
+                eval_psd_alpha_descent = 1010;
 };
 
 // The reduced budgets of --quick.
@@ -69,15 +79,16 @@ struct QuickBudget {
 
 // The evaluation rollouts, for the figures.
 struct PolicyExperimentRollouts {
-  std::vector<env::Trajectory> bc, gail, rail, infogail, psd, psd_alpha, subdominance;
+  std::vector<env::Trajectory> bc, gail, rail, infogail, psd, psd_alpha, subdominance, psd_alpha_descent;
   std::vector<env::Trajectory> bc_noisy, psd_noisy;  // when the experiment has a noisy set
 };
 
 struct PolicyExperiment {
   std::string title;                  // "Point Bot": the summary's title
   const env::Environment* env = nullptr;
-  Demonstrations demos;
-  std::optional<Demonstrations> noisy;  // a second, noisier set for BC and PSD (Point Bot's Figure 12)
+  Demonstrations demos;               // training demonstrations
+  Demonstrations withheld;            // evaluation demonstrations: the same generator, other seeds
+  std::optional<Demonstrations> noisy;  // a second, noisier training set for BC and PSD (Point Bot's Figure 12)
   algo::PsdSignal signal = algo::PsdSignal::kDemoNormalization;
   int checkpoint_every = 100;         // iterations between checkpoints of the PSD runs
   int baseline_rollouts = 30;         // rollouts per GAIL iteration
@@ -90,7 +101,7 @@ struct PolicyExperiment {
   // the environment's figures; returns the files written
   std::function<std::vector<std::string>(const std::string& dir, const PolicyExperimentRollouts& rollouts)> figures;
   // the summary's claims about PSD (before the claims about the baselines, which are shared)
-  std::function<std::string(const std::vector<PolicyRow>& table)> claims;
+  std::function<std::vector<Claim>(const std::vector<PolicyRow>& table)> claims;
   std::string closing_note;           // the summary's last paragraph
 };
 

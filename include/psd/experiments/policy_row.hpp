@@ -1,8 +1,10 @@
 #pragma once
 // One row of Table 2: an imitator's Pareto and stochastic dominance of the
-// demonstrations, with the paper's values beside ours.
+// withheld demonstrations, with the paper's values beside ours; and the
+// claims a summary checks on a table.
 #include <limits>
 #include <string>
+#include <vector>
 
 namespace psd::experiments {
 
@@ -14,12 +16,29 @@ struct PaperRow {
   double min, avg, max, stochastic;
 };
 
-struct PolicyRow {
-  std::string method;
-  double pareto_min = 0, pareto_avg = 0, pareto_max = 0, dominance_rate = 0, strict_rate = 0;
+// The measured columns of a row: one seed's values, or their mean or
+// standard deviation over seeds.
+struct PolicyStats {
+  double pareto_min = 0, pareto_avg = 0, pareto_max = 0;  // Pareto dominance of each withheld demonstration
+  double dominance_rate = 0;  // weak stochastic dominance, fraction of the random reward weights (raw features)
+  double strict_rate = 0;     // strict: the headline, as the paper's "strictly better"
+  double strict_rate_standardized = 0;  // strict, the weights applied to f_k / sigma_k (sigma: the withheld demonstrations')
+  std::vector<double> first_order;      // per feature: 1 if f_k alone strictly first-order dominates, else 0
   double mode_share = 0;  // environment-specific share (Point Bot: obstacle-free rollouts; Reacher: red-target rollouts)
+};
+
+struct PolicyRow : PolicyStats {
+  std::string method;
+  PolicyStats sd;  // standard deviation over seeds (population, /N); zeros for one seed
+  int seeds = 1;
   // the paper's values; NaN where the paper has no such row
   double paper_min = kNoValue, paper_avg = kNoValue, paper_max = kNoValue, paper_stochastic = kNoValue;
+};
+
+// A statement of the paper checked on a table.
+struct Claim {
+  std::string text;  // with the numbers it compares
+  bool holds = false;
 };
 
 }  // namespace psd::experiments

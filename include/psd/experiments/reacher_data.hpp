@@ -1,22 +1,23 @@
 #pragma once
 // The Reacher experts and demonstrations (data/reacher/): one SAC expert per
-// target, and 15 demonstrations per target mixing the expert's action (with
-// probability p) with a uniformly random one (1 - p), p spread over the 15.
-// Requires MuJoCo.
+// target, and demonstrations per target that mix the expert with a uniformly
+// random policy, "sampled with complementary probabilities" (Section 4.3),
+// with the generator's free parameters calibrated on demonstration
+// statistics alone (docs/reacher.md). Requires MuJoCo.
 #include <cstdint>
 #include <string>
 #include <vector>
 
 #include "psd/algo/sac.hpp"
 #include "psd/env/reacher.hpp"
+#include "psd/experiments/demonstration_statistics.hpp"
 #include "psd/experiments/demonstrations.hpp"
 
 namespace psd::experiments {
 
 inline constexpr int kReacherExpertHidden = 256;
-// The expert's share of the actions, spread linearly over the 15
-// demonstrations of a target (docs/reacher.md explains the range).
-inline constexpr double kReacherExpertProbabilityMax = 0.8, kReacherExpertProbabilityMin = 0.2;
+// Table 2's Demonstrations row for Reacher (Pareto min, avg, max): the calibration target.
+inline constexpr double kPaperDemonstrationsRow[3] = {0.000, 0.144, 0.333};
 
 // SAC on the reward -(distance to the target) - ||a||^2; target 0 red, 1 yellow.
 algo::SacResult train_reacher_expert(const env::Reacher& env, int target, std::uint64_t seed, int steps,
@@ -26,10 +27,47 @@ algo::SacResult train_reacher_expert(const env::Reacher& env, int target, std::u
 std::vector<double> expert_final_distances(const env::Reacher& env, const algo::SacActor& actor, int target, int episodes,
                                            std::uint64_t seed);
 
-// 15 demonstrations per target (labels red | yellow, ids <label>-<i>);
-// demonstration i of a target uses p_i = max - (max - min) i / 14 with the
-// constants above. Stored with write_demonstrations().
+enum class ReacherMixing {
+  kPerStep,        // at every step the expert's action with probability p, else a uniform random one
+  kPerTrajectory,  // the whole demonstration from the expert with probability p, else from the random policy
+};
+
+// The generator's free parameters. Demonstration i of a target uses the
+// expert probability p_i = p_max - (p_max - p_min) i / (per_target - 1).
+// The defaults are the calibrated choice (docs/reacher.md).
+struct ReacherDemoOptions {
+  double p_max = 0.8, p_min = 0.2;
+  ReacherMixing mixing = ReacherMixing::kPerStep;
+  bool sampled_expert = false;  // the expert's action: tanh(mean) (false) or a sample of its Gaussian
+  int per_target = 15;          // the paper's 15 per mode
+  void validate() const;
+};
+
+// per_target demonstrations per target (labels red | yellow, ids <label>-<i>).
+// Stored with write_demonstrations(); the withheld set is the same call with
+// another seed (psd generate reacher uses seed + 1).
 Demonstrations make_reacher_demos(const env::Reacher& env, const algo::SacActor& red, const algo::SacActor& yellow,
-                                std::uint64_t seed);
+                                  std::uint64_t seed, const ReacherDemoOptions& options = {});
+
+// One point of the calibration grid: its options and the demonstration
+// statistics averaged over `pairs` (training seed s, withheld seed s + 1)
+// draws with s = seed, seed + 2, ...
+struct ReacherCalibrationPoint {
+  ReacherDemoOptions options;
+  DemonstrationStatistics mean;  // pareto_* and per-mode correlation / undominated shares, averaged
+  double distance = 0;           // |min - 0| + |avg - 0.144| + |max - 0.333|: to the paper's Demonstrations row
+};
+
+// Every combination of the (p_max, p_min) schedules, mixings and expert
+// action kinds given, evaluated as above; sorted by distance, nearest first.
+std::vector<ReacherCalibrationPoint> calibrate_reacher_demos(const env::Reacher& env, const algo::SacActor& red,
+                                                             const algo::SacActor& yellow,
+                                                             const std::vector<std::pair<double, double>>& schedules,
+                                                             std::uint64_t seed, int pairs);
+
+std::string to_string(ReacherMixing m);  // "per-step" | "per-trajectory"
+
+// calibration.csv: one row per grid point
+std::string calibration_csv(const std::vector<ReacherCalibrationPoint>& points);
 
 }  // namespace psd::experiments
