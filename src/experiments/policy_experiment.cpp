@@ -77,11 +77,17 @@ SeedRun run_seed(const PolicyExperiment& x, const PolicyExperimentOptions& o, st
   // Algorithm 1: PSD, PSD-alpha*, its descent ablation (and PSD on the noisy set) side by side, then subdominance minimisation
   const algo::AlphaUpdate ablation =
       o.alpha_update == algo::AlphaUpdate::kAscent ? algo::AlphaUpdate::kDescent : algo::AlphaUpdate::kAscent;
-  std::vector<PsdRun> runs{{"PSD", "psd", &demo_set, &bc.policy, false, o.iterations},
-                           {"PSD-alpha*", "psd_alpha", &demo_set, &bc.policy, true, o.alpha_iterations, o.alpha_update},
-                           {"PSD-alpha* (descent alpha, ablation)", "psd_alpha_descent", &demo_set, &bc.policy, true,
-                            o.alpha_iterations, ablation}};
-  if (x.noisy) runs.push_back({"PSD (noisy demos)", "psd_noisy", &*noisy_set, &bc_noisy->policy, false, o.iterations});
+  const SeedStreams& st = x.streams;
+  std::vector<PsdRun> runs{
+      {"PSD", "psd", &demo_set, &bc.policy, false, o.iterations, st.psd, algo::AlphaUpdate::kAscent, std::nullopt},
+      {"PSD-alpha*", "psd_alpha", &demo_set, &bc.policy, true, o.alpha_iterations, st.psd + 1, o.alpha_update, std::nullopt},
+      {"PSD-alpha* (descent alpha, ablation)", "psd_alpha_descent", &demo_set, &bc.policy, true, o.alpha_iterations,
+       st.psd_alpha_descent, ablation, std::nullopt},
+      {"Subdominance minimisation", "subdominance", &demo_set, &bc.policy, false, o.iterations, st.subdominance,
+       algo::AlphaUpdate::kAscent, algo::PsdSignal::kAverageSubdominance}};
+  if (x.noisy)
+    runs.push_back({"PSD (noisy demos)", "psd_noisy", &*noisy_set, &bc_noisy->policy, false, o.iterations, st.psd + 2,
+                    algo::AlphaUpdate::kAscent, std::nullopt});
   PsdRunSettings settings;
   settings.trainer.rollouts = o.rollouts;
   settings.trainer.learning_rate = o.learning_rate;
@@ -90,7 +96,6 @@ SeedRun run_seed(const PolicyExperiment& x, const PolicyExperimentOptions& o, st
   settings.trainer.signal = x.signal;
   settings.trainer.checkpoint_every = x.checkpoint_every;
   settings.seed = seed;
-  settings.seed_stream = x.streams.psd;
   settings.checkpoint_dir = dir + "/checkpoints";
   settings.resume = o.resume;
   settings.jobs = o.jobs;
@@ -98,9 +103,7 @@ SeedRun run_seed(const PolicyExperiment& x, const PolicyExperimentOptions& o, st
     settings.on_progress = [&](const std::string& learner, int done, int total, const std::string& detail) {
       o.on_progress(label + learner, done, total, detail);
     };
-  std::vector<algo::PsdTrainResult> trained = train_psd_runs(env, runs, settings);
-  runs.push_back({"Subdominance minimisation", "subdominance", &demo_set, &bc.policy, false, o.iterations});
-  trained.push_back(train_subdominance_run(env, runs.back(), settings, x.streams.subdominance));
+  const std::vector<algo::PsdTrainResult> trained = train_psd_runs(env, runs, settings);
   // GAIL, RAIL and InfoGAIL* (per-mode behaviour cloning, then GAIL per mode)
   const BaselineSettings base = baseline_settings(settings, bc_opt, o.gail_iterations, x.baseline_rollouts, x.streams.baselines);
   const BaselineResults baselines = train_baselines(env, x.demos.trajectories, x.demos.labels, bc.policy, base);
@@ -116,13 +119,13 @@ SeedRun run_seed(const PolicyExperiment& x, const PolicyExperimentOptions& o, st
   roll.psd = eval(trained[0].best_policy, s.eval_psd);
   roll.psd_alpha = eval(trained[1].best_policy, s.eval_psd_alpha);
   roll.psd_alpha_descent = eval(trained[2].best_policy, s.eval_psd_alpha_descent);
+  roll.subdominance = eval(trained[3].best_policy, s.eval_subdominance);
   if (x.noisy) {
     roll.bc_noisy = eval(bc_noisy->policy, s.eval_bc_noisy);
-    roll.psd_noisy = eval(trained[3].best_policy, s.eval_psd_noisy);
+    roll.psd_noisy = eval(trained[4].best_policy, s.eval_psd_noisy);
     for (const auto& [name, t] : {std::pair{"Behavior Cloning (noisy demos)", &roll.bc_noisy}, {"PSD (noisy demos)", &roll.psd_noisy}})
       out.noisy.push_back(evaluate_samples(name, env::feature_set(env, *t), withheld_set, thetas, x.share(*t), x.paper));
   }
-  roll.subdominance = eval(trained.back().best_policy, s.eval_subdominance);
   roll.gail = eval(baselines.gail.policy, s.eval_gail);
   roll.rail = eval(baselines.rail.policy, s.eval_rail);
   roll.infogail = mixture_evaluation_rollouts(env, baselines.infogail.mixture, o.eval_rollouts,

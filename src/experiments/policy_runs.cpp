@@ -22,7 +22,8 @@ std::vector<algo::PsdTrainResult> train_psd_runs(const env::Environment& env, co
     t.iterations = runs[r].iterations;
     t.learn_alpha = runs[r].learn_alpha;
     t.alpha_update = runs[r].alpha_update;
-    t.seed = Rng::child(settings.seed, settings.seed_stream + r).next_u64();
+    if (runs[r].signal) t.signal = *runs[r].signal;
+    t.seed = Rng::child(settings.seed, runs[r].stream).next_u64();
     t.checkpoint_path = settings.checkpoint_dir + "/" + runs[r].file + ".json";
     if (settings.resume && std::filesystem::exists(t.checkpoint_path)) t.resume_from = t.checkpoint_path;
     trained[r] = algo::train_psd(env, *runs[r].demos, *runs[r].init, t, [&](const algo::IterationLog& l) {
@@ -35,14 +36,6 @@ std::vector<algo::PsdTrainResult> train_psd_runs(const env::Environment& env, co
   std::vector<algo::PsdTrainResult> out;
   for (auto& t : trained) out.push_back(std::move(*t));
   return out;
-}
-
-algo::PsdTrainResult train_subdominance_run(const env::Environment& env, const PsdRun& run, const PsdRunSettings& settings,
-                                            std::uint64_t seed_stream) {
-  PsdRunSettings sub = settings;
-  sub.trainer.signal = algo::PsdSignal::kAverageSubdominance;  // no transport matching
-  sub.seed_stream = seed_stream;
-  return std::move(train_psd_runs(env, {run}, sub).front());
 }
 
 std::vector<env::Trajectory> evaluation_rollouts(const env::Environment& env, const algo::GaussianMlp& policy, int count,

@@ -2,6 +2,7 @@
 // Internal: several Algorithm 1 runs of one experiment, trained in parallel
 // with checkpoints, and their training-curve panels.
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -19,27 +20,26 @@ struct PsdRun {
   const algo::GaussianMlp* init;
   bool learn_alpha;
   int iterations;
+  std::uint64_t stream;  // trains with Rng::child(seed, stream)
   algo::AlphaUpdate alpha_update = algo::AlphaUpdate::kAscent;  // with learn_alpha
+  // the run's signal where it is not the experiment's (subdominance minimisation: kAverageSubdominance)
+  std::optional<algo::PsdSignal> signal;
 };
 
 struct PsdRunSettings {
-  algo::PsdTrainerOptions trainer;  // shared settings; iterations, learn_alpha, seed and checkpoints are set per run
-  std::uint64_t seed = 0;           // run r trains with Rng::child(seed, seed_stream + r)
-  std::uint64_t seed_stream = 10;
+  algo::PsdTrainerOptions trainer;  // shared settings; iterations, alpha, signal, seed and checkpoints are set per run
+  std::uint64_t seed = 0;           // run r trains with Rng::child(seed, runs[r].stream)
   std::string checkpoint_dir;
   bool resume = false;
   int jobs = 0;  // runs trained at once (0: hardware concurrency)
   RunProgress on_progress;
 };
 
-// Results in the order of `runs`; rethrows the first failure.
+// The runs on one work queue; results in the order of `runs`; rethrows the
+// first failure. Subdominance minimisation (Ziebart et al. 2022) is a run
+// with signal kAverageSubdominance.
 std::vector<algo::PsdTrainResult> train_psd_runs(const env::Environment& env, const std::vector<PsdRun>& runs,
                                                  const PsdRunSettings& settings);
-
-// Subdominance minimisation (Ziebart et al. 2022): `run` trained by the same
-// loop with PsdSignal::kAverageSubdominance, seeded from stream `seed_stream`.
-algo::PsdTrainResult train_subdominance_run(const env::Environment& env, const PsdRun& run, const PsdRunSettings& settings,
-                                            std::uint64_t seed_stream);
 
 // `count` sampled rollouts of a policy for evaluation, seeded by `seed`.
 std::vector<env::Trajectory> evaluation_rollouts(const env::Environment& env, const algo::GaussianMlp& policy, int count,

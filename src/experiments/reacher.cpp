@@ -114,6 +114,7 @@ PolicyExperimentReport run_reacher(const PolicyExperimentOptions& options) {
   x.baseline_rollouts = options.rollouts;
   x.streams.psd = 20;
   x.streams.subdominance = 23;
+  x.streams.psd_alpha_descent = 24;
   x.streams.baselines = 50;
   x.streams.eval_bc = 2001;
   x.streams.eval_psd = 2002;

@@ -61,10 +61,11 @@ struct PolicyExperimentReport {
 
 // Child streams of --seed, one per random choice of a run, by name. The
 // defaults are Point Bot's streams; the Reacher description sets its own
-// (20, 23, 50, 2001...), kept from before so that old runs reproduce.
+// (20, 23, 24, 50, 2001...), kept from before so that old runs reproduce.
 struct SeedStreams {
-  std::uint64_t psd = 10;             // PSD run r (PSD, PSD-alpha*, PSD on the noisy set): psd + r
+  std::uint64_t psd = 10;             // PSD, PSD-alpha*, PSD on the noisy set: psd + 0, 1, 2
   std::uint64_t subdominance = 13;
+  std::uint64_t psd_alpha_descent = 14;
   std::uint64_t baselines = 40;       // GAIL, RAIL, InfoGAIL*: baselines + 0, 1, 2
   // the evaluation rollouts of each learner
   std::uint64_t eval_bc = 1001, eval_psd = 1002, eval_psd_alpha = 1003, eval_subdominance = 1006, eval_gail = 1007,
