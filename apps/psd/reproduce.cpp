@@ -237,13 +237,13 @@ Runner add_generate(CLI::App& app) {
       write_file_atomic(dir + "/expert_final_distances.csv", report);
       if (args->reacher.p_min > args->reacher.p_max) throw UsageError("--p-min: must be <= --p-max");
       if (args->calibrate) {
-        const std::vector<std::pair<double, double>> schedules{{1.0, 0.0}, {1.0, 0.2}, {1.0, 0.5}, {0.8, 0.2}, {0.8, 0.5},
-                                                               {0.6, 0.0}, {0.3, 0.3}, {0.5, 0.5}, {0.7, 0.7}, {0.9, 0.9}};
-        const auto grid = experiments::calibrate_reacher_demos(env, experts[0], experts[1], schedules, 1000, 5);
+        const auto grid = experiments::calibrate_reacher_demos(env, experts[0], experts[1],
+                                                               experiments::reacher_calibration_schedules(), 1000, 5);
         write_file_atomic(dir + "/calibration.csv", experiments::calibration_csv(grid));
         const auto& best = grid.front();
-        std::cout << fmt::format("calibration: nearest to the paper's Demonstrations row (0, .144, .333): p {}..{}, {}, {} "
+        std::cout << fmt::format("calibration: {} nearest to the paper's Demonstrations row (0, .144, .333): p {}..{}, {}, {} "
                                  "expert actions: Pareto {:.3f} / {:.3f} / {:.3f}; wrote {}/calibration.csv\n",
+                                 best.eligible() ? "the eligible point (positive within-mode correlations)" : "no eligible point; the point",
                                  best.options.p_max, best.options.p_min, to_string(best.options.mixing),
                                  best.options.sampled_expert ? "sampled" : "mean", best.mean.pareto_min, best.mean.pareto_avg,
                                  best.mean.pareto_max, dir);

@@ -113,18 +113,30 @@ std::vector<ReacherCalibrationPoint> calibrate_reacher_demos(const env::Reacher&
                      std::abs(point.mean.pareto_avg - kPaperDemonstrationsRow[1]) +
                      std::abs(point.mean.pareto_max - kPaperDemonstrationsRow[2]);
   });
-  std::stable_sort(out.begin(), out.end(), [](const auto& a, const auto& b) { return a.distance < b.distance; });
+  // the rule, declared before looking: degradation must worsen both features within each mode (positive
+  // correlation), then the nearest Demonstrations row to the paper's
+  std::stable_sort(out.begin(), out.end(), [](const auto& a, const auto& b) {
+    if (a.eligible() != b.eligible()) return a.eligible();
+    return a.distance < b.distance;
+  });
   return out;
+}
+
+std::vector<std::pair<double, double>> reacher_calibration_schedules() {
+  std::vector<std::pair<double, double>> s{{1.0, 0.0}, {1.0, 0.2}, {1.0, 0.5}, {1.0, 0.7}, {0.9, 0.5}, {0.9, 0.7}, {0.8, 0.2},
+                                           {0.8, 0.5}, {0.8, 0.6}, {0.6, 0.0}};
+  for (double p : {0.3, 0.5, 0.6, 0.7, 0.8, 0.85, 0.9, 0.95}) s.emplace_back(p, p);  // one shared p
+  return s;
 }
 
 std::string calibration_csv(const std::vector<ReacherCalibrationPoint>& points) {
   std::string t = "p_max,p_min,mixing,expert_action,pareto_min,pareto_avg,pareto_max,correlation_red,correlation_yellow,"
-                  "undominated_red,undominated_yellow,distance\n";
+                  "undominated_red,undominated_yellow,distance,eligible\n";
   for (const auto& p : points)
-    t += fmt::format("{},{},{},{},{:.4f},{:.4f},{:.4f},{:.3f},{:.3f},{:.3f},{:.3f},{:.4f}\n", p.options.p_max, p.options.p_min,
+    t += fmt::format("{},{},{},{},{:.4f},{:.4f},{:.4f},{:.3f},{:.3f},{:.3f},{:.3f},{:.4f},{}\n", p.options.p_max, p.options.p_min,
                      to_string(p.options.mixing), p.options.sampled_expert ? "sampled" : "mean", p.mean.pareto_min,
                      p.mean.pareto_avg, p.mean.pareto_max, p.mean.correlation.at(0), p.mean.correlation.at(1),
-                     p.mean.undominated.at(0), p.mean.undominated.at(1), p.distance);
+                     p.mean.undominated.at(0), p.mean.undominated.at(1), p.distance, p.eligible() ? 1 : 0);
   return t;
 }
 

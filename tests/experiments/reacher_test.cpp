@@ -21,6 +21,7 @@ TEST(ReacherData, RegeneratingFromTheShippedExpertsReproducesTheFeatures) {
   const auto yellow = algo::SacActor::load(kShipped + "/expert_yellow.json");
   const auto dir = (std::filesystem::temp_directory_path() / "psd_reacher_regen").string();
   experiments::write_demonstrations(experiments::make_reacher_demos(env, red, yellow, 7), env, dir, "demos");
+  experiments::write_demonstrations(experiments::make_reacher_demos(env, red, yellow, 8), env, dir, "demos_withheld");
   // the same features up to float rounding: a machine with other vector
   // instructions may round the actor's products differently, and the
   // demonstrations do not branch on the state, so differences stay small
@@ -28,9 +29,37 @@ TEST(ReacherData, RegeneratingFromTheShippedExpertsReproducesTheFeatures) {
   ASSERT_EQ(made.size(), shipped.size());
   EXPECT_EQ(made.ids(), shipped.ids());
   EXPECT_LE((made.features() - shipped.features()).cwiseAbs().maxCoeff(), 1e-6 * shipped.features().cwiseAbs().maxCoeff());
+  const SampleSet made_w = io::read_sample_set_csv(dir + "/demos_withheld.csv");
+  const SampleSet shipped_w = io::read_sample_set_csv(kShipped + "/demos_withheld.csv");
+  ASSERT_EQ(made_w.size(), 30);
+  EXPECT_LE((made_w.features() - shipped_w.features()).cwiseAbs().maxCoeff(), 1e-6 * shipped_w.features().cwiseAbs().maxCoeff());
+  EXPECT_GT((made_w.features() - made.features()).cwiseAbs().maxCoeff(), 0.01);  // another draw, not a copy
   const auto demos = experiments::read_demonstrations(env, kShipped, "demos");
   ASSERT_EQ(demos.trajectories.size(), 30u);
   EXPECT_EQ(std::count(demos.labels.begin(), demos.labels.end(), "red"), 15);
+}
+
+TEST(ReacherData, CalibrationPointsCarryTheStatisticsOfTheirDrawsAndTheRuleOrdersThem) {
+  const env::Reacher env;
+  const auto red = algo::SacActor::load(kShipped + "/expert_red.json");
+  const auto yellow = algo::SacActor::load(kShipped + "/expert_yellow.json");
+  const auto grid = experiments::calibrate_reacher_demos(env, red, yellow, {{1.0, 0.7}, {0.5, 0.5}}, 40, 1);
+  ASSERT_EQ(grid.size(), 8u);  // 2 schedules x 2 mixings x 2 expert action kinds
+  for (std::size_t g = 0; g + 1 < grid.size(); ++g) {
+    EXPECT_TRUE(grid[g].eligible() || !grid[g + 1].eligible());  // eligible points first
+    if (grid[g].eligible() == grid[g + 1].eligible()) {
+      EXPECT_LE(grid[g].distance, grid[g + 1].distance);
+    }
+  }
+  // one point recomputed by hand: training seed 40, withheld seed 41
+  const auto& p = grid.front();
+  const auto train = experiments::make_reacher_demos(env, red, yellow, 40, p.options);
+  const auto test = experiments::make_reacher_demos(env, red, yellow, 41, p.options);
+  const auto st = experiments::demonstration_statistics(env::feature_set(env, train.trajectories), train.labels,
+                                                        env::feature_set(env, test.trajectories));
+  EXPECT_DOUBLE_EQ(p.mean.pareto_avg, st.pareto_avg);
+  EXPECT_DOUBLE_EQ(p.mean.correlation[1], st.correlation[1]);
+  EXPECT_NEAR(p.distance, st.pareto_min + std::abs(st.pareto_avg - 0.144) + std::abs(st.pareto_max - 0.333), 1e-12);
 }
 
 TEST(ReacherExperiment, QuickRunWritesTheOutputs) {

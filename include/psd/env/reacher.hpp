@@ -20,8 +20,8 @@
 namespace psd::env {
 
 struct ReacherSpec {
-  std::array<double, 2> red{0.10, 0.12};       // target positions (x, y) in the reachable annulus
-  std::array<double, 2> yellow{-0.06, -0.15};
+  std::array<double, 2> red{0.075, 0.130};       // target positions (x, y) in the reachable annulus
+  std::array<double, 2> yellow{-0.075, 0.130};
   int episode_steps = 50;
   double init_angle_noise = 0.1;   // qpos ~ U(-0.1, 0.1) (Gymnasium)
   double init_velocity_noise = 0.005;  // qvel ~ U(-0.005, 0.005)

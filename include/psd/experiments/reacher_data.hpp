@@ -36,9 +36,9 @@ enum class ReacherMixing {
 // expert probability p_i = p_max - (p_max - p_min) i / (per_target - 1).
 // The defaults are the calibrated choice (docs/reacher.md).
 struct ReacherDemoOptions {
-  double p_max = 0.8, p_min = 0.2;
+  double p_max = 1.0, p_min = 0.7;
   ReacherMixing mixing = ReacherMixing::kPerStep;
-  bool sampled_expert = false;  // the expert's action: tanh(mean) (false) or a sample of its Gaussian
+  bool sampled_expert = true;  // the expert's action: a sample of its Gaussian (true) or tanh(mean)
   int per_target = 15;          // the paper's 15 per mode
   void validate() const;
 };
@@ -56,10 +56,17 @@ struct ReacherCalibrationPoint {
   ReacherDemoOptions options;
   DemonstrationStatistics mean;  // pareto_* and per-mode correlation / undominated shares, averaged
   double distance = 0;           // |min - 0| + |avg - 0.144| + |max - 0.333|: to the paper's Demonstrations row
+  // within each mode the features correlate positively: a worse demonstration is worse in both
+  bool eligible() const {
+    for (double c : mean.correlation)
+      if (!(c > 0)) return false;
+    return true;
+  }
 };
 
 // Every combination of the (p_max, p_min) schedules, mixings and expert
-// action kinds given, evaluated as above; sorted by distance, nearest first.
+// action kinds given, evaluated as above; sorted eligible first, then by
+// distance: the front is the calibrated choice.
 std::vector<ReacherCalibrationPoint> calibrate_reacher_demos(const env::Reacher& env, const algo::SacActor& red,
                                                              const algo::SacActor& yellow,
                                                              const std::vector<std::pair<double, double>>& schedules,
@@ -69,5 +76,8 @@ std::string to_string(ReacherMixing m);  // "per-step" | "per-trajectory"
 
 // calibration.csv: one row per grid point
 std::string calibration_csv(const std::vector<ReacherCalibrationPoint>& points);
+
+// The grid of psd generate reacher --calibrate: (p_max, p_min) schedules.
+std::vector<std::pair<double, double>> reacher_calibration_schedules();
 
 }  // namespace psd::experiments
