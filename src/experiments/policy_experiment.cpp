@@ -164,6 +164,10 @@ PolicyExperimentReport run_policy_experiment(const PolicyExperiment& x, const Po
   const auto start = std::chrono::steady_clock::now();
   const std::vector<std::string> features = x.env->feature_names();
   PolicyExperimentReport rep;
+  auto write = [&](const std::string& name, const std::string& text) {
+    write_file_atomic(o.out_dir + "/" + name, text);
+    rep.files.push_back(o.out_dir + "/" + name);
+  };
   std::vector<SeedRun> seeds;
   for (int i = 0; i < o.seeds; ++i) {
     const std::uint64_t seed = o.seed + static_cast<std::uint64_t>(i);
@@ -173,20 +177,14 @@ PolicyExperimentReport run_policy_experiment(const PolicyExperiment& x, const Po
     seeds.push_back(run_seed(x, o, seed, dir, o.seeds > 1 ? fmt::format("seed {}: ", seed) : ""));
     rep.per_seed.push_back(seeds.back().table);
     for (auto& f : seeds.back().files) rep.files.push_back(std::move(f));
+    // each seed's table as soon as it is done, so that a long run shows its results early
+    if (o.seeds > 1) write(fmt::format("table2_{}_seed_{}.csv", x.table_stem, seed), table_csv(rep.per_seed.back(), features, x.share_column));
   }
   rep.table = mean_over_seeds(rep.per_seed);
 
   // outputs
-  auto write = [&](const std::string& name, const std::string& text) {
-    write_file_atomic(o.out_dir + "/" + name, text);
-    rep.files.push_back(o.out_dir + "/" + name);
-  };
   write("table2_" + x.table_stem + ".csv", table_csv(rep.table, features, x.share_column));
   write("table2_" + x.table_stem + ".md", table_markdown(rep.table, features, x.share_label));
-  if (o.seeds > 1)
-    for (int i = 0; i < o.seeds; ++i)
-      write(fmt::format("table2_{}_seed_{}.csv", x.table_stem, o.seed + static_cast<std::uint64_t>(i)),
-            table_csv(rep.per_seed[static_cast<std::size_t>(i)], features, x.share_column));
   if (x.figures)
     for (auto& f : x.figures(o.out_dir, seeds.front().rollouts)) rep.files.push_back(std::move(f));
   const std::vector<plot::Panel>& curves = seeds.front().curves;
