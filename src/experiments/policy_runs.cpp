@@ -48,23 +48,31 @@ std::vector<env::Trajectory> evaluation_rollouts(const env::Environment& env, co
 
 plot::Panel training_curve_panel(const std::string& name, const std::vector<algo::IterationLog>& log) {
   plot::Panel p;
-  p.title = name + ": matching objective";
+  p.title = name + ": objective at the uniform alpha";
   p.x_label = "iteration";
   p.y_label = "objective";
   plot::Series obj{{}, {}, {}, "per iteration", plot::Color{127, 127, 127, 0.6}, plot::Style::kLine, 1.0};
   plot::Series best{{}, {}, {}, "best so far", plot::kRed, plot::Style::kLine, 2.5};
-  double y_max = 1e-9;
+  std::vector<double> values;
   for (const auto& l : log) {
     obj.x.push_back(l.iteration);
-    obj.y.push_back(l.objective);
+    obj.y.push_back(l.selection_objective);
     best.x.push_back(l.iteration);
     best.y.push_back(l.best_objective);
-    y_max = std::max(y_max, l.objective);
+    values.push_back(l.selection_objective);
+  }
+  // the axis shows the bulk: rare spikes (a rollout far off, on raw features) above the 98th percentile are cut
+  double y_max = 1e-9;
+  if (!values.empty()) {
+    const auto q = values.begin() + static_cast<std::ptrdiff_t>(0.98 * static_cast<double>(values.size() - 1));
+    std::nth_element(values.begin(), q, values.end());
+    y_max = std::max(y_max, *q);
   }
   p.x_min = 0;
   p.x_max = std::max(1.0, obj.x.empty() ? 1.0 : obj.x.back());
   p.y_min = 0;
-  p.y_max = 1.05 * y_max;
+  p.y_max = 1.3 * y_max;
+  p.legend_x = 0.55;
   p.series = {obj, best};
   return p;
 }

@@ -45,7 +45,8 @@ std::vector<algo::PsdTrainResult> train_psd_runs(const env::Environment& env, co
 std::vector<env::Trajectory> evaluation_rollouts(const env::Environment& env, const algo::GaussianMlp& policy, int count,
                                                   std::uint64_t seed);
 
-// The matching objective per iteration and the best so far.
+// The selection objective (at the uniform alpha) per iteration and the best so
+// far; the y axis is cut above the 98th percentile.
 plot::Panel training_curve_panel(const std::string& name, const std::vector<algo::IterationLog>& log);
 
 }  // namespace psd::experiments
