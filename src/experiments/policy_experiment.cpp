@@ -81,7 +81,7 @@ SeedRun run_seed(const PolicyExperiment& x, const PolicyExperimentOptions& o, st
   std::vector<PsdRun> runs{
       {"PSD", "psd", &demo_set, &bc.policy, false, o.iterations, st.psd, algo::AlphaUpdate::kAscent, std::nullopt},
       {"PSD-alpha*", "psd_alpha", &demo_set, &bc.policy, true, o.alpha_iterations, st.psd + 1, o.alpha_update, std::nullopt},
-      {"PSD-alpha* (descent alpha, ablation)", "psd_alpha_descent", &demo_set, &bc.policy, true, o.alpha_iterations,
+      {"PSD-alpha* (ablation: alpha descent)", "psd_alpha_descent", &demo_set, &bc.policy, true, o.alpha_iterations,
        st.psd_alpha_descent, ablation, std::nullopt},
       {"Subdominance minimisation", "subdominance", &demo_set, &bc.policy, false, o.iterations, st.subdominance,
        algo::AlphaUpdate::kAscent, algo::PsdSignal::kAverageSubdominance}};

@@ -61,7 +61,7 @@ std::vector<PolicyRow> table2_rows(const env::Environment& env, const Demonstrat
       {"Behavior Cloning", &r.bc},     {"GAIL", &r.gail},
       {"RAIL", &r.rail},               {"InfoGAIL*", &r.infogail},
       {"PSD", &r.psd},                 {"PSD-alpha*", &r.psd_alpha},
-      {"Subdominance minimisation", &r.subdominance}, {"PSD-alpha* (descent alpha, ablation)", &r.psd_alpha_descent}};
+      {"Subdominance minimisation", &r.subdominance}, {"PSD-alpha* (ablation: alpha descent)", &r.psd_alpha_descent}};
   for (const auto& [name, trajectories] : learners)
     rows.push_back(evaluate_samples(name, env::feature_set(env, *trajectories), test, thetas, share(*trajectories), paper));
   return rows;

@@ -81,7 +81,7 @@ TEST(PointBotExperiment, QuickRunWritesTheOutputs) {
     EXPECT_TRUE(std::filesystem::exists(dir + "/" + f) && std::filesystem::file_size(dir + "/" + f) > 0) << f;
   // every row of the paper's Table 2, in its order, then subdominance minimisation and the descent ablation
   const std::vector<std::string> methods{"Demonstrations", "Behavior Cloning", "GAIL", "RAIL", "InfoGAIL*", "PSD", "PSD-alpha*",
-                                         "Subdominance minimisation", "PSD-alpha* (descent alpha, ablation)"};
+                                         "Subdominance minimisation", "PSD-alpha* (ablation: alpha descent)"};
   ASSERT_EQ(rep.table.size(), methods.size());
   for (std::size_t r = 0; r < methods.size(); ++r) EXPECT_EQ(rep.table[r].method, methods[r]);
   EXPECT_DOUBLE_EQ(rep.table[4].paper_avg, 0.227);  // InfoGAIL*'s row carries the paper's values
@@ -113,6 +113,13 @@ TEST(PointBotExperiment, QuickRunWritesTheOutputs) {
             "first_order_white_steps_sd,first_order_goal_distance_sd,seeds,paper_pareto_min,paper_pareto_avg,paper_pareto_max,"
             "paper_stochastic");
   EXPECT_EQ(std::count(t.begin(), t.end(), '\n'), 10);
+  {  // every row has the header's number of fields (no method name may carry a comma)
+    std::istringstream lines(t);
+    std::string line;
+    std::getline(lines, line);
+    const auto fields = std::count(line.begin(), line.end(), ',');
+    while (std::getline(lines, line)) EXPECT_EQ(std::count(line.begin(), line.end(), ','), fields) << line;
+  }
   const std::string progress = test::read_text(dir + "/progress_psd.csv");
   EXPECT_EQ(std::count(progress.begin(), progress.end(), '\n'), 21);  // header + 20 iterations
   const std::string gail = test::read_text(dir + "/progress_gail.csv");

@@ -72,7 +72,7 @@ TEST(ReacherExperiment, QuickRunWritesTheOutputs) {
   const auto rep = experiments::run_reacher(o);
   o.seeds = 1;
   const std::vector<std::string> methods{"Demonstrations", "Behavior Cloning", "GAIL", "RAIL", "InfoGAIL*", "PSD",
-                                         "PSD-alpha*", "Subdominance minimisation", "PSD-alpha* (descent alpha, ablation)"};
+                                         "PSD-alpha*", "Subdominance minimisation", "PSD-alpha* (ablation: alpha descent)"};
   ASSERT_EQ(rep.table.size(), methods.size());
   for (std::size_t r = 0; r < methods.size(); ++r) EXPECT_EQ(rep.table[r].method, methods[r]);
   EXPECT_DOUBLE_EQ(rep.table[4].paper_min, 0.409);  // InfoGAIL*'s Reacher row of the paper
