@@ -33,11 +33,12 @@ namespace {
 
 std::string training_summary(const PolicyExperiment& x, const PolicyExperimentOptions& o) {
   return fmt::format(
-      "Seeds {}..{}{}; {} evaluation rollouts per policy scored against {} withheld demonstrations (training: {}), {} random "
+      "{}{}; {} evaluation rollouts per policy scored against {} withheld demonstrations (training: {}), {} random "
       "reward weights. PSD: {} iterations, PSD-alpha*: {} (alpha {}, learning rate {}), Adam learning rate {}, lambda {}, {} "
       "rollouts per iteration, raw features; GAIL, RAIL and each InfoGAIL* mode: {} iterations of {} rollouts. Table cells "
       "are means ± standard deviations over the seeds; the figures show seed {}.\n\n",
-      o.seed, o.seed + static_cast<std::uint64_t>(o.seeds) - 1, o.quick ? " (--quick)" : "", o.eval_rollouts,
+      o.seeds == 1 ? fmt::format("Seed {}", o.seed) : fmt::format("Seeds {}..{}", o.seed, o.seed + static_cast<std::uint64_t>(o.seeds) - 1),
+      o.quick ? " (--quick)" : "", o.eval_rollouts,
       x.withheld.trajectories.size(), x.demos.trajectories.size(), o.num_weights, o.iterations, o.alpha_iterations,
       o.alpha_update == algo::AlphaUpdate::kAscent ? "ascended" : "descended", o.alpha_learning_rate, o.learning_rate, o.lambda,
       o.rollouts, o.gail_iterations, x.baseline_rollouts, o.seed);

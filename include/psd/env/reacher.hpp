@@ -20,7 +20,9 @@
 namespace psd::env {
 
 struct ReacherSpec {
-  std::array<double, 2> red{0.075, 0.130};       // target positions (x, y) in the reachable annulus
+  // target positions (x, y): radius 0.15 at 60 and 120 degrees, chosen by the
+  // demonstration calibration of docs/reacher.md
+  std::array<double, 2> red{0.075, 0.130};
   std::array<double, 2> yellow{-0.075, 0.130};
   int episode_steps = 50;
   double init_angle_noise = 0.1;   // qpos ~ U(-0.1, 0.1) (Gymnasium)
