@@ -78,6 +78,8 @@ void add_policy_options(CLI::App& app, experiments::PolicyExperimentOptions& o) 
       ->check(CLI::IsMember({"ascent", "descent"}))
       ->default_str("ascent");
   app.add_option("--lambda", o.lambda, "Quadratic regularisation of the matching")->check(kPositive)->capture_default_str();
+  app.add_flag("--standardize-features", o.standardize_features,
+               "Ablation: the Algorithm 1 runs scale feature k by K / sigma_k of the training demonstrations (the paper: raw)");
   app.add_option("--rollouts", o.rollouts, "Rollouts per PSD iteration")->check(kPositive)->capture_default_str();
   app.add_option("--eval-rollouts", o.eval_rollouts, "Rollouts per policy for the evaluation")
       ->check(kPositive)->capture_default_str();

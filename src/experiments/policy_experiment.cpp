@@ -35,13 +35,13 @@ std::string training_summary(const PolicyExperiment& x, const PolicyExperimentOp
   return fmt::format(
       "{}{}; {} evaluation rollouts per policy scored against {} withheld demonstrations (training: {}), {} random "
       "reward weights. PSD: {} iterations, PSD-alpha*: {} (alpha {}, learning rate {}), Adam learning rate {}, lambda {}, {} "
-      "rollouts per iteration, raw features; GAIL, RAIL and each InfoGAIL* mode: {} iterations of {} rollouts. Table cells "
+      "rollouts per iteration, {} features; GAIL, RAIL and each InfoGAIL* mode: {} iterations of {} rollouts. Table cells "
       "are means ± standard deviations over the seeds; the figures show seed {}.\n\n",
       o.seeds == 1 ? fmt::format("Seed {}", o.seed) : fmt::format("Seeds {}..{}", o.seed, o.seed + static_cast<std::uint64_t>(o.seeds) - 1),
       o.quick ? " (--quick)" : "", o.eval_rollouts,
       x.withheld.trajectories.size(), x.demos.trajectories.size(), o.num_weights, o.iterations, o.alpha_iterations,
       o.alpha_update == algo::AlphaUpdate::kAscent ? "ascended" : "descended", o.alpha_learning_rate, o.learning_rate, o.lambda,
-      o.rollouts, o.gail_iterations, x.baseline_rollouts, o.seed);
+      o.rollouts, o.standardize_features ? "standardised (K / sigma_k)" : "raw", o.gail_iterations, x.baseline_rollouts, o.seed);
 }
 
 // One seed's run: every learner trained and evaluated, its files in `dir`.
@@ -94,6 +94,7 @@ SeedRun run_seed(const PolicyExperiment& x, const PolicyExperimentOptions& o, st
   settings.trainer.learning_rate = o.learning_rate;
   settings.trainer.alpha_learning_rate = o.alpha_learning_rate;
   settings.trainer.lambda = o.lambda;
+  settings.standardize_features = o.standardize_features;
   settings.trainer.signal = x.signal;
   settings.trainer.checkpoint_every = x.checkpoint_every;
   settings.seed = seed;

@@ -23,6 +23,7 @@ std::vector<algo::PsdTrainResult> train_psd_runs(const env::Environment& env, co
     t.learn_alpha = runs[r].learn_alpha;
     t.alpha_update = runs[r].alpha_update;
     if (runs[r].signal) t.signal = *runs[r].signal;
+    if (settings.standardize_features) t.feature_scale = algo::standardized_feature_scale(*runs[r].demos);
     t.seed = Rng::child(settings.seed, runs[r].stream).next_u64();
     t.checkpoint_path = settings.checkpoint_dir + "/" + runs[r].file + ".json";
     if (settings.resume && std::filesystem::exists(t.checkpoint_path)) t.resume_from = t.checkpoint_path;

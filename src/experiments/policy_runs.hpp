@@ -29,6 +29,7 @@ struct PsdRun {
 struct PsdRunSettings {
   algo::PsdTrainerOptions trainer;  // shared settings; iterations, alpha, signal, seed and checkpoints are set per run
   std::uint64_t seed = 0;           // run r trains with Rng::child(seed, runs[r].stream)
+  bool standardize_features = false;  // each run's feature scale: standardized_feature_scale(*runs[r].demos)
   std::string checkpoint_dir;
   bool resume = false;
   int jobs = 0;  // runs trained at once (0: hardware concurrency)

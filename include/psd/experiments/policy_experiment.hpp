@@ -41,6 +41,7 @@ struct PolicyExperimentOptions {
   double alpha_learning_rate = 5e-4;  // Adam on alpha (PSD-alpha*)
   algo::AlphaUpdate alpha_update = algo::AlphaUpdate::kAscent;  // the PSD-alpha* row (the ablation row has the other)
   double lambda = 1e-3;          // quadratic regularisation of the matching
+  bool standardize_features = false;  // the Algorithm 1 runs scale feature k by K / sigma_k (an ablation; the paper: raw)
   int rollouts = 30;             // per PSD iteration
   int eval_rollouts = 1000;      // per learner, for Table 2
   int num_weights = 1000;        // random simplex reward weights for the dominance rates
