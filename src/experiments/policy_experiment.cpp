@@ -75,7 +75,7 @@ SeedRun run_seed(const PolicyExperiment& x, const PolicyExperimentOptions& o, st
     noisy_set = env::feature_set(env, x.noisy->trajectories, x.noisy->labels);
   }
 
-  // Algorithm 1: PSD, PSD-alpha*, its descent ablation (and PSD on the noisy set) side by side, then subdominance minimisation
+  // Algorithm 1 on one work queue: PSD, PSD-alpha*, its descent ablation, subdominance minimisation (and PSD on the noisy set)
   const algo::AlphaUpdate ablation =
       o.alpha_update == algo::AlphaUpdate::kAscent ? algo::AlphaUpdate::kDescent : algo::AlphaUpdate::kAscent;
   const SeedStreams& st = x.streams;
@@ -179,6 +179,7 @@ PolicyExperimentReport run_policy_experiment(const PolicyExperiment& x, const Po
     seeds.push_back(run_seed(x, o, seed, dir, o.seeds > 1 ? fmt::format("seed {}: ", seed) : ""));
     rep.per_seed.push_back(seeds.back().table);
     for (auto& f : seeds.back().files) rep.files.push_back(std::move(f));
+    if (i > 0) seeds.back().rollouts = {};  // only the first seed's rollouts feed the figures
     // each seed's table as soon as it is done, so that a long run shows its results early
     if (o.seeds > 1) write(fmt::format("table2_{}_seed_{}.csv", x.table_stem, seed), table_csv(rep.per_seed.back(), features, x.share_column));
   }
