@@ -148,16 +148,13 @@ PsdTrainResult train_psd(const env::Environment& env, const SampleSet& demos, co
     log.rollout_seconds = since(t0);
     // 2. matching with the subdominance cost (eq. 8), quadratically regularised
     t0 = Clock::now();
-    const Vector alpha_eff = st.alpha.cwiseProduct(scale);
-    const Matrix cost = dominance::subdominance_matrix(samples, demo_set, alpha_eff, options.margin, Sense::kCost);
-    ot::TransportResult match;
-    if (options.signal == PsdSignal::kAverageSubdominance) {
-      // subdominance minimisation: every rollout against every demonstration
-      match.plan = samples.weights() * demo_set.weights().transpose();
-      match.value = match.objective = (match.plan.array() * cost.array()).sum();
-    } else {
-      match = ot::solve_quadratic(samples.weights(), demo_set.weights(), cost, qopt);
-    }
+    PsdStepOptions po;
+    po.alpha = st.alpha.cwiseProduct(scale);
+    po.margin = options.margin;
+    po.lambda = options.lambda;
+    po.signal = options.signal;
+    const PsdStep matched = psd_step(samples, demo_set, po);
+    const ot::TransportResult& match = matched.match;
     log.objective = match.objective;
     log.matched = match.value;
     log.marginal_error = match.marginal_error;
@@ -180,7 +177,7 @@ PsdTrainResult train_psd(const env::Environment& env, const SampleSet& demos, co
       st.best_alpha = st.alpha;
     }
     log.best_objective = st.best_objective;
-    const Vector signal = psd_signal(match.plan, cost, options.signal);
+    const Vector& signal = matched.signal;
     log.matching_seconds = since(t0);
     // 3. REINFORCE step on sum_i a_i sum_t log pi(a_t | s_t), and the alpha step
     t0 = Clock::now();

@@ -15,7 +15,7 @@ void ExactOptions::validate() const {
   if (block_size < 0) throw InvalidArgument("ExactOptions.block_size must be >= 0, got " + std::to_string(block_size));
 }
 
-TransportResult solve_exact(const Vector& a, const Vector& b, const Matrix& cost, const ExactOptions& options) {
+TransportResult solve_exact(const Vector& a, const Vector& b, const MatrixRef& cost, const ExactOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   options.validate();
   validate_transport_inputs(a, b, cost, "solve_exact");
@@ -27,14 +27,16 @@ TransportResult solve_exact(const Vector& a, const Vector& b, const Matrix& cost
   for (int j = 0; j < b.size(); ++j)
     if (b[j] > 0) cols.push_back(j);
   const int n = static_cast<int>(rows.size()), m = static_cast<int>(cols.size());
-  const bool compact = n == a.size() && m == b.size();
+  // the simplex reads the cost as one row-major block: copy only when rows or
+  // columns are dropped or the view is strided
+  const bool compact = n == a.size() && m == b.size() && (m == 0 || cost.outerStride() == m);
   Matrix reduced_cost;
   if (!compact) {
     reduced_cost.resize(n, m);
     for (int r = 0; r < n; ++r)
       for (int c = 0; c < m; ++c) reduced_cost(r, c) = cost(rows[r], cols[c]);
   }
-  const Matrix& c = compact ? cost : reduced_cost;
+  const Eigen::Map<const Matrix> c(compact ? cost.data() : reduced_cost.data(), n, m);
   Vector ra(n), rb(m);
   for (int r = 0; r < n; ++r) ra[r] = a[rows[r]];
   for (int q = 0; q < m; ++q) rb[q] = b[cols[q]];

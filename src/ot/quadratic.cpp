@@ -43,7 +43,7 @@ DualPoint evaluate_dual(const Vector& a, const Vector& b, const Matrix& cost, do
 
 }  // namespace
 
-TransportResult solve_quadratic(const Vector& a, const Vector& b, const Matrix& original_cost, const QuadraticOptions& options) {
+TransportResult solve_quadratic(const Vector& a, const Vector& b, const MatrixRef& original_cost, const QuadraticOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   options.validate();
   validate_transport_inputs(a, b, original_cost, "solve_quadratic");

@@ -15,7 +15,7 @@ void SinkhornOptions::validate() const {
   if (!(tolerance > 0)) throw InvalidArgument("SinkhornOptions.tolerance must be > 0, got " + std::to_string(tolerance));
 }
 
-TransportResult solve_sinkhorn(const Vector& a, const Vector& b, const Matrix& cost, const SinkhornOptions& options) {
+TransportResult solve_sinkhorn(const Vector& a, const Vector& b, const MatrixRef& cost, const SinkhornOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   options.validate();
   validate_transport_inputs(a, b, cost, "solve_sinkhorn");

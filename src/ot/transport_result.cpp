@@ -29,7 +29,7 @@ double marginal_error(const Matrix& plan, const Vector& a, const Vector& b) {
 }
 
 void finish_regularized(TransportResult& result, const char* solver, const Vector& a, const Vector& b,
-                        const Matrix& cost, Vector f, Vector g, double regularization,
+                        const MatrixRef& cost, Vector f, Vector g, double regularization,
                         std::chrono::steady_clock::time_point start) {
   result.value = (result.plan.array() * cost.array()).sum();
   result.objective = result.value + regularization;
@@ -42,7 +42,7 @@ void finish_regularized(TransportResult& result, const char* solver, const Vecto
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
-void validate_transport_inputs(const Vector& a, const Vector& b, const Matrix& cost, const char* who) {
+void validate_transport_inputs(const Vector& a, const Vector& b, const MatrixRef& cost, const char* who) {
   const std::string name(who);
   if (a.size() == 0 || b.size() == 0) throw InvalidArgument(name + ": marginals must be non-empty");
   if (cost.rows() != a.size() || cost.cols() != b.size())

@@ -9,6 +9,8 @@
 #include "psd/algo/behavior_cloning.hpp"
 #include "psd/algo/common/psd_signal.hpp"
 #include "psd/env/pointbot_demonstrator.hpp"
+#include "psd/core/error.hpp"
+#include "psd/dominance/subdominance.hpp"
 
 namespace psd::algo {
 
@@ -41,6 +43,26 @@ TEST(PsdSignal, SubdominanceMinimisationIsTheBaselinedAverage) {
   EXPECT_NEAR(s[1], (1.5 - 8.0 / 3) / 3, 1e-15);
   EXPECT_NEAR(s[2], (4.0 - 8.0 / 3) / 3, 1e-15);
   EXPECT_EQ(parse_psd_signal("average-subdominance"), PsdSignal::kAverageSubdominance);
+}
+
+TEST(PsdSignal, OneStepIsCostThenQuadraticMatchThenSignal) {
+  // lines 4-6 of Algorithm 1 on a batch of 3 rollouts x 2 demonstrations
+  Matrix r(3, 2), d(2, 2);
+  r << 0.5, 0.5, 1.5, 0.4, 5.0, 5.0;
+  d << 1.0, 1.0, 2.0, 0.5;
+  const SampleSet rollouts(r), demos(d);
+  PsdStepOptions o;
+  o.margin = 0.01;
+  const PsdStep step = psd_step(rollouts, demos, o);
+  EXPECT_EQ(step.cost, dominance::subdominance_matrix(rollouts, demos, Vector::Ones(2), 0.01, Sense::kCost));
+  EXPECT_LE(step.match.marginal_error, 1e-9);
+  EXPECT_EQ(step.signal, psd_signal(step.match.plan, step.cost, PsdSignal::kDemoNormalization));
+  EXPECT_NEAR(step.signal.sum(), 0.0, 1e-15);
+  Eigen::Index worst = 0;
+  step.signal.maxCoeff(&worst);
+  EXPECT_EQ(worst, 2);  // the rollout dominated by both demonstrations
+  o.lambda = 0;
+  EXPECT_THROW(psd_step(rollouts, demos, o), InvalidArgument);
 }
 
 TEST(PsdSignal, AlphaProjectionKeepsTheFloorAndTheSum) {

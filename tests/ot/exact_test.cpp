@@ -83,6 +83,20 @@ TEST(ExactOT, DropsZeroWeightRowsAndColumns) {
   expect_certified(r, a, b, c);
 }
 
+TEST(ExactOT, StridedViewOfACostGivesTheSameSolution) {
+  // a block of a wider matrix: the solver reads it through MatrixRef (outer stride 2m) and must copy it once
+  Rng rng(21);
+  const int n = 20, m = 15;
+  const Matrix wide = random_cost(rng, n, 2 * m, 0);
+  const Matrix compact = wide.leftCols(m);
+  const Vector a = test::random_weights(rng, n), b = test::random_weights(rng, m);
+  const TransportResult from_block = solve_exact(a, b, wide.leftCols(m));
+  const TransportResult from_copy = solve_exact(a, b, compact);
+  EXPECT_EQ(from_block.value, from_copy.value);
+  EXPECT_EQ(from_block.plan, from_copy.plan);
+  expect_certified(from_block, a, b, compact);
+}
+
 TEST(ExactOT, LargerInstanceIsCertified) {
   Rng rng(13);
   const int n = 150, m = 120;

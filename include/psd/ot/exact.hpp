@@ -17,6 +17,6 @@ struct ExactOptions {
 // solve and get zero plan rows / columns. Returns the plan, its value and the
 // dual potentials (row_dual f, col_dual g) certifying optimality.
 // Typical time: O(N M) per pricing pass; about 1e-2 s for 1000 x 1000.
-TransportResult solve_exact(const Vector& a, const Vector& b, const Matrix& cost, const ExactOptions& options = {});
+TransportResult solve_exact(const Vector& a, const Vector& b, const MatrixRef& cost, const ExactOptions& options = {});
 
 }  // namespace psd::ot

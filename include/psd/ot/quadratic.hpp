@@ -17,6 +17,6 @@ struct QuadraticOptions {
 // by semismooth Newton with backtracking; gamma_ij = [f_i + g_j - C_ij]_+ / (2 lambda).
 // Each step factors an (N+M) x (N+M) matrix: meant for the tens-to-hundreds
 // of samples of Algorithm 1, O((N+M)^3) per step.
-TransportResult solve_quadratic(const Vector& a, const Vector& b, const Matrix& cost, const QuadraticOptions& options = {});
+TransportResult solve_quadratic(const Vector& a, const Vector& b, const MatrixRef& cost, const QuadraticOptions& options = {});
 
 }  // namespace psd::ot

@@ -15,6 +15,6 @@ struct SinkhornOptions {
 // Returns the entropic plan, value = <gamma, C>, objective = the regularised
 // objective above, and the dual potentials (row_dual f, col_dual g) with
 // gamma_ij = exp((f_i + g_j - C_ij) / epsilon). O(N M) per sweep.
-TransportResult solve_sinkhorn(const Vector& a, const Vector& b, const Matrix& cost, const SinkhornOptions& options = {});
+TransportResult solve_sinkhorn(const Vector& a, const Vector& b, const MatrixRef& cost, const SinkhornOptions& options = {});
 
 }  // namespace psd::ot

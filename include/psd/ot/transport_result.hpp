@@ -35,11 +35,11 @@ double marginal_error(const Matrix& plan, const Vector& a, const Vector& b);
 // <plan, C>, objective = value + regularization, duals f and g, marginal
 // error, a message naming `solver`, and seconds since `start`.
 void finish_regularized(TransportResult& result, const char* solver, const Vector& a, const Vector& b,
-                        const Matrix& cost, Vector f, Vector g, double regularization,
+                        const MatrixRef& cost, Vector f, Vector g, double regularization,
                         std::chrono::steady_clock::time_point start);
 
 // Throws InvalidArgument unless a (N), b (M) are finite, non-negative, have
 // positive sums equal within 1e-9 relative, and cost is an N x M finite matrix.
-void validate_transport_inputs(const Vector& a, const Vector& b, const Matrix& cost, const char* who);
+void validate_transport_inputs(const Vector& a, const Vector& b, const MatrixRef& cost, const char* who);
 
 }  // namespace psd::ot

@@ -1,9 +1,14 @@
 #include "psd/algo/common/psd_signal.hpp"
 
+#include <fmt/format.h>
+
+#include <cmath>
 #include <vector>
 
 #include "psd/core/error.hpp"
 #include "psd/core/simplex.hpp"
+#include "psd/dominance/subdominance.hpp"
+#include "psd/ot/quadratic.hpp"
 
 namespace psd::algo {
 
@@ -42,6 +47,30 @@ Vector psd_signal(const Matrix& gamma, const Matrix& cost, PsdSignal signal) {
     }
   }
   return a;
+}
+
+void PsdStepOptions::validate(int num_features) const {
+  dominance::validate_alpha_beta(alpha.size() ? alpha : Vector::Ones(num_features), margin, num_features);
+  if (!(lambda > 0) || !std::isfinite(lambda)) throw InvalidArgument(fmt::format("lambda must be > 0 and finite, got {}", lambda));
+}
+
+PsdStep psd_step(const SampleSet& rollouts, const SampleSet& demos, const PsdStepOptions& options) {
+  require_same_features(rollouts, demos);
+  options.validate(demos.num_features());
+  const Vector alpha = options.alpha.size() ? options.alpha : Vector::Ones(demos.num_features());
+  PsdStep step;
+  step.cost = dominance::subdominance_matrix(rollouts, demos, alpha, options.margin, Sense::kCost);
+  if (options.signal == PsdSignal::kAverageSubdominance) {
+    // subdominance minimisation: every rollout against every demonstration
+    step.match.plan = rollouts.weights() * demos.weights().transpose();
+    step.match.value = step.match.objective = (step.match.plan.array() * step.cost.array()).sum();
+  } else {
+    ot::QuadraticOptions qopt;
+    qopt.lambda = options.lambda;
+    step.match = ot::solve_quadratic(rollouts.weights(), demos.weights(), step.cost, qopt);
+  }
+  step.signal = psd_signal(step.match.plan, step.cost, options.signal);
+  return step;
 }
 
 Vector alpha_gradient(const Matrix& gamma, const Matrix& rollout_features, const Matrix& demo_features,

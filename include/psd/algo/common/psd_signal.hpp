@@ -4,7 +4,8 @@
 #include <string>
 #include <string_view>
 
-#include "psd/core/types.hpp"
+#include "psd/core/sample_set.hpp"
+#include "psd/ot/transport_result.hpp"
 
 namespace psd::algo {
 
@@ -25,6 +26,27 @@ PsdSignal parse_psd_signal(std::string_view text);  // "demo-normalization" | "w
 // the normalisation). eq. (11): a_i = sum_j (gamma_ij C_ij - [i = argmin_i' C_i'j] sum_i' gamma_i'j C_i'j).
 // Both sum to zero over i. Larger a_i = worse rollout.
 Vector psd_signal(const Matrix& gamma, const Matrix& cost, PsdSignal signal);
+
+// Lines 4-6 of Algorithm 1 for one batch: the subdominance cost (eq. 7),
+// the matching (eq. 8, quadratically regularised as the paper's MOSEK
+// lambda; the independent coupling for kAverageSubdominance) and the signal.
+struct PsdStepOptions {
+  Vector alpha;          // K weights > 0 of eq. (7) as applied (the trainer passes alpha * feature scale); empty: ones
+  double margin = 1e-3;  // beta >= 0 of eq. (7) (C.2: 0.001)
+  double lambda = 1e-3;  // quadratic regularisation > 0 of the matching (C.2: 0.001)
+  PsdSignal signal = PsdSignal::kDemoNormalization;
+  void validate(int num_features) const;
+};
+
+struct PsdStep {
+  Matrix cost;               // N x M subdominance of rollout i against demonstration j (cost sense)
+  ot::TransportResult match; // plan gamma (N x M), value <gamma, C>, objective value + lambda ||gamma||^2
+  Vector signal;             // N per-rollout signals a_i of eq. (10) / (11); they sum to zero
+};
+
+// rollouts and demos: cost-sense features with the same names; their weights
+// are the matching's marginals. O(N M K) for the cost plus one quadratic OT.
+PsdStep psd_step(const SampleSet& rollouts, const SampleSet& demos, const PsdStepOptions& options);
 
 // Gradient of sum_ij gamma_ij sum_k [scale_k alpha_k d_ijk + beta]_+ with respect to alpha, where
 // d_ijk = f_k(rollout_i) - f_k(demo_j) (cost sense), gamma held fixed.
