@@ -12,6 +12,9 @@ endif()
 option(PSD_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(PSD_BUILD_BENCH "Build the Google Benchmark binary" ON)
 option(PSD_WERROR "Treat warnings as errors" OFF)
+# The Python module (pybind11): scripts/deps.sh installs what it needs, so a
+# missing Python or pybind11 is a configure error unless this is OFF.
+option(PSD_BUILD_PYTHON "Build the psd Python module" ON)
 # psd is built on the machine that runs it; the transport pricing loop is
 # about 1.4x faster with the host's vector instructions.
 option(PSD_NATIVE "Compile for the host CPU (-march=native)" ON)
@@ -20,8 +23,15 @@ list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(warnings)
 include(dependencies)
 
+if(PSD_BUILD_PYTHON)
+  # the static libraries end up in the extension module
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+endif()
 add_subdirectory(src)
 add_subdirectory(apps/psd)
+if(PSD_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
 include(install)
 
 if(PSD_BUILD_TESTS)

@@ -4,7 +4,10 @@
 #   make test  installs what is missing, builds, and runs the whole test suite
 BUILD ?= build
 JOBS ?= 2
-CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release -DPSD_WERROR=ON
+# Debian's Python (numpy, pytest, PyTorch, POT from deps.sh), not a python3
+# that happens to be first on PATH
+PYTHON ?= /usr/bin/python3
+CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release -DPSD_WERROR=ON -DPython3_EXECUTABLE=$(PYTHON)
 
 .PHONY: deps build run test bench clean
 

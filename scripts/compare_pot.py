@@ -2,7 +2,7 @@
 """Cross-check psd's exact transport against POT's ot.emd and time both end to end.
 
 Checking only (never a runtime dependency). Needs Debian's Python with POT:
-  scripts/deps.sh --compare
+  scripts/deps.sh
 Usage: /usr/bin/python3 scripts/compare_pot.py build/bin/psd [N]
 
 Writes two N-row feature files (K = 3, uniform in [0,1), seed 0). Then times,

@@ -3,7 +3,7 @@
 iteration on Point Bot, the reference point of issue 4's speed target.
 
 Checking only (never a runtime dependency). Needs Debian's python3-torch and
-python3-pot (scripts/deps.sh --compare installs them).
+python3-pot (scripts/deps.sh installs them).
 Usage: /usr/bin/python3 scripts/compare_pytorch_iteration.py [iterations]
 
 Same workload as bench/psd_iteration_bench.cpp: 30 rollouts of 100 steps

@@ -2,9 +2,9 @@
 # Install every Debian package psd needs to build, test and benchmark.
 # Idempotent: packages already present are skipped; apt-get update runs once,
 # and only when something is missing. Uses sudo only when not root.
-#   scripts/deps.sh            what building, testing and benchmarking need
-#   scripts/deps.sh --compare  also Debian's Python with numpy and POT, used only
-#                              by scripts/compare_pot.py to check and time against POT
+#   scripts/deps.sh   what building, testing and benchmarking need, the Python
+#                     module and its tests included (numpy, pytest, PyTorch for
+#                     the training example, POT to check psd.emd against ot.emd)
 set -euo pipefail
 
 packages=(
@@ -18,10 +18,11 @@ packages=(
   libbenchmark-dev         # micro benchmarks
   libplplot-dev plplot-driver-cairo  # figures (PNG and SVG through cairo)
   libmujoco-dev            # MuJoCo 2.2: the two-target Reacher
+  python3 python3-dev pybind11-dev python3-numpy  # the psd Python module
+  python3-pytest           # its tests
+  python3-torch            # the PyTorch training example (examples/python)
+  python3-pot python3-scipy  # POT: psd.emd checked and timed against ot.emd
 )
-if [ "${1:-}" = "--compare" ]; then
-  packages+=(python3 python3-numpy python3-pot python3-torch)
-fi
 
 missing=()
 for p in "${packages[@]}"; do

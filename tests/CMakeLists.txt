@@ -48,4 +48,24 @@ endif()
 
 # The installed tree: headers, libraries, psdConfig.cmake and the CLI, used by
 # a project outside this tree.
-add_test(NAME install_test COMMAND bash ${PROJECT_SOURCE_DIR}/tests/install/install_test.sh ${PROJECT_BINARY_DIR})
+# With the Python module, also that the installed package imports from the
+# prefix's site directory.
+if(PSD_BUILD_PYTHON)
+  set(psd_install_python ${Python3_EXECUTABLE} ${PSD_PYTHON_INSTALL_DIR})
+endif()
+add_test(NAME install_test COMMAND bash ${PROJECT_SOURCE_DIR}/tests/install/install_test.sh ${PROJECT_BINARY_DIR}
+         ${psd_install_python})
+
+# The Python module: pytest on tests/python with the build tree's package,
+# the CLI (for bit-identity checks) and Debian's numpy, POT and PyTorch.
+if(PSD_BUILD_PYTHON)
+  execute_process(COMMAND ${Python3_EXECUTABLE} -c "import pytest" RESULT_VARIABLE psd_pytest_missing OUTPUT_QUIET ERROR_QUIET)
+  if(psd_pytest_missing)
+    message(FATAL_ERROR "psd: the Python tests need pytest for ${Python3_EXECUTABLE} (Debian: python3-pytest; "
+                        "scripts/deps.sh installs it)")
+  endif()
+  add_test(NAME python_test
+           COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${PSD_PYTHON_PATH} PSD_CLI=$<TARGET_FILE:psd>
+                   PSD_SOURCE_DIR=${PROJECT_SOURCE_DIR}
+                   ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/tests/python)
+endif()

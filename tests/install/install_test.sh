@@ -1,8 +1,12 @@
 #!/usr/bin/env bash
 # cmake --install the build tree into a temporary prefix, then configure,
 # build and run a tiny consumer project against it with find_package(psd).
+# With a Python interpreter and the package's install folder (relative to the
+# prefix) as arguments 2 and 3, also imports the installed psd module.
 set -euo pipefail
 build="$1"
+python="${2:-}"
+python_dir="${3:-}"
 src="$(cd "$(dirname "$0")" && pwd)/consumer"
 tmp="$(mktemp -d)"
 trap 'rm -rf "$tmp"' EXIT
@@ -14,4 +18,14 @@ cmake -S "$src" -B "$tmp/consumer" -G Ninja -DCMAKE_PREFIX_PATH="$tmp/prefix" >"
 cmake --build "$tmp/consumer" >"$tmp/build.log" || { cat "$tmp/build.log"; exit 1; }
 "$tmp/consumer/consumer"
 "$tmp/prefix/bin/psd" bound --n 24 --k 2 --epsilon 0.3 >/dev/null
+if [ -n "$python" ]; then
+  test -f "$tmp/prefix/$python_dir/psd/__init__.py" || { echo "Python package not installed in $python_dir"; exit 1; }
+  # from outside the source and build trees, so only the installed package can be found
+  (cd "$tmp" && PYTHONPATH="$tmp/prefix/$python_dir" "$python" -c "
+import psd, sys
+assert psd.__file__.startswith('$tmp/prefix/'), psd.__file__
+assert psd.match([[2.0, 4.0], [4.0, 2.0]], [[1.0, 3.0], [3.0, 1.0]]).value == 2.0
+print('installed psd module:', psd.__file__)
+") >/dev/null
+fi
 echo "install test: passed"

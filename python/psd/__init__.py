@@ -1,0 +1,87 @@
+"""psd: imitation learning with pluralistic stochastic dominance (PSD).
+
+The C++ library of the paper "Imitation Beyond Expectation Using Pluralistic
+Stochastic Dominance", for numpy and PyTorch users. The same code as the psd
+command-line tool: the same input gives the same numbers.
+
+Conventions
+    A sample set is N trajectories x K reward features, with probabilities
+    (psd.SampleSet, a CSV file read by psd.read_csv, or a 2-D array with
+    uniform weights). Features are costs (lower is better) unless
+    sense="reward". In every N x M matrix, rows are imitator samples (or
+    rollouts) and columns are demonstrations.
+
+Evaluating an imitator
+    evaluate(demos, imitator, ...)       the `psd evaluate --json` report
+    pareto_dominance(imitator, demos)    Pareto dominance (Sec. 4.1)
+    dominance_rate(imitator, demos, th)  stochastic dominance, Def. 2.4
+    risk_profile(values, weights)        VaR / CVaR / RVaR, Theorem 2.5
+    subdominance_matrix(imitator, demos) eq. (7)
+    match(imitator, demos)               matched subdominance, eq. (8)
+    pss(imitator, demos)                 pluralistic subdominance, Def. 3.2
+    bound(n, k, epsilon=...)             the confidence of Theorem 3.8
+
+Learning
+    fit(candidates, demos)               the fully realizable imitator, eq. (9)
+    signal(rollout_f, demo_f)            Algorithm 1's per-rollout signal
+                                         (eq. 10 / 11) for a REINFORCE step
+
+Optimal transport with POT's interface
+    emd(a, b, M), emd2(a, b, M)          exact (network simplex)
+    sinkhorn(a, b, M, reg)               entropic
+
+Errors: a malformed file raises psd.InputError (a ValueError) with the CLI's
+one-line "FILE:LINE:COLUMN: message"; an invalid argument raises ValueError.
+Large arrays (cost matrices) that are C-contiguous float64 are read without a
+copy, results are returned as numpy arrays without a copy, and the GIL is
+released while psd computes.
+"""
+
+from ._psd import (
+    InputError,
+    SampleSet,
+    TransportResult,
+    bound,
+    dominance_rate,
+    emd,
+    emd2,
+    evaluate,
+    fit,
+    match,
+    pareto_dominance,
+    pss,
+    read_csv,
+    risk_profile,
+    signal,
+    sinkhorn,
+    subdominance_matrix,
+    write_csv,
+)
+
+__version__ = "0.1.0"
+
+__all__ = [
+    "InputError",
+    "SampleSet",
+    "TransportResult",
+    "bound",
+    "dominance_rate",
+    "emd",
+    "emd2",
+    "evaluate",
+    "fit",
+    "match",
+    "pareto_dominance",
+    "pss",
+    "read_csv",
+    "risk_profile",
+    "signal",
+    "sinkhorn",
+    "subdominance_matrix",
+    "write_csv",
+]
+
+# the classes and the exception are documented as members of psd
+for _name in ("InputError", "SampleSet", "TransportResult"):
+    globals()[_name].__module__ = "psd"
+del _name

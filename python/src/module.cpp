@@ -1,0 +1,33 @@
+// The psd extension module (imported as psd._psd; the package psd re-exports it).
+#include <pybind11/pybind11.h>
+
+#include "bindings.hpp"
+#include "psd/core/error.hpp"
+
+namespace py = pybind11;
+
+PYBIND11_MODULE(_psd, m) {
+  m.doc() = "C++ core of the psd package (see help(psd)).";
+  // psd.InputError(ValueError): a malformed user file, with .file, .line and
+  // .column (1-based, 0 when unknown) and the CLI's one-line message.
+  static py::exception<psd::InputError> input_error(m, "InputError", PyExc_ValueError);
+  input_error.doc() = "A malformed input file: str(e) is 'FILE:LINE:COLUMN: message', as the CLI prints it; "
+                      "e.file, e.line and e.column give the place (1-based, 0 when unknown).";
+  py::register_exception_translator([](std::exception_ptr p) {
+    try {
+      if (p) std::rethrow_exception(p);
+    } catch (const psd::InputError& e) {
+      const py::object type = input_error;  // py::exception's own call operator only sets the error
+      py::object error = type(py::str(e.what()));
+      error.attr("file") = e.file();
+      error.attr("line") = e.line();
+      error.attr("column") = e.column();
+      PyErr_SetObject(input_error.ptr(), error.ptr());
+    }
+    // psd::InvalidArgument derives from std::invalid_argument: pybind11 raises ValueError
+  });
+  psd::python::bind_sample_set(m);
+  psd::python::bind_transport(m);
+  psd::python::bind_dominance(m);
+  psd::python::bind_learning(m);
+}

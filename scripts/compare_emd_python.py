@@ -1,0 +1,59 @@
+#!/usr/bin/python3
+"""psd.emd against POT's ot.emd in one Python process, on subdominance costs.
+
+For each size N: imitator and demonstration features uniform in [0,1)^3
+(seed 0), the N x N subdominance cost of eq. (7) (cost sense, alpha = 1,
+margin 0) from psd.subdominance_matrix, uniform marginals. Both solvers get
+the same C-contiguous float64 matrix and numItermax = 10^8 (POT's default
+100000 stops 1000 x 1000 short of optimal). The calls alternate, `repeats`
+times each; the table shows the best and the median wall-clock time, the
+optimal values and their difference.
+
+    PYTHONPATH=build/python /usr/bin/python3 scripts/compare_emd_python.py [N ...] [--repeats R]
+"""
+import argparse
+import statistics
+import time
+
+import numpy as np
+import ot
+
+import psd
+
+
+def timed(solve):
+    t0 = time.perf_counter()
+    plan = solve()
+    return time.perf_counter() - t0, plan
+
+
+def main():
+    parser = argparse.ArgumentParser()
+    parser.add_argument("sizes", nargs="*", type=int, default=[1000, 3000])
+    parser.add_argument("--repeats", type=int, default=5)
+    args = parser.parse_args()
+    print(f"numpy {np.__version__}, POT {ot.__version__}, psd {psd.__version__}")
+    print("| N x N | psd.emd best / median (s) | ot.emd best / median (s) | ratio (best) | psd value | POT value | |diff| |")
+    print("|---|---|---|---|---|---|---|")
+    for n in args.sizes:
+        rng = np.random.default_rng(0)
+        cost = psd.subdominance_matrix(rng.random((n, 3)), rng.random((n, 3)))
+        assert cost.flags.c_contiguous and cost.dtype == np.float64
+        a = np.full(n, 1.0 / n)
+        times = {"psd": [], "pot": []}
+        values = {}
+        for _ in range(args.repeats):
+            for name, solve in (("psd", lambda: psd.emd(a, a, cost, numItermax=100_000_000)),
+                                ("pot", lambda: ot.emd(a, a, cost, numItermax=100_000_000))):
+                seconds, plan = timed(solve)
+                times[name].append(seconds)
+                values[name] = float((plan * cost).sum())
+        best = {k: min(v) for k, v in times.items()}
+        median = {k: statistics.median(v) for k, v in times.items()}
+        print(f"| {n} | {best['psd']:.3f} / {median['psd']:.3f} | {best['pot']:.3f} / {median['pot']:.3f} | "
+              f"{best['psd'] / best['pot']:.2f} | {values['psd']:.12g} | {values['pot']:.12g} | "
+              f"{abs(values['psd'] - values['pot']):.1e} |")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,69 @@
+"""Input errors carry the CLI's one-line message; argument errors are ValueError."""
+import numpy as np
+import pytest
+
+import psd
+
+CLI_PREFIX = "psd: error: "
+
+
+def write(path, text):
+    path.write_text(text)
+    return path
+
+
+@pytest.mark.parametrize("content", ["time,risk\n1,2\n3\n", "time,risk\n1,abc\n", "time,risk\n"])
+def test_input_error_matches_the_cli(tmp_path, cli, two_modes, content):
+    bad = write(tmp_path / "bad.csv", content)
+    with pytest.raises(psd.InputError) as info:
+        psd.evaluate(bad, two_modes / "imitator.csv")
+    run = cli("evaluate", "--demos", bad, "--imitator", two_modes / "imitator.csv", check=False)
+    assert run.returncode == 2
+    assert run.stderr.strip() == CLI_PREFIX + str(info.value)
+    assert info.value.file == str(bad) and info.value.line >= 1
+    assert str(info.value).startswith(f"{bad}:{info.value.line}:")
+
+
+def test_input_error_is_a_value_error(tmp_path):
+    with pytest.raises(ValueError):
+        psd.read_csv(tmp_path / "missing.csv")
+    assert issubclass(psd.InputError, ValueError)
+
+
+def test_missing_file_names_it(tmp_path):
+    with pytest.raises(psd.InputError, match="missing.csv"):
+        psd.read_csv(tmp_path / "missing.csv")
+
+
+def test_weights_file_errors_are_input_errors(tmp_path, two_modes):
+    bad = write(tmp_path / "w.csv", "time,risk\n1,-1\n")
+    with pytest.raises(psd.InputError, match="w.csv:2"):
+        psd.evaluate(two_modes / "demos.csv", two_modes / "imitator.csv", weights=bad)
+
+
+@pytest.mark.parametrize("call, message", [
+    (lambda d, i: psd.evaluate(d, i, sense="better"), "sense"),
+    (lambda d, i: psd.evaluate(d, i, alpha=[1.0]), "alpha"),
+    (lambda d, i: psd.evaluate(d, i, alpha=[1.0, -1.0]), "alpha"),
+    (lambda d, i: psd.evaluate(d, i, margin=-1.0), "beta|margin"),
+    (lambda d, i: psd.evaluate(d, i, levels=[0.5, 0.2]), "levels"),
+    (lambda d, i: psd.evaluate(d, i, n_weights=0), "random_weights"),
+    (lambda d, i: psd.evaluate(d, i, weights=[[1.0, -2.0]]), ">= 0|theta"),
+    (lambda d, i: psd.evaluate(d, np.ones((2, 3))), "imitator has 3 features but demos has 2"),
+    (lambda d, i: psd.evaluate(d, psd.SampleSet([[1.0, 2.0]], names=["time", "speed"])), "feature names differ"),
+    (lambda d, i: psd.match(i, d, solver="simplex"), "solver"),
+    (lambda d, i: psd.match(i, d, reg=0.1), "reg"),
+    (lambda d, i: psd.bound(10, 2), "exactly one"),
+    (lambda d, i: psd.bound(10, 2, epsilon=-0.1), "epsilon"),
+    (lambda d, i: psd.bound(10, 2, confidence=1.5), "confidence"),
+    (lambda d, i: psd.signal(np.ones((3, 2)), np.ones((2, 3))), "columns"),
+    (lambda d, i: psd.signal(np.ones((3, 2)), np.ones((2, 2)), signal="best"), "signal"),
+    (lambda d, i: psd.emd([0.5, 0.5], [1.0], np.ones((2, 2))), "marginals"),
+    (lambda d, i: psd.emd([0.5, 0.5], [0.2, 0.2], np.ones((2, 2))), "totals differ"),
+    (lambda d, i: psd.emd([0.5, 0.5], [0.5, 0.5], [[1.0, np.inf], [0.0, 1.0]]), "NaN or inf"),
+])
+def test_invalid_arguments_raise_value_error(two_modes, call, message):
+    demos, imitator = psd.read_csv(two_modes / "demos.csv"), psd.read_csv(two_modes / "imitator.csv")
+    with pytest.raises(ValueError, match=message) as info:
+        call(demos, imitator)
+    assert not isinstance(info.value, psd.InputError)

@@ -1,0 +1,165 @@
+"""psd.emd / emd2 / sinkhorn against POT and hand cases; psd.match against `psd match`."""
+import csv
+import warnings
+
+import numpy as np
+import ot
+import pytest
+
+import psd
+
+
+def subdominance_cost(n, m, k=3, seed=0):
+    rng = np.random.default_rng(seed)
+    return psd.subdominance_matrix(rng.random((n, k)), rng.random((m, k)))
+
+
+def test_emd_hand_case():
+    # two points each side: the cheap diagonal is optimal, value 0.5 * 1 + 0.5 * 2
+    M = np.array([[1.0, 5.0], [4.0, 2.0]])
+    G = psd.emd([0.5, 0.5], [0.5, 0.5], M)
+    np.testing.assert_array_equal(G, [[0.5, 0.0], [0.0, 0.5]])
+    assert psd.emd2([0.5, 0.5], [0.5, 0.5], M) == 1.5
+    assert psd.emd2([], [], M) == 1.5  # empty histograms: uniform, as POT
+
+
+@pytest.mark.parametrize("n, m", [(30, 30), (50, 20), (200, 200)])
+def test_emd_matches_pot(n, m):
+    rng = np.random.default_rng(n + m)
+    M = subdominance_cost(n, m, seed=n)
+    a, b = rng.random(n) + 0.1, rng.random(m) + 0.1
+    a, b = a / a.sum(), b / b.sum()
+    G, log = psd.emd(a, b, M, log=True)
+    G_pot, log_pot = ot.emd(a, b, M, log=True)
+    assert log["cost"] == pytest.approx(log_pot["cost"], rel=1e-12, abs=1e-15)
+    assert psd.emd2(a, b, M) == pytest.approx(ot.emd2(a, b, M), rel=1e-12, abs=1e-15)
+    np.testing.assert_allclose(G.sum(axis=1), a, atol=1e-14)
+    np.testing.assert_allclose(G.sum(axis=0), b, atol=1e-14)
+    assert np.count_nonzero(G) <= n + m - 1
+    # duals: feasible, certify the value, and centred like POT's (a.u = b.v)
+    u, v = log["u"], log["v"]
+    assert np.all(u[:, None] + v[None, :] <= M + 1e-12)
+    assert a @ u + b @ v == pytest.approx(log["cost"], rel=1e-10, abs=1e-14)
+    assert a @ u == pytest.approx(b @ v, rel=1e-10, abs=1e-14)
+    assert log["result_code"] == 1 and log["warning"] is None
+
+
+def test_emd_accepts_float32_strided_and_lists_with_the_same_answer():
+    M = subdominance_cost(40, 40, seed=3)
+    reference = psd.emd2([], [], M)
+    wide = np.zeros((40, 80))
+    wide[:, ::2] = M
+    assert psd.emd2([], [], wide[:, ::2]) == reference            # strided view: copied once
+    assert psd.emd2([], [], np.asfortranarray(M)) == reference    # column-major: copied once
+    assert psd.emd2([], [], M.tolist()) == reference
+    M32 = M.astype(np.float32)
+    assert psd.emd2([], [], M32) == pytest.approx(ot.emd2([], [], M32.astype(np.float64)), rel=1e-12)
+
+
+def test_emd_iteration_limit_warns_like_pot():
+    M = subdominance_cost(60, 60, seed=5)
+    with pytest.warns(UserWarning, match="numItermax"):
+        _, log = psd.emd([], [], M, numItermax=3, log=True)
+    assert log["result_code"] == 3
+
+
+def test_emd2_with_several_target_histograms():
+    rng = np.random.default_rng(1)
+    M = subdominance_cost(20, 15, seed=1)
+    B = rng.random((15, 3))
+    B /= B.sum(axis=0)
+    costs = psd.emd2([], B, M)
+    assert len(costs) == 3
+    for c, column in zip(costs, B.T):
+        assert c == pytest.approx(ot.emd2([], column.copy(), M), rel=1e-12)
+    value, log = psd.emd2([], B[:, 0].copy(), M, return_matrix=True)
+    assert (log["G"] * M).sum() == pytest.approx(value, rel=1e-12)
+
+
+def test_zero_weight_rows_get_zero_plan_rows():
+    M = subdominance_cost(6, 5, seed=2)
+    a = np.array([0.2, 0.0, 0.3, 0.1, 0.4, 0.0])
+    G = psd.emd(a, [], M)
+    assert np.all(G[[1, 5]] == 0)
+    assert psd.emd2(a, [], M) == pytest.approx(ot.emd2(a, np.full(5, 0.2), M), rel=1e-12)
+
+
+def test_sinkhorn_agrees_with_pot_at_moderate_regularisation():
+    M = subdominance_cost(40, 30, seed=4)
+    a, b = np.full(40, 1 / 40), np.full(30, 1 / 30)
+    G, log = psd.sinkhorn(a, b, M, 0.1, log=True)
+    G_pot = ot.sinkhorn(a, b, M, 0.1, stopThr=1e-12, numItermax=100000)
+    np.testing.assert_allclose(G, G_pot, atol=1e-9)
+    assert log["status"] == "optimal" and log["marginal_error"] <= 1e-9
+    assert log["value"] == pytest.approx((G * M).sum(), rel=1e-12)
+
+
+def test_sinkhorn_not_converged_warns():
+    M = subdominance_cost(30, 30, seed=6)
+    with pytest.warns(UserWarning, match="did not converge"):
+        psd.sinkhorn([], [], M, 1e-3, max_iterations=2)
+
+
+def read_plan(path, n, m):
+    plan = np.zeros((n, m))
+    with open(path) as f:
+        for row in csv.DictReader(f):
+            plan[int(row["i"]), int(row["j"])] = float(row["mass"])
+    return plan
+
+
+@pytest.mark.parametrize("solver", ["exact", "sinkhorn", "quadratic"])
+def test_match_is_bit_identical_to_the_cli(tmp_path, cli, two_modes, solver):
+    out = tmp_path / "plan.csv"
+    run = cli("match", "--demos", two_modes / "demos.csv", "--imitator", two_modes / "imitator_average.csv",
+              "--margin", "0.5", "--solver", solver, "--out", out)
+    r = psd.match(two_modes / "imitator_average.csv", two_modes / "demos.csv", margin=0.5, solver=solver)
+    assert f"{r.value:.10g}" in run.stdout
+    np.testing.assert_array_equal(read_plan(out, *r.plan.shape), r.plan)
+    assert r.status == "optimal" and r.iterations >= 0 and r.marginal_error < 1e-8
+
+
+def test_match_value_is_eq8_by_hand():
+    # imitator (2, 4), (4, 2) against demos (1, 3), (3, 1), alpha 1, margin 0:
+    # each imitator sample is one unit worse in both features than one demo
+    r = psd.match([[2.0, 4.0], [4.0, 2.0]], [[1.0, 3.0], [3.0, 1.0]])
+    assert r.value == pytest.approx(2.0, abs=1e-14)
+    np.testing.assert_array_equal(r.plan, [[0.5, 0.0], [0.0, 0.5]])
+    assert psd.match([[0.0, 2.0], [2.0, 0.0]], [[1.0, 3.0], [3.0, 1.0]], margin=1.0).value == pytest.approx(0.0, abs=1e-14)
+
+
+def steps_while(call):
+    """Python steps the main thread takes while another thread runs call().
+    With a long switch interval the worker keeps the GIL until it releases it:
+    a call that holds the GIL throughout leaves the main thread 0 steps."""
+    import sys
+    import threading
+    entered, done = threading.Event(), threading.Event()
+
+    def work():
+        entered.set()
+        call()
+        done.set()
+
+    old = sys.getswitchinterval()
+    sys.setswitchinterval(0.5)
+    try:
+        worker = threading.Thread(target=work)
+        worker.start()
+        entered.wait()
+        steps = 0
+        while not done.is_set():
+            steps += 1
+        worker.join()
+    finally:
+        sys.setswitchinterval(old)
+    return steps
+
+
+def test_the_gil_is_released_during_a_solve():
+    M = subdominance_cost(800, 800, seed=7)
+    rng = np.random.default_rng(7)
+    X, Y = rng.random((2000, 3)), rng.random((2000, 3))
+    assert steps_while(lambda: psd.pareto_dominance(X, Y)) == 0  # the control: holds the GIL
+    assert steps_while(lambda: psd.emd2([], [], M, numItermax=10**8)) > 0
+    assert steps_while(lambda: psd.match(X[:500], Y[:500])) > 0
