@@ -27,31 +27,54 @@ TransportSimplex::TransportSimplex(const double* cost, const double* a, const do
   pot_.assign(num_nodes_, 0.0);
   double max_cost = 0;
   const std::int64_t total = static_cast<std::int64_t>(n) * m;
+#pragma omp simd reduction(max : max_cost)
   for (std::int64_t e = 0; e < total; ++e) max_cost = std::max(max_cost, std::abs(cost[e]));
   eligibility_tol_ = 1e-12 * std::max(max_cost, 1e-300);
 }
 
 void TransportSimplex::build_northwest_tree() {
-  // walk the staircase from (0, 0); the root is supply 0
+  // Visit rows by increasing mean cost and columns by decreasing mean cost:
+  // the staircase then pairs the rows that are cheap everywhere with the
+  // columns that are expensive everywhere, the comonotone coupling that is
+  // optimal for costs like the subdominance [f_i - f_j]_+ in one feature and
+  // close to it for a few. Any order gives a valid strongly feasible start;
+  // this one needs fewer pivots (docs/performance.md).
+  std::vector<double> row_mean(n_, 0.0), col_mean(m_, 0.0);
+  for (int r = 0; r < n_; ++r) {
+    const double* c = cost_ + static_cast<std::int64_t>(r) * m_;
+    double s = 0;
+    for (int q = 0; q < m_; ++q) {
+      s += c[q];
+      col_mean[q] += c[q];
+    }
+    row_mean[r] = s;
+  }
+  std::vector<int> rows(n_), cols(m_);
+  for (int r = 0; r < n_; ++r) rows[r] = r;
+  for (int q = 0; q < m_; ++q) cols[q] = q;
+  std::stable_sort(rows.begin(), rows.end(), [&](int x, int y) { return row_mean[x] < row_mean[y]; });
+  std::stable_sort(cols.begin(), cols.end(), [&](int x, int y) { return col_mean[x] > col_mean[y]; });
+
+  // walk the staircase from (rows[0], cols[0]); the root is supply rows[0]
   double total = 0;
-  for (int i = 0; i < n_; ++i) total += a_[i];
+  for (int r = 0; r < n_; ++r) total += a_[r];
   const double tie_tol = 1e-13 * total;
   int i = 0, j = 0;
-  double row_left = a_[0], col_left = b_[0];
-  parent_[n_] = 0;  // cell (0, 0)
+  double row_left = a_[rows[0]], col_left = b_[cols[0]];
+  parent_[n_ + cols[0]] = rows[0];
   while (i < n_ - 1 || j < m_ - 1) {
     const double moved = std::min(row_left, col_left);
     row_left -= moved;
     col_left -= moved;
     const bool column_done = col_left <= tie_tol;
     if ((column_done && j < m_ - 1) || i == n_ - 1) {
-      ++j;  // new column j joins under row i (zero flow if the row is done too)
-      parent_[n_ + j] = i;
-      col_left += b_[j];
+      ++j;  // new column joins under the current row (zero flow if the row is done too)
+      parent_[n_ + cols[j]] = rows[i];
+      col_left += b_[cols[j]];
     } else {
-      ++i;  // new row i joins under column j, which still has mass
-      parent_[i] = n_ + j;
-      row_left += a_[i];
+      ++i;  // new row joins under the current column, which still has mass
+      parent_[rows[i]] = n_ + cols[j];
+      row_left += a_[rows[i]];
     }
   }
   rebuild_thread_and_depth();

@@ -1,6 +1,7 @@
 #include "psd/ot/transport_result.hpp"
 
 #include <cmath>
+#include <limits>
 
 #include <fmt/format.h>
 
@@ -48,7 +49,14 @@ void validate_transport_inputs(const Vector& a, const Vector& b, const MatrixRef
   if (cost.rows() != a.size() || cost.cols() != b.size())
     throw InvalidArgument(fmt::format("{}: cost is {}x{} but marginals have sizes {} and {}", name, cost.rows(),
                                       cost.cols(), a.size(), b.size()));
-  if (!cost.allFinite()) throw InvalidArgument(name + ": cost matrix has NaN or inf entries");
+  // row by row: a strided view defeats Eigen's linear (vectorised) traversal
+  for (Eigen::Index i = 0; i < cost.rows(); ++i) {
+    const double* row = cost.row(i).data();
+    bool finite = true;
+#pragma omp simd reduction(&& : finite)
+    for (Eigen::Index j = 0; j < cost.cols(); ++j) finite = finite && std::abs(row[j]) <= std::numeric_limits<double>::max();
+    if (!finite) throw InvalidArgument(name + ": cost matrix has NaN or inf entries");
+  }
   for (const Vector* v : {&a, &b}) {
     for (Eigen::Index i = 0; i < v->size(); ++i)
       if (!std::isfinite((*v)[i]) || (*v)[i] < 0)
