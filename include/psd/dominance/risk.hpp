@@ -14,9 +14,11 @@ struct RiskProfile {
   std::vector<double> rvar;  // RVaR_{c,d} = (1/(d-c)) int_c^d VaR_g dg, consecutive level pairs
 };
 
-// values: N rewards, weights: N non-negative (normalised inside), levels:
-// strictly increasing in (0, 1]. Cumulative probabilities within 1e-12 of a
-// level count as reaching it. O(N log N + L).
+// values: N finite rewards, weights: N finite values >= 0 with a positive sum
+// (normalised inside; zero-weight samples carry no probability), levels:
+// strictly increasing in (0, 1]; anything else is InvalidArgument. For VaR,
+// cumulative probabilities within 1e-12 of a level count as reaching it; the
+// CVaR / RVaR integrals are exact. O(N log N + L).
 RiskProfile risk_profile(const Vector& values, const Vector& weights, const std::vector<double>& levels);
 
 // Throws InvalidArgument unless levels are strictly increasing in (0, 1].
