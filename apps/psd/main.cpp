@@ -57,6 +57,9 @@ int main(int argc, char** argv) {
   } catch (const psd::InvalidArgument& e) {
     std::cerr << "psd: error: " << e.what() << "\n";
     return 2;
+  } catch (const psd::NumericalError& e) {
+    std::cerr << "psd: error: " << e.what() << "\n";
+    return 1;
   } catch (const std::exception& e) {
     std::cerr << "psd: internal error: " << e.what() << "\n";
     return 1;

@@ -10,6 +10,7 @@
 #include <optional>
 
 #include "psd/core/error.hpp"
+#include "psd/core/file.hpp"
 #include "psd/core/parallel.hpp"
 
 namespace psd::algo {
@@ -109,16 +110,6 @@ void OracleInfoGailOptions::validate() const {
   gail.validate();
 }
 
-namespace {
-// a label as part of a file name
-std::string file_safe(const std::string& label) {
-  std::string s = label;
-  for (char& c : s)
-    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '-' && c != '_') c = '_';
-  return s;
-}
-}  // namespace
-
 OracleInfoGailResult train_infogail_oracle(const env::Environment& env, const std::vector<env::Trajectory>& demos,
                                            const std::vector<std::string>& labels, const OracleInfoGailOptions& options,
                                            const std::function<void(int, const GailIterationLog&)>& on_iteration) {
@@ -135,7 +126,7 @@ OracleInfoGailResult train_infogail_oracle(const env::Environment& env, const st
     GailOptions g = options.gail;
     g.seed = Rng::child(options.seed, 2 * m + 1).next_u64();
     if (!options.checkpoint_dir.empty()) {
-      g.checkpoint_path = options.checkpoint_dir + "/infogail_" + file_safe(split.modes[m]) + ".json";
+      g.checkpoint_path = options.checkpoint_dir + "/infogail_" + safe_file_stem(split.modes[m]) + ".json";
       if (options.resume && std::filesystem::exists(g.checkpoint_path)) g.resume_from = g.checkpoint_path;
     }
     trained[m] = train_gail(env, split.demos[m], init, g, [&](const GailIterationLog& l) {

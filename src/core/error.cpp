@@ -3,7 +3,7 @@
 namespace psd {
 
 namespace {
-std::string format_location(const std::string& file, int line, int column, const std::string& message) {
+std::string format_location(const std::string& file, long line, long column, const std::string& message) {
   std::string out = file;
   if (line > 0) out += ":" + std::to_string(line);
   if (column > 0) out += ":" + std::to_string(column);
@@ -11,7 +11,7 @@ std::string format_location(const std::string& file, int line, int column, const
 }
 }  // namespace
 
-InputError::InputError(std::string file, int line, int column, const std::string& message)
+InputError::InputError(std::string file, long line, long column, const std::string& message)
     : std::runtime_error(format_location(file, line, column, message)),
       file_(std::move(file)),
       line_(line),

@@ -28,6 +28,13 @@ void write_file_atomic(const std::string& path, const std::string& content) {
   }
 }
 
+std::string safe_file_stem(const std::string& text) {
+  std::string out = text.empty() ? "_" : text;
+  for (char& c : out)
+    if (!((c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' || c == '-')) c = '_';
+  return out;
+}
+
 std::string read_file(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path, 0, 0, "cannot read file");

@@ -1,5 +1,7 @@
 #include "psd/env/trajectory.hpp"
 
+#include <fmt/format.h>
+
 #include "psd/core/error.hpp"
 
 namespace psd::env {
@@ -37,6 +39,13 @@ SampleSet feature_set(const env::Environment& env, const std::vector<Trajectory>
   if (trajectories.empty()) throw InvalidArgument("feature_set: no trajectories");
   Matrix f(static_cast<Eigen::Index>(trajectories.size()), trajectories[0].features.size());
   for (std::size_t i = 0; i < trajectories.size(); ++i) f.row(static_cast<Eigen::Index>(i)) = trajectories[i].features.transpose();
+  // features of simulated trajectories: NaN or inf means the policy (or the
+  // simulation) diverged, not that the user's input was wrong
+  for (Eigen::Index i = 0; i < f.rows(); ++i)
+    if (!f.row(i).allFinite())
+      throw NumericalError(fmt::format("trajectory {} of {} has non-finite features: the policy or the simulation diverged "
+                                       "(lower the learning rate, or resume from an earlier checkpoint)",
+                                       i, f.rows()));
   return SampleSet(f, {}, env.feature_names(), std::move(labels));
 }
 

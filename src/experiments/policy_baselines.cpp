@@ -109,7 +109,7 @@ std::vector<std::string> write_baseline_files(const std::string& dir, const env:
   write("progress_gail.csv", gail_progress_csv(b.gail.log, env.feature_names()));
   write("progress_rail.csv", gail_progress_csv(b.rail.log, env.feature_names()));
   for (std::size_t m = 0; m < b.infogail.runs.size(); ++m)
-    write("progress_infogail_" + b.infogail.mixture.modes[m] + ".csv", gail_progress_csv(b.infogail.runs[m].log, env.feature_names()));
+    write("progress_infogail_" + safe_file_stem(b.infogail.mixture.modes[m]) + ".csv", gail_progress_csv(b.infogail.runs[m].log, env.feature_names()));
   write("gail.json", b.gail.policy.to_json());
   write("rail.json", b.rail.policy.to_json());
   write("infogail.json", b.infogail.mixture.to_json());

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <iterator>
 #include <map>
 #include <sstream>
 
@@ -18,16 +19,19 @@ namespace {
 
 struct Field {
   std::string text;
-  int column;  // 1-based character column where the field starts
+  long column;  // 1-based character column where the field starts
 };
 
+bool is_blank(char c) { return c == ' ' || c == '\t'; }
+
 // Splits one CSV line; quoted fields may contain commas and "" escapes.
-std::vector<Field> split_line(const std::string& line, const std::string& path, int line_no) {
+// Spaces and tabs around a field are dropped, on both sides alike.
+std::vector<Field> split_line(const std::string& line, const std::string& path, long line_no) {
   std::vector<Field> fields;
   std::size_t pos = 0;
   while (true) {
-    Field f{"", static_cast<int>(pos) + 1};
-    while (pos < line.size() && line[pos] == ' ') ++pos;
+    Field f{"", static_cast<long>(pos) + 1};
+    while (pos < line.size() && is_blank(line[pos])) ++pos;
     if (pos < line.size() && line[pos] == '"') {
       ++pos;
       bool closed = false;
@@ -45,20 +49,20 @@ std::vector<Field> split_line(const std::string& line, const std::string& path, 
         f.text += line[pos++];
       }
       if (!closed) throw InputError(path, line_no, f.column, "unterminated quoted field");
-      while (pos < line.size() && line[pos] == ' ') ++pos;
+      while (pos < line.size() && is_blank(line[pos])) ++pos;
       if (pos < line.size() && line[pos] != ',')
-        throw InputError(path, line_no, static_cast<int>(pos) + 1, "unexpected text after a quoted field");
+        throw InputError(path, line_no, static_cast<long>(pos) + 1, "unexpected text after a quoted field");
     } else {
       const std::size_t end = line.find(',', pos);
       f.text = line.substr(pos, end == std::string::npos ? std::string::npos : end - pos);
-      while (!f.text.empty() && (f.text.back() == ' ' || f.text.back() == '\t')) f.text.pop_back();
+      while (!f.text.empty() && is_blank(f.text.back())) f.text.pop_back();
       pos = end == std::string::npos ? line.size() : end;
     }
     fields.push_back(std::move(f));
     if (pos >= line.size()) break;
     ++pos;  // the comma
     if (pos == line.size()) {
-      fields.push_back({"", static_cast<int>(pos) + 1});
+      fields.push_back({"", static_cast<long>(pos) + 1});
       break;
     }
   }
@@ -68,19 +72,26 @@ std::vector<Field> split_line(const std::string& line, const std::string& path, 
 struct Table {
   std::vector<Field> header;
   std::vector<std::vector<Field>> rows;
-  std::vector<int> line_numbers;  // file line of each row
+  std::vector<long> line_numbers;  // file line of each row
 };
 
+// Lines end with \n, \r\n or a lone \r; a UTF-8 byte order mark before the
+// header is dropped.
 Table read_table(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path, 0, 0, "cannot open file");
+  std::string content((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (in.bad()) throw InputError(path, 0, 0, "read error");
+  std::size_t pos = content.compare(0, 3, "\xEF\xBB\xBF") == 0 ? 3 : 0;
   Table t;
   std::string line;
-  int line_no = 0;
+  long line_no = 0;
   bool have_header = false;
-  while (std::getline(in, line)) {
+  while (pos < content.size()) {
+    const std::size_t end = content.find_first_of("\r\n", pos);
+    line.assign(content, pos, end == std::string::npos ? std::string::npos : end - pos);
+    pos = end == std::string::npos ? content.size() : end + (content.compare(end, 2, "\r\n") == 0 ? 2 : 1);
     ++line_no;
-    if (!line.empty() && line.back() == '\r') line.pop_back();
     if (line.find_first_not_of(" \t") == std::string::npos) continue;  // blank line
     auto fields = split_line(line, path, line_no);
     if (!have_header) {
@@ -91,13 +102,12 @@ Table read_table(const std::string& path) {
     t.rows.push_back(std::move(fields));
     t.line_numbers.push_back(line_no);
   }
-  if (in.bad()) throw InputError(path, line_no, 0, "read error");
   if (!have_header) throw InputError(path, 0, 0, "file is empty (expected a header row)");
   if (t.rows.empty()) throw InputError(path, 1, 0, "header only: no data rows");
   return t;
 }
 
-double parse_number(const Field& f, const std::string& path, int line_no, const std::string& column_name) {
+double parse_number(const Field& f, const std::string& path, long line_no, const std::string& column_name) {
   double value = 0;
   const char* begin = f.text.data();
   const char* end = begin + f.text.size();
@@ -139,7 +149,7 @@ SampleSet read_sample_set_csv(const std::string& path) {
   std::vector<std::string> ids, labels;
   for (Eigen::Index r = 0; r < n; ++r) {
     const auto& row = t.rows[r];
-    const int line_no = t.line_numbers[r];
+    const long line_no = t.line_numbers[r];
     if (row.size() != t.header.size())
       throw InputError(path, line_no, row.size() > t.header.size() ? row[t.header.size()].column : 0,
                        "ragged row: expected " + std::to_string(t.header.size()) + " fields, got " +
@@ -156,6 +166,8 @@ SampleSet read_sample_set_csv(const std::string& path) {
   }
   if (weight_col >= 0 && !(weights.sum() > 0))
     throw InputError(path, 1, t.header[weight_col].column, "all weights are zero");
+  if (weight_col >= 0 && !std::isfinite(weights.sum()))
+    throw InputError(path, 1, t.header[weight_col].column, "the weights sum to more than the largest double; scale them down");
   return SampleSet(std::move(features), std::move(weights), std::move(names), std::move(labels), std::move(ids));
 }
 

@@ -2,9 +2,25 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
+
+#include "psd/core/error.hpp"
 #include "psd/env/pointbot_demonstrator.hpp"
+#include "psd/env/trajectory.hpp"
 
 namespace psd::env {
+
+TEST(Trajectory, NonFiniteRolloutFeaturesAreANumericalErrorNotAnInputError) {
+  // a diverged policy used to surface as the SampleSet's InvalidArgument,
+  // which the CLI reports as bad input (exit 2)
+  const PointBot bot{PointBotSpec{}};
+  std::vector<Trajectory> rollouts(2);
+  rollouts[0].features = Vector::Zero(static_cast<Eigen::Index>(bot.feature_names().size()));
+  rollouts[1].features = Vector::Constant(static_cast<Eigen::Index>(bot.feature_names().size()), std::numeric_limits<double>::quiet_NaN());
+  EXPECT_THROW(feature_set(bot, rollouts), NumericalError);
+  rollouts[1].features = Vector::Ones(static_cast<Eigen::Index>(bot.feature_names().size()));
+  EXPECT_EQ(feature_set(bot, rollouts).size(), 2);
+}
 
 TEST(PointBot, DynamicsMatchHandComputedSteps) {
   PointBotSpec spec;

@@ -38,6 +38,42 @@ TEST(Csv, ReadsFeaturesWeightsIdsAndLabels) {
   EXPECT_DOUBLE_EQ(s.weights()[1], 0.75);
 }
 
+TEST(Csv, Utf8ByteOrderMarkIsStripped) {
+  // with the mark left on, the first column was the feature "\xEF\xBB\xBFweight" (a wrong answer, no error)
+  const SampleSet s = read_sample_set_csv(write_temp("bom.csv", "\xEF\xBB\xBFweight,x\n1,5\n3,7\n"));
+  EXPECT_EQ(s.names(), (std::vector<std::string>{"x"}));
+  EXPECT_DOUBLE_EQ(s.weights()[1], 0.75);
+}
+
+TEST(Csv, LoneCarriageReturnsEndLines) {
+  const SampleSet s = read_sample_set_csv(write_temp("cr.csv", "x,y\r1,2\r3,4\r"));
+  EXPECT_EQ(s.size(), 2);
+  EXPECT_DOUBLE_EQ(s.features()(1, 0), 3);
+  const SampleSet mixed = read_sample_set_csv(write_temp("crlf.csv", "x,y\r\n1,2\n3,4\r5,6"));
+  EXPECT_EQ(mixed.size(), 3);
+  EXPECT_EQ(error_of("cr_ragged.csv", "x,y\r1,2\r3\r"), ":3: ragged row: expected 2 fields, got 1");
+}
+
+TEST(Csv, LeadingAndTrailingTabsAndSpacesAreTrimmedAlike) {
+  const SampleSet s = read_sample_set_csv(write_temp("ws.csv", "x,\ty \n\t1 , \t2\t\n"));
+  EXPECT_EQ(s.names(), (std::vector<std::string>{"x", "y"}));
+  EXPECT_DOUBLE_EQ(s.features()(0, 0), 1);
+  EXPECT_DOUBLE_EQ(s.features()(0, 1), 2);
+}
+
+TEST(Csv, WeightsWhoseSumOverflowsNameTheFile) {
+  // each weight is finite but their sum is inf: it used to fail later as
+  // "SampleSet: all weights are zero", without the file
+  EXPECT_EQ(error_of("overflow.csv", "x,weight\n1,1e308\n2,1e308\n"),
+            ":1:3: the weights sum to more than the largest double; scale them down");
+}
+
+TEST(Csv, LineNumbersBeyondTheIntRange) {
+  const InputError e("f.csv", 3'000'000'000L, 2, "message");
+  EXPECT_EQ(e.line(), 3'000'000'000L);
+  EXPECT_STREQ(e.what(), "f.csv:3000000000:2: message");
+}
+
 TEST(Csv, WriteThenReadRoundTripsExactly) {
   Matrix f(2, 2);
   f << 0.1, 1.0 / 3, -2e-300, 7;

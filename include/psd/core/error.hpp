@@ -1,6 +1,6 @@
 #pragma once
 // Exceptions thrown by the psd library. The CLI maps them to exit codes:
-// InvalidArgument / InputError -> 2, anything else -> 1.
+// InvalidArgument / InputError -> 2, NumericalError and anything else -> 1.
 #include <stdexcept>
 #include <string>
 
@@ -17,15 +17,23 @@ class InvalidArgument : public std::invalid_argument {
 // form "FILE:LINE:COLUMN: message" (line and column 1-based, 0 when unknown).
 class InputError : public std::runtime_error {
  public:
-  InputError(std::string file, int line, int column, const std::string& message);
+  InputError(std::string file, long line, long column, const std::string& message);
   const std::string& file() const { return file_; }
-  int line() const { return line_; }
-  int column() const { return column_; }
+  long line() const { return line_; }
+  long column() const { return column_; }
 
  private:
   std::string file_;
-  int line_;
-  int column_;
+  long line_;
+  long column_;
+};
+
+// A computation left the finite range on valid input: a policy whose
+// rollouts have NaN or infinite features (training diverged), an overflow.
+// Not the user's input: the CLI reports it with exit status 1.
+class NumericalError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
 };
 
 }  // namespace psd

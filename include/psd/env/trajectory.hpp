@@ -27,7 +27,8 @@ using ActFunction = std::function<void(const float* observation, float* action)>
 // Runs one episode of env from reset(seed) until it terminates or truncates.
 Trajectory rollout(const env::Environment& env, std::uint64_t seed, const ActFunction& act);
 
-// The features of trajectories as a sample set (uniform weights, env feature names).
+// The features of trajectories as a sample set (uniform weights, env feature
+// names). NumericalError when a trajectory has NaN or infinite features.
 SampleSet feature_set(const env::Environment& env, const std::vector<Trajectory>& trajectories,
                       std::vector<std::string> labels = {});
 
