@@ -172,8 +172,13 @@ PssResult solve_branch_and_bound(const Problem& pr, const PssOptions& options) {
       best.theta = theta;
     }
   };
-  // initial lower bound: the cube's non-zero vertices (up to K = 12) and random directions
-  if (k <= 12)
+  // initial lower bound: the cube's non-zero vertices (up to K = 12; beyond,
+  // the K unit vectors and the all-ones vector, so that every K has a
+  // feasible theta) and random directions
+  if (k > 12) {
+    for (int l = 0; l < k; ++l) consider(Vector::Unit(k, l));
+    consider(Vector::Ones(k));
+  } else
     for (int mask = 1; mask < (1 << k); ++mask) {
       Vector theta(k);
       for (int l = 0; l < k; ++l) theta[l] = (mask >> l) & 1;
@@ -190,10 +195,13 @@ PssResult solve_branch_and_bound(const Problem& pr, const PssOptions& options) {
     ++best.nodes;
     open.push({lo, hi, ub});
   }
+  // regions dropped because their bound is within the tolerance of the lower
+  // bound still count towards the upper bound: it stays certified
+  double pruned_upper = -1;
   double upper = open.top().upper;
   while (!open.empty()) {
     Region top = open.top();
-    upper = std::max(top.upper, best.lower);
+    upper = std::max({top.upper, best.lower, pruned_upper});
     if (upper - best.lower <= options.tolerance * (1 + upper)) break;
     if (best.nodes >= options.max_nodes) break;
     if (options.on_progress && best.nodes % options.progress_every < 2) options.on_progress(best.nodes, best.lower, upper);
@@ -209,10 +217,10 @@ PssResult solve_branch_and_bound(const Problem& pr, const PssOptions& options) {
       ++best.nodes;
       consider(0.5 * (child.lo + child.hi));
       if (child.upper > best.lower + options.tolerance * (1 + child.upper)) open.push(std::move(child));
+      else pruned_upper = std::max(pruned_upper, child.upper);
     }
-    if (open.empty()) upper = best.lower;
   }
-  best.upper = std::max(open.empty() ? best.lower : std::max(open.top().upper, best.lower), best.lower);
+  best.upper = std::max({open.empty() ? best.lower : open.top().upper, best.lower, pruned_upper});
   best.exact = best.upper - best.lower <= options.tolerance * (1 + best.upper);
   return best;
 }

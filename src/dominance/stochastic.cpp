@@ -11,12 +11,11 @@
 
 #include "psd/core/error.hpp"
 #include "psd/core/parallel.hpp"
+#include "sorted_rewards.hpp"
 
 namespace psd::dominance {
 
 namespace {
-
-using Atom = std::pair<double, double>;  // (reward, probability)
 
 void validate_theta(const Vector& theta, int k) {
   if (theta.size() != k) throw InvalidArgument(fmt::format("theta has {} entries but there are {} features", theta.size(), k));
@@ -25,17 +24,21 @@ void validate_theta(const Vector& theta, int k) {
       throw InvalidArgument(fmt::format("theta[{}] = {} must be finite and >= 0 (conical weights)", i, theta[i]));
 }
 
-// Order-preserving map of a double to an unsigned integer.
+}  // namespace
+
+namespace detail {
+
 std::uint64_t sortable_bits(double x) {
   std::uint64_t u;
   std::memcpy(&u, &x, sizeof u);
   return (u >> 63) ? ~u : (u | 0x8000000000000000ULL);
 }
 
-// rewards s * theta.f (larger is better in both senses), sorted ascending.
-// Fast path: sort integer keys whose low bits hold the row index; this only
-// blurs values closer than 2^-(52 - index bits) relative, far inside
-// kTieTolerance, and tied values are merged by compare_cdfs anyway.
+// Fast path: sort integer keys whose low bits hold the row index. Replacing b
+// low bits of a double blurs values closer than 2^-(52 - b) relative; with at
+// most 20 index bits that is 2.3e-10, inside kTieTolerance (1e-9), and tied
+// values are merged by compare_cdfs anyway. Larger sets sort (value, weight)
+// pairs.
 void sorted_rewards(const SampleSet& set, const Vector& theta, double sign, std::vector<Atom>& out,
                     std::vector<std::uint64_t>& keys, Vector& scores) {
   const Matrix& f = set.features();
@@ -44,7 +47,7 @@ void sorted_rewards(const SampleSet& set, const Vector& theta, double sign, std:
   out.resize(n);
   int index_bits = 1;
   while ((Eigen::Index{1} << index_bits) < n) ++index_bits;
-  if (index_bits <= 24) {
+  if (index_bits <= kMaxIndexBits) {
     const std::uint64_t mask = (std::uint64_t{1} << index_bits) - 1;
     keys.resize(n);
     for (Eigen::Index i = 0; i < n; ++i)
@@ -59,6 +62,12 @@ void sorted_rewards(const SampleSet& set, const Vector& theta, double sign, std:
   for (Eigen::Index i = 0; i < n; ++i) out[i] = {sign * scores[i], set.weights()[i]};
   std::sort(out.begin(), out.end(), [](const Atom& p, const Atom& q) { return p.first < q.first; });
 }
+
+}  // namespace detail
+
+namespace {
+using detail::Atom;
+using detail::sorted_rewards;
 
 // Walks both sorted reward lists threshold by threshold (tied values merged)
 // and compares the CDFs F_imit <= F_demo (imitator dominates).

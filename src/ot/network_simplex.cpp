@@ -288,7 +288,7 @@ void TransportSimplex::pivot(int k, int l) {
   for (int y : reordered_) pot_[y] += sigma;
 }
 
-SimplexStats TransportSimplex::run(long max_pivots, int block_size) {
+SimplexStats TransportSimplex::run(long max_steps, int block_size) {
   SimplexStats stats;
   if (block_size <= 0) {
     const double arcs = static_cast<double>(n_) * m_;
@@ -296,7 +296,10 @@ SimplexStats TransportSimplex::run(long max_pivots, int block_size) {
     block_size = static_cast<int>(std::max(64.0, std::sqrt(arcs) / 3.0));
   }
   build_northwest_tree();
-  while (stats.pivots < max_pivots) {
+  // refreshes count against the budget too: a refresh that does not make the
+  // arc ineligible (potentials beyond the tolerance's precision) would
+  // otherwise repeat forever
+  while (stats.pivots + stats.refreshes < max_steps) {
     const std::int64_t e = find_entering_arc(block_size);
     if (e < 0) {
       stats.optimal = true;
@@ -307,6 +310,7 @@ SimplexStats TransportSimplex::run(long max_pivots, int block_size) {
     if (parent_[k] == l || parent_[l] == k) {
       // a tree arc looked eligible: potentials drifted, refresh them
       recompute_potentials();
+      ++stats.refreshes;
       continue;
     }
     pivot(k, l);

@@ -11,6 +11,7 @@ namespace psd::ot::detail {
 struct SimplexStats {
   bool optimal = false;
   long pivots = 0;
+  long refreshes = 0;  // potential recomputations after a tree arc priced as eligible
 };
 
 class TransportSimplex {
@@ -18,7 +19,13 @@ class TransportSimplex {
   // cost: n x m row-major, a: n positive supplies, b: m positive demands.
   TransportSimplex(const double* cost, const double* a, const double* b, int n, int m);
 
-  SimplexStats run(long max_pivots, int block_size);
+  // At most max_steps pivots and potential refreshes together.
+  SimplexStats run(long max_steps, int block_size);
+
+  // An arc enters when its reduced cost is below -tolerance (default: 1e-12
+  // times the largest |cost|). Tests set a negative value to make tree arcs
+  // look eligible and exercise the refresh path.
+  void set_eligibility_tolerance(double tolerance) { eligibility_tol_ = tolerance; }
 
   // After run(): the basic arcs with their flows (non-basic arcs carry zero)
   // and the potentials f (rows) and g (columns) with f_i + g_j <= C_ij.

@@ -55,6 +55,17 @@ double frank_wolfe_gap(const Matrix& gamma, const Matrix& gradient, const Vector
 
 }  // namespace
 
+double fista_momentum(double& t, bool restart) {
+  if (restart) {
+    t = 1;
+    return 0;
+  }
+  const double t_next = (1 + std::sqrt(1 + 4 * t * t)) / 2;
+  const double c = (t - 1) / t_next;
+  t = t_next;
+  return c;
+}
+
 OneSidedResult solve_one_sided(const Vector& b, const Matrix& cost, const OneSidedOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   options.validate();
@@ -89,10 +100,9 @@ OneSidedResult solve_one_sided(const Vector& b, const Matrix& cost, const OneSid
       x_prev = x;
       project_columns((y - step * gradient).eval(), b, x, scratch);
       const double new_objective = marginal_objective(x, cost, lambda);
-      double t_next = (1 + std::sqrt(1 + 4 * t * t)) / 2;
-      if (new_objective > objective) t_next = 1;  // restart momentum
-      y = x + ((t - 1) / t_next) * (x - x_prev);
-      t = t_next;
+      // adaptive restart (O'Donoghue & Candes 2015): when the objective rises,
+      // drop the momentum, t = 1 and the next extrapolation point is x itself
+      y = x + fista_momentum(t, new_objective > objective) * (x - x_prev);
       objective = new_objective;
       result.iterations = it;
       if (it % 10 == 0 || it == options.max_iterations) {

@@ -62,6 +62,50 @@ TEST(Pss, TwoFeatureMaximumCanBeInsideTheFace) {
   EXPECT_GT(interior, 0);
 }
 
+namespace {
+double grid_max_k3(const SampleSet& imit, const SampleSet& demos, int steps) {
+  double grid = 0;
+  for (int face = 0; face < 3; ++face)
+    for (int s = 0; s <= steps; ++s)
+      for (int t = 0; t <= steps; ++t) {
+        Vector theta(3);
+        theta[face] = 1;
+        theta[(face + 1) % 3] = static_cast<double>(s) / steps;
+        theta[(face + 2) % 3] = static_cast<double>(t) / steps;
+        grid = std::max(grid, pss_objective(imit, demos, theta, Sense::kCost));
+      }
+  return grid;
+}
+}  // namespace
+
+TEST(Pss, UpperStaysCertifiedWhenPruningUsesALooseTolerance) {
+  // regions whose bound is within the tolerance of the lower bound are
+  // pruned; their bounds used to be forgotten, so `upper` fell to `lower`
+  Rng rng(61);
+  for (int trial = 0; trial < 200; ++trial) {  // interior maximisers are rare (see above): many small trials
+    const SampleSet imit = test::random_set(rng, 5, 3, 10), demos = test::random_set(rng, 5, 3, 10);
+    const double grid = grid_max_k3(imit, demos, 12);
+    for (double tolerance : {0.02, 0.1, 0.3}) {
+      const auto r = pluralistic_subdominance(imit, demos, Sense::kCost,
+                                              {.max_nodes = 400, .random_starts = 0, .tolerance = tolerance});
+      EXPECT_LE(grid, r.upper + 1e-9) << "trial " << trial << " tolerance " << tolerance;
+      EXPECT_LE(r.lower, r.upper + 1e-12);
+    }
+  }
+}
+
+TEST(Pss, ManyFeaturesWithoutRandomStartsStillHaveAFeasibleTheta) {
+  // K > 12 skips the cube's vertices; with no random starts and a budget of
+  // the faces alone, lower was -1 with an empty theta
+  Rng rng(62);
+  const SampleSet imit = test::random_set(rng, 6, 13, 5), demos = test::random_set(rng, 6, 13, 5);
+  const auto r = pluralistic_subdominance(imit, demos, Sense::kCost, {.max_nodes = 1, .random_starts = 0});
+  ASSERT_EQ(r.theta.size(), 13);
+  EXPECT_GE(r.lower, 0.0);
+  EXPECT_DOUBLE_EQ(r.lower, pss_objective(imit, demos, r.theta, Sense::kCost));
+  EXPECT_LE(r.lower, r.upper + 1e-12);
+}
+
 TEST(Pss, ThreeFeatureBracketIsValid) {
   Rng rng(53);
   for (int trial = 0; trial < 6; ++trial) {

@@ -1,5 +1,7 @@
 #include "psd/dominance/stochastic.hpp"
 
+#include "dominance/sorted_rewards.hpp"
+
 #include <gtest/gtest.h>
 
 #include "test_util.hpp"
@@ -53,6 +55,27 @@ TEST(DominanceRate, DoesNotDependOnThreadCount) {
 TEST(DominanceRate, RandomWeightsAreSeeded) {
   Rng a(7), b(7);
   EXPECT_EQ(random_simplex_weights(10, 4, a), random_simplex_weights(10, 4, b));
+}
+
+TEST(StochasticDominance, SortedRewardsStayOrderedBeyondTheIndexBitFastPath) {
+  // 2^22 + 1 rows: the key fast path used to allow 24 index bits, which
+  // replaced 23 low bits of each double and could order values 1.5e-9
+  // apart (relative) by row index instead, beyond kTieTolerance
+  const Eigen::Index n = (Eigen::Index{1} << 22) + 1;
+  Matrix f(n, 1);
+  // values from 2^20 up, 1.5e-3 apart (1.4e-9 relative: more than the tie
+  // tolerance, less than a 23-bit blur at this exponent), falling with the index
+  for (Eigen::Index i = 0; i < n; ++i) f(i, 0) = 1048576.0 + 1.5e-3 * static_cast<double>(n - i);
+  const SampleSet set(std::move(f));
+  std::vector<detail::Atom> out;
+  std::vector<std::uint64_t> keys;
+  Vector scores;
+  detail::sorted_rewards(set, Vector::Ones(1), 1.0, out, keys, scores);
+  ASSERT_EQ(static_cast<Eigen::Index>(out.size()), n);
+  Eigen::Index misordered = 0;
+  for (Eigen::Index r = 0; r + 1 < n; ++r)
+    if (out[r + 1].first < out[r].first - kTieTolerance * (1 + std::abs(out[r].first))) ++misordered;
+  EXPECT_EQ(misordered, 0);
 }
 
 }  // namespace psd::dominance

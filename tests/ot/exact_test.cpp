@@ -6,6 +6,7 @@
 #include <numeric>
 
 #include "ot/clp_reference.hpp"
+#include "ot/network_simplex.hpp"
 #include "psd/core/error.hpp"
 #include "test_util.hpp"
 
@@ -103,6 +104,20 @@ TEST(ExactOT, LargerInstanceIsCertified) {
   const Matrix c = random_cost(rng, n, m, 0);
   const Vector a = test::random_weights(rng, n), b = test::random_weights(rng, m);
   expect_certified(solve_exact(a, b, c), a, b, c);
+}
+
+TEST(ExactOT, PotentialRefreshesCountTowardsTheIterationLimit) {
+  // with a negative eligibility tolerance every tree arc prices as eligible:
+  // the refresh path used to loop without counting and never returned
+  Rng rng(15);
+  const Matrix c = random_cost(rng, 6, 5, 0);
+  const Vector a = Vector::Constant(6, 1.0 / 6), b = Vector::Constant(5, 0.2);
+  detail::TransportSimplex simplex(c.data(), a.data(), b.data(), 6, 5);
+  simplex.set_eligibility_tolerance(-1.0);
+  const detail::SimplexStats stats = simplex.run(1000, 0);
+  EXPECT_FALSE(stats.optimal);
+  EXPECT_EQ(stats.pivots + stats.refreshes, 1000);
+  EXPECT_GT(stats.refreshes, 0);
 }
 
 TEST(ExactOT, PivotLimitIsReportedNotThrown) {

@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "ot/clp_reference.hpp"
 #include "psd/ot/exact.hpp"
 #include "psd/ot/one_sided.hpp"
@@ -100,6 +102,21 @@ TEST(OneSidedOT, MarginalRegularizerMatchesClpWithCertifiedGap) {
     EXPECT_LE(r.transport.objective - qp.objective, r.optimality_gap + 1e-7);
     EXPECT_LE(r.transport.marginal_error, 1e-12);
   }
+}
+
+TEST(OneSidedOT, FistaRestartResetsTheMomentum) {
+  double t = 1;
+  EXPECT_EQ(fista_momentum(t, false), 0.0);  // the first step has no momentum
+  for (int k = 0; k < 5; ++k) fista_momentum(t, false);
+  const double before = t;
+  EXPECT_GT(before, 3.0);
+  // a restart: no extrapolation at all (the old code kept t and used (t - 1) / 1 > 2 here)
+  EXPECT_EQ(fista_momentum(t, true), 0.0);
+  EXPECT_EQ(t, 1.0);
+  EXPECT_EQ(fista_momentum(t, false), 0.0);  // and momentum rebuilds from t = 1
+  const double phi = (1 + std::sqrt(5.0)) / 2;
+  EXPECT_DOUBLE_EQ(t, phi);
+  EXPECT_DOUBLE_EQ(fista_momentum(t, false), (phi - 1) / ((1 + std::sqrt(1 + 4 * phi * phi)) / 2));
 }
 
 }  // namespace psd::ot

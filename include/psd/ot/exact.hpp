@@ -6,7 +6,7 @@
 namespace psd::ot {
 
 struct ExactOptions {
-  long max_iterations = 200'000'000;  // network simplex pivots before giving up (status kIterationLimit)
+  long max_iterations = 200'000'000;  // network simplex pivots and potential refreshes before giving up (kIterationLimit)
   int block_size = 0;                 // pricing block (arcs scanned per candidate); 0 = automatic
   void validate() const;
 };

@@ -33,6 +33,12 @@ struct OneSidedResult {
 // column (projection onto a scaled simplex, O(N log N) per column).
 // kImitatorMarginal uses FISTA with exact projections, so the constraints
 // hold to rounding at every step, and stops on a certified optimality gap.
+// One FISTA momentum step with adaptive restart: returns the coefficient c
+// of the extrapolation y = x + c (x - x_prev) and advances t
+// (t' = (1 + sqrt(1 + 4 t^2)) / 2, c = (t - 1) / t'). A restart resets t to 1
+// and returns 0, so y = x. Exposed for its test.
+double fista_momentum(double& t, bool restart);
+
 OneSidedResult solve_one_sided(const Vector& b, const Matrix& cost, const OneSidedOptions& options = {});
 
 }  // namespace psd::ot
