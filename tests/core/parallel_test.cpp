@@ -1,0 +1,36 @@
+#include "psd/core/parallel.hpp"
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace psd {
+
+TEST(RunInParallel, WorkersCarryTheLowestFailingTasksExceptionBack) {
+  // the dominance rate and every experiment queue run on this: an exception
+  // in a worker thread must reach the caller, not terminate the process
+  for (int jobs : {1, 2, 4}) {
+    std::atomic<int> ran{0};
+    try {
+      run_in_parallel(40, jobs, [&](std::size_t i) {
+        ++ran;
+        if (i == 7 || i == 31) throw std::runtime_error("task " + std::to_string(i));
+      });
+      FAIL() << "no exception with " << jobs << " jobs";
+    } catch (const std::runtime_error& e) {
+      EXPECT_STREQ(e.what(), "task 7");
+    }
+    EXPECT_EQ(ran.load(), 40);  // every task still ran
+  }
+}
+
+TEST(RunInParallel, EachTaskRunsOnceWhateverTheThreadCount) {
+  std::vector<int> seen(100, 0);
+  run_in_parallel(seen.size(), 2, [&](std::size_t i) { seen[i] += 1; });
+  for (int s : seen) EXPECT_EQ(s, 1);
+}
+
+}  // namespace psd
