@@ -15,11 +15,24 @@ option(PSD_WERROR "Treat warnings as errors" OFF)
 # The Python module (pybind11): scripts/deps.sh installs what it needs, so a
 # missing Python or pybind11 is a configure error unless this is OFF.
 option(PSD_BUILD_PYTHON "Build the psd Python module" ON)
+# Sanitizers for a separate build folder (make sanitize, make fuzz): every
+# target is compiled and linked with -fsanitize=<list>, e.g. address,undefined.
+set(PSD_SANITIZE "" CACHE STRING "Comma-separated -fsanitize= list for all targets (empty: none)")
+# The libFuzzer target (needs clang; make fuzz configures it).
+option(PSD_FUZZ "Build the libFuzzer target (clang)" OFF)
 # psd is built on the machine that runs it; the transport pricing loop is
 # about 1.4x faster with the host's vector instructions.
 option(PSD_NATIVE "Compile for the host CPU (-march=native)" ON)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+if(PSD_SANITIZE)
+  add_compile_options(-fsanitize=${PSD_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=${PSD_SANITIZE})
+endif()
+if(PSD_FUZZ)
+  # coverage instrumentation for the library the fuzzer drives
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 include(warnings)
 include(dependencies)
 
@@ -40,4 +53,7 @@ if(PSD_BUILD_TESTS)
 endif()
 if(PSD_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+if(PSD_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()

@@ -1,7 +1,10 @@
 # The two commands of the README:
 #   make run   installs what is missing, builds, and runs the main job on built-in data
 #              (the Lava World experiment of Section 4.2: Table 1, Figures 4-6)
-#   make test  installs what is missing, builds, and runs the whole test suite
+#   make test  installs what is missing, builds, and runs the whole test suite:
+#              ctest in build/, then the unit tests under ASan + UBSan
+#              (make sanitize, build-asan/) and the CSV/evaluate fuzzer for
+#              $(FUZZ_SECONDS) s (make fuzz, build-fuzz/)
 BUILD ?= build
 JOBS ?= 2
 # Debian's Python (numpy, pytest, PyTorch, POT from deps.sh), not a python3
@@ -9,7 +12,14 @@ JOBS ?= 2
 PYTHON ?= /usr/bin/python3
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release -DPSD_WERROR=ON -DPython3_EXECUTABLE=$(PYTHON)
 
-.PHONY: deps build run test bench clean
+SAN_BUILD ?= build-asan
+FUZZ_BUILD ?= build-fuzz
+FUZZ_SECONDS ?= 60
+# the unit tests that run under the sanitizers (the experiment tests train
+# policies and would take too long there)
+SAN_TESTS ?= core_test ot_test dominance_test io_test env_test algo_test
+
+.PHONY: deps build run test unit-test sanitize fuzz bench clean
 
 deps:
 	bash scripts/deps.sh
@@ -21,11 +31,27 @@ build: deps
 run: build
 	$(BUILD)/bin/psd reproduce lava-world
 
-test: build
+test: unit-test sanitize fuzz
+
+unit-test: build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
+
+sanitize: deps
+	cmake -S . -B $(SAN_BUILD) -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPSD_WERROR=OFF \
+	  -DPSD_SANITIZE=address,undefined -DPSD_BUILD_PYTHON=OFF -DPSD_BUILD_BENCH=OFF
+	cmake --build $(SAN_BUILD) -j $(JOBS) --target $(SAN_TESTS)
+	for t in $(SAN_TESTS); do echo "== $$t (ASan + UBSan)"; $(SAN_BUILD)/tests/$$t --gtest_brief=1 || exit 1; done
+
+fuzz: deps
+	CC=clang-14 CXX=clang++-14 cmake -S . -B $(FUZZ_BUILD) -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+	  -DPSD_FUZZ=ON -DPSD_SANITIZE=address,undefined -DPSD_BUILD_PYTHON=OFF -DPSD_BUILD_TESTS=OFF -DPSD_BUILD_BENCH=OFF
+	cmake --build $(FUZZ_BUILD) -j $(JOBS) --target psd_evaluate_fuzzer
+	bash scripts/fuzz_corpus.sh $(FUZZ_BUILD)/corpus
+	$(FUZZ_BUILD)/tests/fuzz/psd_evaluate_fuzzer -max_total_time=$(FUZZ_SECONDS) -max_len=4096 -print_final_stats=1 \
+	  $(FUZZ_BUILD)/corpus
 
 bench: build
 	$(BUILD)/bin/psd_bench --benchmark_min_time=1
 
 clean:
-	rm -rf $(BUILD)
+	rm -rf $(BUILD) $(SAN_BUILD) $(FUZZ_BUILD)

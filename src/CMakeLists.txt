@@ -33,6 +33,7 @@ target_sources(psd_core PRIVATE
   dominance/risk.cpp
   dominance/pss.cpp
   dominance/bound.cpp
+  dominance/certificate.cpp
 )
 target_sources(psd_core PRIVATE dominance/evaluation.cpp)
 

@@ -10,7 +10,8 @@ endfunction()
 psd_test(core_test core/sample_set_test.cpp core/rng_test.cpp core/file_test.cpp core/parallel_test.cpp)
 psd_test(ot_test ot/exact_test.cpp ot/regularized_test.cpp ot/sorted_1d_test.cpp)
 psd_test(dominance_test dominance/subdominance_test.cpp dominance/pareto_test.cpp dominance/stochastic_test.cpp
-         dominance/risk_test.cpp dominance/pss_test.cpp dominance/bound_test.cpp dominance/properties_test.cpp)
+         dominance/risk_test.cpp dominance/pss_test.cpp dominance/bound_test.cpp dominance/properties_test.cpp
+         dominance/certificate_test.cpp)
 psd_test(io_test io/csv_test.cpp)
 
 # CLI tests run the built binary on examples/ and on malformed files.

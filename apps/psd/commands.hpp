@@ -16,6 +16,7 @@ using Runner = std::function<int()>;
 Runner add_evaluate(CLI::App& app);
 Runner add_match(CLI::App& app);
 Runner add_bound(CLI::App& app);
+Runner add_certify(CLI::App& app);
 Runner add_fit(CLI::App& app);
 Runner add_reproduce(CLI::App& app);
 Runner add_generate(CLI::App& app);

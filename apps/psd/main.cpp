@@ -25,6 +25,8 @@ int main(int argc, char** argv) {
   auto run_match = psd::cli::add_match(*match);
   auto* bound = app.add_subcommand("bound", "Generalisation bound of Theorem 3.8");
   auto run_bound = psd::cli::add_bound(*bound);
+  auto* certify = app.add_subcommand("certify", "Theorem 3.8 as a certificate: PSD over the demonstrator population");
+  auto run_certify = psd::cli::add_certify(*certify);
   auto* fit = app.add_subcommand("fit", "Fit the fully realizable PSD imitator of Def. 3.7 / eq. (9) over candidates");
   auto run_fit = psd::cli::add_fit(*fit);
   auto* reproduce = app.add_subcommand("reproduce", "Run one of the paper's experiments and write its tables and figures");
@@ -43,6 +45,7 @@ int main(int argc, char** argv) {
     if (evaluate->parsed()) return run_evaluate();
     if (match->parsed()) return run_match();
     if (bound->parsed()) return run_bound();
+    if (certify->parsed()) return run_certify();
     if (fit->parsed()) return run_fit();
     if (reproduce->parsed()) return run_reproduce();
     if (generate->parsed()) return run_generate();

@@ -75,13 +75,17 @@ struct Table {
   std::vector<long> line_numbers;  // file line of each row
 };
 
-// Lines end with \n, \r\n or a lone \r; a UTF-8 byte order mark before the
-// header is dropped.
-Table read_table(const std::string& path) {
+std::string read_content(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path, 0, 0, "cannot open file");
   std::string content((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   if (in.bad()) throw InputError(path, 0, 0, "read error");
+  return content;
+}
+
+// Lines end with \n, \r\n or a lone \r; a UTF-8 byte order mark before the
+// header is dropped. `path` names the text in error messages.
+Table parse_table(const std::string& content, const std::string& path) {
   std::size_t pos = content.compare(0, 3, "\xEF\xBB\xBF") == 0 ? 3 : 0;
   Table t;
   std::string line;
@@ -122,8 +126,10 @@ double parse_number(const Field& f, const std::string& path, long line_no, const
 
 }  // namespace
 
-SampleSet read_sample_set_csv(const std::string& path) {
-  const Table t = read_table(path);
+SampleSet read_sample_set_csv(const std::string& path) { return parse_sample_set_csv(read_content(path), path); }
+
+SampleSet parse_sample_set_csv(const std::string& content, const std::string& path) {
+  const Table t = parse_table(content, path);
   int weight_col = -1, id_col = -1, label_col = -1;
   std::vector<int> feature_cols;
   std::vector<std::string> names;
@@ -172,7 +178,7 @@ SampleSet read_sample_set_csv(const std::string& path) {
 }
 
 Matrix read_weights_csv(const std::string& path, const std::vector<std::string>& names) {
-  const Table t = read_table(path);
+  const Table t = parse_table(read_content(path), path);
   std::vector<int> col_of(names.size(), -1);
   std::map<std::string, int> seen;
   for (std::size_t c = 0; c < t.header.size(); ++c) {

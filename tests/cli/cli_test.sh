@@ -136,5 +136,25 @@ check "bound epsilon" expect_exit 0 "$PSD" bound --n 100 --k 2 --epsilon 0.2
 check "bound value" grep -q "0.9329" "$tmp/out"
 check "bound needs one" expect_exit 2 "$PSD" bound --n 100 --k 2
 
+# certify (Theorem 3.8): a dominating imitator is certified, the compromise is not
+printf 'time,risk\n0,0\n' >"$tmp/best.csv"
+check "certify dominating" expect_exit 0 "$PSD" certify --demos "$ex/demos.csv" --imitator "$tmp/best.csv" --epsilon 0.1 \
+  --json "$tmp/cert.json"
+check "certify json" $PY - "$tmp/cert.json" <<'PYEOF'
+import json, sys
+r = json.load(open(sys.argv[1]))
+for key in ["epsilon", "confidence", "n_demos", "k", "certified", "matched_value", "unrealizable_mass"]:
+    assert key in r, key
+assert r["certified"] is True and r["matched_value"] == 0 and r["n_demos"] == 6 and r["k"] == 2
+assert abs(r["unrealizable_mass"] - 0.2) < 1e-12  # epsilon at the best value, epsilon on grid points no demo reaches
+PYEOF
+check "certify compromise" expect_exit 0 "$PSD" certify --demos "$ex/demos.csv" --imitator "$ex/imitator_average.csv" \
+  --confidence 0.5 --json -
+check "certify compromise not certified" $PY -c "import json; r=json.load(open('$tmp/out')); assert r['certified'] is False and r['matched_value'] > 0"
+check "certify epsilon 0" expect_exit 2 "$PSD" certify --demos "$ex/demos.csv" --imitator "$tmp/best.csv" --epsilon 0
+check "certify epsilon message" one_line_error "epsilon"
+check "certify confidence 1" expect_exit 2 "$PSD" certify --demos "$ex/demos.csv" --imitator "$tmp/best.csv" --confidence 1
+check "certify needs one" expect_exit 2 "$PSD" certify --demos "$ex/demos.csv" --imitator "$tmp/best.csv"
+
 echo "$pass passed, $fail failed"
 [ "$fail" -eq 0 ]

@@ -13,6 +13,9 @@
 namespace psd::io {
 
 SampleSet read_sample_set_csv(const std::string& path);
+// The same for CSV text already in memory; `name` takes the file's place in
+// error messages.
+SampleSet parse_sample_set_csv(const std::string& content, const std::string& name);
 
 // Rows of reward weights theta (T x K) from a CSV whose header names the same
 // features as `names` (any order). Every entry must be finite and >= 0.

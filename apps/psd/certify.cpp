@@ -1,0 +1,77 @@
+// psd certify: Theorem 3.8 as a certificate of PSD over the demonstrator
+// population (docs/math.md: eq. (37) and the reading of Appendix B).
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include <iostream>
+
+#include "commands.hpp"
+#include "psd/core/file.hpp"
+#include "psd/dominance/bound.hpp"
+#include "psd/dominance/certificate.hpp"
+
+namespace psd::cli {
+
+Runner add_certify(CLI::App& app) {
+  struct Args {
+    std::string demos, imitator, sense = "cost", json;
+    double epsilon = 0, confidence = 0;
+  };
+  auto args = std::make_shared<Args>();
+  app.add_option("--demos", args->demos, "Demonstrations CSV: N IID draws from the demonstrator population")->required();
+  app.add_option("--imitator", args->imitator, "Imitator samples CSV (same feature columns)")->required();
+  auto* e = app.add_option("--epsilon", args->epsilon, "CMF shift epsilon in (0, 1] of eq. (37)");
+  auto* c = app.add_option("--confidence", args->confidence,
+                           "Confidence in (0, 1): epsilon is then the smallest with 1 - N K exp(-2 N eps^2) >= it");
+  e->excludes(c);
+  app.add_option("--sense", args->sense, "cost (lower is better) or reward")->capture_default_str();
+  app.add_option("--json", args->json, "Also write the certificate as JSON to FILE, or to standard output with '-'");
+  return [args, e, c]() {
+    if (!e->count() && !c->count()) throw UsageError("certify: give --epsilon or --confidence");
+    if (e->count() && !(args->epsilon > 0 && args->epsilon <= 1)) throw UsageError("--epsilon must be in (0, 1]");
+    if (c->count() && !(args->confidence > 0 && args->confidence < 1)) throw UsageError("--confidence must be in (0, 1)");
+    const Sense sense = parse_sense_option(args->sense);
+    const SamplePair data = read_sample_pair(args->demos, args->imitator);
+    const long n = data.demos.size(), k = data.demos.num_features();
+    const double epsilon = e->count() ? args->epsilon : dominance::generalization_epsilon(n, k, args->confidence);
+    if (!(epsilon <= 1))
+      throw UsageError(fmt::format("--confidence {} needs epsilon {:.4g} > 1 with N = {}: more demonstrations are needed",
+                                   args->confidence, epsilon, n));
+    const auto r = dominance::certify_generalization(data.imitator, data.demos, epsilon, sense);
+    const nlohmann::json j = {{"epsilon", r.epsilon},
+                              {"confidence", r.confidence},
+                              {"n_demos", r.n_demos},
+                              {"k", r.k},
+                              {"certified", r.certified},
+                              {"matched_value", r.matched_value},
+                              {"unrealizable_mass", r.unrealizable_mass},
+                              {"negative_mass", r.negative_mass},
+                              {"valid_distribution", r.valid_distribution},
+                              {"support_points", r.support_points},
+                              {"worst_case_demo", r.worst_case_demo},
+                              {"grid_points", r.grid_points},
+                              {"sense", to_string(sense)}};
+    std::ostream& text = args->json == "-" ? std::cerr : std::cout;
+    text << fmt::format("N = {} demonstrations, K = {}, epsilon = {:.6g}: confidence 1 - N K exp(-2 N eps^2) = {:.6g}\n",
+                        r.n_demos, r.k, r.epsilon, r.confidence);
+    text << fmt::format("shifted distribution P^N+ (eq. 37): {} realizable support points, unrealizable mass {:.6g}\n",
+                        r.support_points, r.unrealizable_mass);
+    if (!r.valid_distribution) {
+      text << fmt::format("not certified: the finite differences of eq. (37) give negative mass {:.3g} (K = {}): "
+                          "[F - eps]_+ is not a cumulative mass function here, so there is no shifted distribution "
+                          "to dominate (docs/math.md)\n",
+                          r.negative_mass, r.k);
+    } else {
+      text << fmt::format("matched subdominance OT_subdom_1,0(imitator, P^N+) (worst case of the unrealizable mass): {:.6g}\n",
+                          r.matched_value);
+    }
+    if (r.valid_distribution) text << (r.certified ? fmt::format("certified: PSD over the demonstrator population with probability >= {:.6g} (Theorem 3.8)\n",
+                                       r.confidence)
+                         : std::string("not certified: the imitator does not dominate the shifted distribution\n"));
+    if (args->json == "-") std::cout << j.dump(2) << "\n";
+    else if (!args->json.empty()) write_file_atomic(args->json, j.dump(2) + "\n");
+    return 0;
+  };
+}
+
+}  // namespace psd::cli
