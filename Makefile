@@ -15,9 +15,12 @@ CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release -DPSD_WERROR=ON -DPython3_EXECUTABLE=$
 SAN_BUILD ?= build-asan
 FUZZ_BUILD ?= build-fuzz
 FUZZ_SECONDS ?= 60
-# the unit tests that run under the sanitizers (the experiment tests train
-# policies and would take too long there)
-SAN_TESTS ?= core_test ot_test dominance_test io_test env_test algo_test
+# the unit tests that run under the sanitizers: the numerical core (sample
+# sets, transport, dominance, CSV). The policy and experiment suites train
+# networks and would take most of CI's time there. -Werror is off in that
+# build only: GCC's uninitialized-use warnings fire inside Eigen's AVX-512
+# intrinsics under ASan (false positives; the normal build keeps -Werror).
+SAN_TESTS ?= core_test ot_test dominance_test io_test
 
 .PHONY: deps build run test unit-test sanitize fuzz bench clean
 

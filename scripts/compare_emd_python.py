@@ -10,10 +10,16 @@ times each; the table shows the best and the median wall-clock time, the
 optimal values and their difference.
 
     PYTHONPATH=build/python /usr/bin/python3 scripts/compare_emd_python.py [N ...] [--repeats R]
+
+With --sinkhorn REG it compares psd.sinkhorn(a, b, M, REG) with POT's default
+ot.sinkhorn(a, b, M, REG) instead (both stopping at a marginal error of 1e-9,
+POT after at most its default 1000 iterations), and shows each one's final
+marginal error.
 """
 import argparse
 import statistics
 import time
+import warnings
 
 import numpy as np
 import ot
@@ -31,7 +37,10 @@ def main():
     parser = argparse.ArgumentParser()
     parser.add_argument("sizes", nargs="*", type=int, default=[1000, 3000])
     parser.add_argument("--repeats", type=int, default=5)
+    parser.add_argument("--sinkhorn", type=float, metavar="REG", help="compare entropic OT at this regularisation")
     args = parser.parse_args()
+    if args.sinkhorn:
+        return compare_sinkhorn(args)
     print(f"numpy {np.__version__}, POT {ot.__version__}, psd {psd.__version__}")
     print("| N x N | psd.emd best / median (s) | ot.emd best / median (s) | ratio (best) | psd value | POT value | |diff| |")
     print("|---|---|---|---|---|---|---|")
@@ -53,6 +62,35 @@ def main():
         print(f"| {n} | {best['psd']:.3f} / {median['psd']:.3f} | {best['pot']:.3f} / {median['pot']:.3f} | "
               f"{best['psd'] / best['pot']:.2f} | {values['psd']:.12g} | {values['pot']:.12g} | "
               f"{abs(values['psd'] - values['pot']):.1e} |")
+
+
+def marginal_error(plan, a):
+    return max(abs(plan.sum(axis=1) - a).max(), abs(plan.sum(axis=0) - a).max())
+
+
+def compare_sinkhorn(args):
+    reg = args.sinkhorn
+    print(f"numpy {np.__version__}, POT {ot.__version__}, psd {psd.__version__}; sinkhorn reg {reg}")
+    print("| N x N | psd.sinkhorn best / median (s) | marginal error | ot.sinkhorn best / median (s) | marginal error | ratio (best) |")
+    print("|---|---|---|---|---|---|")
+    for n in args.sizes:
+        rng = np.random.default_rng(0)
+        cost = psd.subdominance_matrix(rng.random((n, 3)), rng.random((n, 3)))
+        a = np.full(n, 1.0 / n)
+        times = {"psd": [], "pot": []}
+        errors = {}
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")
+            for _ in range(args.repeats):
+                for name, solve in (("psd", lambda: psd.sinkhorn(a, a, cost, reg, stop_threshold=1e-9)),
+                                    ("pot", lambda: ot.sinkhorn(a, a, cost, reg, stopThr=1e-9))):
+                    seconds, plan = timed(solve)
+                    times[name].append(seconds)
+                    errors[name] = marginal_error(plan, a)
+        best = {k: min(v) for k, v in times.items()}
+        median = {k: statistics.median(v) for k, v in times.items()}
+        print(f"| {n} | {best['psd']:.3f} / {median['psd']:.3f} | {errors['psd']:.1e} | "
+              f"{best['pot']:.3f} / {median['pot']:.3f} | {errors['pot']:.1e} | {best['psd'] / best['pot']:.2f} |")
 
 
 if __name__ == "__main__":

@@ -1,20 +1,26 @@
 #pragma once
-// Entropic optimal transport (Cuturi 2013), log-domain Sinkhorn iterations:
-//   min <gamma, C> + epsilon * sum_ij gamma_ij (log gamma_ij - 1)  s.t. marginals a, b.
+// Entropic optimal transport (Cuturi 2013):
+//   min <gamma, C> + epsilon * sum_ij gamma_ij (log gamma_ij - 1)  s.t. marginals a, b,
+// by Sinkhorn scaling in the kernel form with absorption of large scalings
+// into the duals and epsilon-scaling (Schmitzer 2019, without kernel
+// truncation); log-sum-exp sweeps only as the fallback when the kernel
+// underflows.
 #include "psd/ot/transport_result.hpp"
 
 namespace psd::ot {
 
 struct SinkhornOptions {
   double epsilon = 1e-2;       // entropic regularisation, > 0 (smaller: closer to exact OT, slower)
-  long max_iterations = 10000; // full (row + column) sweeps
-  double tolerance = 1e-9;     // stop when the row marginal error <= tolerance (columns are exact after a sweep)
+  long max_iterations = 10000; // full (row + column) sweeps over all epsilon stages
+  double tolerance = 1e-9;     // stop when the row marginal error <= tolerance (columns are exact after a sweep);
+                               // checked every 10 sweeps
   void validate() const;
 };
 
 // Returns the entropic plan, value = <gamma, C>, objective = the regularised
 // objective above, and the dual potentials (row_dual f, col_dual g) with
-// gamma_ij = exp((f_i + g_j - C_ij) / epsilon). O(N M) per sweep.
+// gamma_ij = exp((f_i + g_j - C_ij) / epsilon). O(N M) per sweep (two
+// matrix-vector products on the stored kernel); N M doubles for the kernel.
 TransportResult solve_sinkhorn(const Vector& a, const Vector& b, const MatrixRef& cost, const SinkhornOptions& options = {});
 
 }  // namespace psd::ot
