@@ -27,10 +27,27 @@ import ot
 import psd
 
 
-def timed(solve):
-    t0 = time.perf_counter()
-    plan = solve()
-    return time.perf_counter() - t0, plan
+def subdominance_instance(n):
+    """The N x N subdominance cost (K = 3, seed 0) and uniform marginals."""
+    rng = np.random.default_rng(0)
+    cost = psd.subdominance_matrix(rng.random((n, 3)), rng.random((n, 3)))
+    assert cost.flags.c_contiguous and cost.dtype == np.float64
+    return cost, np.full(n, 1.0 / n)
+
+
+def alternate(solvers, repeats):
+    """Runs each (name, solve) in turn, `repeats` times. Returns the best and
+    median wall-clock seconds and the last result of each."""
+    times = {name: [] for name, _ in solvers}
+    last = {}
+    for _ in range(repeats):
+        for name, solve in solvers:
+            t0 = time.perf_counter()
+            last[name] = solve()
+            times[name].append(time.perf_counter() - t0)
+    best = {k: min(v) for k, v in times.items()}
+    median = {k: statistics.median(v) for k, v in times.items()}
+    return best, median, last
 
 
 def main():
@@ -45,20 +62,10 @@ def main():
     print("| N x N | psd.emd best / median (s) | ot.emd best / median (s) | ratio (best) | psd value | POT value | |diff| |")
     print("|---|---|---|---|---|---|---|")
     for n in args.sizes:
-        rng = np.random.default_rng(0)
-        cost = psd.subdominance_matrix(rng.random((n, 3)), rng.random((n, 3)))
-        assert cost.flags.c_contiguous and cost.dtype == np.float64
-        a = np.full(n, 1.0 / n)
-        times = {"psd": [], "pot": []}
-        values = {}
-        for _ in range(args.repeats):
-            for name, solve in (("psd", lambda: psd.emd(a, a, cost, numItermax=100_000_000)),
-                                ("pot", lambda: ot.emd(a, a, cost, numItermax=100_000_000))):
-                seconds, plan = timed(solve)
-                times[name].append(seconds)
-                values[name] = float((plan * cost).sum())
-        best = {k: min(v) for k, v in times.items()}
-        median = {k: statistics.median(v) for k, v in times.items()}
+        cost, a = subdominance_instance(n)
+        best, median, plans = alternate([("psd", lambda: psd.emd(a, a, cost, numItermax=100_000_000)),
+                                         ("pot", lambda: ot.emd(a, a, cost, numItermax=100_000_000))], args.repeats)
+        values = {k: float((plan * cost).sum()) for k, plan in plans.items()}
         print(f"| {n} | {best['psd']:.3f} / {median['psd']:.3f} | {best['pot']:.3f} / {median['pot']:.3f} | "
               f"{best['psd'] / best['pot']:.2f} | {values['psd']:.12g} | {values['pot']:.12g} | "
               f"{abs(values['psd'] - values['pot']):.1e} |")
@@ -74,21 +81,12 @@ def compare_sinkhorn(args):
     print("| N x N | psd.sinkhorn best / median (s) | marginal error | ot.sinkhorn best / median (s) | marginal error | ratio (best) |")
     print("|---|---|---|---|---|---|")
     for n in args.sizes:
-        rng = np.random.default_rng(0)
-        cost = psd.subdominance_matrix(rng.random((n, 3)), rng.random((n, 3)))
-        a = np.full(n, 1.0 / n)
-        times = {"psd": [], "pot": []}
-        errors = {}
+        cost, a = subdominance_instance(n)
         with warnings.catch_warnings():
             warnings.simplefilter("ignore")
-            for _ in range(args.repeats):
-                for name, solve in (("psd", lambda: psd.sinkhorn(a, a, cost, reg, stop_threshold=1e-9)),
-                                    ("pot", lambda: ot.sinkhorn(a, a, cost, reg, stopThr=1e-9))):
-                    seconds, plan = timed(solve)
-                    times[name].append(seconds)
-                    errors[name] = marginal_error(plan, a)
-        best = {k: min(v) for k, v in times.items()}
-        median = {k: statistics.median(v) for k, v in times.items()}
+            best, median, plans = alternate([("psd", lambda: psd.sinkhorn(a, a, cost, reg, stop_threshold=1e-9)),
+                                             ("pot", lambda: ot.sinkhorn(a, a, cost, reg, stopThr=1e-9))], args.repeats)
+        errors = {k: marginal_error(plan, a) for k, plan in plans.items()}
         print(f"| {n} | {best['psd']:.3f} / {median['psd']:.3f} | {errors['psd']:.1e} | "
               f"{best['pot']:.3f} / {median['pot']:.3f} | {errors['pot']:.1e} | {best['psd'] / best['pot']:.2f} |")
 
