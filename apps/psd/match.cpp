@@ -37,13 +37,25 @@ Runner add_match(CLI::App& app) {
     if (!(args->margin >= 0)) throw UsageError("--margin must be >= 0");
     const SamplePair data = read_sample_pair(args->demos, args->imitator);
     const Vector alpha = parse_alpha(args->alpha, data.demos.num_features());
+    if (args->solver == "exact") {
+      // arcs priced from the features, the plan kept sparse: no N x M storage
+      const auto r = dominance::matched_subdominance_sparse(data.imitator, data.demos, alpha, args->margin, sense);
+      std::ostringstream csv;
+      csv << "i,j,mass\n";
+      for (std::size_t e = 0; e < r.plan.mass.size(); ++e)
+        csv << r.plan.rows[e] << "," << r.plan.cols[e] << "," << io::format_double(r.plan.mass[e]) << "\n";
+      write_file_atomic(args->out, csv.str());
+      std::cout << fmt::format("matched subdominance (exact): {:.10g}\n", r.value);
+      std::cout << fmt::format("status: {}  plan entries: {}  iterations: {}\n", ot::to_string(r.status), r.plan.mass.size(),
+                               r.iterations);
+      if (r.status != ot::Status::kOptimal) std::cerr << "psd: warning: network simplex: pivot limit reached\n";
+      return 0;
+    }
     const Matrix cost = dominance::subdominance_matrix(data.imitator, data.demos, alpha, args->margin, sense);
     const Vector& a = data.imitator.weights();
     const Vector& b = data.demos.weights();
     ot::TransportResult r;
-    if (args->solver == "exact") {
-      r = ot::solve_exact(a, b, cost);
-    } else if (args->solver == "sinkhorn") {
+    if (args->solver == "sinkhorn") {
       ot::SinkhornOptions o;
       if (args->reg != -1) o.epsilon = args->reg;
       if (!(o.epsilon > 0)) throw UsageError("--reg must be > 0");

@@ -42,7 +42,8 @@ TransportResult solve_exact(const Vector& a, const Vector& b, const MatrixRef& c
   for (int q = 0; q < m; ++q) rb[q] = b[cols[q]];
   rb *= ra.sum() / rb.sum();
 
-  detail::TransportSimplex simplex(c.data(), ra.data(), rb.data(), n, m);
+  detail::TransportSimplex<detail::DenseCost> simplex(detail::DenseCost{c.data(), m}, ra.data(), rb.data(), n, m,
+                                                      detail::max_abs_cost(c.data(), static_cast<std::int64_t>(n) * m));
   const auto stats = simplex.run(options.max_iterations, options.block_size);
 
   TransportResult result;

@@ -17,7 +17,26 @@
 
 namespace psd::ot::detail {
 
-TransportSimplex::TransportSimplex(const double* cost, const double* a, const double* b, int n, int m)
+const double* SubdominanceCost::row(int i, int j0, int len, double* scratch) const {
+  for (int t = 0; t < len; ++t) scratch[t] = 0;
+  for (int f = 0; f < k; ++f) {
+    const double xi = x[static_cast<std::int64_t>(i) * k + f], a = as[f];
+    const double* yf = y + static_cast<std::int64_t>(f) * m + j0;
+#pragma omp simd
+    for (int t = 0; t < len; ++t) scratch[t] += std::max(a * (yf[t] - xi) + beta, 0.0);
+  }
+  return scratch;
+}
+
+double max_abs_cost(const double* cost, std::int64_t count) {
+  double max_cost = 0;
+#pragma omp simd reduction(max : max_cost)
+  for (std::int64_t e = 0; e < count; ++e) max_cost = std::max(max_cost, std::abs(cost[e]));
+  return max_cost;
+}
+
+template <class Cost>
+TransportSimplex<Cost>::TransportSimplex(const Cost& cost, const double* a, const double* b, int n, int m, double max_cost)
     : cost_(cost), a_(a), b_(b), n_(n), m_(m), num_nodes_(n + m) {
   parent_.assign(num_nodes_, -1);
   depth_.assign(num_nodes_, 0);
@@ -25,14 +44,11 @@ TransportSimplex::TransportSimplex(const double* cost, const double* a, const do
   rev_thread_.assign(num_nodes_, 0);
   flow_.assign(num_nodes_, 0.0);
   pot_.assign(num_nodes_, 0.0);
-  double max_cost = 0;
-  const std::int64_t total = static_cast<std::int64_t>(n) * m;
-#pragma omp simd reduction(max : max_cost)
-  for (std::int64_t e = 0; e < total; ++e) max_cost = std::max(max_cost, std::abs(cost[e]));
   eligibility_tol_ = 1e-12 * std::max(max_cost, 1e-300);
 }
 
-void TransportSimplex::build_northwest_tree() {
+template <class Cost>
+void TransportSimplex<Cost>::build_northwest_tree() {
   // Visit rows by increasing mean cost and columns by decreasing mean cost:
   // the staircase then pairs the rows that are cheap everywhere with the
   // columns that are expensive everywhere, the comonotone coupling that is
@@ -40,8 +56,9 @@ void TransportSimplex::build_northwest_tree() {
   // close to it for a few. Any order gives a valid strongly feasible start;
   // this one needs fewer pivots (docs/performance.md).
   std::vector<double> row_mean(n_, 0.0), col_mean(m_, 0.0);
+  row_scratch_.resize(static_cast<std::size_t>(m_));
   for (int r = 0; r < n_; ++r) {
-    const double* c = cost_ + static_cast<std::int64_t>(r) * m_;
+    const double* c = cost_.row(r, 0, m_, row_scratch_.data());
     double s = 0;
     for (int q = 0; q < m_; ++q) {
       s += c[q];
@@ -82,7 +99,8 @@ void TransportSimplex::build_northwest_tree() {
   recompute_potentials();
 }
 
-void TransportSimplex::rebuild_thread_and_depth() {
+template <class Cost>
+void TransportSimplex<Cost>::rebuild_thread_and_depth() {
   // children lists from parents, then an iterative preorder from the root
   std::vector<int> first_child(num_nodes_, -1), next_sibling(num_nodes_, -1);
   int root = -1;
@@ -120,7 +138,8 @@ void TransportSimplex::rebuild_thread_and_depth() {
   rev_thread_[first] = prev;
 }
 
-void TransportSimplex::recompute_flows() {
+template <class Cost>
+void TransportSimplex<Cost>::recompute_flows() {
   // subtree net supply, children before parents (reverse preorder)
   std::vector<double> net(num_nodes_);
   for (int x = 0; x < num_nodes_; ++x) net[x] = x < n_ ? a_[x] : -b_[x - n_];
@@ -134,7 +153,8 @@ void TransportSimplex::recompute_flows() {
   }
 }
 
-void TransportSimplex::recompute_potentials() {
+template <class Cost>
+void TransportSimplex<Cost>::recompute_potentials() {
   int root = 0;
   while (parent_[root] >= 0) root = parent_[root];
   pot_[root] = 0;
@@ -144,7 +164,8 @@ void TransportSimplex::recompute_potentials() {
   }
 }
 
-std::int64_t TransportSimplex::find_entering_arc(int block_size) {
+template <class Cost>
+std::int64_t TransportSimplex<Cost>::find_entering_arc(int block_size) {
   const std::int64_t total = static_cast<std::int64_t>(n_) * m_;
   const double* pot_demand = pot_.data() + n_;
   std::int64_t e = next_arc_;
@@ -154,7 +175,8 @@ std::int64_t TransportSimplex::find_entering_arc(int block_size) {
     const int i = static_cast<int>(e / m_);
     const int j = static_cast<int>(e - static_cast<std::int64_t>(i) * m_);
     const std::int64_t len = std::min<std::int64_t>({m_ - j, total - scanned, block_size - in_block});
-    const double* c = cost_ + e;
+    if (row_scratch_.size() < static_cast<std::size_t>(len)) row_scratch_.resize(static_cast<std::size_t>(len));
+    const double* c = cost_.row(i, j, static_cast<int>(len), row_scratch_.data());
     const double* g = pot_demand + j;
     const double f = pot_[i];
     // vectorised minimum of the chunk's reduced costs, then locate it
@@ -180,7 +202,8 @@ std::int64_t TransportSimplex::find_entering_arc(int block_size) {
   return best_arc;
 }
 
-void TransportSimplex::pivot(int k, int l) {
+template <class Cost>
+void TransportSimplex<Cost>::pivot(int k, int l) {
   // apex of the cycle formed by the entering arc k -> l
   int u = k, v = l;
   while (u != v) {
@@ -288,7 +311,8 @@ void TransportSimplex::pivot(int k, int l) {
   for (int y : reordered_) pot_[y] += sigma;
 }
 
-SimplexStats TransportSimplex::run(long max_steps, int block_size) {
+template <class Cost>
+SimplexStats TransportSimplex<Cost>::run(long max_steps, int block_size) {
   SimplexStats stats;
   if (block_size <= 0) {
     const double arcs = static_cast<double>(n_) * m_;
@@ -318,5 +342,8 @@ SimplexStats TransportSimplex::run(long max_steps, int block_size) {
   }
   return stats;
 }
+
+template class TransportSimplex<DenseCost>;
+template class TransportSimplex<SubdominanceCost>;
 
 }  // namespace psd::ot::detail

@@ -1,12 +1,45 @@
 #pragma once
-// Internal: dense transportation network simplex on an implicit complete
-// bipartite graph (arc e = i * m + j from supply i to demand j; nothing stored
-// per arc). Used by solve_exact(); callers must pass positive weights with
-// equal totals.
+// Internal: transportation network simplex on an implicit complete bipartite
+// graph (arc e = i * m + j from supply i to demand j; nothing stored per arc).
+// The arc costs come from a cost model: DenseCost reads a row-major matrix
+// (solve_exact), SubdominanceCost evaluates eq. (7) from the features
+// (dominance::matched_subdominance_sparse, no N x M storage). Callers must
+// pass positive weights with equal totals.
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
 namespace psd::ot::detail {
+
+// C_ij from a row-major n x m matrix.
+struct DenseCost {
+  const double* cost;
+  int m;
+  double operator()(int i, int j) const { return cost[static_cast<std::int64_t>(i) * m + j]; }
+  // the costs C_i,j0 .. C_i,j0+len-1, here without copying
+  const double* row(int i, int j0, int /*len*/, double* /*scratch*/) const {
+    return cost + static_cast<std::int64_t>(i) * m + j0;
+  }
+};
+
+// C_ij = sum_k [as_k (y_jk - x_ik) + beta]_+ with as_k = alpha_k * reward_sign:
+// the subdominance of eq. (7), bit for bit as subdominance_matrix computes it.
+// x: n x k row-major (imitator), y: k columns of m (demonstrations, one
+// contiguous array per feature, so a row of costs vectorises over j).
+struct SubdominanceCost {
+  const double* x;
+  const double* y;
+  const double* as;
+  int k, m;
+  double beta;
+  double operator()(int i, int j) const {
+    double total = 0;
+    for (int f = 0; f < k; ++f) total += std::max(as[f] * (y[static_cast<std::int64_t>(f) * m + j] - x[static_cast<std::int64_t>(i) * k + f]) + beta, 0.0);
+    return total;
+  }
+  // writes C_i,j0 .. C_i,j0+len-1 into scratch (vectorised over j) and returns it
+  const double* row(int i, int j0, int len, double* scratch) const;
+};
 
 struct SimplexStats {
   bool optimal = false;
@@ -14,10 +47,12 @@ struct SimplexStats {
   long refreshes = 0;  // potential recomputations after a tree arc priced as eligible
 };
 
+template <class Cost>
 class TransportSimplex {
  public:
-  // cost: n x m row-major, a: n positive supplies, b: m positive demands.
-  TransportSimplex(const double* cost, const double* a, const double* b, int n, int m);
+  // a: n positive supplies, b: m positive demands; max_cost: an upper bound
+  // on |C_ij| (it scales the eligibility tolerance).
+  TransportSimplex(const Cost& cost, const double* a, const double* b, int n, int m, double max_cost);
 
   // At most max_steps pivots and potential refreshes together.
   SimplexStats run(long max_steps, int block_size);
@@ -41,7 +76,7 @@ class TransportSimplex {
   // the supply / demand endpoint of the tree arc joining x and parent(x)
   int supply_of(int x) const { return x < n_ ? x : parent_[x]; }
   int demand_of(int x) const { return (x < n_ ? parent_[x] : x) - n_; }
-  double arc_cost(int i, int j) const { return cost_[static_cast<std::int64_t>(i) * m_ + j]; }
+  double arc_cost(int i, int j) const { return cost_(i, j); }
 
   void build_northwest_tree();
   void rebuild_thread_and_depth();
@@ -50,7 +85,7 @@ class TransportSimplex {
   std::int64_t find_entering_arc(int block_size);
   void pivot(int k, int l);
 
-  const double* cost_;
+  Cost cost_;
   const double* a_;
   const double* b_;
   int n_, m_, num_nodes_;
@@ -63,6 +98,10 @@ class TransportSimplex {
   std::vector<double> flow_, pot_;  // reduced cost of i->j: C_ij + pot_i - pot_{n+j}
   // scratch for pivots
   std::vector<int> segment_, reordered_, stem_;
+  std::vector<double> row_scratch_;  // a block of costs from the cost model
 };
+
+// The largest |C_ij| of a dense row-major matrix.
+double max_abs_cost(const double* cost, std::int64_t count);
 
 }  // namespace psd::ot::detail

@@ -36,4 +36,40 @@ TEST(MatchedSubdominance, FigureOneTwoModesIsZeroForTheMixture) {
   EXPECT_DOUBLE_EQ(c.value, 2.0);
 }
 
+TEST(MatchedSubdominance, SparseSolveFromFeaturesEqualsTheDenseSolve) {
+  // the same simplex on the same costs (priced from the features instead of
+  // read from the matrix): the same value and plan, bit for bit
+  Rng rng(71);
+  for (int trial = 0; trial < 12; ++trial) {
+    const int n = 5 + 7 * trial, m = 3 + 5 * trial, k = 1 + trial % 4;
+    Matrix xf(n, k), yf(m, k);
+    for (int i = 0; i < n; ++i)
+      for (int f = 0; f < k; ++f) xf(i, f) = rng.uniform();
+    for (int j = 0; j < m; ++j)
+      for (int f = 0; f < k; ++f) yf(j, f) = rng.uniform();
+    Vector wa = test::random_weights(rng, n), wb = test::random_weights(rng, m);
+    if (trial % 3 == 0) wa[0] = 0, wb[m - 1] = 0;  // zero-weight rows and columns are dropped by both
+    const SampleSet imit(xf, wa), demos(yf, wb);
+    Vector alpha(k);
+    for (int f = 0; f < k; ++f) alpha[f] = 0.5 + rng.uniform();
+    const double beta = trial % 2 ? 0.05 : 0.0;
+    const Sense sense = trial % 4 == 1 ? Sense::kReward : Sense::kCost;
+    const auto dense = matched_subdominance(imit, demos, alpha, beta, sense);
+    const auto sparse = matched_subdominance_sparse(imit, demos, alpha, beta, sense);
+    EXPECT_EQ(sparse.value, dense.value) << "trial " << trial << " pivots " << sparse.iterations << " vs " << dense.match.iterations;
+    EXPECT_LE(static_cast<int>(sparse.plan.mass.size()), n + m - 1);
+    Matrix plan = Matrix::Zero(n, m);
+    for (std::size_t e = 0; e < sparse.plan.mass.size(); ++e) plan(sparse.plan.rows[e], sparse.plan.cols[e]) = sparse.plan.mass[e];
+    EXPECT_EQ(plan, dense.match.plan) << "trial " << trial;
+    EXPECT_EQ(sparse.status, ot::Status::kOptimal);
+    // the duals certify the value: a.f + b.g over the rows and columns with mass
+    double dual = 0;
+    for (int i = 0; i < n; ++i)
+      if (wa[i] > 0) dual += imit.weights()[i] * sparse.row_dual[i];
+    for (int j = 0; j < m; ++j)
+      if (wb[j] > 0) dual += demos.weights()[j] * sparse.col_dual[j];
+    EXPECT_NEAR(dual, sparse.value, 1e-10);
+  }
+}
+
 }  // namespace psd::dominance

@@ -112,7 +112,8 @@ TEST(ExactOT, PotentialRefreshesCountTowardsTheIterationLimit) {
   Rng rng(15);
   const Matrix c = random_cost(rng, 6, 5, 0);
   const Vector a = Vector::Constant(6, 1.0 / 6), b = Vector::Constant(5, 0.2);
-  detail::TransportSimplex simplex(c.data(), a.data(), b.data(), 6, 5);
+  detail::TransportSimplex<detail::DenseCost> simplex(detail::DenseCost{c.data(), 5}, a.data(), b.data(), 6, 5,
+                                                      detail::max_abs_cost(c.data(), 30));
   simplex.set_eligibility_tolerance(-1.0);
   const detail::SimplexStats stats = simplex.run(1000, 0);
   EXPECT_FALSE(stats.optimal);

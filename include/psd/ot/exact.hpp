@@ -16,7 +16,9 @@ struct ExactOptions {
 // total), cost: N x M. Rows / columns of zero weight are dropped before the
 // solve and get zero plan rows / columns. Returns the plan, its value and the
 // dual potentials (row_dual f, col_dual g) certifying optimality.
-// Typical time: O(N M) per pricing pass; about 1e-2 s for 1000 x 1000.
+// O(N M) per full pricing pass; 1000 x 1000 subdominance costs take 30-130 ms
+// (docs/performance.md). dominance::matched_subdominance_sparse solves eq. (8)
+// without the N x M matrices.
 TransportResult solve_exact(const Vector& a, const Vector& b, const MatrixRef& cost, const ExactOptions& options = {});
 
 }  // namespace psd::ot
