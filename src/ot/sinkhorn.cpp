@@ -98,7 +98,7 @@ TransportResult solve_sinkhorn(const Vector& a, const Vector& b, const MatrixRef
 
   long iterations = 0;
   double eps = std::max(target, c_max - c_min);
-  bool fallback = false;
+  bool fallback = false, at_target = false;  // at_target: the err below was measured at the target epsilon
   double err = INFINITY;
   for (bool last = eps <= target; iterations < options.max_iterations; last = eps <= target) {
     build_kernel(eps);
@@ -156,14 +156,19 @@ TransportResult solve_sinkhorn(const Vector& a, const Vector& b, const MatrixRef
     }
     if (fallback) break;
     absorb(eps);
-    if (last) break;
+    if (last) {
+      at_target = true;
+      break;
+    }
     eps = std::max(target, eps * kEpsilonFactor);
   }
   if (fallback) {
     // continue in the log domain at the target epsilon from the current duals
     err = log_domain_sweeps(a, b, cost, target, options.tolerance, options.max_iterations - iterations, iterations, f, g);
+    at_target = true;
   }
-  if (err <= options.tolerance) result.status = Status::kOptimal;
+  // an iteration limit hit in an earlier stage leaves a plan of a larger epsilon: not converged
+  if (at_target && err <= options.tolerance) result.status = Status::kOptimal;
   result.iterations = iterations;
 
   result.plan.resize(n, m);

@@ -54,6 +54,17 @@ TEST(QuadraticOT, ApproachesExactOTAsLambdaShrinks) {
   EXPECT_GE(r.value, exact - slack - 1e-12) << "marginal error " << r.marginal_error;
 }
 
+TEST(SinkhornOT, AnIterationLimitBeforeTheTargetEpsilonIsNotConvergence) {
+  // a loose tolerance is met in the first epsilon stage, and the limit ends
+  // the solve there: the plan is of a larger epsilon than asked for
+  Rng rng(24);
+  const Matrix c = random_cost(rng, 12, 9);
+  const Vector a = test::random_weights(rng, 12), b = test::random_weights(rng, 9);
+  const TransportResult r = solve_sinkhorn(a, b, c, {.epsilon = 1e-3, .max_iterations = 10, .tolerance = 1.0});
+  EXPECT_EQ(r.status, Status::kNotConverged);
+  EXPECT_EQ(r.iterations, 10);
+}
+
 TEST(SinkhornOT, SatisfiesMarginalsAndApproachesExactOT) {
   Rng rng(23);
   const Matrix c = random_cost(rng, 10, 7);
