@@ -40,9 +40,9 @@ ShiftedDistribution shifted_distribution(const SampleSet& demos, double epsilon,
                                         max_grid_points));
     grid *= size;
   }
-  for (int c = k - 1, s = 1; c >= 0; --c) {
+  for (long c = k - 1, s = 1; c >= 0; --c) {
     stride[c] = s;
-    s *= static_cast<int>(axis[c].size());
+    s *= static_cast<long>(axis[c].size());
   }
   auto cell_of = [&](const auto& row) {
     long cell = 0;
@@ -57,7 +57,7 @@ ShiftedDistribution shifted_distribution(const SampleSet& demos, double epsilon,
   std::vector<double> f(static_cast<std::size_t>(grid), 0.0);
   for (int j = 0; j < n; ++j) f[static_cast<std::size_t>(cell_of(r.row(j)))] += demos.weights()[j];
   std::vector<long> index(k);
-  auto for_each_cell = [&](auto&& visit) {  // visit(cell, coordinates) in increasing cell order
+  auto for_each_cell = [&](auto&& visit) {  // visit(cell) in increasing cell order, `index` holding its coordinates
     std::fill(index.begin(), index.end(), 0);
     for (long cell = 0; cell < grid; ++cell) {
       visit(cell);

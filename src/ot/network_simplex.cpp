@@ -56,7 +56,7 @@ void TransportSimplex<Cost>::build_northwest_tree() {
   // close to it for a few. Any order gives a valid strongly feasible start;
   // this one needs fewer pivots (docs/performance.md).
   std::vector<double> row_mean(n_, 0.0), col_mean(m_, 0.0);
-  row_scratch_.resize(static_cast<std::size_t>(m_));
+  row_scratch_.resize(static_cast<std::size_t>(m_));  // a whole row: every pricing chunk fits
   for (int r = 0; r < n_; ++r) {
     const double* c = cost_.row(r, 0, m_, row_scratch_.data());
     double s = 0;
@@ -175,7 +175,6 @@ std::int64_t TransportSimplex<Cost>::find_entering_arc(int block_size) {
     const int i = static_cast<int>(e / m_);
     const int j = static_cast<int>(e - static_cast<std::int64_t>(i) * m_);
     const std::int64_t len = std::min<std::int64_t>({m_ - j, total - scanned, block_size - in_block});
-    if (row_scratch_.size() < static_cast<std::size_t>(len)) row_scratch_.resize(static_cast<std::size_t>(len));
     const double* c = cost_.row(i, j, static_cast<int>(len), row_scratch_.data());
     const double* g = pot_demand + j;
     const double f = pot_[i];
