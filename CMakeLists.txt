@@ -22,6 +22,9 @@ set(PSD_SANITIZE "" CACHE STRING "Comma-separated -fsanitize= list for all targe
 option(PSD_FUZZ "Build the libFuzzer target (clang)" OFF)
 # psd is built on the machine that runs it; the transport pricing loop is
 # about 1.4x faster with the host's vector instructions.
+# OpenMPI (scripts/deps.sh installs it): sweeps and data-parallel Algorithm 1
+# across ranks (docs/scaling.md). Used when found; OFF builds without it.
+option(PSD_WITH_MPI "Use MPI when it is found" ON)
 option(PSD_NATIVE "Compile for the host CPU (-march=native)" ON)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)

@@ -20,6 +20,8 @@ FUZZ_SECONDS ?= 60
 # networks and would take most of CI's time there. -Werror is off in that
 # build only: GCC's uninitialized-use warnings fire inside Eigen's AVX-512
 # intrinsics under ASan (false positives; the normal build keeps -Werror).
+# Both sanitizer builds are built without MPI, which also keeps the
+# one-process build (a machine without OpenMPI) compiling and tested.
 SAN_TESTS ?= core_test ot_test dominance_test io_test
 
 .PHONY: deps build run test unit-test sanitize fuzz bench clean
@@ -41,13 +43,13 @@ unit-test: build
 
 sanitize: deps
 	cmake -S . -B $(SAN_BUILD) -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPSD_WERROR=OFF \
-	  -DPSD_SANITIZE=address,undefined -DPSD_BUILD_PYTHON=OFF -DPSD_BUILD_BENCH=OFF
+	  -DPSD_SANITIZE=address,undefined -DPSD_BUILD_PYTHON=OFF -DPSD_BUILD_BENCH=OFF -DPSD_WITH_MPI=OFF
 	cmake --build $(SAN_BUILD) -j $(JOBS) --target $(SAN_TESTS)
 	for t in $(SAN_TESTS); do echo "== $$t (ASan + UBSan)"; $(SAN_BUILD)/tests/$$t --gtest_brief=1 || exit 1; done
 
 fuzz: deps
 	CC=clang-14 CXX=clang++-14 cmake -S . -B $(FUZZ_BUILD) -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-	  -DPSD_FUZZ=ON -DPSD_SANITIZE=address,undefined -DPSD_BUILD_PYTHON=OFF -DPSD_BUILD_TESTS=OFF -DPSD_BUILD_BENCH=OFF
+	  -DPSD_FUZZ=ON -DPSD_SANITIZE=address,undefined -DPSD_BUILD_PYTHON=OFF -DPSD_BUILD_TESTS=OFF -DPSD_BUILD_BENCH=OFF -DPSD_WITH_MPI=OFF
 	cmake --build $(FUZZ_BUILD) -j $(JOBS) --target psd_evaluate_fuzzer
 	bash scripts/fuzz_corpus.sh $(FUZZ_BUILD)/corpus
 	$(FUZZ_BUILD)/tests/fuzz/psd_evaluate_fuzzer -max_total_time=$(FUZZ_SECONDS) -max_len=4096 -print_final_stats=1 \

@@ -23,6 +23,7 @@ packages=(
   python3-torch            # the PyTorch training example (examples/python)
   python3-pot python3-scipy  # POT: psd.emd checked and timed against ot.emd
   clang-14 libfuzzer-14-dev  # make fuzz: libFuzzer over the CSV reader and evaluate
+  libopenmpi-dev openmpi-bin  # MPI: sweeps and data-parallel Algorithm 1 over ranks (docs/scaling.md)
 )
 
 missing=()

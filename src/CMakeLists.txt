@@ -8,6 +8,7 @@ add_library(psd_core
   core/sense.cpp
   core/simplex.cpp
   core/parallel.cpp
+  core/distributed.cpp
   core/file.cpp
   ot/transport_result.cpp
   ot/network_simplex.cpp
@@ -16,6 +17,11 @@ add_library(psd_core
 target_include_directories(psd_core PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(psd_core PUBLIC Eigen3::Eigen fmt::fmt Threads::Threads PRIVATE $<BUILD_INTERFACE:psd_warnings>)
 target_compile_options(psd_core PRIVATE -fopenmp-simd)
+if(PSD_HAVE_MPI)
+  # private: no psd header includes mpi.h; the static library's users link MPI too
+  target_link_libraries(psd_core PRIVATE MPI::MPI_CXX)
+  target_compile_definitions(psd_core PRIVATE PSD_HAVE_MPI)
+endif()
 # -march=native is part of the interface: Eigen's fixed-size types and their
 # alignment follow the vector width, so everything that shares Eigen objects
 # with psd (our targets, a find_package(psd) consumer) compiles with it too.
@@ -64,7 +70,7 @@ target_link_libraries(psd_plot PUBLIC psd_core PRIVATE PkgConfig::PLPLOT $<BUILD
 # psd_experiments: the `psd reproduce` experiments.
 add_library(psd_experiments experiments/lava_world_data.cpp experiments/lava_world.cpp experiments/lava_world_figures.cpp
   experiments/pointbot_data.cpp experiments/pointbot.cpp experiments/pointbot_figures.cpp experiments/policy_tables.cpp
-  experiments/policy_runs.cpp experiments/policy_baselines.cpp experiments/policy_experiment.cpp experiments/demonstrations.cpp
+  experiments/policy_runs.cpp experiments/policy_baselines.cpp experiments/policy_seed_run.cpp experiments/policy_experiment.cpp experiments/demonstrations.cpp
   experiments/demonstration_statistics.cpp)
 target_link_libraries(psd_experiments PUBLIC psd_grid psd_policy_env psd_plot PRIVATE $<BUILD_INTERFACE:psd_warnings>)
 

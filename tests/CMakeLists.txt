@@ -7,7 +7,8 @@ function(psd_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
-psd_test(core_test core/sample_set_test.cpp core/rng_test.cpp core/file_test.cpp core/parallel_test.cpp)
+psd_test(core_test core/sample_set_test.cpp core/rng_test.cpp core/file_test.cpp core/parallel_test.cpp
+         core/distributed_test.cpp)
 psd_test(ot_test ot/exact_test.cpp ot/regularized_test.cpp ot/sorted_1d_test.cpp)
 psd_test(dominance_test dominance/subdominance_test.cpp dominance/pareto_test.cpp dominance/stochastic_test.cpp
          dominance/risk_test.cpp dominance/pss_test.cpp dominance/bound_test.cpp dominance/properties_test.cpp
@@ -69,4 +70,14 @@ if(PSD_BUILD_PYTHON)
            COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${PSD_PYTHON_PATH} PSD_CLI=$<TARGET_FILE:psd>
                    PSD_SOURCE_DIR=${PROJECT_SOURCE_DIR}
                    ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/tests/python)
+endif()
+
+# MPI (issue 14): mpirun -np 2 against one process; docs/scaling.md.
+if(PSD_HAVE_MPI AND PSD_MPIEXEC)
+  add_executable(work_queue_mpi mpi/work_queue_mpi.cpp)
+  target_link_libraries(work_queue_mpi PRIVATE psd_core psd_warnings)
+  add_test(NAME mpi_test COMMAND bash ${PROJECT_SOURCE_DIR}/tests/mpi/mpi_test.sh $<TARGET_FILE:psd> ${PSD_MPIEXEC}
+           $<TARGET_FILE:work_queue_mpi>)
+  # two ranks of two threads on a two-core machine: alone, not beside another test
+  set_tests_properties(mpi_test PROPERTIES RUN_SERIAL TRUE)
 endif()

@@ -21,6 +21,7 @@ Runner add_fit(CLI::App& app);
 Runner add_reproduce(CLI::App& app);
 Runner add_generate(CLI::App& app);
 Runner add_rollout(CLI::App& app);
+Runner add_train(CLI::App& app);
 
 // Shared helpers (common.cpp).
 // Thrown for a bad option value; main prints it and exits 2.
@@ -42,6 +43,10 @@ std::vector<double> parse_number_list(const std::string& text, const std::string
 Vector parse_alpha(const std::string& text, int k);
 
 Sense parse_sense_option(const std::string& text);
+
+// data/<name> next to the installed binary (../share/psd/data), in the
+// source tree of this build, or empty when neither has a demos.csv.
+std::string find_data_dir(const std::string& name);
 
 // CLI11 validators with one-line messages ("must be > 0, got -1"); CLI11's
 // own PositiveNumber prints the whole double range.

@@ -2,13 +2,34 @@
 
 #include <charconv>
 #include <cmath>
+#include <filesystem>
 #include <functional>
 
 #include "commands.hpp"
 #include "psd/core/error.hpp"
 #include "psd/io/csv.hpp"
 
+#ifndef PSD_SOURCE_DATA_DIR
+#define PSD_SOURCE_DATA_DIR ""
+#endif
+
 namespace psd::cli {
+
+// data/<name> next to the installed binary (../share/psd/data), in the source
+// tree of this build, or empty when neither exists (the caller regenerates)
+std::string find_data_dir(const std::string& name) {
+  std::error_code ec;
+  const auto exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+  std::vector<std::filesystem::path> places;
+  if (!ec) {
+    places.push_back(exe.parent_path() / ".." / "share" / "psd" / "data" / name);
+    places.push_back(exe.parent_path() / ".." / ".." / "data" / name);
+  }
+  if (std::string(PSD_SOURCE_DATA_DIR).size()) places.push_back(std::filesystem::path(PSD_SOURCE_DATA_DIR) / name);
+  for (const auto& p : places)
+    if (std::filesystem::exists(p / "demos.csv", ec)) return std::filesystem::weakly_canonical(p, ec).string();
+  return "";
+}
 
 SamplePair read_sample_pair(const std::string& demos_path, const std::string& imitator_path) {
   SampleSet demos = io::read_sample_set_csv(demos_path);

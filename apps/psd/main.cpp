@@ -5,9 +5,12 @@
 #include <iostream>
 
 #include "commands.hpp"
+#include "psd/core/distributed.hpp"
 #include "psd/core/error.hpp"
 
 int main(int argc, char** argv) {
+  // MPI when started by mpirun or srun (and psd was built with it); otherwise one process
+  const psd::distributed::Session mpi(&argc, &argv);
   CLI::App app{
       "psd: pluralistic stochastic dominance for imitation learning.\n"
       "Evaluates imitator trajectories against demonstrations by Pareto dominance,\n"
@@ -15,6 +18,10 @@ int main(int argc, char** argv) {
       "pluralistic stochastic subdominance of Def. 3.2; fits the eq. (9) imitator;\n"
       "reproduces the paper's experiments. See docs/math.md."};
   app.require_subcommand(1);
+  app.footer(psd::distributed::built_with_mpi()
+                 ? "MPI: available. Under mpirun -np R, psd reproduce hands its splits or seeds to the ranks and psd train\n"
+                   "collects each iteration's rollouts on all of them (docs/scaling.md)."
+                 : "MPI: not available (this psd was built without MPI; install libopenmpi-dev and rebuild).");
   app.set_version_flag("--version", "psd 0.1.0");
   // usage errors on one line, as every other error
   app.failure_message([](const CLI::App*, const CLI::Error& e) { return std::string("psd: error: ") + e.what() + " (see --help)\n"; });
@@ -35,6 +42,8 @@ int main(int argc, char** argv) {
   auto run_generate = psd::cli::add_generate(*generate);
   auto* rollout = app.add_subcommand("rollout", "Sample rollouts of a saved policy and write their features");
   auto run_rollout = psd::cli::add_rollout(*rollout);
+  auto* train = app.add_subcommand("train", "Train a policy with PSD (Algorithm 1) on a built-in environment");
+  auto run_train = psd::cli::add_train(*train);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -50,6 +59,7 @@ int main(int argc, char** argv) {
     if (reproduce->parsed()) return run_reproduce();
     if (generate->parsed()) return run_generate();
     if (rollout->parsed()) return run_rollout();
+    if (train->parsed()) return run_train();
     return 2;
   } catch (const psd::cli::UsageError& e) {
     std::cerr << "psd: error: " << e.what() << "\n";

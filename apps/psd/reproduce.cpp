@@ -9,8 +9,9 @@
 
 #include "commands.hpp"
 #include "progress.hpp"
-#include "psd/experiments/lava_world.hpp"
+#include "psd/core/distributed.hpp"
 #include "psd/core/file.hpp"
+#include "psd/experiments/lava_world.hpp"
 #include "psd/experiments/lava_world_data.hpp"
 #include "psd/experiments/pointbot.hpp"
 #include "psd/experiments/pointbot_data.hpp"
@@ -20,29 +21,9 @@
 #include "psd/experiments/reacher_data.hpp"
 #endif
 
-#ifndef PSD_SOURCE_DATA_DIR
-#define PSD_SOURCE_DATA_DIR ""
-#endif
-
 namespace psd::cli {
 
 namespace {
-
-// data/<name> next to the installed binary (../share/psd/data), in the source
-// tree of this build, or empty when neither exists (the caller regenerates)
-std::string find_data_dir(const std::string& name) {
-  std::error_code ec;
-  const auto exe = std::filesystem::read_symlink("/proc/self/exe", ec);
-  std::vector<std::filesystem::path> places;
-  if (!ec) {
-    places.push_back(exe.parent_path() / ".." / "share" / "psd" / "data" / name);
-    places.push_back(exe.parent_path() / ".." / ".." / "data" / name);
-  }
-  if (std::string(PSD_SOURCE_DATA_DIR).size()) places.push_back(std::filesystem::path(PSD_SOURCE_DATA_DIR) / name);
-  for (const auto& p : places)
-    if (std::filesystem::exists(p / "demos.csv", ec)) return std::filesystem::weakly_canonical(p, ec).string();
-  return "";
-}
 
 void print_report(const std::string& summary, const std::vector<std::string>& files) {
   std::cout << summary << "\nwrote:";
@@ -88,9 +69,16 @@ void add_policy_options(CLI::App& app, experiments::PolicyExperimentOptions& o) 
   app.add_flag("--resume", o.resume, "Continue from the checkpoints in <out>/checkpoints");
 }
 
+// Under mpirun only the root reports: the other ranks compute units for it.
+bool reporting_rank() { return distributed::Communicator::world().is_root(); }
+
 // Runs a policy-model experiment with a progress line and prints its summary.
 template <class Run>
 int run_policy(const std::string& name, experiments::PolicyExperimentOptions o, const Run& run) {
+  if (!reporting_rank()) {
+    run(o);
+    return 0;
+  }
   std::cerr << name << ": data " << (o.data_dir.empty() ? "regenerated in memory" : o.data_dir) << ", output " << o.out_dir << "\n";
   ProgressLine progress(name);
   // each learner's ETA from its own rate since its first report (learners run one after another or side by side)
@@ -159,6 +147,10 @@ Runner add_reproduce(CLI::App& app) {
     }
     experiments::LavaWorldOptions o = *lava;
     if (o.data_dir.empty()) o.data_dir = find_data_dir("lava_world");
+    if (!reporting_rank()) {
+      experiments::run_lava_world(o);
+      return 0;
+    }
     std::cerr << "lava-world: data " << (o.data_dir.empty() ? "regenerated in memory" : o.data_dir) << ", output "
               << o.out_dir << "\n";
     ProgressLine progress("lava-world splits");

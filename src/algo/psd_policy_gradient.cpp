@@ -1,7 +1,10 @@
 // Algorithm 1 of the paper (policy-model PSD) with REINFORCE (Williams 1992).
 #include "psd/algo/psd_policy_gradient.hpp"
 
+#include <fmt/format.h>
+
 #include <chrono>
+#include <sstream>
 #include <nlohmann/json.hpp>
 
 #include "common/checkpoint.hpp"
@@ -43,6 +46,24 @@ Vector step_alpha(const Vector& alpha, const Vector& gradient, AlphaUpdate updat
   const VectorF g = (update == AlphaUpdate::kAscent ? -gradient : gradient).cast<float>();
   adam.step(a, g);  // Adam descends: ascent passes the negated gradient
   return project_alpha(a.cast<double>(), floor);
+}
+
+std::string progress_csv(const std::vector<algo::IterationLog>& log, const std::vector<std::string>& names) {
+  std::ostringstream s;
+  s << "iteration,train/objective,train/matched,train/selection_objective,train/best_objective,train/pareto_min,"
+       "train/pareto_avg,ot/marginal_error";
+  for (const auto& n : names) s << ",train/mean_" << n;
+  for (const auto& n : names) s << ",train/alpha_" << n;
+  s << ",time/rollout,time/matching,time/update,time/communication\n";
+  for (const auto& l : log) {
+    s << fmt::format("{},{:.8g},{:.8g},{:.8g},{:.8g},{:.4f},{:.4f},{:.3g}", l.iteration, l.objective, l.matched,
+                     l.selection_objective, l.best_objective, l.pareto_min, l.pareto_avg, l.marginal_error);
+    for (Eigen::Index k = 0; k < l.mean_features.size(); ++k) s << fmt::format(",{:.6g}", l.mean_features[k]);
+    for (Eigen::Index k = 0; k < l.alpha.size(); ++k) s << fmt::format(",{:.4f}", l.alpha[k]);
+    s << fmt::format(",{:.6f},{:.6f},{:.6f},{:.6f}\n", l.rollout_seconds, l.matching_seconds, l.update_seconds,
+                     l.communication_seconds);
+  }
+  return s.str();
 }
 
 namespace {
@@ -126,8 +147,15 @@ PsdTrainResult train_psd(const env::Environment& env, const SampleSet& demos, co
 
   PsdTrainResult result{policy, policy, st.best_alpha, st.best_iteration, st.best_objective, {}};
   const int no = env.observation_size(), na = env.action_size();
-  MatrixF obs, act;
-  VectorF weights, grad(policy.num_parameters());
+  const distributed::Communicator& comm = options.communicator;
+  const int n = options.rollouts;
+  // this rank's rollouts [first, last) of each iteration
+  const auto first = static_cast<int>(distributed::share_begin(static_cast<std::size_t>(n), comm.rank(), comm.size()));
+  const auto last = static_cast<int>(distributed::share_begin(static_cast<std::size_t>(n), comm.rank() + 1, comm.size()));
+  const auto params = static_cast<Eigen::Index>(policy.num_parameters());
+  MatrixF obs, act, per_rollout(n, params);  // per_rollout: row i is rollout i's gradient
+  VectorF weights, grad(params);
+  Matrix features(n, k);
   MlpWorkspace workspace;
   // the demonstrations under the environment's feature names (the subdominance needs equal names)
   const SampleSet demo_set(demos.features(), demos.weights(), env.feature_names());
@@ -137,69 +165,97 @@ PsdTrainResult train_psd(const env::Environment& env, const SampleSet& demos, co
     st.iteration = it;
     IterationLog log;
     log.iteration = it;
-    // 1. rollouts
+    // 1. rollouts: this rank's share, each with its own child streams; the
+    // features gathered by a sum in which every entry has one non-zero term
     auto t0 = Clock::now();
     RolloutBatchOptions ro;
-    ro.count = options.rollouts;
     ro.seed = Rng::child(options.seed, static_cast<std::uint64_t>(st.iteration)).next_u64();
     ro.record_positions = false;
-    const std::vector<env::Trajectory> rollouts = collect_rollouts(env, policy, ro);
-    const SampleSet samples = env::feature_set(env, rollouts);
+    for (int i = first; i < last; ++i) ro.episodes.push_back(static_cast<std::uint64_t>(i));
+    const std::vector<env::Trajectory> rollouts =
+        ro.episodes.empty() ? std::vector<env::Trajectory>{} : collect_rollouts(env, policy, ro);
+    features.setZero();
+    for (int i = first; i < last; ++i) features.row(i) = rollouts[static_cast<std::size_t>(i - first)].features.transpose();
+    auto tc = Clock::now();
+    comm.allreduce_sum(features.data(), static_cast<std::size_t>(features.size()));
+    log.communication_seconds += since(tc);
+    const SampleSet samples = env::feature_set(env, features);
     log.rollout_seconds = since(t0);
-    // 2. matching with the subdominance cost (eq. 8), quadratically regularised
+    // 2. on the root: matching with the subdominance cost (eq. 8), quadratically
+    // regularised, the signals, model selection and the alpha step; the signals
+    // and alpha go to every rank
     t0 = Clock::now();
-    PsdStepOptions po;
-    po.alpha = st.alpha.cwiseProduct(scale);
-    po.margin = options.margin;
-    po.lambda = options.lambda;
-    po.signal = options.signal;
-    const PsdStep matched = psd_step(samples, demo_set, po);
-    const ot::TransportResult& match = matched.match;
-    log.objective = match.objective;
-    log.matched = match.value;
-    log.marginal_error = match.marginal_error;
-    // model selection at the reference alpha, so that objectives of different iterations compare
-    log.selection_objective = log.objective;
-    if (options.learn_alpha && options.signal != PsdSignal::kAverageSubdominance) {
-      const Matrix reference_cost =
-          dominance::subdominance_matrix(samples, demo_set, reference_alpha.cwiseProduct(scale), options.margin, Sense::kCost);
-      log.selection_objective = ot::solve_quadratic(samples.weights(), demo_set.weights(), reference_cost, qopt).objective;
+    std::vector<double> shared(static_cast<std::size_t>(n + k));  // signals, then alpha
+    if (comm.is_root()) {
+      PsdStepOptions po;
+      po.alpha = st.alpha.cwiseProduct(scale);
+      po.margin = options.margin;
+      po.lambda = options.lambda;
+      po.signal = options.signal;
+      const PsdStep matched = psd_step(samples, demo_set, po);
+      const ot::TransportResult& match = matched.match;
+      log.objective = match.objective;
+      log.matched = match.value;
+      log.marginal_error = match.marginal_error;
+      // model selection at the reference alpha, so that objectives of different iterations compare
+      log.selection_objective = log.objective;
+      if (options.learn_alpha && options.signal != PsdSignal::kAverageSubdominance) {
+        const Matrix reference_cost =
+            dominance::subdominance_matrix(samples, demo_set, reference_alpha.cwiseProduct(scale), options.margin, Sense::kCost);
+        log.selection_objective = ot::solve_quadratic(samples.weights(), demo_set.weights(), reference_cost, qopt).objective;
+      }
+      const auto pareto = dominance::pareto_dominance(samples, demo_set, Sense::kCost);
+      log.pareto_min = pareto.min;
+      log.pareto_avg = pareto.avg;
+      log.mean_features = samples.features().colwise().mean().transpose();
+      log.alpha = st.alpha;
+      if (log.selection_objective < st.best_objective) {
+        st.best_objective = log.selection_objective;
+        st.best_iteration = st.iteration;
+        st.best_params = policy.parameters();
+        st.best_alpha = st.alpha;
+      }
+      log.best_objective = st.best_objective;
+      if (options.learn_alpha) {
+        const Vector g = alpha_gradient(match.plan, samples.features(), demo_set.features(), st.alpha, scale, options.margin);
+        st.alpha = step_alpha(st.alpha, g, options.alpha_update, options.alpha_floor, st.alpha_adam);
+      }
+      std::copy(matched.signal.data(), matched.signal.data() + n, shared.begin());
+      std::copy(st.alpha.data(), st.alpha.data() + k, shared.begin() + n);
     }
-    const auto pareto = dominance::pareto_dominance(samples, demo_set, Sense::kCost);
-    log.pareto_min = pareto.min;
-    log.pareto_avg = pareto.avg;
-    log.mean_features = samples.features().colwise().mean().transpose();
-    log.alpha = st.alpha;
-    if (log.selection_objective < st.best_objective) {
-      st.best_objective = log.selection_objective;
-      st.best_iteration = st.iteration;
-      st.best_params = policy.parameters();
-      st.best_alpha = st.alpha;
-    }
-    log.best_objective = st.best_objective;
-    const Vector& signal = matched.signal;
+    tc = Clock::now();
+    comm.broadcast(shared);
+    log.communication_seconds += since(tc);
+    st.alpha = Eigen::Map<const Vector>(shared.data() + n, k);
     log.matching_seconds = since(t0);
-    // 3. REINFORCE step on sum_i a_i sum_t log pi(a_t | s_t), and the alpha step
+    // 3. REINFORCE on sum_i a_i sum_t log pi(a_t | s_t): rollout i's gradient on
+    // its own rows, gathered, then summed in rollout order (the same additions
+    // whatever the rank count)
     t0 = Clock::now();
-    std::vector<double> step_weight(signal.data(), signal.data() + signal.size());
-    stack_steps(rollouts, step_weight, no, na, obs, act, weights);
-    grad.setZero();
-    policy.weighted_log_prob(obs, act, weights, &grad, &workspace);
-    st.policy_adam.step(policy.parameters(), grad);
-    if (options.learn_alpha) {
-      const Vector g = alpha_gradient(match.plan, samples.features(), demo_set.features(), st.alpha, scale, options.margin);
-      st.alpha = step_alpha(st.alpha, g, options.alpha_update, options.alpha_floor, st.alpha_adam);
+    per_rollout.setZero();
+    for (int i = first; i < last; ++i) {
+      stack_steps({rollouts[static_cast<std::size_t>(i - first)]}, {shared[static_cast<std::size_t>(i)]}, no, na, obs, act, weights);
+      grad.setZero();
+      policy.weighted_log_prob(obs, act, weights, &grad, &workspace);
+      per_rollout.row(i) = grad.transpose();
     }
+    tc = Clock::now();
+    comm.allreduce_sum(per_rollout.data(), static_cast<std::size_t>(per_rollout.size()));
+    log.communication_seconds += since(tc);
+    grad.setZero();
+    for (int i = 0; i < n; ++i) grad += per_rollout.row(i).transpose();
+    st.policy_adam.step(policy.parameters(), grad);
     log.update_seconds = since(t0);
     return log;
   };
   const auto save = [&](int done, const std::vector<IterationLog>&) {
+    if (!comm.is_root()) return;  // the root's state is the run's
     TrainerState saved = st;
     saved.iteration = done;  // the next iteration to run
     write_checkpoint(options.checkpoint_path, policy, saved);
   };
   run_iterations(st.iteration, options.iterations, st.log, CheckpointCadence{options.checkpoint_every, options.checkpoint_path},
-                 step, on_iteration, save);
+                 step, comm.is_root() ? on_iteration : IterationCallback{}, save);
   result.log = std::move(st.log);
   result.final_policy = policy;
   result.best_policy = policy;

@@ -9,7 +9,16 @@
 
 namespace psd {
 
-int resolve_jobs(int jobs) { return jobs > 0 ? jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency())); }
+namespace {
+std::atomic<int> processes_per_node{1};
+}  // namespace
+
+void set_processes_per_node(int processes) { processes_per_node = std::max(1, processes); }
+
+int resolve_jobs(int jobs) {
+  if (jobs > 0) return jobs;
+  return std::max(1, static_cast<int>(std::thread::hardware_concurrency()) / processes_per_node.load());
+}
 
 void run_in_parallel(std::size_t count, int jobs, const std::function<void(std::size_t)>& task) {
   const auto width = std::min(count, static_cast<std::size_t>(resolve_jobs(jobs)));

@@ -39,6 +39,11 @@ SampleSet feature_set(const env::Environment& env, const std::vector<Trajectory>
   if (trajectories.empty()) throw InvalidArgument("feature_set: no trajectories");
   Matrix f(static_cast<Eigen::Index>(trajectories.size()), trajectories[0].features.size());
   for (std::size_t i = 0; i < trajectories.size(); ++i) f.row(static_cast<Eigen::Index>(i)) = trajectories[i].features.transpose();
+  return feature_set(env, f, std::move(labels));
+}
+
+SampleSet feature_set(const env::Environment& env, const Matrix& f, std::vector<std::string> labels) {
+  if (f.rows() == 0) throw InvalidArgument("feature_set: no trajectories");
   // features of simulated trajectories: NaN or inf means the policy (or the
   // simulation) diverged, not that the user's input was wrong
   for (Eigen::Index i = 0; i < f.rows(); ++i)

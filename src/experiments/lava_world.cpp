@@ -5,17 +5,16 @@
 
 #include <fmt/format.h>
 
-#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
-#include <mutex>
 #include <sstream>
-#include <thread>
 
 #include "lava_world_figures.hpp"
 #include "psd/core/file.hpp"
+#include "psd/core/distributed.hpp"
 #include "psd/core/parallel.hpp"
+#include "psd/io/eigen_json.hpp"
 #include "psd/algo/broil.hpp"
 #include "psd/algo/fully_realizable_psd.hpp"
 #include "psd/algo/lpal.hpp"
@@ -51,6 +50,18 @@ struct SplitResult {
   std::vector<dominance::ParetoDominance> pareto;  // [method], full training half
   std::vector<double> matched;                     // [method]
 };
+
+}  // namespace
+}  // namespace psd::experiments
+
+// a split's result crosses ranks as CBOR (every double kept bit for bit)
+namespace psd::dominance {
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(ParetoDominance, per_demo, min, avg, max)
+}  // namespace psd::dominance
+
+namespace psd::experiments {
+namespace {
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(SplitResult, rate, weak_rate, pareto, matched)
 
 struct Context {
   env::GridWorld world;
@@ -194,19 +205,26 @@ LavaWorldReport run_lava_world(const LavaWorldOptions& options_in) {
                   dominance::random_simplex_weights(o.num_weights, 2, weight_rng), mcmc,
                   algo::BroilOptions{o.broil_lambda, o.broil_alpha}};
 
-  // splits from the work queue; each result lands in its own slot
+  // splits from the work queue (across MPI ranks when there are several);
+  // each result lands in its own slot, on the root, which alone writes
+  const auto comm = distributed::Communicator::world();
   std::vector<SplitResult> results(o.splits);
-  std::atomic<int> done{0};
-  std::mutex progress_mutex;
-  run_in_parallel(static_cast<std::size_t>(o.splits), o.jobs, [&](std::size_t s) {
-    results[s] = run_split(c, o.seed, static_cast<int>(s));
-    const int d = ++done;
-    std::lock_guard<std::mutex> lock(progress_mutex);
-    if (o.on_progress) o.on_progress(d, o.splits);
-  });
+  int done = 0;
+  distributed::run_work_queue(
+      comm, static_cast<std::size_t>(o.splits), o.jobs,
+      [&](std::size_t s) {
+        const nlohmann::json j = run_split(c, o.seed, static_cast<int>(s));
+        const std::vector<std::uint8_t> bytes = nlohmann::json::to_cbor(j);
+        return std::string(bytes.begin(), bytes.end());
+      },
+      [&](std::size_t s, std::string&& bytes) {
+        results[s] = nlohmann::json::from_cbor(bytes).get<SplitResult>();
+        if (o.on_progress) o.on_progress(++done, o.splits);
+      });
+  LavaWorldReport rep;
+  if (!comm.is_root()) return rep;  // the other ranks only computed splits
 
   // aggregate
-  LavaWorldReport rep;
   const std::size_t nm = kMethods.size();
   const int nsizes = kTrainHalf - kMinTrain + 1;
   for (int n = kMinTrain; n <= kTrainHalf; ++n) rep.train_sizes.push_back(n);
@@ -281,7 +299,9 @@ LavaWorldReport run_lava_world(const LavaWorldOptions& options_in) {
       rep.files.push_back(f);
   }
   rep.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  rep.summary = summary_text(rep, o) + fmt::format("\nRun time: {:.1f} s with {} worker threads.\n", rep.seconds, std::min(resolve_jobs(o.jobs), o.splits));
+  const std::string workers = comm.size() > 1 ? fmt::format("{} MPI ranks of {} worker threads each", comm.size(), resolve_jobs(o.jobs))
+                                              : fmt::format("{} worker threads", std::min(resolve_jobs(o.jobs), o.splits));
+  rep.summary = summary_text(rep, o) + fmt::format("\nRun time: {:.1f} s with {}.\n", rep.seconds, workers);
   write("summary.md", rep.summary);
   return rep;
 }

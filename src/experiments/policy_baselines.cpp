@@ -100,36 +100,28 @@ std::string gail_progress_csv(const std::vector<algo::GailIterationLog>& log, co
   return t.str();
 }
 
-std::vector<std::string> write_baseline_files(const std::string& dir, const env::Environment& env, const BaselineResults& b) {
-  std::vector<std::string> files;
-  auto write = [&](const std::string& name, const std::string& text) {
-    write_file_atomic(dir + "/" + name, text);
-    files.push_back(dir + "/" + name);
-  };
-  write("progress_gail.csv", gail_progress_csv(b.gail.log, env.feature_names()));
-  write("progress_rail.csv", gail_progress_csv(b.rail.log, env.feature_names()));
+std::vector<TextFile> baseline_files(const env::Environment& env, const BaselineResults& b) {
+  std::vector<TextFile> files{{"progress_gail.csv", gail_progress_csv(b.gail.log, env.feature_names())},
+                              {"progress_rail.csv", gail_progress_csv(b.rail.log, env.feature_names())}};
   for (std::size_t m = 0; m < b.infogail.runs.size(); ++m)
-    write("progress_infogail_" + safe_file_stem(b.infogail.mixture.modes[m]) + ".csv", gail_progress_csv(b.infogail.runs[m].log, env.feature_names()));
-  write("gail.json", b.gail.policy.to_json());
-  write("rail.json", b.rail.policy.to_json());
-  write("infogail.json", b.infogail.mixture.to_json());
+    files.push_back({"progress_infogail_" + safe_file_stem(b.infogail.mixture.modes[m]) + ".csv",
+                     gail_progress_csv(b.infogail.runs[m].log, env.feature_names())});
+  files.push_back({"gail.json", b.gail.policy.to_json()});
+  files.push_back({"rail.json", b.rail.policy.to_json()});
+  files.push_back({"infogail.json", b.infogail.mixture.to_json()});
   return files;
 }
 
-std::vector<std::string> write_learner_files(const std::string& dir, const env::Environment& env,
-                                             const std::vector<PsdRun>& runs, const std::vector<algo::PsdTrainResult>& trained,
-                                             const algo::GaussianMlp& bc, const BaselineResults& b) {
-  std::vector<std::string> files;
-  auto write = [&](const std::string& name, const std::string& text) {
-    write_file_atomic(dir + "/" + name, text);
-    files.push_back(dir + "/" + name);
-  };
+std::vector<TextFile> learner_files(const env::Environment& env, const std::vector<PsdRun>& runs,
+                                    const std::vector<algo::PsdTrainResult>& trained, const algo::GaussianMlp& bc,
+                                    const BaselineResults& b) {
+  std::vector<TextFile> files;
   for (std::size_t r = 0; r < runs.size(); ++r) {
-    write("progress_" + runs[r].file + ".csv", progress_csv(trained[r].log, env.feature_names()));
-    write(runs[r].file + ".json", trained[r].best_policy.to_json());
+    files.push_back({"progress_" + runs[r].file + ".csv", progress_csv(trained[r].log, env.feature_names())});
+    files.push_back({runs[r].file + ".json", trained[r].best_policy.to_json()});
   }
-  write("bc.json", bc.to_json());
-  for (auto& f : write_baseline_files(dir, env, b)) files.push_back(std::move(f));
+  files.push_back({"bc.json", bc.to_json()});
+  for (auto& f : baseline_files(env, b)) files.push_back(std::move(f));
   return files;
 }
 

@@ -42,15 +42,22 @@ BaselineResults train_baselines(const env::Environment& env, const std::vector<e
                                 const std::vector<std::string>& labels, const algo::GaussianMlp& bc_policy,
                                 const BaselineSettings& settings);
 
-// progress_gail.csv, progress_rail.csv, progress_infogail_<mode>.csv and the
-// policies (gail.json, rail.json, infogail.json: the mode mixture) in dir.
-std::vector<std::string> write_baseline_files(const std::string& dir, const env::Environment& env, const BaselineResults& b);
+// A file of a learner, written by the caller into the run's folder (under
+// MPI the root writes every output, whichever rank trained the learner).
+struct TextFile {
+  std::string name;  // relative to the run's folder
+  std::string text;
+};
 
-// Every learner's files in dir: progress_<file>.csv and <file>.json of each
-// PSD run, bc.json, then write_baseline_files(); returns the paths written.
-std::vector<std::string> write_learner_files(const std::string& dir, const env::Environment& env,
-                                             const std::vector<PsdRun>& runs, const std::vector<algo::PsdTrainResult>& trained,
-                                             const algo::GaussianMlp& bc, const BaselineResults& b);
+// progress_gail.csv, progress_rail.csv, progress_infogail_<mode>.csv and the
+// policies (gail.json, rail.json, infogail.json: the mode mixture).
+std::vector<TextFile> baseline_files(const env::Environment& env, const BaselineResults& b);
+
+// Every learner's files: progress_<file>.csv and <file>.json of each PSD
+// run, bc.json, then baseline_files().
+std::vector<TextFile> learner_files(const env::Environment& env, const std::vector<PsdRun>& runs,
+                                    const std::vector<algo::PsdTrainResult>& trained, const algo::GaussianMlp& bc,
+                                    const BaselineResults& b);
 
 // The training curves: PSD and PSD-alpha* (runs 0 and 1), then the
 // Pareto-dominance curves of GAIL, RAIL and each InfoGAIL* mode.

@@ -8,12 +8,11 @@
 #include <optional>
 
 #include "policy_baselines.hpp"
-#include "policy_runs.hpp"
+#include "policy_seed_run.hpp"
 #include "policy_tables.hpp"
-#include "psd/algo/behavior_cloning.hpp"
+#include "psd/core/distributed.hpp"
 #include "psd/core/error.hpp"
 #include "psd/core/file.hpp"
-#include "psd/dominance/stochastic.hpp"
 #include "psd/plot/figure.hpp"
 
 namespace psd::experiments {
@@ -42,100 +41,6 @@ std::string training_summary(const PolicyExperiment& x, const PolicyExperimentOp
       x.withheld.trajectories.size(), x.demos.trajectories.size(), o.num_weights, o.iterations, o.alpha_iterations,
       o.alpha_update == algo::AlphaUpdate::kAscent ? "ascended" : "descended", o.alpha_learning_rate, o.learning_rate, o.lambda,
       o.rollouts, o.standardize_features ? "standardised (K / sigma_k)" : "raw", o.gail_iterations, x.baseline_rollouts, o.seed);
-}
-
-// One seed's run: every learner trained and evaluated, its files in `dir`.
-struct SeedRun {
-  std::vector<PolicyRow> table, noisy;  // noisy: BC and PSD trained on the noisy set
-  PolicyExperimentRollouts rollouts;
-  std::vector<std::string> files;
-  std::vector<plot::Panel> curves;
-};
-
-SeedRun run_seed(const PolicyExperiment& x, const PolicyExperimentOptions& o, std::uint64_t seed, const std::string& dir,
-                 const std::string& label) {
-  const env::Environment& env = *x.env;
-  const SampleSet demo_set = env::feature_set(env, x.demos.trajectories, x.demos.labels);
-  const SampleSet withheld_set = env::feature_set(env, x.withheld.trajectories, x.withheld.labels);
-  Rng weight_rng(seed);
-  const Matrix thetas = dominance::random_simplex_weights(o.num_weights, demo_set.num_features(), weight_rng);
-
-  // behaviour cloning: a row of Table 2 and the initial policy of every other learner
-  algo::BehaviorCloningOptions bc_opt;
-  bc_opt.seed = seed;
-  if (o.quick) bc_opt.iterations = x.quick.bc_iterations;
-  const auto clone = [&](const Demonstrations& d) {
-    return algo::behavior_cloning(d.trajectories, env.observation_size(), env.action_size(), bc_opt);
-  };
-  const algo::BehaviorCloningResult bc = clone(x.demos);
-  std::optional<algo::BehaviorCloningResult> bc_noisy;
-  std::optional<SampleSet> noisy_set;
-  if (x.noisy) {
-    bc_noisy = clone(*x.noisy);
-    noisy_set = env::feature_set(env, x.noisy->trajectories, x.noisy->labels);
-  }
-
-  // Algorithm 1 on one work queue: PSD, PSD-alpha*, its descent ablation, subdominance minimisation (and PSD on the noisy set)
-  const algo::AlphaUpdate ablation =
-      o.alpha_update == algo::AlphaUpdate::kAscent ? algo::AlphaUpdate::kDescent : algo::AlphaUpdate::kAscent;
-  const SeedStreams& st = x.streams;
-  std::vector<PsdRun> runs{
-      {"PSD", "psd", &demo_set, &bc.policy, false, o.iterations, st.psd, algo::AlphaUpdate::kAscent, std::nullopt},
-      {"PSD-alpha*", "psd_alpha", &demo_set, &bc.policy, true, o.alpha_iterations, st.psd + 1, o.alpha_update, std::nullopt},
-      {"PSD-alpha* (ablation: alpha descent)", "psd_alpha_descent", &demo_set, &bc.policy, true, o.alpha_iterations,
-       st.psd_alpha_descent, ablation, std::nullopt},
-      {"Subdominance minimisation", "subdominance", &demo_set, &bc.policy, false, o.iterations, st.subdominance,
-       algo::AlphaUpdate::kAscent, algo::PsdSignal::kAverageSubdominance}};
-  if (x.noisy)
-    runs.push_back({"PSD (noisy demos)", "psd_noisy", &*noisy_set, &bc_noisy->policy, false, o.iterations, st.psd + 2,
-                    algo::AlphaUpdate::kAscent, std::nullopt});
-  PsdRunSettings settings;
-  settings.trainer.rollouts = o.rollouts;
-  settings.trainer.learning_rate = o.learning_rate;
-  settings.trainer.alpha_learning_rate = o.alpha_learning_rate;
-  settings.trainer.lambda = o.lambda;
-  settings.standardize_features = o.standardize_features;
-  settings.trainer.signal = x.signal;
-  settings.trainer.checkpoint_every = x.checkpoint_every;
-  settings.seed = seed;
-  settings.checkpoint_dir = dir + "/checkpoints";
-  settings.resume = o.resume;
-  settings.jobs = o.jobs;
-  if (o.on_progress)
-    settings.on_progress = [&](const std::string& learner, int done, int total, const std::string& detail) {
-      o.on_progress(label + learner, done, total, detail);
-    };
-  const std::vector<algo::PsdTrainResult> trained = train_psd_runs(env, runs, settings);
-  // GAIL, RAIL and InfoGAIL* (per-mode behaviour cloning, then GAIL per mode)
-  const BaselineSettings base = baseline_settings(settings, bc_opt, o.gail_iterations, x.baseline_rollouts, x.streams.baselines);
-  const BaselineResults baselines = train_baselines(env, x.demos.trajectories, x.demos.labels, bc.policy, base);
-
-  // evaluation on fresh rollouts, each learner with its own stream
-  const SeedStreams& s = x.streams;
-  const auto eval = [&](const algo::GaussianMlp& p, std::uint64_t stream) {
-    return evaluation_rollouts(env, p, o.eval_rollouts, Rng::child(seed, stream).next_u64());
-  };
-  SeedRun out;
-  PolicyExperimentRollouts& roll = out.rollouts;
-  roll.bc = eval(bc.policy, s.eval_bc);
-  roll.psd = eval(trained[0].best_policy, s.eval_psd);
-  roll.psd_alpha = eval(trained[1].best_policy, s.eval_psd_alpha);
-  roll.psd_alpha_descent = eval(trained[2].best_policy, s.eval_psd_alpha_descent);
-  roll.subdominance = eval(trained[3].best_policy, s.eval_subdominance);
-  if (x.noisy) {
-    roll.bc_noisy = eval(bc_noisy->policy, s.eval_bc_noisy);
-    roll.psd_noisy = eval(trained[4].best_policy, s.eval_psd_noisy);
-    for (const auto& [name, t] : {std::pair{"Behavior Cloning (noisy demos)", &roll.bc_noisy}, {"PSD (noisy demos)", &roll.psd_noisy}})
-      out.noisy.push_back(evaluate_samples(name, env::feature_set(env, *t), withheld_set, thetas, x.share(*t), x.paper));
-  }
-  roll.gail = eval(baselines.gail.policy, s.eval_gail);
-  roll.rail = eval(baselines.rail.policy, s.eval_rail);
-  roll.infogail = mixture_evaluation_rollouts(env, baselines.infogail.mixture, o.eval_rollouts,
-                                              Rng::child(seed, s.eval_infogail).next_u64());
-  out.table = table2_rows(env, x.demos, x.withheld, roll, thetas, x.share, x.paper);
-  out.files = write_learner_files(dir, env, runs, trained, bc.policy, baselines);
-  out.curves = learner_curves(runs, trained, baselines);
-  return out;
 }
 
 // "holds on the mean; on 2 of 3 seeds"
@@ -170,18 +75,36 @@ PolicyExperimentReport run_policy_experiment(const PolicyExperiment& x, const Po
     write_file_atomic(o.out_dir + "/" + name, text);
     rep.files.push_back(o.out_dir + "/" + name);
   };
-  std::vector<SeedRun> seeds;
-  for (int i = 0; i < o.seeds; ++i) {
-    const std::uint64_t seed = o.seed + static_cast<std::uint64_t>(i);
-    // seed 0's files at the top of out_dir (as a one-seed run), the others in seed_<seed>/
-    const std::string dir = i == 0 ? o.out_dir : fmt::format("{}/seed_{}", o.out_dir, seed);
-    std::filesystem::create_directories(dir);
-    seeds.push_back(run_seed(x, o, seed, dir, o.seeds > 1 ? fmt::format("seed {}: ", seed) : ""));
-    rep.per_seed.push_back(seeds.back().table);
-    for (auto& f : seeds.back().files) rep.files.push_back(std::move(f));
-    if (i > 0) seeds.back().rollouts = {};  // only the first seed's rollouts feed the figures
-    // each seed's table as soon as it is done, so that a long run shows its results early
-    if (o.seeds > 1) write(fmt::format("table2_{}_seed_{}.csv", x.table_stem, seed), table_csv(rep.per_seed.back(), features, x.share_column));
+  // the seeds from the work queue: one at a time per process (each trains
+  // its learners on the process's threads), across MPI ranks when there are
+  // several; the root collects them and alone writes the outputs
+  const auto comm = distributed::Communicator::world();
+  const auto seed_of = [&](std::size_t i) { return o.seed + static_cast<std::uint64_t>(i); };
+  // seed 0's files at the top of out_dir (as a one-seed run), the others in seed_<seed>/
+  const auto dir_of = [&](std::size_t i) { return i == 0 ? o.out_dir : fmt::format("{}/seed_{}", o.out_dir, seed_of(i)); };
+  std::vector<SeedRun> seeds(static_cast<std::size_t>(o.seeds));
+  int seeds_done = 0;
+  distributed::run_work_queue(
+      comm, seeds.size(), 1,
+      [&](std::size_t i) {
+        const std::string label = o.seeds > 1 ? fmt::format("seed {}: ", seed_of(i)) : "";
+        return encode(run_seed(x, o, seed_of(i), dir_of(i), label, i == 0));
+      },
+      [&](std::size_t i, std::string&& bytes) {
+        seeds[i] = decode_seed_run(bytes);
+        std::filesystem::create_directories(dir_of(i));
+        // each seed's files and table as soon as it is done, so that a long run shows its results early
+        for (const TextFile& f : seeds[i].files) write_file_atomic(dir_of(i) + "/" + f.name, f.text);
+        if (o.seeds > 1)
+          write_file_atomic(fmt::format("{}/table2_{}_seed_{}.csv", o.out_dir, x.table_stem, seed_of(i)),
+                            table_csv(seeds[i].table, features, x.share_column));
+        if (o.on_progress && comm.size() > 1) o.on_progress("seeds done", ++seeds_done, o.seeds, "");
+      });
+  if (!comm.is_root()) return rep;  // the other ranks only ran seeds
+  for (std::size_t i = 0; i < seeds.size(); ++i) {
+    rep.per_seed.push_back(seeds[i].table);
+    for (const TextFile& f : seeds[i].files) rep.files.push_back(dir_of(i) + "/" + f.name);
+    if (o.seeds > 1) rep.files.push_back(fmt::format("{}/table2_{}_seed_{}.csv", o.out_dir, x.table_stem, seed_of(i)));
   }
   rep.table = mean_over_seeds(rep.per_seed);
 

@@ -113,23 +113,6 @@ std::vector<PolicyRow> mean_over_seeds(const std::vector<std::vector<PolicyRow>>
   return out;
 }
 
-std::string progress_csv(const std::vector<algo::IterationLog>& log, const std::vector<std::string>& names) {
-  std::ostringstream s;
-  s << "iteration,train/objective,train/matched,train/selection_objective,train/best_objective,train/pareto_min,"
-       "train/pareto_avg,ot/marginal_error";
-  for (const auto& n : names) s << ",train/mean_" << n;
-  for (const auto& n : names) s << ",train/alpha_" << n;
-  s << ",time/rollout,time/matching,time/update\n";
-  for (const auto& l : log) {
-    s << fmt::format("{},{:.8g},{:.8g},{:.8g},{:.8g},{:.4f},{:.4f},{:.3g}", l.iteration, l.objective, l.matched,
-                     l.selection_objective, l.best_objective, l.pareto_min, l.pareto_avg, l.marginal_error);
-    for (Eigen::Index k = 0; k < l.mean_features.size(); ++k) s << fmt::format(",{:.6g}", l.mean_features[k]);
-    for (Eigen::Index k = 0; k < l.alpha.size(); ++k) s << fmt::format(",{:.4f}", l.alpha[k]);
-    s << fmt::format(",{:.6f},{:.6f},{:.6f}\n", l.rollout_seconds, l.matching_seconds, l.update_seconds);
-  }
-  return s.str();
-}
-
 namespace {
 
 // a paper value, or a dash (Markdown) / empty field (CSV) where the paper has none

@@ -31,8 +31,7 @@ std::vector<PolicyRow> table2_rows(const env::Environment& env, const Demonstrat
 // same methods in the same order).
 std::vector<PolicyRow> mean_over_seeds(const std::vector<std::vector<PolicyRow>>& per_seed);
 
-// progress_<learner>.csv: one row per iteration, feature columns named after the env's features.
-std::string progress_csv(const std::vector<algo::IterationLog>& log, const std::vector<std::string>& feature_names);
+using algo::progress_csv;  // progress_<learner>.csv of the PSD runs
 
 // share_column / share_label: the name of PolicyStats::mode_share in CSV and Markdown.
 std::string table_markdown(const std::vector<PolicyRow>& rows, const std::vector<std::string>& feature_names,

@@ -1,5 +1,6 @@
-// Batched rollouts: episode i is the same episode however many run at once
-// (up to float rounding), and the same options give the same numbers.
+// Batched rollouts: episode i is the same episode, bit for bit, however many
+// run at once and wherever it sits in the batch (what data-parallel
+// Algorithm 1 relies on), and the same options give the same numbers.
 #include "psd/algo/common/batched_rollout.hpp"
 
 #include <gtest/gtest.h>
@@ -14,16 +15,17 @@ namespace psd::algo {
 namespace {
 void expect_same_episode(const env::Trajectory& a, const env::Trajectory& b, std::size_t i) {
   ASSERT_EQ(a.steps, b.steps) << i;
-  ASSERT_EQ(a.actions.size(), b.actions.size()) << i;
-  for (std::size_t k = 0; k < a.actions.size(); ++k) EXPECT_NEAR(a.actions[k], b.actions[k], 1e-5) << i << " " << k;
-  EXPECT_LE((a.features - b.features).cwiseAbs().maxCoeff(), 1e-6 * (1 + a.features.cwiseAbs().maxCoeff())) << i;
+  EXPECT_EQ(a.actions, b.actions) << i;  // bit for bit
+  EXPECT_EQ(a.features, b.features) << i;
 }
 }  // namespace
 
 TEST(BatchedRollout, EpisodesAreTheSameWhateverTheBlockSize) {
+  // hidden widths that fill whole vector registers, and widths that do not
+  for (const std::vector<int>& hidden : {std::vector<int>{16, 16}, std::vector<int>{64, 64, 64, 64}, std::vector<int>{13, 7}}) {
   const env::PointBot bot;
   Rng rng(3);
-  const GaussianMlp policy(4, 2, {16, 16}, rng, 0.5f);
+  const GaussianMlp policy(4, 2, hidden, rng, 0.5f);
   RolloutBatchOptions o;
   o.count = 23;
   o.seed = 11;
@@ -39,8 +41,14 @@ TEST(BatchedRollout, EpisodesAreTheSameWhateverTheBlockSize) {
   const auto one = collect_rollouts(bot, policy, o);
   expect_same_episode(one[0], all[7], 7);
   EXPECT_GT(std::abs(all[6].actions[0] - all[7].actions[0]), 1e-3);  // and not another one
+  // a rank's share of the episodes, as data-parallel Algorithm 1 collects it
+  o.episodes = {12, 13, 14, 15, 16, 17, 18, 19, 20, 21, 22};
+  o.max_live = 64;
+  const auto share = collect_rollouts(bot, policy, o);
+  for (std::size_t i = 0; i < share.size(); ++i) expect_same_episode(share[i], all[12 + i], 12 + i);
   o.max_live = 0;
   EXPECT_THROW(collect_rollouts(bot, policy, o), InvalidArgument);
+  }
 }
 
 }  // namespace psd::algo

@@ -9,6 +9,14 @@
 // B.1 (docs/pointbot.md). The kept policy is the one with the lowest
 // regularised matching objective at the reference alpha (uniform) on its own
 // iteration's rollouts; for a fixed alpha that is the paper's rule.
+//
+// Data-parallel (PsdTrainerOptions::communicator with several MPI ranks):
+// each rank collects its contiguous share of the iteration's rollouts, the
+// features are gathered, the root alone solves the matching, the signals go
+// back, and the per-rollout policy gradients are gathered and summed in
+// rollout order on every rank, which all take the same Adam step. Rollout i
+// uses child streams of (iteration seed, i) whatever rank runs it, so the
+// numbers are the single-process run's, bit for bit, for any rank count.
 #include <cstdint>
 #include <functional>
 #include <string>
@@ -16,6 +24,7 @@
 
 #include "psd/algo/common/gaussian_mlp.hpp"
 #include "psd/algo/common/psd_signal.hpp"
+#include "psd/core/distributed.hpp"
 #include "psd/core/sample_set.hpp"
 #include "psd/env/environment.hpp"
 
@@ -45,7 +54,11 @@ struct PsdTrainerOptions {
   std::uint64_t seed = 0;
   int checkpoint_every = 100;     // iterations between checkpoints (0: never)
   std::string checkpoint_path;    // JSON checkpoint written there (temp + rename)
-  std::string resume_from;        // checkpoint to resume from (empty: start fresh)
+  std::string resume_from;        // checkpoint to resume from (empty: start fresh; every rank reads it)
+  // the ranks sharing each iteration's rollouts (default: this process
+  // alone); every rank calls train_psd with the same arguments, the root
+  // alone writes checkpoints and reports iterations
+  distributed::Communicator communicator = distributed::Communicator::single();
   void validate() const;
 };
 
@@ -60,6 +73,9 @@ struct IterationLog {
   Vector mean_features;
   Vector alpha;
   double rollout_seconds = 0, matching_seconds = 0, update_seconds = 0;
+  // of those, the time in MPI collectives (gathering features and gradients,
+  // broadcasting signals; 0 with one process); not kept in checkpoints
+  double communication_seconds = 0;
 };
 
 struct PsdTrainResult {
@@ -74,8 +90,16 @@ struct PsdTrainResult {
 using IterationCallback = std::function<void(const IterationLog&)>;
 
 // demos: the demonstration features (cost sense, the env's feature names).
+// With several ranks, the result of the root is the run's; the other ranks
+// return their copy of the final policy (equal to the root's) and no log,
+// and on_iteration is called on the root only.
 PsdTrainResult train_psd(const env::Environment& env, const SampleSet& demos, const GaussianMlp& initial,
                          const PsdTrainerOptions& options, const IterationCallback& on_iteration = {});
+
+// The log as CSV, one row per iteration (the progress_<learner>.csv files):
+// objectives, Pareto dominance, marginal error, mean features and alpha
+// under the environment's feature names, then the three time/ columns (s).
+std::string progress_csv(const std::vector<IterationLog>& log, const std::vector<std::string>& feature_names);
 
 // scale_k = K / sigma_k with sigma_k the demonstrations' standard deviation
 // of feature k (their mean absolute value, at least 1, if it is zero).

@@ -10,8 +10,14 @@
 
 namespace psd {
 
-// The number of workers run_in_parallel uses for `jobs` (>= 1).
+// The number of workers run_in_parallel uses for `jobs` (>= 1): jobs itself,
+// or for 0 this process's share of the cores (hardware concurrency divided by
+// the processes on this node, at least 1).
 int resolve_jobs(int jobs);
+
+// How many processes share this node's cores (distributed::Session sets it
+// under mpirun; default 1).
+void set_processes_per_node(int processes);
 
 void run_in_parallel(std::size_t count, int jobs, const std::function<void(std::size_t)>& task);
 

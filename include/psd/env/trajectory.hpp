@@ -31,5 +31,7 @@ Trajectory rollout(const env::Environment& env, std::uint64_t seed, const ActFun
 // names). NumericalError when a trajectory has NaN or infinite features.
 SampleSet feature_set(const env::Environment& env, const std::vector<Trajectory>& trajectories,
                       std::vector<std::string> labels = {});
+// The same from trajectories' features already stacked, one row each.
+SampleSet feature_set(const env::Environment& env, const Matrix& features, std::vector<std::string> labels = {});
 
 }  // namespace psd::env

@@ -7,6 +7,7 @@
 
 #include "psd/algo/common/gaussian_mlp.hpp"
 #include "psd/core/types.hpp"
+#include "psd/io/eigen_json.hpp"  // Eigen vectors in NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE
 
 namespace psd::algo::checkpoint {
 
@@ -30,18 +31,3 @@ void read_adam(const nlohmann::json& j, Adam& a);
 nlohmann::json read_file(const std::string& path, const std::string& format);
 
 }  // namespace psd::algo::checkpoint
-
-// Eigen vectors as JSON arrays, so that the learners' logs can use
-// NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE.
-namespace nlohmann {
-template <>
-struct adl_serializer<psd::Vector> {
-  static void to_json(json& j, const psd::Vector& v) { j = psd::algo::checkpoint::to_std(v); }
-  static void from_json(const json& j, psd::Vector& v) { v = psd::algo::checkpoint::vector_d(j); }
-};
-template <>
-struct adl_serializer<psd::algo::VectorF> {
-  static void to_json(json& j, const psd::algo::VectorF& v) { j = psd::algo::checkpoint::to_std(v); }
-  static void from_json(const json& j, psd::algo::VectorF& v) { v = psd::algo::checkpoint::vector_f(j); }
-};
-}  // namespace nlohmann

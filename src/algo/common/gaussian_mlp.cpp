@@ -29,7 +29,8 @@ GaussianMlp::GaussianMlp(int observation_size, int action_size, std::vector<int>
 Eigen::Map<const VectorF> GaussianMlp::log_std() const { return {params_.data() + offset_log_std_, action_size()}; }
 
 void GaussianMlp::mean_into(const Eigen::Ref<const MatrixF>& observations, MatrixF& out, MlpWorkspace& ws) const {
-  out = mean_net_.forward(params_.data(), observations, ws);
+  if (out.rows() < observations.rows() || out.cols() != action_size()) out.resize(observations.rows(), action_size());
+  mean_net_.forward_rowwise(params_.data(), observations, out.data(), ws);
 }
 
 MatrixF GaussianMlp::mean(const MatrixF& observations) const {

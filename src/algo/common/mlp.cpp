@@ -86,6 +86,35 @@ Eigen::Map<MatrixF> DenseLayers::forward(const float* params, const Eigen::Ref<c
   return {ws.activations.back().data(), rows, output_size()};
 }
 
+void DenseLayers::forward_rowwise(const float* params, const Eigen::Ref<const MatrixF>& input, float* out, MlpWorkspace& ws) const {
+  const int width = *std::max_element(sizes_.begin(), sizes_.end());
+  // Eigen allocates them aligned, so every row's vector code starts at the same
+  // element and every row takes the same instructions
+  VectorF& a = ws.row_a;
+  VectorF& z = ws.row_z;
+  if (a.size() < width) a.resize(width);
+  if (z.size() < width) z.resize(width);
+  const int last = num_layers() - 1;
+  for (Eigen::Index r = 0; r < input.rows(); ++r) {
+    a.head(input_size()) = input.row(r).transpose();
+    for (int l = 0; l <= last; ++l) {
+      const Layer& L = layers_[static_cast<std::size_t>(l)];
+      const Eigen::Map<const MatrixF> w(params + L.offset_w, L.out, L.in);
+      const Eigen::Map<const VectorF> b(params + L.offset_b, L.out);
+      z.head(L.out).noalias() = w * a.head(L.in);
+      z.head(L.out) += b;
+      if (l < last) {
+        if (activation_ == Activation::kTanh)
+          z.head(L.out) = z.head(L.out).array().tanh().matrix();
+        else
+          z.head(L.out) = z.head(L.out).array().max(0.0f).matrix();
+      }
+      a.swap(z);
+    }
+    std::copy(a.data(), a.data() + output_size(), out + r * output_size());
+  }
+}
+
 void DenseLayers::backward(const float* params, Eigen::Index rows, MlpWorkspace& ws, float* grad, float* grad_input) const {
   std::vector<float>* upstream = &ws.grad_out;
   for (int l = num_layers() - 1; l >= 0; --l) {

@@ -23,11 +23,10 @@ struct RolloutBatchOptions {
   int max_live = 64;
 };
 
-// Episode i uses only its own child seeds, so it is the same episode whatever
-// the batch: the same numbers for the same options, and up to the float
-// rounding of the policy's products otherwise (Eigen rounds the rows of a
-// product's remainder panel differently, so a row's place in a block can
-// move its last bits).
+// Episode i uses only its own child seeds and the policy acts on each row
+// alone (GaussianMlp::mean_into), so it is the same episode, bit for bit,
+// whatever the batch, the block size or its place in them: a rank's share of
+// the episodes gives the episodes of the whole batch.
 std::vector<env::Trajectory> collect_rollouts(const env::Environment& env, const GaussianMlp& policy,
                                          const RolloutBatchOptions& options);
 

@@ -29,7 +29,9 @@ class GaussianMlp {
 
   // means (B x action_size) for observations (B x observation_size)
   MatrixF mean(const MatrixF& observations) const;
-  // the same into `out` (resized to B x action_size) using `ws` for the hidden layers
+  // the same into the first B rows of `out` (resized to B x action_size when
+  // it has fewer rows), row by row: a row's action does not depend on the
+  // other rows (DenseLayers::forward_rowwise); what rollouts use
   void mean_into(const Eigen::Ref<const MatrixF>& observations, MatrixF& out, MlpWorkspace& ws) const;
   Eigen::Map<const VectorF> log_std() const;
 

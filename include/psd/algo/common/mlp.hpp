@@ -23,6 +23,7 @@ using VectorF = Eigen::VectorXf;
 struct MlpWorkspace {
   std::vector<std::vector<float>> activations;  // per layer, rows x width
   std::vector<float> grad_out, grad_hidden;
+  VectorF row_a, row_z;  // forward_rowwise's two row buffers (aligned by Eigen)
 };
 
 // {inputs, hidden..., outputs}
@@ -50,6 +51,13 @@ class DenseLayers {
   void initialise(float* params, Rng& rng) const;
   // forward pass into ws.activations; returns the rows x output_size outputs
   Eigen::Map<MatrixF> forward(const float* params, const Eigen::Ref<const MatrixF>& input, MlpWorkspace& ws) const;
+  // The same outputs row by row (matrix-vector products on aligned buffers),
+  // into out, row-major rows x output_size: each row's numbers depend on that
+  // row alone, bit for bit, not on the batch around it or its place in it (a
+  // batched product rounds the rows of its remainder panel differently, and
+  // vector code on unaligned rows peels a different head). What rollouts
+  // use, so that an episode is the same in any batch. No backward() after it.
+  void forward_rowwise(const float* params, const Eigen::Ref<const MatrixF>& input, float* out, MlpWorkspace& ws) const;
   // after forward() on the same workspace, with ws.grad_out holding dL/d(output)
   // (rows x output_size): adds dL/d(params) into grad (skipped when null) and,
   // when grad_input is not null, writes dL/d(input) there (rows x input_size,

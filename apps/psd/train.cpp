@@ -1,0 +1,146 @@
+// psd train: one run of policy-model PSD (Algorithm 1) on a built-in
+// environment, from behaviour cloning or a saved policy. Under mpirun the
+// ranks share each iteration's rollouts (data-parallel Algorithm 1).
+#include <fmt/format.h>
+
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+#include "commands.hpp"
+#include "progress.hpp"
+#include "psd/algo/behavior_cloning.hpp"
+#include "psd/algo/psd_policy_gradient.hpp"
+#include "psd/core/distributed.hpp"
+#include "psd/core/error.hpp"
+#include "psd/core/file.hpp"
+#include "psd/env/point_bot.hpp"
+#include "psd/experiments/demonstrations.hpp"
+#ifdef PSD_WITH_REACHER
+#include "psd/env/reacher.hpp"
+#endif
+
+namespace psd::cli {
+
+namespace {
+
+std::unique_ptr<env::Environment> make_environment(const std::string& name) {
+  if (name == "pointbot") return std::make_unique<env::PointBot>();
+#ifdef PSD_WITH_REACHER
+  if (name == "reacher") return std::make_unique<env::Reacher>();
+#endif
+  throw UsageError("--env " + name + ": this psd was built without MuJoCo (install libmujoco-dev)");
+}
+
+std::string read_text(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path, 0, 0, "cannot open policy file");
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+}  // namespace
+
+Runner add_train(CLI::App& app) {
+  struct Args {
+    std::string env = "pointbot", demos, init, out = "psd_policy.json", log, checkpoint, signal = "demo-normalization",
+                alpha_update = "ascent";
+    algo::PsdTrainerOptions trainer;
+    int bc_iterations = algo::BehaviorCloningOptions{}.iterations;
+    bool resume = false;
+  };
+  auto args = std::make_shared<Args>();
+  algo::PsdTrainerOptions& t = args->trainer;
+  app.add_option("--env", args->env, "Environment: pointbot or reacher (MuJoCo)")
+      ->check(CLI::IsMember({"pointbot", "reacher"}))
+      ->capture_default_str();
+  app.add_option("--demos", args->demos,
+                 "Demonstrations: <stem>.csv beside its <stem>_steps.csv, as psd generate writes them "
+                 "(default: the shipped data/<env>/demos.csv)")
+      ->check(CLI::ExistingFile);
+  app.add_option("--init", args->init, "Initial policy (psd-gaussian-mlp-1 JSON); default: behaviour cloning on the demonstrations")
+      ->check(CLI::ExistingFile);
+  app.add_option("--bc-iterations", args->bc_iterations, "Behaviour-cloning Adam steps when there is no --init")
+      ->check(kPositive)->capture_default_str();
+  app.add_option("--iterations", t.iterations, "Algorithm 1 iterations (C.2: 2000)")->check(kPositive)->capture_default_str();
+  app.add_option("--rollouts", t.rollouts, "Rollouts per iteration, shared among the MPI ranks (C.2: 30)")
+      ->check(kPositive)->capture_default_str();
+  app.add_option("--learning-rate", t.learning_rate, "Adam learning rate of the policy (C.2: 3e-5)")
+      ->check(kPositive)->capture_default_str();
+  app.add_option("--lambda", t.lambda, "Quadratic regularisation of the matching (C.2: 0.001)")->check(kPositive)->capture_default_str();
+  app.add_option("--margin", t.margin, "Subdominance margin beta (C.2: 0.001)")->check(kNonNegative)->capture_default_str();
+  app.add_option("--signal", args->signal,
+                 "Per-rollout signal: demo-normalization (eq. 10), weighted-best-match (eq. 11) or average-subdominance "
+                 "(subdominance minimisation)")
+      ->check(CLI::IsMember({"demo-normalization", "weighted-best-match", "average-subdominance"}))
+      ->capture_default_str();
+  app.add_flag("--learn-alpha", t.learn_alpha, "PSD-alpha*: learn alpha jointly (Section 3.3)");
+  app.add_option("--alpha-learning-rate", t.alpha_learning_rate, "Adam learning rate of alpha (C.2: 5e-4)")
+      ->check(kPositive)->capture_default_str();
+  app.add_option("--alpha-update", args->alpha_update, "PSD-alpha*'s step on alpha: ascent (adversarial) or descent")
+      ->check(CLI::IsMember({"ascent", "descent"}))
+      ->capture_default_str();
+  app.add_option("--seed", t.seed, "Seed of the rollouts (and of behaviour cloning)")->capture_default_str();
+  app.add_option("--out", args->out, "The kept policy (lowest selection objective), psd-gaussian-mlp-1 JSON")->capture_default_str();
+  app.add_option("--log", args->log, "Per-iteration CSV (objective, Pareto dominance, mean features, alpha, times)");
+  app.add_option("--checkpoint", args->checkpoint, "Checkpoint file (JSON), written every --checkpoint-every iterations");
+  app.add_option("--checkpoint-every", t.checkpoint_every, "Iterations between checkpoints")->check(kPositive)->capture_default_str();
+  app.add_flag("--resume", args->resume, "Continue from --checkpoint when it exists");
+  return [args]() {
+    const auto comm = distributed::Communicator::world();
+    algo::PsdTrainerOptions o = args->trainer;
+    o.signal = algo::parse_psd_signal(args->signal);
+    o.alpha_update = args->alpha_update == "ascent" ? algo::AlphaUpdate::kAscent : algo::AlphaUpdate::kDescent;
+    o.communicator = comm;
+    if (args->resume && args->checkpoint.empty()) throw UsageError("--resume needs --checkpoint");
+    o.checkpoint_path = args->checkpoint;
+    if (args->resume && std::filesystem::exists(args->checkpoint)) o.resume_from = args->checkpoint;
+    const std::unique_ptr<env::Environment> env = make_environment(args->env);
+    std::string demos = args->demos;
+    if (demos.empty()) {
+      const std::string dir = find_data_dir(args->env);
+      if (dir.empty()) throw UsageError("--demos: no shipped data/" + args->env + "/demos.csv found; pass --demos");
+      demos = dir + "/demos.csv";
+    }
+    const std::filesystem::path path(demos);
+    if (path.extension() != ".csv") throw UsageError("--demos " + demos + ": expected <stem>.csv");
+    const experiments::Demonstrations d =
+        experiments::read_demonstrations(*env, path.parent_path().string(), path.stem().string());
+    const SampleSet demo_set = env::feature_set(*env, d.trajectories, d.labels);
+    algo::GaussianMlp initial = [&] {
+      if (!args->init.empty()) {
+        try {
+          return algo::GaussianMlp::from_json(read_text(args->init));
+        } catch (const InvalidArgument& e) {
+          throw InputError(args->init, 0, 0, e.what());
+        }
+      }
+      algo::BehaviorCloningOptions bc;
+      bc.iterations = args->bc_iterations;
+      bc.seed = o.seed;
+      return algo::behavior_cloning(d.trajectories, env->observation_size(), env->action_size(), bc).policy;
+    }();
+    const bool root = comm.is_root();
+    if (root)
+      std::cerr << fmt::format("train: {} on {}, {} demonstrations from {}, {} rollouts per iteration on {} rank{}\n",
+                               o.learn_alpha ? "PSD-alpha*" : "PSD", env->name(), demo_set.size(), demos, o.rollouts,
+                               comm.size(), comm.size() > 1 ? "s" : "");
+    ProgressLine progress("train");
+    const algo::PsdTrainResult r = algo::train_psd(*env, demo_set, initial, o, [&](const algo::IterationLog& l) {
+      progress.update(l.iteration + 1, o.iterations,
+                      fmt::format("objective {:.4f}  best {:.4f}  Pareto min {:.2f}", l.objective, l.best_objective, l.pareto_min));
+    });
+    progress.finish();
+    if (!root) return 0;  // the root writes the outputs
+    write_file_atomic(args->out, r.best_policy.to_json());
+    if (!args->log.empty()) write_file_atomic(args->log, algo::progress_csv(r.log, env->feature_names()));
+    std::cout << fmt::format("best iteration {} of {} (selection objective {:.6g}); wrote {}{}\n", r.best_iteration,
+                             o.iterations, r.best_objective, args->out, args->log.empty() ? "" : " and " + args->log);
+    return 0;
+  };
+}
+
+}  // namespace psd::cli
