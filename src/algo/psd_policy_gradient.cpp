@@ -176,9 +176,14 @@ PsdTrainResult train_psd(const env::Environment& env, const SampleSet& demos, co
         ro.episodes.empty() ? std::vector<env::Trajectory>{} : collect_rollouts(env, policy, ro);
     features.setZero();
     for (int i = first; i < last; ++i) features.row(i) = rollouts[static_cast<std::size_t>(i - first)].features.transpose();
-    auto tc = Clock::now();
-    comm.allreduce_sum(features.data(), static_cast<std::size_t>(features.size()));
-    log.communication_seconds += since(tc);
+    // the collectives' time (none with one process)
+    const auto collective = [&](const auto& call) {
+      if (comm.size() == 1) return;
+      const auto tc = Clock::now();
+      call();
+      log.communication_seconds += since(tc);
+    };
+    collective([&] { comm.allreduce_sum(features.data(), static_cast<std::size_t>(features.size())); });
     const SampleSet samples = env::feature_set(env, features);
     log.rollout_seconds = since(t0);
     // 2. on the root: matching with the subdominance cost (eq. 8), quadratically
@@ -223,9 +228,7 @@ PsdTrainResult train_psd(const env::Environment& env, const SampleSet& demos, co
       std::copy(matched.signal.data(), matched.signal.data() + n, shared.begin());
       std::copy(st.alpha.data(), st.alpha.data() + k, shared.begin() + n);
     }
-    tc = Clock::now();
-    comm.broadcast(shared);
-    log.communication_seconds += since(tc);
+    collective([&] { comm.broadcast(shared); });
     st.alpha = Eigen::Map<const Vector>(shared.data() + n, k);
     log.matching_seconds = since(t0);
     // 3. REINFORCE on sum_i a_i sum_t log pi(a_t | s_t): rollout i's gradient on
@@ -239,9 +242,7 @@ PsdTrainResult train_psd(const env::Environment& env, const SampleSet& demos, co
       policy.weighted_log_prob(obs, act, weights, &grad, &workspace);
       per_rollout.row(i) = grad.transpose();
     }
-    tc = Clock::now();
-    comm.allreduce_sum(per_rollout.data(), static_cast<std::size_t>(per_rollout.size()));
-    log.communication_seconds += since(tc);
+    collective([&] { comm.allreduce_sum(per_rollout.data(), static_cast<std::size_t>(per_rollout.size())); });
     grad.setZero();
     for (int i = 0; i < n; ++i) grad += per_rollout.row(i).transpose();
     st.policy_adam.step(policy.parameters(), grad);

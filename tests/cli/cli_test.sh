@@ -117,6 +117,21 @@ printf 'not json' >"$tmp/bad_policy.json"
 check "rollout bad policy" expect_exit 2 "$PSD" rollout --policy "$tmp/bad_policy.json" --out "$tmp/r2.csv"
 check "rollout bad policy message" one_line_error "bad_policy.json"
 
+# psd train: one Algorithm 1 run from the BC policy of the quick run; bad input exits 2 with no output
+check "train" expect_exit 0 "$PSD" train --init "$pb/bc.json" --iterations 3 --rollouts 6 --out "$tmp/trained.json" --log "$tmp/train.csv"
+check "train outputs" $PY -c "
+import csv, json; rows=list(csv.DictReader(open('$tmp/train.csv'))); assert len(rows)==3, len(rows)
+assert 'time/communication' in rows[0] and float(rows[0]['time/communication']) == 0.0
+assert json.load(open('$tmp/trained.json'))['format'] == 'psd-gaussian-mlp-1'"
+check "train bad policy" expect_exit 2 "$PSD" train --init "$tmp/bad_policy.json" --iterations 2 --out "$tmp/t2.json"
+check "train bad policy message" one_line_error "bad_policy.json"
+check "train bad policy no output" test ! -e "$tmp/t2.json"
+check "train resume without checkpoint" expect_exit 2 "$PSD" train --resume --iterations 2 --out "$tmp/t2.json"
+check "train resume message" one_line_error "--checkpoint"
+check "train bad demos" expect_exit 2 "$PSD" train --demos "$tmp/nope.csv" --out "$tmp/t2.json"
+check "train bad demos name" expect_exit 2 "$PSD" train --demos "$tmp/bad_policy.json" --out "$tmp/t2.json"
+check "train bad rollouts" expect_exit 2 "$PSD" train --rollouts 0 --out "$tmp/t2.json"
+
 # reacher: CMake sets WITH_REACHER=1 when psd was built with MuJoCo; then the
 # shipped demonstrations must be there and the case runs
 if [ "${WITH_REACHER:-0}" = 1 ]; then
