@@ -47,21 +47,32 @@ void BM_DominanceRate(benchmark::State& state) {
 }
 BENCHMARK(BM_DominanceRate)->Args({1000, 1})->Args({1000, 2})->Unit(benchmark::kMillisecond)->UseRealTime();
 
+// issue 15's targets: K = 3 at 200 x 200 and K = 4 at 100 x 100 exact; K = 3
+// at 1000 x 1000 and K = 5 at 100 x 100 as measured (budget: 5 million regions)
 void BM_PssBracket(benchmark::State& state) {
   const int k = static_cast<int>(state.range(0)), n = static_cast<int>(state.range(1));
   psd::Rng rng(3);
   const auto imit = uniform_features(rng, n, k), demos = uniform_features(rng, n, k);
+  psd::dominance::PssOptions options;
+  options.max_nodes = 5'000'000;
   psd::dominance::PssResult r;
   for (auto _ : state) {
-    r = psd::dominance::pluralistic_subdominance(imit, demos, psd::Sense::kCost);
+    r = psd::dominance::pluralistic_subdominance(imit, demos, psd::Sense::kCost, options);
     benchmark::ClobberMemory();
   }
   state.counters["lower"] = r.lower;
-  state.counters["upper"] = r.upper;
+  state.counters["gap"] = r.upper - r.lower;
   state.counters["exact"] = r.exact;
   state.counters["nodes"] = static_cast<double>(r.nodes);
 }
-BENCHMARK(BM_PssBracket)->Args({2, 200})->Args({3, 200})->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(BM_PssBracket)
+    ->Args({2, 200})
+    ->Args({3, 200})
+    ->Args({4, 100})
+    ->Args({3, 1000})
+    ->Args({5, 100})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
 
 }  // namespace
 

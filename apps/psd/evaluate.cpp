@@ -20,7 +20,7 @@ struct EvaluateArgs {
   int random_weights = 1000;
   std::uint64_t seed = 0;
   double margin = 0;
-  long pss_budget = 2000;
+  long pss_budget = dominance::PssOptions{}.max_nodes;
   int threads = 0;
 };
 
@@ -72,8 +72,8 @@ Runner add_evaluate(CLI::App& app) {
   app.add_option("--levels", args->levels, "Increasing levels in (0,1] for VaR/CVaR (Def. A.1-A.3); RVaR uses consecutive pairs")
       ->capture_default_str();
   app.add_option("--pss-budget", args->pss_budget,
-                 "Branch-and-bound regions for the PSS bracket of Def. 3.2 when K >= 3 (each one exact OT); "
-                 "the bracket is valid at any budget")
+                 "Branch-and-bound regions for the PSS bracket of Def. 3.2 when K >= 3 (each one sorted 1-D "
+                 "coupling, O((N + M) log(N + M)); large ones also one exact OT); the bracket is valid at any budget")
       ->capture_default_str();
   app.add_option("--threads", args->threads, "Worker threads for the dominance rate (0: all cores); results do not depend on it")
       ->capture_default_str();

@@ -55,7 +55,7 @@ void bind_dominance(py::module_& m) {
       },
       py::arg("demos"), py::arg("imitator"), py::kw_only(), py::arg("weights") = py::none(), py::arg("n_weights") = 1000,
       py::arg("seed") = 0, py::arg("sense") = "cost", py::arg("alpha") = py::none(), py::arg("margin") = 0.0,
-      py::arg("levels") = default_levels, py::arg("pss_budget") = 2000, py::arg("threads") = 0,
+      py::arg("levels") = default_levels, py::arg("pss_budget") = dominance::PssOptions{}.max_nodes, py::arg("threads") = 0,
       R"doc(The full `psd evaluate` report as a dict with exactly the keys of `psd evaluate --json`.
 
 demos, imitator: SampleSet, CSV path or 2-D array (N x K; the imitator's
@@ -173,8 +173,9 @@ level pairs. weights: None (uniform) or N values >= 0.)doc");
       R"doc(Pluralistic stochastic subdominance, Def. 3.2 with beta_theta = 0:
 max over theta in [0,1]^K of OT_{[Delta r_theta]_+}(imitator, demos), as a
 certified bracket lower <= PSS <= upper. Exact for K <= 2; for K >= 3 a
-branch and bound over theta of at most `budget` regions (default 2000), each
-bounded by Lemma B.1. Zero with exact=True: the imitator dominates for every
+branch and bound over theta of at most `budget` regions (default 200000),
+each bounded from the sorted coupling at its centre (Lipschitz, then the
+coupling's cost at the box's vertices; Lemma B.1 on wide boxes). Zero with exact=True: the imitator dominates for every
 conical reward (Theorem 3.3). Returns lower, upper, theta, exact, nodes, method.)doc");
 
   m.def(

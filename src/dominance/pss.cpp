@@ -35,15 +35,33 @@ Problem make_problem(const SampleSet& imitator, const SampleSet& demos, Sense se
   return {s * imitator.features(), s * demos.features(), imitator.weights(), demos.weights()};
 }
 
-// sum over the monotone coupling of mass * [x - y]_+, given index orders that
-// sort x and y ascending
-double hinge_value(const Vector& x, const Vector& a, const std::vector<int>& ox, const Vector& y, const Vector& b,
-                   const std::vector<int>& oy) {
+// The monotone (sorted) coupling of x and y: the optimal plan of the 1-D
+// transport for any convex cost of x_i - y_j, so for the hinge. Pairs are
+// (imitator row, demonstration row, mass).
+struct Coupling {
+  std::vector<int> i, j;
+  std::vector<double> mass;
+};
+
+// Walks the monotone coupling given ascending orders; returns the hinge
+// value sum mass [x_i - y_j]_+ and, when `out` is set, the coupling itself.
+double walk_coupling(const Vector& x, const Vector& a, const std::vector<int>& ox, const Vector& y, const Vector& b,
+                     const std::vector<int>& oy, Coupling* out) {
+  if (out) {
+    out->i.clear();
+    out->j.clear();
+    out->mass.clear();
+  }
   std::size_t p = 0, q = 0;
   double left_x = a[ox[0]], left_y = b[oy[0]], value = 0;
   while (true) {
     const double mass = std::min(left_x, left_y);
     value += mass * std::max(x[ox[p]] - y[oy[q]], 0.0);
+    if (out && mass > 0) {
+      out->i.push_back(ox[p]);
+      out->j.push_back(oy[q]);
+      out->mass.push_back(mass);
+    }
     left_x -= mass;
     left_y -= mass;
     if (left_x <= 0) {
@@ -82,7 +100,7 @@ double objective(const Problem& pr, const Vector& theta) {
   std::vector<int> ox, oy;
   sort_order(x, ox);
   sort_order(y, oy);
-  return hinge_value(x, pr.a, ox, y, pr.b, oy);
+  return walk_coupling(x, pr.a, ox, y, pr.b, oy, nullptr);
 }
 
 // t in (0, 1) where two rows of u swap order along theta = e_fixed + t e_free
@@ -122,7 +140,7 @@ PssResult solve_k2(const Problem& pr) {
         resort_order(x, ox);
         resort_order(y, oy);
       }
-      const double v = hinge_value(x, pr.a, ox, y, pr.b, oy);
+      const double v = walk_coupling(x, pr.a, ox, y, pr.b, oy, nullptr);
       ++best.nodes;
       if (v > best.lower) {
         best.lower = v;
@@ -135,46 +153,136 @@ PssResult solve_k2(const Problem& pr) {
   return best;
 }
 
+// A box of theta on the face {theta_face = 1}: lo <= theta <= hi, lo and hi
+// equal to 1 on the face's coordinate. Its orders are the sorted orders of
+// the imitator's and the demonstrations' scores at its centre, from which its
+// children's sorts start (a few swaps instead of a sort).
 struct Region {
   Vector lo, hi;
-  double upper;
+  double upper = 0;
+  std::vector<int> ox, oy;
   bool operator<(const Region& other) const { return upper < other.upper; }
 };
 
-// Lemma B.1 on a box: OT with cost [max_{theta in box} theta.(u_i - u_j)]_+
-double region_bound(const Problem& pr, const Vector& lo, const Vector& hi) {
-  const Eigen::Index n = pr.u_imit.rows(), m = pr.u_demo.rows(), k = pr.u_imit.cols();
-  Matrix cost(n, m);
-  for (Eigen::Index i = 0; i < n; ++i)
-    for (Eigen::Index j = 0; j < m; ++j) {
-      double s = 0;
-      for (Eigen::Index l = 0; l < k; ++l) {
-        const double d = pr.u_imit(i, l) - pr.u_demo(j, l);
-        s += d > 0 ? hi[l] * d : lo[l] * d;
-      }
-      cost(i, j) = std::max(s, 0.0);
+// Bounds of one box, cheapest first:
+//   f(c) at the centre c, by the sorted coupling gamma_c (a feasible value);
+//   Lipschitz: f(theta) <= f(c) + sum_l L_l |theta_l - c_l|, with
+//     L_l = sum_i a_i |u_il - m_l| + sum_j b_j |u_jl - m_l| (m_l: any centre;
+//     |u_il - u_jl| <= |u_il - m_l| + |u_jl - m_l| bounds sum gamma |d_l| for
+//     every coupling);
+//   coupling: f(theta) <= g(theta) = sum gamma_c [theta.(u_i - u_j)]_+ for
+//     every theta (f is the minimum over couplings), and g is convex, so its
+//     maximum over the box is at a vertex;
+//   Lemma B.1 on a box (one exact transport; the search uses it on the whole
+//     cube when its budget runs out).
+class BoxBounds {
+ public:
+  explicit BoxBounds(const Problem& pr) : pr_(pr), k_(static_cast<int>(pr.u_imit.cols())), lipschitz_(k_) {
+    for (int l = 0; l < k_; ++l) {
+      // the weighted median of the pooled column is the best centre; the mean is within a factor 2 and simpler
+      const double m = 0.5 * (pr.a.dot(pr.u_imit.col(l)) + pr.b.dot(pr.u_demo.col(l)));
+      lipschitz_[l] = pr.a.dot((pr.u_imit.col(l).array() - m).abs().matrix()) +
+                      pr.b.dot((pr.u_demo.col(l).array() - m).abs().matrix());
     }
-  return ot::solve_exact(pr.a, pr.b, cost).value;
-}
+  }
+
+  // f at theta, and the sorted orders there, sorted from `ox`, `oy` when they are not empty
+  double value(const Vector& theta, std::vector<int>& ox, std::vector<int>& oy, Coupling* coupling) {
+    x_.noalias() = pr_.u_imit * theta;
+    y_.noalias() = pr_.u_demo * theta;
+    if (ox.empty()) {
+      sort_order(x_, ox);
+      sort_order(y_, oy);
+    } else {
+      resort_order(x_, ox);
+      resort_order(y_, oy);
+    }
+    return walk_coupling(x_, pr_.a, ox, y_, pr_.b, oy, coupling);
+  }
+
+  double lipschitz(const Region& r, double centre_value) const {
+    return centre_value + 0.5 * lipschitz_.dot(r.hi - r.lo);
+  }
+
+  // the coordinate to halve: the largest width times Lipschitz constant (a
+  // feature that is constant contributes nothing, and is never split), the
+  // widest among the free ones when all constants are zero
+  int split_axis(const Region& r) const {
+    const Vector width = r.hi - r.lo;
+    int axis = 0;
+    if (width.cwiseProduct(lipschitz_).maxCoeff(&axis) > 0) return axis;
+    width.maxCoeff(&axis);
+    return axis;
+  }
+
+  // max over the box's vertices of sum gamma [theta.(u_i - u_j)]_+
+  double coupling_bound(const Region& r, const Coupling& g) {
+    std::vector<int> free;
+    for (int l = 0; l < k_; ++l)
+      if (r.hi[l] > r.lo[l]) free.push_back(l);
+    const auto pairs = static_cast<Eigen::Index>(g.mass.size());
+    diff_.resize(pairs, k_);
+    for (Eigen::Index p = 0; p < pairs; ++p) diff_.row(p) = pr_.u_imit.row(g.i[p]) - pr_.u_demo.row(g.j[p]);
+    const Eigen::Map<const Vector> mass(g.mass.data(), pairs);
+    double best = 0;
+    Vector v = r.lo;
+    for (unsigned mask = 0; mask < (1u << free.size()); ++mask) {
+      for (std::size_t f = 0; f < free.size(); ++f) v[free[f]] = (mask >> f) & 1 ? r.hi[free[f]] : r.lo[free[f]];
+      scores_.noalias() = diff_ * v;
+      best = std::max(best, mass.dot(scores_.cwiseMax(0.0)));
+    }
+    return best;
+  }
+
+  // Lemma B.1 on a box: OT with cost [max_{theta in box} theta.(u_i - u_j)]_+
+  double lemma_b1(const Region& r) const {
+    const Eigen::Index n = pr_.u_imit.rows(), m = pr_.u_demo.rows();
+    Matrix cost(n, m);
+    for (Eigen::Index i = 0; i < n; ++i)
+      for (Eigen::Index j = 0; j < m; ++j) {
+        double s = 0;
+        for (int l = 0; l < k_; ++l) {
+          const double d = pr_.u_imit(i, l) - pr_.u_demo(j, l);
+          s += d > 0 ? r.hi[l] * d : r.lo[l] * d;
+        }
+        cost(i, j) = std::max(s, 0.0);
+      }
+    return ot::solve_exact(pr_.a, pr_.b, cost).value;
+  }
+
+ private:
+  const Problem& pr_;
+  int k_;
+  Vector lipschitz_;
+  Vector x_, y_, scores_;
+  Matrix diff_;
+};
 
 PssResult solve_branch_and_bound(const Problem& pr, const PssOptions& options) {
   const int k = static_cast<int>(pr.u_imit.cols());
   PssResult best;
   best.method = "branch-and-bound";
   best.lower = -1;
-  auto consider = [&](Vector theta) {
+  std::vector<int> ox, oy;
+  BoxBounds bounds(pr);
+  // warm: sort from the orders of the previous call (a nearby theta)
+  auto consider = [&](Vector theta, bool warm = false) {
     const double mx = theta.maxCoeff();
-    if (!(mx > 0)) return;
+    if (!(mx > 0)) return false;
     theta /= mx;  // homogeneity: scaling up to the face never lowers the value
-    const double v = objective(pr, theta);
-    if (v > best.lower) {
-      best.lower = v;
-      best.theta = theta;
+    if (!warm) {
+      ox.clear();
+      oy.clear();
     }
+    const double v = bounds.value(theta, ox, oy, nullptr);
+    if (v <= best.lower) return false;
+    best.lower = v;
+    best.theta = theta;
+    return true;
   };
-  // initial lower bound: the cube's non-zero vertices (up to K = 12; beyond,
-  // the K unit vectors and the all-ones vector, so that every K has a
-  // feasible theta) and random directions
+  // a good lower bound early: the cube's non-zero vertices (up to K = 12;
+  // beyond, the K unit vectors and the all-ones vector, so that every K has a
+  // feasible theta), random directions, then a local ascent from the best
   if (k > 12) {
     for (int l = 0; l < k; ++l) consider(Vector::Unit(k, l));
     consider(Vector::Ones(k));
@@ -186,42 +294,79 @@ PssResult solve_branch_and_bound(const Problem& pr, const PssOptions& options) {
     }
   Rng rng(options.seed);
   for (int r = 0; r < options.random_starts; ++r) consider(rng.dirichlet_ones(k));
+  // pattern search on the free coordinates of the incumbent's face: steps of
+  // +-delta, delta halved when no step improves
+  const auto ascend = [&] {
+    int face = 0;
+    best.theta.maxCoeff(&face);
+    for (double delta = 0.125; delta > 1e-10; delta *= 0.5)
+      for (bool improved = true; improved;) {
+        improved = false;
+        for (int l = 0; l < k; ++l)
+          for (double step : {delta, -delta}) {
+            if (l == face) continue;
+            Vector theta = best.theta;
+            theta[l] = std::clamp(theta[l] + step, 0.0, 1.0);
+            improved = consider(theta, true) || improved;
+          }
+      }
+  };
+  ascend();
 
   std::priority_queue<Region> open;
-  for (int face = 0; face < k; ++face) {
-    Vector lo = Vector::Zero(k), hi = Vector::Ones(k);
-    lo[face] = 1;
-    const double ub = region_bound(pr, lo, hi);
-    ++best.nodes;
-    open.push({lo, hi, ub});
-  }
   // regions dropped because their bound is within the tolerance of the lower
   // bound still count towards the upper bound: it stays certified
   double pruned_upper = -1;
-  double upper = open.top().upper;
+  Coupling coupling;
+  // bounds a box (its sorts start from the orders it carries: its parent's) and queues it unless it is pruned
+  const auto bound_and_queue = [&](Region r, double parent_upper) {
+    ++best.nodes;
+    const Vector centre = 0.5 * (r.lo + r.hi);
+    const double fc = bounds.value(centre, r.ox, r.oy, &coupling);
+    if (fc > best.lower) {
+      best.lower = fc;
+      best.theta = centre;
+    }
+    const auto prunes = [&](double u) { return u <= best.lower + options.tolerance * (1 + u); };
+    r.upper = std::min(parent_upper, bounds.lipschitz(r, fc));
+    if (!prunes(r.upper)) r.upper = std::min(r.upper, bounds.coupling_bound(r, coupling));
+    r.upper = std::max(r.upper, fc);  // rounding: a box's bound is never below its own centre's value
+    if (prunes(r.upper))
+      pruned_upper = std::max(pruned_upper, r.upper);
+    else
+      open.push(std::move(r));
+  };
+  for (int face = 0; face < k; ++face) {
+    Region r{Vector::Zero(k), Vector::Ones(k), 0, {}, {}};
+    r.lo[face] = 1;
+    bound_and_queue(std::move(r), INFINITY);
+  }
+  double upper = best.lower;
   while (!open.empty()) {
-    Region top = open.top();
-    upper = std::max({top.upper, best.lower, pruned_upper});
+    upper = std::max({open.top().upper, best.lower, pruned_upper});
     if (upper - best.lower <= options.tolerance * (1 + upper)) break;
     if (best.nodes >= options.max_nodes) break;
     if (options.on_progress && best.nodes % options.progress_every < 2) options.on_progress(best.nodes, best.lower, upper);
+    Region top = open.top();
     open.pop();
-    // split the widest free coordinate in half
-    int axis = 0;
-    (top.hi - top.lo).maxCoeff(&axis);
+    // halve the coordinate that moves the objective most; the children start from this box's orders
+    const int axis = bounds.split_axis(top);
     const double mid = 0.5 * (top.lo[axis] + top.hi[axis]);
     for (int side = 0; side < 2; ++side) {
-      Region child{top.lo, top.hi, 0};
+      Region child{top.lo, top.hi, 0, top.ox, top.oy};
       (side == 0 ? child.hi : child.lo)[axis] = mid;
-      child.upper = std::min(top.upper, region_bound(pr, child.lo, child.hi));
-      ++best.nodes;
-      consider(0.5 * (child.lo + child.hi));
-      if (child.upper > best.lower + options.tolerance * (1 + child.upper)) open.push(std::move(child));
-      else pruned_upper = std::max(pruned_upper, child.upper);
+      bound_and_queue(std::move(child), top.upper);
     }
   }
   best.upper = std::max({open.empty() ? best.lower : open.top().upper, best.lower, pruned_upper});
   best.exact = best.upper - best.lower <= options.tolerance * (1 + best.upper);
+  if (!best.exact) {
+    // the budget ran out: Lemma B.1 on the whole cube (matched subdominance
+    // with alpha = 1, beta = 0) is an upper bound too, and can be the tighter one
+    Region cube{Vector::Zero(k), Vector::Ones(k), 0, {}, {}};
+    best.upper = std::max(best.lower, std::min(best.upper, bounds.lemma_b1(cube)));
+    best.exact = best.upper - best.lower <= options.tolerance * (1 + best.upper);
+  }
   return best;
 }
 

@@ -137,7 +137,7 @@ namespace psd::dominance {
 
 TEST(Pss, ProgressCallbackSeesAValidShrinkingBracket) {
   Rng rng(54);
-  const SampleSet imit = test::random_set(rng, 10, 3, 7), demos = test::random_set(rng, 10, 3, 7);
+  const SampleSet imit = test::random_set(rng, 60, 3, 50), demos = test::random_set(rng, 60, 3, 50);
   std::vector<double> uppers;
   PssOptions options;
   options.max_nodes = 300;
@@ -153,6 +153,94 @@ TEST(Pss, ProgressCallbackSeesAValidShrinkingBracket) {
   if (!uppers.empty()) {
     EXPECT_GE(uppers.back(), r.upper - 1e-12);
   }
+}
+
+}  // namespace psd::dominance
+
+namespace psd::dominance {
+
+namespace {
+// the same samples with a zero K+1-th feature
+SampleSet with_zero_feature(const SampleSet& s) {
+  Matrix f(s.size(), s.num_features() + 1);
+  f << s.features(), Vector::Zero(s.size());
+  return SampleSet(f, s.weights());
+}
+
+SampleSet uniform_sample(Rng& rng, int n, int k) {
+  Matrix f(n, k);
+  for (int i = 0; i < n; ++i)
+    for (int c = 0; c < k; ++c) f(i, c) = rng.uniform();
+  return SampleSet(f);
+}
+}  // namespace
+
+TEST(Pss, ThreeFeaturesWithAZeroThirdFeatureIsTheExactTwoFeatureValue) {
+  // the third coordinate of theta changes nothing, so the branch and bound
+  // must close on the value of the K = 2 breakpoint solver
+  Rng rng(71);
+  for (int trial = 0; trial < 20; ++trial) {
+    const SampleSet imit = test::random_set(rng, 12, 2, 9), demos = test::random_set(rng, 10, 2, 9);
+    const auto k2 = pluralistic_subdominance(imit, demos, Sense::kCost);
+    ASSERT_TRUE(k2.exact);
+    const auto k3 = pluralistic_subdominance(with_zero_feature(imit), with_zero_feature(demos), Sense::kCost);
+    EXPECT_EQ(k3.method, "branch-and-bound");
+    EXPECT_TRUE(k3.exact) << "trial " << trial << " [" << k3.lower << ", " << k3.upper << "]";
+    EXPECT_NEAR(k3.lower, k2.lower, 1e-9 * (1 + k2.lower)) << "trial " << trial;
+    EXPECT_LE(k3.lower, k2.lower + 1e-12);  // lower is a value of theta: never above the maximum
+    EXPECT_GE(k3.upper, k2.lower - 1e-12);  // upper is certified: never below it
+  }
+}
+
+TEST(Pss, ThreeFeatureExactValueIsTheMaximumOfADenseGrid) {
+  // small inputs: the exact value is at least every grid point and at most a
+  // little above the best one (the grid misses the exact maximiser by at
+  // most its spacing times the Lipschitz constant)
+  Rng rng(72);
+  for (int trial = 0; trial < 30; ++trial) {
+    const SampleSet imit = test::random_set(rng, 6, 3, 8), demos = test::random_set(rng, 5, 3, 8);
+    const auto r = pluralistic_subdominance(imit, demos, Sense::kCost);
+    ASSERT_TRUE(r.exact) << "trial " << trial;
+    EXPECT_DOUBLE_EQ(r.lower, pss_objective(imit, demos, r.theta, Sense::kCost));
+    const double grid = grid_max_k3(imit, demos, 40);
+    EXPECT_GE(r.lower, grid - 1e-9 * (1 + grid)) << "trial " << trial;
+    EXPECT_LE(r.upper - r.lower, 1e-9 * (1 + r.upper));
+  }
+}
+
+TEST(Pss, BracketClosesAtTheSizesPeopleEvaluate) {
+  // 100 x 100 samples, K = 3 and K = 4: exact within the default budget (the
+  // box-bound-only search stopped at a gap of about 1e-7 after 2000 regions)
+  Rng rng(73);
+  for (int k : {3, 4}) {
+    const SampleSet imit = uniform_sample(rng, 100, k), demos = uniform_sample(rng, 100, k);
+    const auto r = pluralistic_subdominance(imit, demos, Sense::kCost);
+    EXPECT_TRUE(r.exact) << "K = " << k << ": [" << r.lower << ", " << r.upper << "] after " << r.nodes << " regions";
+    EXPECT_DOUBLE_EQ(r.lower, pss_objective(imit, demos, r.theta, Sense::kCost));
+    // Lemma B.1: never above matched subdominance with alpha = 1, beta = 0
+    EXPECT_LE(r.upper, matched_subdominance(imit, demos, Vector::Ones(k), 0.0, Sense::kCost).value + 1e-9);
+    // and no theta anywhere in the cube is above the certified value
+    for (int t = 0; t < 2000; ++t) {
+      Vector theta(k);
+      for (int l = 0; l < k; ++l) theta[l] = rng.uniform();
+      ASSERT_LE(pss_objective(imit, demos, theta, Sense::kCost), r.upper + 1e-12) << "K = " << k;
+    }
+  }
+}
+
+TEST(Pss, BudgetRunsOutWithUpperCappedByLemmaB1) {
+  // one region: the bracket is open, and its upper end is still no worse
+  // than matched subdominance (Lemma B.1 on the whole cube)
+  Rng rng(74);
+  const SampleSet imit = uniform_sample(rng, 80, 3), demos = uniform_sample(rng, 80, 3);
+  const auto r = pluralistic_subdominance(imit, demos, Sense::kCost, {.max_nodes = 1});
+  EXPECT_FALSE(r.exact);
+  EXPECT_LE(r.lower, r.upper);
+  EXPECT_LE(r.upper, matched_subdominance(imit, demos, Vector::Ones(3), 0.0, Sense::kCost).value + 1e-12);
+  const auto full = pluralistic_subdominance(imit, demos, Sense::kCost);
+  ASSERT_TRUE(full.exact);
+  EXPECT_LE(r.lower, full.lower + 1e-12);
+  EXPECT_GE(r.upper, full.upper - 1e-9);
 }
 
 }  // namespace psd::dominance

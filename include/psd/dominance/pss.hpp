@@ -11,7 +11,8 @@
 namespace psd::dominance {
 
 struct PssOptions {
-  long max_nodes = 2000;        // branch-and-bound regions bounded (K >= 3); each costs one exact OT
+  long max_nodes = 200000;      // branch-and-bound regions bounded (K >= 3); each costs one sorted coupling,
+                                // O((N + M) log(N + M) + 2^(K-1) (N + M) K)
   int random_starts = 64;       // seeded random theta tried for the initial lower bound (K >= 3)
   std::uint64_t seed = 0;       // seed of those random starts
   double tolerance = 1e-9;      // exact when upper - lower <= tolerance * (1 + upper)
@@ -38,10 +39,18 @@ double pss_objective(const SampleSet& imitator, const SampleSet& demos, const Ve
 // K = 2: exact. On each face {theta_k = 1} the objective is convex between
 // consecutive order changes of the imitator's (or the demos') scores, so its
 // maximum is at such a change or an end; all are evaluated by a sweep.
-// K >= 3: branch and bound over boxes on the faces {theta_k = 1}; a box's
-// bound is the exact OT with cost [max_{theta in box} theta.(f_i - f_j)]_+,
-// Lemma B.1 restricted to the box (the full box gives matched subdominance
-// with alpha = 1, beta = 0). Within max_nodes the bracket is always valid.
+// K >= 3: best-first branch and bound over boxes on the faces {theta_k = 1}.
+// A box is bounded from the sorted coupling at its centre: by a Lipschitz
+// constant of the objective (from the features' spread), then by the
+// maximum over the box's vertices of that coupling's cost (an upper bound
+// of the objective everywhere, and convex). A box is halved along the
+// coordinate with the largest width times Lipschitz constant, and its
+// children's sorts start from its orders. Lower bounds: the cube's vertices,
+// seeded random directions, a pattern search from the best of them, and
+// every box's centre. Within max_nodes the bracket is always valid; when
+// the budget runs out before it closes, upper is also capped by Lemma B.1
+// on the whole cube (one exact OT: matched subdominance with alpha = 1,
+// beta = 0), so it never exceeds that certificate.
 PssResult pluralistic_subdominance(const SampleSet& imitator, const SampleSet& demos, Sense sense,
                                    const PssOptions& options = {});
 
