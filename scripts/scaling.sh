@@ -33,7 +33,8 @@ trap 'rm -rf "$tmp"' EXIT
 timed lava-world-100-splits 1 1 "$psd" reproduce lava-world --jobs 1 --out "$tmp/a"
 timed lava-world-100-splits 1 2 "$psd" reproduce lava-world --jobs 2 --out "$tmp/b"
 timed lava-world-100-splits 2 1 "${mpi[@]}" -np 2 "$psd" reproduce lava-world --out "$tmp/c"
-for seeds in 2 4; do
+timed pointbot-quick-1-seed 1 1 "$psd" reproduce pointbot --quick --seeds 1 --jobs 1 --out "$tmp/d1a"
+for seeds in 1 2 4; do
   timed "pointbot-quick-${seeds}-seeds" 1 2 "$psd" reproduce pointbot --quick --seeds $seeds --jobs 2 --out "$tmp/d$seeds"
   timed "pointbot-quick-${seeds}-seeds" 2 1 "${mpi[@]}" -np 2 "$psd" reproduce pointbot --quick --seeds $seeds --out "$tmp/e$seeds"
 done

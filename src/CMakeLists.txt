@@ -70,7 +70,7 @@ target_link_libraries(psd_plot PUBLIC psd_core PRIVATE PkgConfig::PLPLOT $<BUILD
 # psd_experiments: the `psd reproduce` experiments.
 add_library(psd_experiments experiments/lava_world_data.cpp experiments/lava_world.cpp experiments/lava_world_figures.cpp
   experiments/pointbot_data.cpp experiments/pointbot.cpp experiments/pointbot_figures.cpp experiments/policy_tables.cpp
-  experiments/policy_runs.cpp experiments/policy_baselines.cpp experiments/policy_seed_run.cpp experiments/policy_experiment.cpp experiments/demonstrations.cpp
+  experiments/policy_runs.cpp experiments/policy_baselines.cpp experiments/policy_units.cpp experiments/policy_experiment.cpp experiments/demonstrations.cpp
   experiments/demonstration_statistics.cpp)
 target_link_libraries(psd_experiments PUBLIC psd_grid psd_policy_env psd_plot PRIVATE $<BUILD_INTERFACE:psd_warnings>)
 

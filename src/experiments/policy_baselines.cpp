@@ -5,12 +5,10 @@
 
 #include <filesystem>
 #include <mutex>
-#include <optional>
 #include <sstream>
 
 #include "psd/core/file.hpp"
 #include "psd/core/error.hpp"
-#include "psd/core/parallel.hpp"
 #include "psd/io/csv.hpp"
 #include "policy_tables.hpp"
 
@@ -38,48 +36,48 @@ BaselineSettings baseline_settings(const PsdRunSettings& psd, const algo::Behavi
   return b;
 }
 
-BaselineResults train_baselines(const env::Environment& env, const std::vector<env::Trajectory>& demos,
-                                const std::vector<std::string>& labels, const algo::GaussianMlp& bc_policy,
-                                const BaselineSettings& settings) {
+namespace {
+algo::GailOptions adversarial_options(const BaselineSettings& settings, const std::string& file, std::uint64_t stream,
+                                      double cvar_weight) {
+  algo::GailOptions g = settings.gail;
+  g.seed = Rng::child(settings.seed, settings.seed_stream + stream).next_u64();
+  g.cvar_weight = cvar_weight;
+  g.checkpoint_path = settings.checkpoint_dir + "/" + file + ".json";
+  g.resume_from = settings.resume && std::filesystem::exists(g.checkpoint_path) ? g.checkpoint_path : "";
+  return g;
+}
+}  // namespace
+
+algo::GailResult train_adversarial(const env::Environment& env, const std::vector<env::Trajectory>& demos,
+                                   const algo::GaussianMlp& bc_policy, const BaselineSettings& settings, bool rail) {
+  std::filesystem::create_directories(settings.checkpoint_dir);
+  const algo::GailOptions g =
+      adversarial_options(settings, rail ? "rail" : "gail", rail ? 1 : 0, rail ? settings.rail_cvar_weight : 0.0);
+  const std::string name = rail ? "RAIL" : "GAIL";
+  return algo::train_gail(env, demos, bc_policy, g, [&](const algo::GailIterationLog& l) {
+    if (settings.on_progress) settings.on_progress(name, l.iteration + 1, settings.gail.iterations, detail(l));
+  });
+}
+
+InfoGailRun train_infogail(const env::Environment& env, const std::vector<env::Trajectory>& demos,
+                           const std::vector<std::string>& labels, const BaselineSettings& settings) {
   std::filesystem::create_directories(settings.checkpoint_dir);
   std::mutex mutex;  // one progress call at a time
-  auto options = [&](const std::string& file, std::uint64_t stream, double cvar_weight) {
-    algo::GailOptions g = settings.gail;
-    g.seed = Rng::child(settings.seed, settings.seed_stream + stream).next_u64();
-    g.cvar_weight = cvar_weight;
-    g.checkpoint_path = settings.checkpoint_dir + "/" + file + ".json";
-    g.resume_from = settings.resume && std::filesystem::exists(g.checkpoint_path) ? g.checkpoint_path : "";
-    return g;
-  };
-  auto report = [&](const std::string& name) {
-    return [&settings, &mutex, name](const algo::GailIterationLog& l) {
-      std::lock_guard<std::mutex> lock(mutex);
-      if (settings.on_progress) settings.on_progress(name, l.iteration + 1, settings.gail.iterations, detail(l));
-    };
-  };
-  // GAIL and RAIL side by side
-  std::optional<algo::GailResult> runs[2];
-  run_in_parallel(2, settings.jobs, [&](std::size_t r) {
-    const bool rail = r == 1;
-    runs[r] = algo::train_gail(env, demos, bc_policy, options(rail ? "rail" : "gail", r, rail ? settings.rail_cvar_weight : 0.0),
-                               report(rail ? "RAIL" : "GAIL"));
-  });
-  BaselineResults out{std::move(*runs[0]), std::move(*runs[1]), {}, {}};
-  // InfoGAIL*: its modes side by side
   algo::OracleInfoGailOptions info;
   info.bc = settings.bc;
-  info.gail = options("", 2, 0.0);
+  info.gail = adversarial_options(settings, "", 2, 0.0);
   info.gail.checkpoint_path.clear();
   info.gail.resume_from.clear();
   info.seed = info.gail.seed;
   info.jobs = settings.jobs > 0 ? settings.jobs : 2;
   info.checkpoint_dir = settings.checkpoint_dir;
   info.resume = settings.resume;
-  const algo::ModeSplit split = algo::split_by_mode(demos, labels);
-  for (const auto& m : split.modes) out.infogail_names.push_back("InfoGAIL* (" + m + ")");
-  out.infogail = algo::train_infogail_oracle(env, demos, labels, info, [&](int mode, const algo::GailIterationLog& l) {
+  InfoGailRun out;
+  for (const auto& m : algo::split_by_mode(demos, labels).modes) out.names.push_back("InfoGAIL* (" + m + ")");
+  out.result = algo::train_infogail_oracle(env, demos, labels, info, [&](int mode, const algo::GailIterationLog& l) {
+    std::lock_guard<std::mutex> lock(mutex);
     if (settings.on_progress)
-      settings.on_progress(out.infogail_names[static_cast<std::size_t>(mode)], l.iteration + 1, settings.gail.iterations, detail(l));
+      settings.on_progress(out.names[static_cast<std::size_t>(mode)], l.iteration + 1, settings.gail.iterations, detail(l));
   });
   return out;
 }
@@ -100,37 +98,19 @@ std::string gail_progress_csv(const std::vector<algo::GailIterationLog>& log, co
   return t.str();
 }
 
-std::vector<TextFile> baseline_files(const env::Environment& env, const BaselineResults& b) {
-  std::vector<TextFile> files{{"progress_gail.csv", gail_progress_csv(b.gail.log, env.feature_names())},
-                              {"progress_rail.csv", gail_progress_csv(b.rail.log, env.feature_names())}};
-  for (std::size_t m = 0; m < b.infogail.runs.size(); ++m)
-    files.push_back({"progress_infogail_" + safe_file_stem(b.infogail.mixture.modes[m]) + ".csv",
-                     gail_progress_csv(b.infogail.runs[m].log, env.feature_names())});
-  files.push_back({"gail.json", b.gail.policy.to_json()});
-  files.push_back({"rail.json", b.rail.policy.to_json()});
-  files.push_back({"infogail.json", b.infogail.mixture.to_json()});
-  return files;
+std::vector<TextFile> adversarial_files(const env::Environment& env, const algo::GailResult& run, bool rail) {
+  const std::string name = rail ? "rail" : "gail";
+  return {{"progress_" + name + ".csv", gail_progress_csv(run.log, env.feature_names())}, {name + ".json", run.policy.to_json()}};
 }
 
-std::vector<TextFile> learner_files(const env::Environment& env, const std::vector<PsdRun>& runs,
-                                    const std::vector<algo::PsdTrainResult>& trained, const algo::GaussianMlp& bc,
-                                    const BaselineResults& b) {
+std::vector<TextFile> infogail_files(const env::Environment& env, const InfoGailRun& run) {
   std::vector<TextFile> files;
-  for (std::size_t r = 0; r < runs.size(); ++r) {
-    files.push_back({"progress_" + runs[r].file + ".csv", progress_csv(trained[r].log, env.feature_names())});
-    files.push_back({runs[r].file + ".json", trained[r].best_policy.to_json()});
-  }
-  files.push_back({"bc.json", bc.to_json()});
-  for (auto& f : baseline_files(env, b)) files.push_back(std::move(f));
+  const algo::OracleInfoGailResult& r = run.result;
+  for (std::size_t m = 0; m < r.runs.size(); ++m)
+    files.push_back({"progress_infogail_" + safe_file_stem(r.mixture.modes[m]) + ".csv",
+                     gail_progress_csv(r.runs[m].log, env.feature_names())});
+  files.push_back({"infogail.json", r.mixture.to_json()});
   return files;
-}
-
-std::vector<plot::Panel> learner_curves(const std::vector<PsdRun>& runs, const std::vector<algo::PsdTrainResult>& trained,
-                                        const BaselineResults& b) {
-  std::vector<plot::Panel> panels{training_curve_panel(runs[0].name, trained[0].log), training_curve_panel(runs[1].name, trained[1].log),
-                                  gail_curve_panel("GAIL", b.gail.log), gail_curve_panel("RAIL", b.rail.log)};
-  for (std::size_t m = 0; m < b.infogail.runs.size(); ++m) panels.push_back(gail_curve_panel(b.infogail_names[m], b.infogail.runs[m].log));
-  return panels;
 }
 
 std::vector<env::Trajectory> mixture_evaluation_rollouts(const env::Environment& env, const algo::ModeMixture& mixture,

@@ -31,16 +31,19 @@ struct BaselineSettings {
 BaselineSettings baseline_settings(const PsdRunSettings& psd, const algo::BehaviorCloningOptions& bc, int iterations,
                                    int rollouts, std::uint64_t seed_stream);
 
-struct BaselineResults {
-  algo::GailResult gail, rail;
-  algo::OracleInfoGailResult infogail;
-  std::vector<std::string> infogail_names;  // "InfoGAIL* (<mode>)"
+// GAIL (rail = false) or RAIL from `bc_policy`, with stream seed_stream + 0
+// or + 1, checkpoints <checkpoint_dir>/gail.json or rail.json.
+algo::GailResult train_adversarial(const env::Environment& env, const std::vector<env::Trajectory>& demos,
+                                   const algo::GaussianMlp& bc_policy, const BaselineSettings& settings, bool rail);
+
+struct InfoGailRun {
+  algo::OracleInfoGailResult result;
+  std::vector<std::string> names;  // "InfoGAIL* (<mode>)"
 };
 
-// GAIL and RAIL from `bc_policy`; InfoGAIL* from per-mode behaviour cloning.
-BaselineResults train_baselines(const env::Environment& env, const std::vector<env::Trajectory>& demos,
-                                const std::vector<std::string>& labels, const algo::GaussianMlp& bc_policy,
-                                const BaselineSettings& settings);
+// InfoGAIL*: per-mode behaviour cloning, then GAIL per mode (stream seed_stream + 2).
+InfoGailRun train_infogail(const env::Environment& env, const std::vector<env::Trajectory>& demos,
+                           const std::vector<std::string>& labels, const BaselineSettings& settings);
 
 // A file of a learner, written by the caller into the run's folder (under
 // MPI the root writes every output, whichever rank trained the learner).
@@ -49,20 +52,10 @@ struct TextFile {
   std::string text;
 };
 
-// progress_gail.csv, progress_rail.csv, progress_infogail_<mode>.csv and the
-// policies (gail.json, rail.json, infogail.json: the mode mixture).
-std::vector<TextFile> baseline_files(const env::Environment& env, const BaselineResults& b);
-
-// Every learner's files: progress_<file>.csv and <file>.json of each PSD
-// run, bc.json, then baseline_files().
-std::vector<TextFile> learner_files(const env::Environment& env, const std::vector<PsdRun>& runs,
-                                    const std::vector<algo::PsdTrainResult>& trained, const algo::GaussianMlp& bc,
-                                    const BaselineResults& b);
-
-// The training curves: PSD and PSD-alpha* (runs 0 and 1), then the
-// Pareto-dominance curves of GAIL, RAIL and each InfoGAIL* mode.
-std::vector<plot::Panel> learner_curves(const std::vector<PsdRun>& runs, const std::vector<algo::PsdTrainResult>& trained,
-                                        const BaselineResults& b);
+// progress_<gail|rail>.csv and <gail|rail>.json
+std::vector<TextFile> adversarial_files(const env::Environment& env, const algo::GailResult& run, bool rail);
+// progress_infogail_<mode>.csv per mode and infogail.json (the mode mixture)
+std::vector<TextFile> infogail_files(const env::Environment& env, const InfoGailRun& run);
 
 // `count` sampled rollouts of a mode mixture for evaluation, seeded by `seed`.
 std::vector<env::Trajectory> mixture_evaluation_rollouts(const env::Environment& env, const algo::ModeMixture& mixture,

@@ -3,12 +3,14 @@
 
 #include <fmt/format.h>
 
+#include <nlohmann/json.hpp>
+
 #include <chrono>
 #include <filesystem>
 #include <optional>
 
 #include "policy_baselines.hpp"
-#include "policy_seed_run.hpp"
+#include "policy_units.hpp"
 #include "policy_tables.hpp"
 #include "psd/core/distributed.hpp"
 #include "psd/core/error.hpp"
@@ -75,36 +77,75 @@ PolicyExperimentReport run_policy_experiment(const PolicyExperiment& x, const Po
     write_file_atomic(o.out_dir + "/" + name, text);
     rep.files.push_back(o.out_dir + "/" + name);
   };
-  // the seeds from the work queue: one at a time per process (each trains
-  // its learners on the process's threads), across MPI ranks when there are
-  // several; the root collects them and alone writes the outputs
+  // The seeds' work on psd's work queue, across MPI ranks when there are
+  // several (policy_units.hpp): behaviour cloning per seed, then every seed x
+  // learner; the root assembles each seed and alone writes the outputs.
   const auto comm = distributed::Communicator::world();
-  const auto seed_of = [&](std::size_t i) { return o.seed + static_cast<std::uint64_t>(i); };
-  // seed 0's files at the top of out_dir (as a one-seed run), the others in seed_<seed>/
-  const auto dir_of = [&](std::size_t i) { return i == 0 ? o.out_dir : fmt::format("{}/seed_{}", o.out_dir, seed_of(i)); };
-  std::vector<SeedRun> seeds(static_cast<std::size_t>(o.seeds));
-  int seeds_done = 0;
+  const auto seeds_n = static_cast<std::size_t>(o.seeds);
+  std::vector<SeedPlan> plans(seeds_n);
+  for (std::size_t i = 0; i < seeds_n; ++i) {
+    plans[i].seed = o.seed + static_cast<std::uint64_t>(i);
+    // seed 0's files at the top of out_dir (as a one-seed run), the others in seed_<seed>/
+    plans[i].dir = i == 0 ? o.out_dir : fmt::format("{}/seed_{}", o.out_dir, plans[i].seed);
+    plans[i].label = o.seeds > 1 ? fmt::format("seed {}: ", plans[i].seed) : "";
+    plans[i].figures = i == 0;
+  }
+  // phase 1: behaviour cloning (and on the noisy set), then every rank gets every policy
+  const std::size_t per_seed_bc = x.noisy ? 2 : 1;
+  std::vector<std::string> bc_json(seeds_n * per_seed_bc);
   distributed::run_work_queue(
-      comm, seeds.size(), 1,
-      [&](std::size_t i) {
-        const std::string label = o.seeds > 1 ? fmt::format("seed {}: ", seed_of(i)) : "";
-        return encode(run_seed(x, o, seed_of(i), dir_of(i), label, i == 0));
+      comm, bc_json.size(), o.jobs,
+      [&](std::size_t u) { return behavior_cloning_unit(x, o, plans[u / per_seed_bc], u % per_seed_bc == 1); },
+      [&](std::size_t u, std::string&& json) { bc_json[u] = std::move(json); });
+  {
+    std::string bundle;
+    if (comm.is_root()) {
+      const std::vector<std::uint8_t> bytes = nlohmann::json::to_cbor(nlohmann::json(bc_json));
+      bundle.assign(bytes.begin(), bytes.end());
+    }
+    comm.broadcast(bundle);
+    bc_json = nlohmann::json::from_cbor(bundle).get<std::vector<std::string>>();
+  }
+  std::vector<SeedStart> starts;
+  for (std::size_t i = 0; i < seeds_n; ++i) {
+    SeedStart seed_start{algo::GaussianMlp::from_json(bc_json[i * per_seed_bc]), std::nullopt};
+    if (x.noisy) seed_start.bc_noisy = algo::GaussianMlp::from_json(bc_json[i * per_seed_bc + 1]);
+    starts.push_back(std::move(seed_start));
+  }
+  // phase 2: every seed x learner; a seed is assembled, written and reported as soon as its last learner is in
+  const auto learners = static_cast<std::size_t>(learners_per_seed(x));
+  // queue position q -> unit (seed, learner): each learner for every seed, the longest learners first
+  std::vector<std::size_t> unit_of;
+  for (int l : learners_longest_first(x, o))
+    for (std::size_t i = 0; i < seeds_n; ++i) unit_of.push_back(i * learners + static_cast<std::size_t>(l));
+  std::vector<std::vector<LearnerResult>> results(seeds_n, std::vector<LearnerResult>(learners));
+  std::vector<std::size_t> missing(seeds_n, learners);
+  std::vector<SeedRun> seeds(seeds_n);
+  int units_done = 0;
+  distributed::run_work_queue(
+      comm, seeds_n * learners, o.jobs,
+      [&](std::size_t q) {
+        const std::size_t u = unit_of[q];
+        return encode(learner_unit(x, o, plans[u / learners], starts[u / learners], static_cast<int>(u % learners)));
       },
-      [&](std::size_t i, std::string&& bytes) {
-        seeds[i] = decode_seed_run(bytes);
-        std::filesystem::create_directories(dir_of(i));
-        // each seed's files and table as soon as it is done, so that a long run shows its results early
-        for (const TextFile& f : seeds[i].files) write_file_atomic(dir_of(i) + "/" + f.name, f.text);
+      [&](std::size_t q, std::string&& bytes) {
+        const std::size_t u = unit_of[q], i = u / learners;
+        results[i][u % learners] = decode_learner_result(bytes);
+        if (o.on_progress && comm.size() > 1)
+          o.on_progress("learners done", ++units_done, static_cast<int>(seeds_n * learners), "");
+        if (--missing[i] > 0) return;
+        seeds[i] = assemble_seed(x, o, plans[i], std::move(results[i]));
+        std::filesystem::create_directories(plans[i].dir);
+        for (const TextFile& f : seeds[i].files) write_file_atomic(plans[i].dir + "/" + f.name, f.text);
         if (o.seeds > 1)
-          write_file_atomic(fmt::format("{}/table2_{}_seed_{}.csv", o.out_dir, x.table_stem, seed_of(i)),
+          write_file_atomic(fmt::format("{}/table2_{}_seed_{}.csv", o.out_dir, x.table_stem, plans[i].seed),
                             table_csv(seeds[i].table, features, x.share_column));
-        if (o.on_progress && comm.size() > 1) o.on_progress("seeds done", ++seeds_done, o.seeds, "");
       });
-  if (!comm.is_root()) return rep;  // the other ranks only ran seeds
-  for (std::size_t i = 0; i < seeds.size(); ++i) {
+  if (!comm.is_root()) return rep;  // the other ranks only ran units
+  for (std::size_t i = 0; i < seeds_n; ++i) {
     rep.per_seed.push_back(seeds[i].table);
-    for (const TextFile& f : seeds[i].files) rep.files.push_back(dir_of(i) + "/" + f.name);
-    if (o.seeds > 1) rep.files.push_back(fmt::format("{}/table2_{}_seed_{}.csv", o.out_dir, x.table_stem, seed_of(i)));
+    for (const TextFile& f : seeds[i].files) rep.files.push_back(plans[i].dir + "/" + f.name);
+    if (o.seeds > 1) rep.files.push_back(fmt::format("{}/table2_{}_seed_{}.csv", o.out_dir, x.table_stem, plans[i].seed));
   }
   rep.table = mean_over_seeds(rep.per_seed);
 

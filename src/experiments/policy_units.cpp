@@ -1,0 +1,216 @@
+// The work units of a policy-model experiment, their assembly on the root,
+// and their CBOR encoding.
+#include "policy_units.hpp"
+
+#include <nlohmann/json.hpp>
+#include <numeric>
+
+#include "policy_runs.hpp"
+#include "policy_tables.hpp"
+#include "psd/algo/behavior_cloning.hpp"
+#include "psd/core/error.hpp"
+#include "psd/dominance/stochastic.hpp"
+#include "psd/io/eigen_json.hpp"
+
+namespace psd::experiments {
+
+namespace {
+
+algo::BehaviorCloningOptions bc_options(const PolicyExperiment& x, const PolicyExperimentOptions& o, std::uint64_t seed) {
+  algo::BehaviorCloningOptions bc;
+  bc.seed = seed;
+  if (o.quick) bc.iterations = x.quick.bc_iterations;
+  return bc;
+}
+
+// The Algorithm 1 runs of a seed, in learner order: PSD, PSD-alpha*, its
+// descent ablation, subdominance minimisation (and PSD on the noisy set).
+// The pointers must outlive the runs.
+std::vector<PsdRun> psd_runs(const PolicyExperiment& x, const PolicyExperimentOptions& o, const SampleSet* demos,
+                             const SampleSet* noisy, const algo::GaussianMlp* bc, const algo::GaussianMlp* bc_noisy) {
+  const algo::AlphaUpdate ablation =
+      o.alpha_update == algo::AlphaUpdate::kAscent ? algo::AlphaUpdate::kDescent : algo::AlphaUpdate::kAscent;
+  const SeedStreams& st = x.streams;
+  std::vector<PsdRun> runs{
+      {"PSD", "psd", demos, bc, false, o.iterations, st.psd, algo::AlphaUpdate::kAscent, std::nullopt},
+      {"PSD-alpha*", "psd_alpha", demos, bc, true, o.alpha_iterations, st.psd + 1, o.alpha_update, std::nullopt},
+      {"PSD-alpha* (ablation: alpha descent)", "psd_alpha_descent", demos, bc, true, o.alpha_iterations, st.psd_alpha_descent,
+       ablation, std::nullopt},
+      {"Subdominance minimisation", "subdominance", demos, bc, false, o.iterations, st.subdominance, algo::AlphaUpdate::kAscent,
+       algo::PsdSignal::kAverageSubdominance}};
+  if (x.noisy)
+    runs.push_back({"PSD (noisy demos)", "psd_noisy", noisy, bc_noisy, false, o.iterations, st.psd + 2,
+                    algo::AlphaUpdate::kAscent, std::nullopt});
+  return runs;
+}
+
+// the evaluation stream of each Algorithm 1 run, in the order of psd_runs()
+std::uint64_t eval_stream(const SeedStreams& s, std::size_t run) {
+  const std::uint64_t streams[] = {s.eval_psd, s.eval_psd_alpha, s.eval_psd_alpha_descent, s.eval_subdominance, s.eval_psd_noisy};
+  return streams[run];
+}
+
+PsdRunSettings psd_settings(const PolicyExperiment& x, const PolicyExperimentOptions& o, const SeedPlan& plan) {
+  PsdRunSettings settings;
+  settings.trainer.rollouts = o.rollouts;
+  settings.trainer.learning_rate = o.learning_rate;
+  settings.trainer.alpha_learning_rate = o.alpha_learning_rate;
+  settings.trainer.lambda = o.lambda;
+  settings.standardize_features = o.standardize_features;
+  settings.trainer.signal = x.signal;
+  settings.trainer.checkpoint_every = x.checkpoint_every;
+  settings.seed = plan.seed;
+  settings.checkpoint_dir = plan.dir + "/checkpoints";
+  settings.resume = o.resume;
+  settings.jobs = o.jobs;
+  if (o.on_progress)
+    settings.on_progress = [&o, label = plan.label](const std::string& learner, int done, int total, const std::string& detail) {
+      o.on_progress(label + learner, done, total, detail);
+    };
+  return settings;
+}
+
+int num_psd_runs(const PolicyExperiment& x) { return x.noisy ? 5 : 4; }
+
+}  // namespace
+
+std::string behavior_cloning_unit(const PolicyExperiment& x, const PolicyExperimentOptions& o, const SeedPlan& plan,
+                                  bool noisy) {
+  const Demonstrations& d = noisy ? *x.noisy : x.demos;
+  const env::Environment& env = *x.env;
+  return algo::behavior_cloning(d.trajectories, env.observation_size(), env.action_size(), bc_options(x, o, plan.seed))
+      .policy.to_json();
+}
+
+// learners of a seed: the Algorithm 1 runs, then GAIL, RAIL, InfoGAIL*, BC
+int learners_per_seed(const PolicyExperiment& x) { return num_psd_runs(x) + 4; }
+
+std::vector<int> learners_longest_first(const PolicyExperiment& x, const PolicyExperimentOptions& o) {
+  const int runs = num_psd_runs(x);
+  std::vector<int> order{runs + 2, runs, runs + 1};  // InfoGAIL*, GAIL, RAIL
+  // the Algorithm 1 runs by their iteration budgets (PSD-alpha* and its ablation: alpha_iterations)
+  std::vector<int> psd(static_cast<std::size_t>(runs));
+  std::iota(psd.begin(), psd.end(), 0);
+  const auto budget = [&](int r) { return r == 1 || r == 2 ? o.alpha_iterations : o.iterations; };
+  std::stable_sort(psd.begin(), psd.end(), [&](int p, int q) { return budget(p) > budget(q); });
+  order.insert(order.end(), psd.begin(), psd.end());
+  order.push_back(runs + 3);  // BC: evaluation rollouts only
+  return order;
+}
+
+LearnerResult learner_unit(const PolicyExperiment& x, const PolicyExperimentOptions& o, const SeedPlan& plan,
+                           const SeedStart& start, int learner) {
+  const env::Environment& env = *x.env;
+  const SeedStreams& s = x.streams;
+  const auto eval = [&](const algo::GaussianMlp& p, std::uint64_t stream) {
+    return evaluation_rollouts(env, p, o.eval_rollouts, Rng::child(plan.seed, stream).next_u64());
+  };
+  const PsdRunSettings settings = psd_settings(x, o, plan);
+  const int runs = num_psd_runs(x);
+  LearnerResult out;
+  if (learner < runs) {  // one Algorithm 1 run
+    const SampleSet demo_set = env::feature_set(env, x.demos.trajectories, x.demos.labels);
+    const std::optional<SampleSet> noisy_set =
+        x.noisy ? std::optional<SampleSet>(env::feature_set(env, x.noisy->trajectories, x.noisy->labels)) : std::nullopt;
+    const std::vector<PsdRun> all =
+        psd_runs(x, o, &demo_set, noisy_set ? &*noisy_set : nullptr, &start.bc, start.bc_noisy ? &*start.bc_noisy : nullptr);
+    const PsdRun& run = all[static_cast<std::size_t>(learner)];
+    const algo::PsdTrainResult trained = std::move(train_psd_runs(env, {run}, settings).front());
+    out.rollouts.push_back(eval(trained.best_policy, eval_stream(s, static_cast<std::size_t>(learner))));
+    out.files = {{"progress_" + run.file + ".csv", progress_csv(trained.log, env.feature_names())},
+                 {run.file + ".json", trained.best_policy.to_json()}};
+    if (plan.figures && learner < 2) out.curves.push_back(training_curve_panel(run.name, trained.log));
+    return out;
+  }
+  const BaselineSettings base =
+      baseline_settings(settings, bc_options(x, o, plan.seed), o.gail_iterations, x.baseline_rollouts, s.baselines);
+  if (learner == runs || learner == runs + 1) {  // GAIL, RAIL
+    const bool rail = learner == runs + 1;
+    const algo::GailResult r = train_adversarial(env, x.demos.trajectories, start.bc, base, rail);
+    out.rollouts.push_back(eval(r.policy, rail ? s.eval_rail : s.eval_gail));
+    out.files = adversarial_files(env, r, rail);
+    if (plan.figures) out.curves.push_back(gail_curve_panel(rail ? "RAIL" : "GAIL", r.log));
+    return out;
+  }
+  if (learner == runs + 2) {  // InfoGAIL*
+    const InfoGailRun r = train_infogail(env, x.demos.trajectories, x.demos.labels, base);
+    out.rollouts.push_back(
+        mixture_evaluation_rollouts(env, r.result.mixture, o.eval_rollouts, Rng::child(plan.seed, s.eval_infogail).next_u64()));
+    out.files = infogail_files(env, r);
+    if (plan.figures)
+      for (std::size_t m = 0; m < r.result.runs.size(); ++m) out.curves.push_back(gail_curve_panel(r.names[m], r.result.runs[m].log));
+    return out;
+  }
+  PSD_ASSERT(learner == runs + 3, "learner_unit: learner index out of range");
+  out.rollouts.push_back(eval(start.bc, s.eval_bc));
+  if (start.bc_noisy) out.rollouts.push_back(eval(*start.bc_noisy, s.eval_bc_noisy));
+  out.files = {{"bc.json", start.bc.to_json()}};
+  return out;
+}
+
+SeedRun assemble_seed(const PolicyExperiment& x, const PolicyExperimentOptions& o, const SeedPlan& plan,
+                      std::vector<LearnerResult>&& learners) {
+  const env::Environment& env = *x.env;
+  const int runs = num_psd_runs(x);
+  PSD_ASSERT(static_cast<int>(learners.size()) == learners_per_seed(x), "assemble_seed: a learner is missing");
+  const auto take = [&](int learner, std::size_t set = 0) { return std::move(learners[static_cast<std::size_t>(learner)].rollouts.at(set)); };
+  SeedRun out;
+  PolicyExperimentRollouts& roll = out.rollouts;
+  roll.psd = take(0);
+  roll.psd_alpha = take(1);
+  roll.psd_alpha_descent = take(2);
+  roll.subdominance = take(3);
+  roll.gail = take(runs);
+  roll.rail = take(runs + 1);
+  roll.infogail = take(runs + 2);
+  roll.bc = take(runs + 3);
+  const SampleSet withheld_set = env::feature_set(env, x.withheld.trajectories, x.withheld.labels);
+  Rng weight_rng(plan.seed);
+  const Matrix thetas = dominance::random_simplex_weights(o.num_weights, withheld_set.num_features(), weight_rng);
+  if (x.noisy) {
+    roll.psd_noisy = take(4);
+    roll.bc_noisy = take(runs + 3, 1);
+    for (const auto& [name, t] : {std::pair{"Behavior Cloning (noisy demos)", &roll.bc_noisy}, {"PSD (noisy demos)", &roll.psd_noisy}})
+      out.noisy.push_back(evaluate_samples(name, env::feature_set(env, *t), withheld_set, thetas, x.share(*t), x.paper));
+  }
+  out.table = table2_rows(env, x.demos, x.withheld, roll, thetas, x.share, x.paper);
+  for (auto& l : learners) {
+    for (auto& f : l.files) out.files.push_back(std::move(f));
+    for (auto& c : l.curves) out.curves.push_back(std::move(c));
+  }
+  if (!plan.figures) out.rollouts = {};
+  return out;
+}
+
+}  // namespace psd::experiments
+
+// The encoding: nlohmann's type macros over every struct of a learner's result.
+namespace psd::env {
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(Trajectory, steps, observations, actions, positions, features, terminated)
+}  // namespace psd::env
+
+namespace psd::plot {
+NLOHMANN_JSON_SERIALIZE_ENUM(Style, {{Style::kLine, "line"}, {Style::kPoints, "points"}, {Style::kStep, "step"},
+                                     {Style::kErrorBars, "error_bars"}})
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(Color, r, g, b, alpha)
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(Series, x, y, error, label, color, style, width, symbol_size)
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(Segment, x0, y0, x1, y1, color, width)
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(Cell, x0, y0, x1, y1, fill)
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(Text, x, y, text, color)
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(Panel, title, x_label, y_label, x_min, x_max, y_min, y_max, axes, legend, legend_x, legend_y,
+                                   cells, segments, series, texts)
+}  // namespace psd::plot
+
+namespace psd::experiments {
+
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(TextFile, name, text)
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(LearnerResult, files, curves, rollouts)
+
+std::string encode(const LearnerResult& result) {
+  const std::vector<std::uint8_t> bytes = nlohmann::json::to_cbor(nlohmann::json(result));
+  return {bytes.begin(), bytes.end()};
+}
+
+LearnerResult decode_learner_result(const std::string& bytes) { return nlohmann::json::from_cbor(bytes).get<LearnerResult>(); }
+
+}  // namespace psd::experiments

@@ -1,0 +1,76 @@
+#pragma once
+// Internal: the work units of a policy-model experiment, which psd's work
+// queue hands to threads and MPI ranks, and their encoding for the trip back
+// to the root.
+//   Phase 1, per seed: behaviour cloning on the training demonstrations (and
+//     on the noisy set): the initial policy of every other learner.
+//   Phase 2, per seed x learner: one learner trained (an Algorithm 1 run,
+//     GAIL, RAIL or InfoGAIL*) or BC itself, then evaluated on its own
+//     fresh rollouts.
+//   On the root: the seed's Table 2 rows, files and curves from its units.
+// A unit's bytes depend on its index and the options only, never on the
+// thread or rank that ran it.
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "policy_baselines.hpp"
+#include "psd/algo/common/gaussian_mlp.hpp"
+#include "psd/experiments/policy_experiment.hpp"
+#include "psd/plot/figure.hpp"
+
+namespace psd::experiments {
+
+// One seed's place in the run: the same on every rank.
+struct SeedPlan {
+  std::uint64_t seed = 0;
+  std::string dir;    // its folder (checkpoints in dir/checkpoints: a folder every rank sees)
+  std::string label;  // prefix of its progress reports ("seed 3: "), empty with one seed
+  bool figures = false;  // the first seed: its rollouts and curves feed the figures
+};
+
+// Phase 1: the behaviour-cloning policy of a seed, on the training
+// demonstrations or (noisy) on the noisy set, as its JSON.
+std::string behavior_cloning_unit(const PolicyExperiment& x, const PolicyExperimentOptions& o, const SeedPlan& plan,
+                                  bool noisy);
+
+// The initial policies of a seed, decoded from phase 1.
+struct SeedStart {
+  algo::GaussianMlp bc;
+  std::optional<algo::GaussianMlp> bc_noisy;
+};
+
+// Phase 2: learners per seed (Algorithm 1 runs, GAIL, RAIL, InfoGAIL*, BC).
+int learners_per_seed(const PolicyExperiment& x);
+// The learners, the longest first (InfoGAIL*: one GAIL per mode; GAIL, RAIL;
+// PSD-alpha* with its alpha iterations; the other runs; BC's evaluation), so
+// that the queue does not start a long unit last.
+std::vector<int> learners_longest_first(const PolicyExperiment& x, const PolicyExperimentOptions& o);
+
+struct LearnerResult {
+  std::vector<TextFile> files;                       // for the seed's folder
+  std::vector<plot::Panel> curves;                   // its training-curve panels (figure seed only)
+  std::vector<std::vector<env::Trajectory>> rollouts;  // its evaluation rollouts (BC: also the noisy BC's)
+};
+
+LearnerResult learner_unit(const PolicyExperiment& x, const PolicyExperimentOptions& o, const SeedPlan& plan,
+                           const SeedStart& start, int learner);
+
+struct SeedRun {
+  std::vector<PolicyRow> table, noisy;  // noisy: BC and PSD trained on the noisy set
+  PolicyExperimentRollouts rollouts;    // the evaluation rollouts (figure seed only)
+  std::vector<TextFile> files;          // the learners' files, for the seed's folder
+  std::vector<plot::Panel> curves;      // training curves (figure seed only)
+};
+
+// On the root: a seed's rows, files and curves from its learners' results
+// (in learner order).
+SeedRun assemble_seed(const PolicyExperiment& x, const PolicyExperimentOptions& o, const SeedPlan& plan,
+                      std::vector<LearnerResult>&& learners);
+
+// CBOR bytes, every double kept bit for bit.
+std::string encode(const LearnerResult& result);
+LearnerResult decode_learner_result(const std::string& bytes);
+
+}  // namespace psd::experiments
