@@ -19,7 +19,7 @@ int main(int argc, char** argv) {
       "reproduces the paper's experiments. See docs/math.md."};
   app.require_subcommand(1);
   app.footer(psd::distributed::built_with_mpi()
-                 ? "MPI: available. Under mpirun -np R, psd reproduce hands its splits or seeds to the ranks and psd train\n"
+                 ? "MPI: available. Under mpirun -np R, psd reproduce hands its splits or learners to the ranks and psd train\n"
                    "collects each iteration's rollouts on all of them (docs/scaling.md)."
                  : "MPI: not available (this psd was built without MPI; install libopenmpi-dev and rebuild).");
   app.set_version_flag("--version", "psd 0.1.0");
