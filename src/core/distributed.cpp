@@ -11,6 +11,7 @@
 #include <mutex>
 #include <stdexcept>
 #include <thread>
+#include <type_traits>
 
 #include "psd/core/error.hpp"
 #include "psd/core/parallel.hpp"
@@ -140,25 +141,24 @@ void Communicator::broadcast(std::vector<double>& data, int root) const {
 #endif
 }
 
-void Communicator::allreduce_sum(float* data, std::size_t count) const {
+namespace {
+// the sum of float or double arrays, in place, on every rank
+template <class T>
+void allreduce_in_place(bool world, T* data, std::size_t count) {
 #ifdef PSD_HAVE_MPI
-  if (world_ && count)
-    MPI_Allreduce(MPI_IN_PLACE, data, as_int(count, "an allreduce"), MPI_FLOAT, MPI_SUM, handle(world_));
+  if (world && count)
+    MPI_Allreduce(MPI_IN_PLACE, data, as_int(count, "an allreduce"), std::is_same_v<T, float> ? MPI_FLOAT : MPI_DOUBLE, MPI_SUM,
+                  handle(world));
 #else
+  (void)world;
   (void)data;
   (void)count;
 #endif
 }
+}  // namespace
 
-void Communicator::allreduce_sum(double* data, std::size_t count) const {
-#ifdef PSD_HAVE_MPI
-  if (world_ && count)
-    MPI_Allreduce(MPI_IN_PLACE, data, as_int(count, "an allreduce"), MPI_DOUBLE, MPI_SUM, handle(world_));
-#else
-  (void)data;
-  (void)count;
-#endif
-}
+void Communicator::allreduce_sum(float* data, std::size_t count) const { allreduce_in_place(world_, data, count); }
+void Communicator::allreduce_sum(double* data, std::size_t count) const { allreduce_in_place(world_, data, count); }
 
 bool Communicator::any(bool flag) const {
 #ifdef PSD_HAVE_MPI

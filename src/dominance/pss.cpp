@@ -83,6 +83,20 @@ void sort_order(const Vector& keys, std::vector<int>& order) {
 }
 
 // insertion sort from the previous order: O(n + inversions)
+void resort_order(const Vector& keys, std::vector<int>& order);
+
+// the ascending orders of x and y: sorted afresh when ox is empty, otherwise
+// from the orders they hold (a nearby theta's)
+void order_scores(const Vector& x, const Vector& y, std::vector<int>& ox, std::vector<int>& oy) {
+  if (ox.empty()) {
+    sort_order(x, ox);
+    sort_order(y, oy);
+  } else {
+    resort_order(x, ox);
+    resort_order(y, oy);
+  }
+}
+
 void resort_order(const Vector& keys, std::vector<int>& order) {
   for (std::size_t i = 1; i < order.size(); ++i) {
     const int v = order[i];
@@ -133,13 +147,7 @@ PssResult solve_k2(const Problem& pr) {
       theta[fixed] = 1;
       theta[free] = t;
       const Vector x = pr.u_imit * theta, y = pr.u_demo * theta;
-      if (ox.empty()) {
-        sort_order(x, ox);
-        sort_order(y, oy);
-      } else {
-        resort_order(x, ox);
-        resort_order(y, oy);
-      }
+      order_scores(x, y, ox, oy);
       const double v = walk_coupling(x, pr.a, ox, y, pr.b, oy, nullptr);
       ++best.nodes;
       if (v > best.lower) {
@@ -190,13 +198,7 @@ class BoxBounds {
   double value(const Vector& theta, std::vector<int>& ox, std::vector<int>& oy, Coupling* coupling) {
     x_.noalias() = pr_.u_imit * theta;
     y_.noalias() = pr_.u_demo * theta;
-    if (ox.empty()) {
-      sort_order(x_, ox);
-      sort_order(y_, oy);
-    } else {
-      resort_order(x_, ox);
-      resort_order(y_, oy);
-    }
+    order_scores(x_, y_, ox, oy);
     return walk_coupling(x_, pr_.a, ox, y_, pr_.b, oy, coupling);
   }
 
