@@ -117,6 +117,9 @@ printf 'not json' >"$tmp/bad_policy.json"
 check "rollout bad policy" expect_exit 2 "$PSD" rollout --policy "$tmp/bad_policy.json" --out "$tmp/r2.csv"
 check "rollout bad policy message" one_line_error "bad_policy.json"
 
+# --help says whether this psd can run under mpirun
+check "help names MPI" bash -c "'$PSD' --help | grep -q '^MPI: \(available\|not available\)'"
+
 # psd train: one Algorithm 1 run from the BC policy of the quick run; bad input exits 2 with no output
 check "train" expect_exit 0 "$PSD" train --init "$pb/bc.json" --iterations 3 --rollouts 6 --out "$tmp/trained.json" --log "$tmp/train.csv"
 check "train outputs" $PY -c "
