@@ -2,11 +2,27 @@
 // One try block: exit 0 on success, 2 on usage or input errors, 1 otherwise.
 #include <CLI/CLI.hpp>
 #include <cstdio>
+#include <string>
 #include <iostream>
 
 #include "commands.hpp"
 #include "psd/core/distributed.hpp"
 #include "psd/core/error.hpp"
+
+namespace {
+// One line on standard error, then the exit status. Under mpirun with
+// several ranks the other ranks may be waiting for this one in a
+// collective, so the whole job ends here (MPI_Abort with the same status);
+// ranks other than 0 name themselves.
+int fail(int code, const char* kind, const char* message) {
+  const psd::distributed::Communicator world = psd::distributed::Communicator::world();
+  // one write, so that the ranks' lines do not interleave
+  const std::string rank = world.rank() > 0 ? "rank " + std::to_string(world.rank()) + ": " : "";
+  std::cerr << ("psd: " + rank + kind + message + "\n") << std::flush;
+  psd::distributed::abort_job(world, code);
+  return code;
+}
+}  // namespace
 
 int main(int argc, char** argv) {
   // MPI when started by mpirun or srun (and psd was built with it); otherwise one process
@@ -62,19 +78,14 @@ int main(int argc, char** argv) {
     if (train->parsed()) return run_train();
     return 2;
   } catch (const psd::cli::UsageError& e) {
-    std::cerr << "psd: error: " << e.what() << "\n";
-    return 2;
+    return fail(2, "error: ", e.what());
   } catch (const psd::InputError& e) {
-    std::cerr << "psd: error: " << e.what() << "\n";
-    return 2;
+    return fail(2, "error: ", e.what());
   } catch (const psd::InvalidArgument& e) {
-    std::cerr << "psd: error: " << e.what() << "\n";
-    return 2;
+    return fail(2, "error: ", e.what());
   } catch (const psd::NumericalError& e) {
-    std::cerr << "psd: error: " << e.what() << "\n";
-    return 1;
+    return fail(1, "error: ", e.what());
   } catch (const std::exception& e) {
-    std::cerr << "psd: internal error: " << e.what() << "\n";
-    return 1;
+    return fail(1, "internal error: ", e.what());
   }
 }

@@ -171,6 +171,15 @@ bool Communicator::any(bool flag) const {
   return flag;
 }
 
+void abort_job(const Communicator& comm, int code) {
+#ifdef PSD_HAVE_MPI
+  if (comm.size() > 1) MPI_Abort(MPI_COMM_WORLD, code);
+#else
+  (void)comm;
+  (void)code;
+#endif
+}
+
 std::size_t share_begin(std::size_t count, int rank, int size) {
   const auto r = static_cast<std::size_t>(rank), s = static_cast<std::size_t>(size);
   return count / s * r + std::min(r, count % s);

@@ -61,4 +61,13 @@ short=(train --iterations 6 --rollouts 9 --bc-iterations 100 --learn-alpha --see
 cmp -s "$tmp/t1.json" "$tmp/t3.json" || fail "train: the resumed policy differs from the uninterrupted one"
 cmp -s <(untimed "$tmp/t1.csv") <(untimed "$tmp/t3.csv") || fail "train: the resumed log differs"
 echo "train: the same policy and log with 1 and 2 ranks, and resumed from a checkpoint on 2 ranks"
+# an error under mpirun ends the whole job with the CLI's status (2: usage), never a hang
+set +e
+timeout 60 "${mpi[@]}" "$psd" train --resume --iterations 2 --out "$tmp/none.json" >"$tmp/err.log" 2>&1
+status=$?
+set -e
+[ "$status" = 2 ] || { cat "$tmp/err.log"; fail "a usage error under mpirun exited $status, not 2"; }
+grep -q "error: --resume needs --checkpoint" "$tmp/err.log" || fail "the usage error's message is missing"
+[ ! -e "$tmp/none.json" ] || fail "a failed run wrote its output"
+echo "a usage error under mpirun: exit 2, no output"
 echo "mpi test: passed"

@@ -62,6 +62,11 @@ class Communicator {
   bool world_;
 };
 
+// With several ranks, ends the whole job with exit status `code`
+// (MPI_Abort): for an error on one rank while the others may be waiting for
+// it in a collective. With one rank it returns, and the caller exits.
+void abort_job(const Communicator& comm, int code);
+
 // The ranks' share of `count` items: rank r takes [begin(r), begin(r + 1)),
 // contiguous, sizes differing by at most one.
 std::size_t share_begin(std::size_t count, int rank, int size);
