@@ -336,7 +336,13 @@ void serve(MPI_Comm comm, int jobs, const std::function<std::string(std::size_t)
     if (running == 0) break;
     for (Outcome& o : mailbox.take(std::chrono::milliseconds(50))) {
       std::string m = pack(o);
-      MPI_Send(m.data(), as_int(m.size(), "a unit's result"), MPI_BYTE, 0, kTagResult, comm);
+      if (m.size() > static_cast<std::size_t>(std::numeric_limits<int>::max())) {
+        // too large for one message: the unit fails (on every rank), rather than this rank alone
+        const Outcome too_large{o.index, Failure::kOther, "work queue: unit " + std::to_string(o.index) +
+                                                              "'s result exceeds one MPI message (2 GiB)", {}};
+        m = pack(too_large);
+      }
+      MPI_Send(m.data(), static_cast<int>(m.size()), MPI_BYTE, 0, kTagResult, comm);
       ++idle;
       --running;
     }
