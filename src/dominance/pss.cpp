@@ -185,6 +185,9 @@ struct Region {
 //     cube when its budget runs out).
 class BoxBounds {
  public:
+  // boxes with more free coordinates get the per-pair bound instead of 2^free vertices
+  static constexpr std::size_t kMaxVertexDims = 10;
+
   explicit BoxBounds(const Problem& pr) : pr_(pr), k_(static_cast<int>(pr.u_imit.cols())), lipschitz_(k_) {
     for (int l = 0; l < k_; ++l) {
       // the weighted median of the pooled column is the best centre; the mean is within a factor 2 and simpler
@@ -226,6 +229,17 @@ class BoxBounds {
     diff_.resize(pairs, k_);
     for (Eigen::Index p = 0; p < pairs; ++p) diff_.row(p) = pr_.u_imit.row(g.i[p]) - pr_.u_demo.row(g.j[p]);
     const Eigen::Map<const Vector> mass(g.mass.data(), pairs);
+    if (free.size() > kMaxVertexDims) {
+      // too many vertices: each pair's hinge maximised over the box on its own
+      // (Lemma B.1's step with this coupling), O(pairs K), a weaker bound
+      double total = 0;
+      for (Eigen::Index p = 0; p < pairs; ++p) {
+        double s = 0;
+        for (int l = 0; l < k_; ++l) s += diff_(p, l) > 0 ? r.hi[l] * diff_(p, l) : r.lo[l] * diff_(p, l);
+        total += mass[p] * std::max(s, 0.0);
+      }
+      return total;
+    }
     double best = 0;
     Vector v = r.lo;
     for (unsigned mask = 0; mask < (1u << free.size()); ++mask) {

@@ -228,6 +228,22 @@ TEST(Pss, BracketClosesAtTheSizesPeopleEvaluate) {
   }
 }
 
+TEST(Pss, ManyFeaturesStayCheapAndValid) {
+  // K = 14: 13 free coordinates per face, beyond the vertex enumeration; the
+  // per-pair box bound keeps each region O(pairs K) and the bracket valid
+  Rng rng(75);
+  const SampleSet imit = uniform_sample(rng, 30, 14), demos = uniform_sample(rng, 30, 14);
+  const auto r = pluralistic_subdominance(imit, demos, Sense::kCost, {.max_nodes = 3000});
+  EXPECT_LE(r.lower, r.upper);
+  EXPECT_DOUBLE_EQ(r.lower, pss_objective(imit, demos, r.theta, Sense::kCost));
+  EXPECT_LE(r.upper, matched_subdominance(imit, demos, Vector::Ones(14), 0.0, Sense::kCost).value + 1e-12);
+  for (int t = 0; t < 500; ++t) {
+    Vector theta(14);
+    for (int l = 0; l < 14; ++l) theta[l] = rng.uniform();
+    ASSERT_LE(pss_objective(imit, demos, theta, Sense::kCost), r.upper + 1e-12);
+  }
+}
+
 TEST(Pss, BudgetRunsOutWithUpperCappedByLemmaB1) {
   // one region: the bracket is open, and its upper end is still no worse
   // than matched subdominance (Lemma B.1 on the whole cube)

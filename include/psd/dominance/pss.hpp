@@ -12,7 +12,8 @@ namespace psd::dominance {
 
 struct PssOptions {
   long max_nodes = 200000;      // branch-and-bound regions bounded (K >= 3); each costs one sorted coupling,
-                                // O((N + M) log(N + M) + 2^(K-1) (N + M) K)
+                                // O((N + M) log(N + M) + V (N + M) K) with V = 2^(free coordinates) box
+                                // vertices up to 10 free coordinates, V = 1 (a per-pair bound) beyond
   int random_starts = 64;       // seeded random theta tried for the initial lower bound (K >= 3)
   std::uint64_t seed = 0;       // seed of those random starts
   double tolerance = 1e-9;      // exact when upper - lower <= tolerance * (1 + upper)
