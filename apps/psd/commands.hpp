@@ -3,11 +3,13 @@
 // and returns the function that runs it after parsing.
 #include <CLI/CLI.hpp>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "psd/core/sample_set.hpp"
 #include "psd/core/sense.hpp"
+#include "psd/env/environment.hpp"
 
 namespace psd::cli {
 
@@ -47,6 +49,9 @@ Sense parse_sense_option(const std::string& text);
 // data/<name> next to the installed binary (../share/psd/data), in the
 // source tree of this build, or empty when neither has a demos.csv.
 std::string find_data_dir(const std::string& name);
+
+// --env: "pointbot", or "reacher" when psd was built with MuJoCo (else a UsageError).
+std::unique_ptr<env::Environment> make_environment(const std::string& name);
 
 // CLI11 validators with one-line messages ("must be > 0, got -1"); CLI11's
 // own PositiveNumber prints the whole double range.

@@ -6,6 +6,10 @@
 #include <functional>
 
 #include "commands.hpp"
+#include "psd/env/point_bot.hpp"
+#ifdef PSD_WITH_REACHER
+#include "psd/env/reacher.hpp"
+#endif
 #include "psd/core/error.hpp"
 #include "psd/io/csv.hpp"
 
@@ -110,6 +114,14 @@ CLI::Validator in_range(double low, double high, bool open_high) {
         return check_number(t, [=](double v) { return v >= low && (open_high ? v < high : v <= high); }, want);
       },
       want);
+}
+
+std::unique_ptr<env::Environment> make_environment(const std::string& name) {
+  if (name == "pointbot") return std::make_unique<env::PointBot>();
+#ifdef PSD_WITH_REACHER
+  if (name == "reacher") return std::make_unique<env::Reacher>();
+#endif
+  throw UsageError("--env " + name + ": this psd was built without MuJoCo (install libmujoco-dev)");
 }
 
 }  // namespace psd::cli

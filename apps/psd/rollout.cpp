@@ -1,5 +1,6 @@
-// psd rollout: sample trajectories of a saved policy; writes their features
-// (ready for psd evaluate) and optionally their states.
+// psd rollout: sample trajectories of a saved policy on Point Bot or the
+// Reacher; writes their features (ready for psd evaluate) and optionally
+// their positions.
 #include <fmt/format.h>
 
 #include <fstream>
@@ -11,7 +12,6 @@
 #include "psd/core/file.hpp"
 #include "psd/algo/infogail_oracle.hpp"
 #include "psd/core/error.hpp"
-#include "psd/env/point_bot.hpp"
 #include "psd/io/csv.hpp"
 
 namespace psd::cli {
@@ -26,7 +26,9 @@ Runner add_rollout(CLI::App& app) {
   auto args = std::make_shared<Args>();
   app.add_option("--policy", args->policy, "Policy file: psd-gaussian-mlp-1 JSON (e.g. results/pointbot/psd.json) or a psd-mode-mixture-1 "
                  "mixture (results/pointbot/infogail.json)")->required();
-  app.add_option("--env", args->env, "Environment: pointbot")->check(CLI::IsMember({"pointbot"}))->capture_default_str();
+  app.add_option("--env", args->env, "Environment: pointbot or reacher (MuJoCo)")
+      ->check(CLI::IsMember({"pointbot", "reacher"}))
+      ->capture_default_str();
   app.add_option("-n", args->n, "Number of rollouts")->capture_default_str();
   app.add_option("--seed", args->seed, "Seed of the environments and the action noise")->capture_default_str();
   app.add_flag("--deterministic", args->deterministic, "Act with the policy mean instead of sampling");
@@ -38,7 +40,8 @@ Runner add_rollout(CLI::App& app) {
     if (!in) throw InputError(args->policy, 0, 0, "cannot open policy file");
     std::stringstream text;
     text << in.rdbuf();
-    const env::PointBot bot;
+    const std::unique_ptr<env::Environment> environment = make_environment(args->env);
+    const env::Environment& sim = *environment;
     algo::RolloutBatchOptions o;
     o.count = args->n;
     o.seed = args->seed;
@@ -48,13 +51,13 @@ Runner add_rollout(CLI::App& app) {
     const bool mixture = text.str().find("\"psd-mode-mixture-1\"") != std::string::npos;
     const auto rollouts = [&] {
       try {
-        if (mixture) return algo::collect_mixture_rollouts(bot, algo::ModeMixture::from_json(text.str()), o);
-        return algo::collect_rollouts(bot, algo::GaussianMlp::from_json(text.str()), o);
+        if (mixture) return algo::collect_mixture_rollouts(sim, algo::ModeMixture::from_json(text.str()), o);
+        return algo::collect_rollouts(sim, algo::GaussianMlp::from_json(text.str()), o);
       } catch (const InvalidArgument& e) {
         throw InputError(args->policy, 0, 0, e.what());
       }
     }();
-    io::write_sample_set_csv(args->out, env::feature_set(bot, rollouts));
+    io::write_sample_set_csv(args->out, env::feature_set(sim, rollouts));
     if (!args->states.empty()) {
       std::ostringstream s;
       s << "rollout,t,x,y\n";
@@ -64,10 +67,10 @@ Runner add_rollout(CLI::App& app) {
             << io::format_double(rollouts[i].positions[k + 1]) << "\n";
       write_file_atomic(args->states, s.str());
     }
-    int reached = 0;
-    for (const auto& r : rollouts) reached += r.terminated;
-    std::cout << fmt::format("{} rollouts of {} on {}: {} reached the goal; wrote {}\n", rollouts.size(), args->policy,
-                             bot.name(), reached, args->out);
+    int terminated = 0;
+    for (const auto& r : rollouts) terminated += r.terminated;
+    std::cout << fmt::format("{} rollouts of {} on {}: {} ended before the step limit (Point Bot: reached the goal); wrote {}\n",
+                             rollouts.size(), args->policy, sim.name(), terminated, args->out);
     return 0;
   };
 }

@@ -16,23 +16,11 @@
 #include "psd/core/distributed.hpp"
 #include "psd/core/error.hpp"
 #include "psd/core/file.hpp"
-#include "psd/env/point_bot.hpp"
 #include "psd/experiments/demonstrations.hpp"
-#ifdef PSD_WITH_REACHER
-#include "psd/env/reacher.hpp"
-#endif
 
 namespace psd::cli {
 
 namespace {
-
-std::unique_ptr<env::Environment> make_environment(const std::string& name) {
-  if (name == "pointbot") return std::make_unique<env::PointBot>();
-#ifdef PSD_WITH_REACHER
-  if (name == "reacher") return std::make_unique<env::Reacher>();
-#endif
-  throw UsageError("--env " + name + ": this psd was built without MuJoCo (install libmujoco-dev)");
-}
 
 std::string read_text(const std::string& path) {
   std::ifstream in(path);

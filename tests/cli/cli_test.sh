@@ -142,6 +142,15 @@ if [ "${WITH_REACHER:-0}" = 1 ]; then
   check "reproduce reacher quick" bash -c "cd '$tmp/work' && '$PSD' reproduce reacher --quick --seeds 1 >/dev/null 2>&1"
   check "reacher outputs" test -s "$tmp/work/results/reacher/table2_reacher.csv" -a -s "$tmp/work/results/reacher/figure_reacher.png"
   check "reacher bad lambda" expect_exit 2 "$PSD" reproduce reacher --lambda -1
+  # psd rollout on the Reacher: the quick run's PSD policy, read back by psd evaluate
+  check "rollout reacher" expect_exit 0 "$PSD" rollout --env reacher --policy "$tmp/work/results/reacher/psd.json" -n 20 \
+    --seed 2 --out "$tmp/roll_reacher.csv"
+  check "rollout reacher evaluate" expect_exit 0 "$PSD" evaluate --demos "$EXAMPLES/../data/reacher/demos.csv" \
+    --imitator "$tmp/roll_reacher.csv"
+  # a Point Bot policy does not fit the Reacher: exit 2 naming the policy file, no output
+  check "rollout reacher wrong policy" expect_exit 2 "$PSD" rollout --env reacher --policy "$pb/psd.json" -n 5 --out "$tmp/rr.csv"
+  check "rollout reacher wrong policy message" one_line_error "psd.json"
+  check "rollout reacher wrong policy no output" test ! -e "$tmp/rr.csv"
   check "generate reacher bad p" expect_exit 2 "$PSD" generate reacher --reuse-experts --out "$tmp/gr" --p-max 1.5
   check "generate reacher bad mixing" expect_exit 2 "$PSD" generate reacher --reuse-experts --out "$tmp/gr" --mixing sometimes
 else
