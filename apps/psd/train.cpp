@@ -106,10 +106,16 @@ Runner add_train(CLI::App& app) {
           throw InputError(args->init, 0, 0, e.what());
         }
       }
-      algo::BehaviorCloningOptions bc;
-      bc.iterations = args->bc_iterations;
-      bc.seed = o.seed;
-      return algo::behavior_cloning(d.trajectories, env->observation_size(), env->action_size(), bc).policy;
+      // behaviour cloning once, on rank 0; the other ranks get its policy
+      std::string json;
+      if (comm.is_root()) {
+        algo::BehaviorCloningOptions bc;
+        bc.iterations = args->bc_iterations;
+        bc.seed = o.seed;
+        json = algo::behavior_cloning(d.trajectories, env->observation_size(), env->action_size(), bc).policy.to_json();
+      }
+      comm.broadcast(json);
+      return algo::GaussianMlp::from_json(json);
     }();
     const bool root = comm.is_root();
     if (root)

@@ -237,7 +237,10 @@ PsdTrainResult train_psd(const env::Environment& env, const SampleSet& demos, co
     t0 = Clock::now();
     per_rollout.setZero();
     for (int i = first; i < last; ++i) {
-      stack_steps({rollouts[static_cast<std::size_t>(i - first)]}, {shared[static_cast<std::size_t>(i)]}, no, na, obs, act, weights);
+      const env::Trajectory& t = rollouts[static_cast<std::size_t>(i - first)];
+      obs = Eigen::Map<const MatrixF>(t.observations.data(), t.steps, no);
+      act = Eigen::Map<const MatrixF>(t.actions.data(), t.steps, na);
+      weights.setConstant(t.steps, static_cast<float>(shared[static_cast<std::size_t>(i)]));
       grad.setZero();
       policy.weighted_log_prob(obs, act, weights, &grad, &workspace);
       per_rollout.row(i) = grad.transpose();
