@@ -9,6 +9,7 @@
 #include "psd/core/file.hpp"
 #include "psd/dominance/bound.hpp"
 #include "psd/dominance/certificate.hpp"
+#include "psd/io/json.hpp"
 
 namespace psd::cli {
 
@@ -38,34 +39,19 @@ Runner add_certify(CLI::App& app) {
       throw UsageError(fmt::format("--confidence {} needs epsilon {:.4g} > 1 with N = {}: more demonstrations are needed",
                                    args->confidence, epsilon, n));
     const auto r = dominance::certify_generalization(data.imitator, data.demos, epsilon, sense);
-    const nlohmann::json j = {{"epsilon", r.epsilon},
-                              {"confidence", r.confidence},
-                              {"n_demos", r.n_demos},
-                              {"k", r.k},
-                              {"certified", r.certified},
-                              {"matched_value", r.matched_value},
-                              {"unrealizable_mass", r.unrealizable_mass},
-                              {"negative_mass", r.negative_mass},
-                              {"valid_distribution", r.valid_distribution},
-                              {"support_points", r.support_points},
-                              {"worst_case_demo", r.worst_case_demo},
-                              {"grid_points", r.grid_points},
-                              {"sense", to_string(sense)}};
+    const nlohmann::json j = io::to_json(r);
     std::ostream& text = args->json == "-" ? std::cerr : std::cout;
     text << fmt::format("N = {} demonstrations, K = {}, epsilon = {:.6g}: confidence 1 - N K exp(-2 N eps^2) = {:.6g}\n",
                         r.n_demos, r.k, r.epsilon, r.confidence);
     text << fmt::format("shifted distribution P^N+ (eq. 37): {} realizable support points, unrealizable mass {:.6g}\n",
                         r.support_points, r.unrealizable_mass);
-    if (!r.valid_distribution) {
-      text << fmt::format("not certified: the finite differences of eq. (37) give negative mass {:.3g} (K = {}): "
-                          "[F - eps]_+ is not a cumulative mass function here, so there is no shifted distribution "
-                          "to dominate (docs/math.md)\n",
-                          r.negative_mass, r.k);
-    } else {
-      text << fmt::format("matched subdominance OT_subdom_1,0(imitator, P^N+) (worst case of the unrealizable mass): {:.6g}\n",
-                          r.matched_value);
-    }
-    if (r.valid_distribution) text << (r.certified ? fmt::format("certified: PSD over the demonstrator population with probability >= {:.6g} (Theorem 3.8)\n",
+    if (r.extra_shift > 0)
+      text << fmt::format("K = {}: [F - eps]_+ is not a CMF here; a CMF below it moves {:.6g} more mass to the best value "
+                          "(docs/math.md)\n",
+                          r.k, r.extra_shift);
+    text << fmt::format("matched subdominance OT_subdom_1,0(imitator, P^N+) (worst case of the unrealizable mass): {:.6g}\n",
+                        r.matched_value);
+    text << (r.certified ? fmt::format("certified: PSD over the demonstrator population with probability >= {:.6g} (Theorem 3.8)\n",
                                        r.confidence)
                          : std::string("not certified: the imitator does not dominate the shifted distribution\n"));
     if (args->json == "-") std::cout << j.dump(2) << "\n";

@@ -20,6 +20,7 @@ Evaluating an imitator
     match(imitator, demos)               matched subdominance, eq. (8)
     pss(imitator, demos)                 pluralistic subdominance, Def. 3.2
     bound(n, k, epsilon=...)             the confidence of Theorem 3.8
+    certify(demos, imitator, epsilon=..) Theorem 3.8 as a certificate
 
 Learning
     fit(candidates, demos)               the fully realizable imitator, eq. (9)
@@ -42,6 +43,7 @@ from ._psd import (
     SampleSet,
     TransportResult,
     bound,
+    certify,
     dominance_rate,
     emd,
     emd2,
@@ -65,6 +67,7 @@ __all__ = [
     "SampleSet",
     "TransportResult",
     "bound",
+    "certify",
     "dominance_rate",
     "emd",
     "emd2",

@@ -7,6 +7,7 @@
 #include "convert.hpp"
 #include "psd/core/error.hpp"
 #include "psd/dominance/bound.hpp"
+#include "psd/dominance/certificate.hpp"
 #include "psd/dominance/evaluation.hpp"
 #include "psd/dominance/subdominance.hpp"
 #include "psd/io/csv.hpp"
@@ -202,6 +203,39 @@ k features, PSD over the epsilon-shifted empirical distribution gives PSD over
 the population with probability >= 1 - n k exp(-2 n epsilon^2). Give epsilon
 (> 0) for the confidence, or confidence (in (0, 1)) for the smallest epsilon.
 Returns a dict with n, k, epsilon, confidence.)doc");
+
+  m.def(
+      "certify",
+      [](const py::object& demos_arg, const py::object& imitator_arg, const py::object& epsilon,
+         const py::object& confidence, const std::string& sense) {
+        if (epsilon.is_none() == confidence.is_none()) throw InvalidArgument("certify: give exactly one of epsilon and confidence");
+        const SamplePair p(imitator_arg, demos_arg);
+        double e = 0;
+        if (!epsilon.is_none()) {
+          e = epsilon.cast<double>();
+        } else {
+          const double c = confidence.cast<double>();
+          if (!(c > 0 && c < 1)) throw InvalidArgument(fmt::format("certify: confidence must be in (0, 1), got {}", c));
+          e = dominance::generalization_epsilon(p.demos.size(), p.demos.num_features(), c);
+        }
+        nlohmann::json report;
+        {
+          py::gil_scoped_release release;
+          report = io::to_json(dominance::certify_generalization(p.imitator, p.demos, e, parse_sense(sense)));
+        }
+        return to_python(report);
+      },
+      py::arg("demos"), py::arg("imitator"), py::kw_only(), py::arg("epsilon") = py::none(),
+      py::arg("confidence") = py::none(), py::arg("sense") = "cost",
+      R"doc(Theorem 3.8 as a certificate, as `psd certify --json`: builds the shifted
+distribution P^{N+} of eq. (37) from the demonstrations (for K >= 3 a maximal
+CMF below [F^N - epsilon]_+, see docs/math.md), matches its unrealizable mass
+to the worst-case demonstration (Appendix B), and reports whether the
+imitator's matched subdominance (alpha = 1, beta = 0) against it is zero.
+certified=True means PSD over the demonstrator population with probability
+>= confidence = 1 - N K exp(-2 N epsilon^2). Give epsilon in (0, 1], or
+confidence in (0, 1) for the smallest epsilon (ValueError if that exceeds 1).
+Returns a dict with the keys of the CLI's JSON.)doc");
 }
 
 }  // namespace psd::python

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <span>
 #include <vector>
 
 #include "psd/core/error.hpp"
@@ -17,6 +18,60 @@ namespace psd::dominance {
 namespace {
 // masses within this of zero are rounding of the finite differences
 constexpr double kMassTolerance = 1e-13;
+
+std::vector<long> axis_sizes(const std::vector<std::vector<double>>& axis) {
+  std::vector<long> sizes;
+  for (const auto& a : axis) sizes.push_back(static_cast<long>(a.size()));
+  return sizes;
+}
+
+// Replaces the slack w (a row-major array over axes d.., sizes[d..]) by the
+// masses q >= 0 that the greedy assigns in lexicographic order: each grid
+// point gets the largest mass that keeps the CMF of the masses so far at or
+// below w at every point above it. The points below it in every coordinate
+// come earlier in that order, so the result is a CMF G <= w that no single
+// mass can be raised in. Where w is itself a CMF (eq. (37) for K <= 2) the
+// greedy mass is exactly w's finite difference.
+//
+// The minimum slack over the upper orthant of (a, rest) separates: masses of
+// earlier layers (first coordinate < a) add the same amount A(rest) to every
+// point above, whatever its first coordinate, so the slack is
+// min_{x >= a} w(x, .) - A(.) - (layer a's own masses), the same problem one
+// axis down. One suffix minimum and one prefix sum per axis: O(K * grid).
+void greedy_masses(std::span<double> w, std::span<const long> sizes) {
+  if (sizes.empty()) {
+    w[0] = std::max(w[0], 0.0);  // the slack left at this point (>= 0 up to rounding)
+    return;
+  }
+  const long n = sizes[0];
+  const auto layer = static_cast<std::size_t>(static_cast<long>(w.size()) / n);
+  auto at = [&](long a) { return w.subspan(static_cast<std::size_t>(a) * layer, layer); };
+  for (long a = n - 2; a >= 0; --a) {  // suffix minimum along this axis
+    auto here = at(a);
+    auto above = at(a + 1);
+    for (std::size_t i = 0; i < layer; ++i) here[i] = std::min(here[i], above[i]);
+  }
+  const auto inner = sizes.subspan(1);
+  std::vector<double> earlier(layer, 0.0), cmf(layer);
+  for (long a = 0; a < n; ++a) {
+    auto here = at(a);
+    for (std::size_t i = 0; i < layer; ++i) here[i] -= earlier[i];
+    greedy_masses(here, inner);
+    // earlier += this layer's CMF over the remaining axes (prefix sums axis by axis)
+    std::copy(here.begin(), here.end(), cmf.begin());
+    for (std::size_t c = 0, stride = layer; c < inner.size(); ++c) {
+      const auto size = static_cast<std::size_t>(inner[c]);
+      stride /= size;
+      for (std::size_t i = 0; i < layer; ++i)
+        if ((i / stride) % size > 0) cmf[i] += cmf[i - stride];
+    }
+    for (std::size_t i = 0; i < layer; ++i) earlier[i] += cmf[i];
+  }
+}
+
+void greedy_masses_below(std::vector<double>& w, const std::vector<long>& sizes) {
+  greedy_masses(std::span<double>(w), std::span<const long>(sizes));
+}
 }  // namespace
 
 ShiftedDistribution shifted_distribution(const SampleSet& demos, double epsilon, Sense sense, long max_grid_points) {
@@ -74,18 +129,9 @@ ShiftedDistribution shifted_distribution(const SampleSet& demos, double epsilon,
   // eq. (37): F^{N+} = [F^N - epsilon]_+ on the finite grid (the value 1 at the
   // all-infinite corner carries the epsilon taken away)
   for (double& v : f) v = std::max(v - epsilon, 0.0);
-  // mass function by finite differences: undo the prefix sums, axis by axis,
-  // from the top cell down (so each cell still sees its neighbour's CMF value)
-  for (int c = 0; c < k; ++c) {
-    for (int d = 0; d < k; ++d) index[d] = static_cast<long>(axis[d].size()) - 1;
-    for (long cell = grid - 1; cell >= 0; --cell) {
-      if (index[c] > 0) f[static_cast<std::size_t>(cell)] -= f[static_cast<std::size_t>(cell - stride[c])];
-      for (int d = k - 1; d >= 0; --d) {
-        if (--index[d] >= 0) break;
-        index[d] = static_cast<long>(axis[d].size()) - 1;
-      }
-    }
-  }
+  // its mass function: the largest CMF below it, built greedily (see
+  // greedy_masses_below); for K <= 2 these are its finite differences
+  greedy_masses_below(f, axis_sizes(axis));
 
   ShiftedDistribution out;
   out.grid_points = grid;
@@ -93,16 +139,16 @@ ShiftedDistribution shifted_distribution(const SampleSet& demos, double epsilon,
   double finite_mass = 0;
   for (long cell = 0; cell < grid; ++cell) {
     const double m = f[static_cast<std::size_t>(cell)];
-    if (m < -kMassTolerance) out.negative_mass -= m;
     if (m > kMassTolerance) {
       support.push_back(cell);
       finite_mass += m;
     }
   }
+  const double extra = 1.0 - epsilon - finite_mass;
+  out.extra_shift = extra > 1e-12 ? extra : 0.0;  // below that it is rounding
   out.unrealizable_mass = std::max(0.0, 1.0 - finite_mass);  // the epsilon at the unreachable best value (and rounding)
-  Matrix points(static_cast<Eigen::Index>(support.size()), k);
-  Vector mass(static_cast<Eigen::Index>(support.size()));
-  Eigen::Index kept = 0;
+  std::vector<Eigen::RowVectorXd> reached, unreached;
+  std::vector<double> reached_mass, unreached_mass;
   for (long cell : support) {
     Eigen::RowVectorXd g(k);
     long rest = cell;
@@ -114,16 +160,21 @@ ShiftedDistribution shifted_distribution(const SampleSet& demos, double epsilon,
     bool realizable = false;  // some demonstration no worse than g in every feature
     for (int j = 0; j < n && !realizable; ++j) realizable = (r.row(j).array() >= g.array()).all();
     const double m = f[static_cast<std::size_t>(cell)];
-    if (!realizable) {
-      out.unrealizable_mass += m;
-      continue;
-    }
-    points.row(kept) = sign * g;  // back to the demos' convention
-    mass[kept] = m;
-    ++kept;
+    (realizable ? reached : unreached).push_back(sign * g);  // back to the demos' convention
+    (realizable ? reached_mass : unreached_mass).push_back(m);
+    if (!realizable) out.unrealizable_mass += m;
   }
-  out.points = points.topRows(kept);
-  out.mass = mass.head(kept);
+  auto stack = [k](const std::vector<Eigen::RowVectorXd>& rows, const std::vector<double>& masses, Matrix& points,
+                   Vector& mass) {
+    points.resize(static_cast<Eigen::Index>(rows.size()), k);
+    mass.resize(static_cast<Eigen::Index>(rows.size()));
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+      points.row(static_cast<Eigen::Index>(i)) = rows[i];
+      mass[static_cast<Eigen::Index>(i)] = masses[i];
+    }
+  };
+  stack(reached, reached_mass, out.points, out.mass);
+  stack(unreached, unreached_mass, out.unreachable_points, out.unreachable_mass);
   return out;
 }
 
@@ -132,12 +183,13 @@ GeneralizationCertificate certify_generalization(const SampleSet& imitator, cons
   require_same_features(imitator, demos);
   GeneralizationCertificate c;
   c.epsilon = epsilon;
+  c.sense = sense;
   c.n_demos = demos.size();
   c.k = demos.num_features();
   c.confidence = generalization_confidence(c.n_demos, c.k, epsilon);
   const ShiftedDistribution shifted = shifted_distribution(demos, epsilon, sense);
   c.unrealizable_mass = shifted.unrealizable_mass;
-  c.negative_mass = shifted.negative_mass;
+  c.extra_shift = shifted.extra_shift;
   c.support_points = static_cast<int>(shifted.points.rows());
   c.grid_points = shifted.grid_points;
 
@@ -147,14 +199,6 @@ GeneralizationCertificate certify_generalization(const SampleSet& imitator, cons
     return matched_subdominance(imitator, target, ones, 0.0, sense).value;
   };
   const double u = shifted.unrealizable_mass;
-  if (shifted.negative_mass > kMassTolerance) {
-    // K >= 3: [F^N - epsilon]_+ is not a CMF here (its finite differences are
-    // negative), so eq. (37) defines no distribution to dominate: no certificate
-    c.valid_distribution = false;
-    c.matched_value = std::numeric_limits<double>::quiet_NaN();
-    c.certified = false;
-    return c;
-  }
   if (u <= kMassTolerance) {
     c.matched_value = matched(shifted.points, shifted.mass);
   } else {

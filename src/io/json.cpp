@@ -37,4 +37,19 @@ nlohmann::json to_json(const dominance::EvaluationReport& r) {
   return j;
 }
 
+nlohmann::json to_json(const dominance::GeneralizationCertificate& r) {
+  return {{"epsilon", r.epsilon},
+          {"confidence", r.confidence},
+          {"n_demos", r.n_demos},
+          {"k", r.k},
+          {"certified", r.certified},
+          {"matched_value", r.matched_value},
+          {"unrealizable_mass", r.unrealizable_mass},
+          {"extra_shift", r.extra_shift},
+          {"support_points", r.support_points},
+          {"worst_case_demo", r.worst_case_demo},
+          {"grid_points", r.grid_points},
+          {"sense", to_string(r.sense)}};
+}
+
 }  // namespace psd::io

@@ -178,6 +178,15 @@ PYEOF
 check "certify compromise" expect_exit 0 "$PSD" certify --demos "$ex/demos.csv" --imitator "$ex/imitator_average.csv" \
   --confidence 0.5 --json -
 check "certify compromise not certified" $PY -c "import json; r=json.load(open('$tmp/out')); assert r['certified'] is False and r['matched_value'] > 0"
+# K = 3: [F - eps]_+ is no CMF there; a maximal CMF below it is dominated instead
+printf 'a,b,c\n1,0,0\n0,1,0\n0,0,1\n1,1,0\n0,1,1\n' >"$tmp/demos3.csv"
+printf 'a,b,c\n1,1,1\n' >"$tmp/best3.csv"
+check "certify K=3 dominating" expect_exit 0 "$PSD" certify --demos "$tmp/demos3.csv" --imitator "$tmp/best3.csv" \
+  --epsilon 0.1 --sense reward --json -
+check "certify K=3 certified" $PY -c "import json; r=json.load(open('$tmp/out')); assert r['certified'] is True and r['k'] == 3 and r['matched_value'] == 0, r"
+check "certify K=3 self" expect_exit 0 "$PSD" certify --demos "$tmp/demos3.csv" --imitator "$tmp/demos3.csv" \
+  --epsilon 0.1 --sense reward --json -
+check "certify K=3 self not certified" $PY -c "import json; r=json.load(open('$tmp/out')); assert r['certified'] is False and r['matched_value'] > 0, r"
 check "certify epsilon 0" expect_exit 2 "$PSD" certify --demos "$ex/demos.csv" --imitator "$tmp/best.csv" --epsilon 0
 check "certify epsilon message" one_line_error "epsilon"
 check "certify confidence 1" expect_exit 2 "$PSD" certify --demos "$ex/demos.csv" --imitator "$tmp/best.csv" --confidence 1

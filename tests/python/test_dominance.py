@@ -97,3 +97,33 @@ def test_bound_formula():
     e = psd.bound(100, 3, confidence=0.9)
     assert e["epsilon"] == pytest.approx(np.sqrt(np.log(100 * 3 / 0.1) / 200))
     assert psd.bound(100, 3, epsilon=e["epsilon"])["confidence"] == pytest.approx(0.9)
+
+
+def test_certify_one_dimensional_example():
+    # docs/math.md's worked example: rewards 1, 2, 3, epsilon 0.2; the target
+    # is {1: 0.133, 2: 0.333, 3: 0.533}
+    demos = np.array([[1.0], [2.0], [3.0]])
+    strong = psd.SampleSet(np.array([[3.0], [2.0]]), np.array([0.6, 0.4]))
+    weak = psd.SampleSet(np.array([[3.0], [2.0]]), np.array([0.5, 0.5]))
+    r = psd.certify(demos, strong, epsilon=0.2, sense="reward")
+    assert r["certified"] is True and r["matched_value"] == 0
+    assert r["confidence"] == pytest.approx(max(0.0, 1 - 3 * np.exp(-2 * 3 * 0.04)))
+    w = psd.certify(demos, weak, epsilon=0.2, sense="reward")
+    assert w["certified"] is False
+    assert w["matched_value"] == pytest.approx(1 / 3 + 0.2 - 0.5)
+
+
+def test_certify_three_features_and_arguments():
+    rng = np.random.default_rng(3)
+    demos = rng.random((30, 3))
+    best = demos.max(axis=0, keepdims=True)
+    r = psd.certify(demos, best, confidence=0.5, sense="reward")
+    assert r["certified"] is True and r["k"] == 3 and r["n_demos"] == 30
+    assert r["confidence"] == pytest.approx(0.5)
+    assert psd.certify(demos, demos, epsilon=0.1, sense="reward")["certified"] is False
+    with pytest.raises(ValueError):
+        psd.certify(demos, best, sense="reward")
+    with pytest.raises(ValueError):
+        psd.certify(demos, best, epsilon=0.0)
+    with pytest.raises(ValueError):
+        psd.certify(demos, best, confidence=1.0)
