@@ -4,11 +4,14 @@
 // timed loop.
 #include <benchmark/benchmark.h>
 
+#include <cmath>
+
 #include "psd/core/rng.hpp"
 #include "psd/dominance/pss.hpp"
 #include "psd/dominance/stochastic.hpp"
 #include "psd/dominance/subdominance.hpp"
 #include "psd/ot/exact.hpp"
+#include "psd/ot/sinkhorn.hpp"
 
 namespace {
 
@@ -33,6 +36,27 @@ void BM_ExactOT(benchmark::State& state) {
   state.counters["pivots"] = static_cast<double>(pivots);
 }
 BENCHMARK(BM_ExactOT)->Args({30, 10})->Args({100, 100})->Args({1000, 1000})->Args({3000, 3000})->Unit(benchmark::kMillisecond);
+
+// issue 13's Sinkhorn instance: 1000 x 1000, K = 3 subdominance cost,
+// uniform marginals, marginals to 1e-9; reg = 10^-range(1)
+void BM_Sinkhorn(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  psd::Rng rng(1);
+  const auto imit = uniform_features(rng, n, 3), demos = uniform_features(rng, n, 3);
+  const psd::Matrix cost = psd::dominance::subdominance_matrix(imit, demos, psd::Vector::Ones(3), 0.0, psd::Sense::kCost);
+  psd::ot::SinkhornOptions options;
+  options.epsilon = std::pow(10.0, -static_cast<double>(state.range(1)));
+  options.tolerance = 1e-9;
+  psd::ot::TransportResult r;
+  for (auto _ : state) {
+    r = psd::ot::solve_sinkhorn(imit.weights(), demos.weights(), cost, options);
+    benchmark::DoNotOptimize(r.value);
+  }
+  state.counters["iterations"] = static_cast<double>(r.iterations);
+  state.counters["marginal_error"] = r.marginal_error;
+  state.counters["optimal"] = r.status == psd::ot::Status::kOptimal;
+}
+BENCHMARK(BM_Sinkhorn)->Args({1000, 2})->Args({1000, 3})->Unit(benchmark::kMillisecond);
 
 void BM_DominanceRate(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0)), threads = static_cast<int>(state.range(1));

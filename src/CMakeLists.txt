@@ -30,6 +30,7 @@ if(PSD_NATIVE)
 endif()
 target_sources(psd_core PRIVATE
   ot/sinkhorn.cpp
+  ot/sinkhorn_newton.cpp
   ot/quadratic.cpp
   ot/one_sided.cpp
   ot/sorted_1d.cpp

@@ -5,9 +5,12 @@
 // The duals f, g absorb eps log u and eps log v whenever a scaling grows past
 // kAbsorb, so K and the scalings stay in floating-point range. Epsilon starts
 // at the cost's range and shrinks by kEpsilonFactor per stage down to the
-// target, each stage warm-started from the previous duals. If a row or column
-// of the kernel still underflows to zero, the solve continues with
-// log-sum-exp sweeps on the duals (slower, always finite).
+// target, each stage warm-started from the previous duals. A stage whose
+// sweeps converge too slowly (small eps against the cost's range) is
+// finished by Newton's method on the dual (sinkhorn_newton.hpp), and once one
+// is, the later stages start with Newton. If a row or column of the kernel
+// still underflows to zero, the solve continues with log-sum-exp sweeps on
+// the duals (slower, always finite).
 #include "psd/ot/sinkhorn.hpp"
 
 #include <algorithm>
@@ -15,6 +18,7 @@
 #include <cmath>
 
 #include "psd/core/error.hpp"
+#include "sinkhorn_newton.hpp"
 
 namespace psd::ot {
 
@@ -24,6 +28,11 @@ constexpr double kAbsorb = 1e50;          // absorb a scaling into the duals bey
 constexpr double kEpsilonFactor = 0.1;    // epsilon of the next stage
 constexpr double kStageTolerance = 1e-4;  // marginal error that ends a stage before the last
 constexpr int kCheckEvery = 10;           // sweeps between marginal checks
+// Newton on the dual takes over a stage after kNewtonAfter sweeps if the
+// observed rate predicts more than kNewtonWorth further sweeps (a Newton step
+// costs about ten sweeps on a sparse plan)
+constexpr long kNewtonAfter = 20;
+constexpr double kNewtonWorth = 150;
 
 // Log-domain sweeps from duals (f, g): the fallback. Returns the row marginal
 // error after the last sweep (columns are exact after a g update).
@@ -87,7 +96,9 @@ TransportResult solve_sinkhorn(const Vector& a, const Vector& b, const MatrixRef
   Vector u(n), v(m), kv(n), ktu(m);
   const auto build_kernel = [&](double eps) {
     // rows or columns of zero mass have -inf duals: exp gives exact zeros
-    kernel = ((f.replicate(1, m) + g.transpose().replicate(n, 1) - cost) / eps).array().exp().matrix();
+    // (row by row: a replicate() expression here runs ten times slower)
+    const double inv = 1 / eps;
+    for (Eigen::Index i = 0; i < n; ++i) kernel.row(i) = ((g.transpose().array() + f[i] - cost.row(i).array()) * inv).exp();
   };
   const auto absorb = [&](double eps) {
     for (Eigen::Index i = 0; i < n; ++i)
@@ -98,18 +109,33 @@ TransportResult solve_sinkhorn(const Vector& a, const Vector& b, const MatrixRef
 
   long iterations = 0;
   double eps = std::max(target, c_max - c_min);
-  bool fallback = false, at_target = false;  // at_target: the err below was measured at the target epsilon
+  bool fallback = false, at_target = false, used_newton = false;  // at_target: the err below was measured at the target epsilon
   double err = INFINITY;
+  bool newton_mode = false;  // a stage's sweeps were slow and Newton finished it: later stages start with Newton
   for (bool last = eps <= target; iterations < options.max_iterations; last = eps <= target) {
-    build_kernel(eps);
+    const double stage_tolerance = last ? options.tolerance : std::max(options.tolerance, kStageTolerance);
     u = row_on.cast<double>();
     v = col_on.cast<double>();
-    const double stage_tolerance = last ? options.tolerance : std::max(options.tolerance, kStageTolerance);
+    if (newton_mode) {
+      err = detail::newton_dual_ascent(a, b, cost, eps, stage_tolerance, options.max_iterations - iterations,
+                                       iterations, f, g);
+      if (err <= stage_tolerance) {
+        if (last) {
+          at_target = true;
+          break;
+        }
+        eps = std::max(target, eps * kEpsilonFactor);
+        continue;
+      }
+      newton_mode = false;  // a stall: this stage goes on with sweeps
+    }
+    build_kernel(eps);
     // over-relaxation (Thibault, Chizat, Dossal & Papadakis 2017): u <- u (a / K v / u)^omega.
     // omega starts at 1 (plain Sinkhorn), whose observed rate r sets
     // omega = 2 / (1 + sqrt(1 - r)) as for SOR; any rise of the error resets it to 1.
     double omega = 1, previous_err = INFINITY, rate = 1;
     int plain_checks = 0;
+    bool newton_tried = false;
     for (long sweep = 1; iterations < options.max_iterations; ++sweep) {
       kv.noalias() = kernel * v;
       if (((kv.array() <= 0) && row_on).any()) { fallback = true; break; }
@@ -133,6 +159,29 @@ TransportResult solve_sinkhorn(const Vector& a, const Vector& b, const MatrixRef
         if (!std::isfinite(err)) { fallback = true; break; }
         if (err <= stage_tolerance && (omega == 1 || (ktu.array() * v.array() - b.array()).abs().maxCoeff() <= stage_tolerance))
           break;  // (over-relaxed, the columns are not exact after the v update: check them too)
+        // sweeps still needed at the rate of the last kCheckEvery
+        const double step_rate = std::pow(err / previous_err, 1.0 / kCheckEvery);
+        const double sweeps_left = step_rate < 1 ? std::log(stage_tolerance / err) / std::log(step_rate) : INFINITY;
+        if (!newton_tried && sweep >= kNewtonAfter && std::isfinite(previous_err) && sweeps_left > kNewtonWorth) {
+          // slow linear rate: Newton on the dual for the rest of this stage
+          newton_tried = true;
+          absorb(eps);
+          u = row_on.cast<double>();
+          v = col_on.cast<double>();
+          const long before = iterations;
+          err = detail::newton_dual_ascent(a, b, cost, eps, stage_tolerance, options.max_iterations - iterations,
+                                           iterations, f, g);
+          used_newton = used_newton || iterations > before;  // (it declines a dense plan)
+          if (err <= stage_tolerance) {
+            newton_mode = true;
+            break;
+          }
+          build_kernel(eps);  // a stall: back to sweeps from Newton's duals
+          omega = 1;
+          previous_err = INFINITY;
+          plain_checks = 0;
+          continue;
+        }
         if (err > previous_err) {
           omega = 1;
           plain_checks = 0;
@@ -173,14 +222,25 @@ TransportResult solve_sinkhorn(const Vector& a, const Vector& b, const MatrixRef
 
   result.plan.resize(n, m);
   double entropy_term = 0;
-  for (Eigen::Index i = 0; i < n; ++i)
-    for (Eigen::Index j = 0; j < m; ++j) {
-      const double log_gamma = (f[i] + g[j] - cost(i, j)) / target;
-      const double gamma = std::isfinite(log_gamma) ? std::exp(log_gamma) : 0.0;
-      result.plan(i, j) = gamma;
-      if (gamma > 0) entropy_term += gamma * (log_gamma - 1.0);
+  Eigen::ArrayXd log_gamma(m);
+  const Eigen::ArrayXd col_mask = col_on.cast<double>();
+  for (Eigen::Index i = 0; i < n; ++i) {
+    if (!row_on[i]) {
+      result.plan.row(i).setZero();
+      continue;
     }
-  finish_regularized(result, fallback ? "sinkhorn (log-domain fallback)" : "sinkhorn", a, b, cost, f, g,
+    // columns of zero mass have g = -inf. Eigen's vectorised exp clamps its
+    // argument at about -709 (giving 1e-308, not 0), so they are zeroed by
+    // a 0/1 mask, and their log is made finite so that 0 * log is 0
+    log_gamma = ((g.array() + f[i] - cost.row(i).transpose().array()) / target).max(-1e300);
+    result.plan.row(i) = (log_gamma.exp() * col_mask).matrix().transpose();
+    entropy_term += (result.plan.row(i).array().transpose() * (log_gamma - 1.0)).sum();
+  }
+  finish_regularized(result,
+                     fallback      ? "sinkhorn (log-domain fallback)"
+                     : used_newton ? "sinkhorn (Newton on the dual for the last digits)"
+                                   : "sinkhorn",
+                     a, b, cost, f, g,
                      target * entropy_term, start);
   return result;
 }

@@ -81,6 +81,56 @@ TEST(SinkhornOT, SatisfiesMarginalsAndApproachesExactOT) {
   EXPECT_NEAR(fine.value, exact, 1e-3 * std::log(70.0) + 1e-6);
 }
 
+// eq. (7)'s cost on uniform features in [0, 1)^3 (alpha = 1, beta = 0):
+// C_ij = sum_k [x_ik - y_jk]_+, the instance family of issue 13's benchmark
+Matrix subdominance_cost(Rng& rng, int n, int m) {
+  Matrix x(n, 3), y(m, 3);
+  for (int i = 0; i < n; ++i)
+    for (int k = 0; k < 3; ++k) x(i, k) = rng.uniform();
+  for (int j = 0; j < m; ++j)
+    for (int k = 0; k < 3; ++k) y(j, k) = rng.uniform();
+  Matrix c(n, m);
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < m; ++j) c(i, j) = (x.row(i) - y.row(j)).cwiseMax(0.0).sum();
+  return c;
+}
+
+// At eps = 1e-3 (a thousandth of the cost's range) Sinkhorn's rate is too
+// slow for 1e-9, and Newton on the dual finishes. Whatever the path, the
+// answer is certified from the output alone: the plan is the Gibbs plan of
+// the returned duals and its marginals are within the tolerance, which
+// makes it the unique entropic optimum. Zero-mass rows and columns included.
+TEST(SinkhornOT, SmallEpsilonIsTheGibbsPlanOfItsDualsWithExactMarginals) {
+  Rng rng(25);
+  const int n = 300, m = 250;
+  const Matrix c = subdominance_cost(rng, n, m);
+  Vector a = Vector::Constant(n, 1.0), b = Vector::Constant(m, 1.0);
+  a[7] = 0;
+  b[11] = 0;
+  a /= a.sum();
+  b /= b.sum();
+  const double eps = 1e-3;
+  const TransportResult r = solve_sinkhorn(a, b, c, {.epsilon = eps, .tolerance = 1e-9});
+  ASSERT_EQ(r.status, Status::kOptimal) << r.message;
+  EXPECT_NE(r.message.find("Newton"), std::string::npos) << r.message;  // the path this test is for
+  EXPECT_LE((r.plan.rowwise().sum() - a).cwiseAbs().maxCoeff(), 1e-9);
+  EXPECT_LE((r.plan.colwise().sum().transpose() - b).cwiseAbs().maxCoeff(), 1e-9);
+  double worst = 0;
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < m; ++j) {
+      const double gibbs = a[i] > 0 && b[j] > 0 ? std::exp((r.row_dual[i] + r.col_dual[j] - c(i, j)) / eps) : 0.0;
+      worst = std::max(worst, std::abs(r.plan(i, j) - gibbs));
+    }
+  EXPECT_LE(worst, 1e-15);
+  EXPECT_EQ(r.plan.row(7).sum(), 0.0);
+  EXPECT_EQ(r.plan.col(11).sum(), 0.0);
+  EXPECT_TRUE(std::isfinite(r.objective));
+  // and close to exact OT: the entropic plan costs at most eps log(N M) more
+  const double exact = solve_exact(a, b, c).value;
+  EXPECT_GE(r.value, exact - 1e-9);
+  EXPECT_LE(r.value, exact + eps * std::log(static_cast<double>(n) * m));
+}
+
 TEST(OneSidedOT, PlanRegularizerMatchesClp) {
   Rng rng(24);
   for (int trial = 0; trial < 10; ++trial) {
