@@ -16,7 +16,8 @@
 namespace psd::dominance {
 
 namespace {
-// masses within this of zero are rounding of the finite differences
+// masses within this of zero are rounding of the greedy's slacks (they join
+// the mass at the unreachable best value, which only lowers the CMF)
 constexpr double kMassTolerance = 1e-13;
 
 std::vector<long> axis_sizes(const std::vector<std::vector<double>>& axis) {
@@ -37,7 +38,8 @@ std::vector<long> axis_sizes(const std::vector<std::vector<double>>& axis) {
 // earlier layers (first coordinate < a) add the same amount A(rest) to every
 // point above, whatever its first coordinate, so the slack is
 // min_{x >= a} w(x, .) - A(.) - (layer a's own masses), the same problem one
-// axis down. One suffix minimum and one prefix sum per axis: O(K * grid).
+// axis down. Per level one suffix minimum and one prefix sum per remaining
+// axis: O(K^2 * grid) in all.
 void greedy_masses(std::span<double> w, std::span<const long> sizes) {
   if (sizes.empty()) {
     w[0] = std::max(w[0], 0.0);  // the slack left at this point (>= 0 up to rounding)
@@ -129,8 +131,8 @@ ShiftedDistribution shifted_distribution(const SampleSet& demos, double epsilon,
   // eq. (37): F^{N+} = [F^N - epsilon]_+ on the finite grid (the value 1 at the
   // all-infinite corner carries the epsilon taken away)
   for (double& v : f) v = std::max(v - epsilon, 0.0);
-  // its mass function: the largest CMF below it, built greedily (see
-  // greedy_masses_below); for K <= 2 these are its finite differences
+  // its mass function: a maximal CMF below it, built greedily (see
+  // greedy_masses); for K <= 2 these are its finite differences
   greedy_masses_below(f, axis_sizes(axis));
 
   ShiftedDistribution out;

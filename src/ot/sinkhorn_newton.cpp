@@ -109,7 +109,7 @@ using SparseCols = Eigen::SparseMatrix<double>;
 // off-diagonal entries are -q_jk and, S being a graph Laplacian, each
 // diagonal entry is the sum of its column's q_jk, k != j (c_j - q_jj loses
 // every digit when one row dominates column j). The pinned column's row and
-// column become the identity's, and each diagonal entry gets kRidge * c_j.
+// column become the identity's, and each diagonal entry gets ridge * c_j.
 void laplacian_in_place(SparseCols& q, const Vector& cols, const Vector& b, Eigen::Index pinned, double ridge) {
   const Eigen::Index m = b.size();
   Vector diagonal = Vector::Zero(m);
@@ -126,8 +126,6 @@ void laplacian_in_place(SparseCols& q, const Vector& cols, const Vector& b, Eige
     if (q.col(j).nonZeros() == 0) q.coeffRef(j, j) = 1.0;
 }
 
-// The Newton direction at p, or false when none is worth taking
-// (newton_applies) or the factorisation failed.
 // Entries of the Hessian's plan: those at or above `drop` of their row's
 // mass; -1 when a row of positive mass has none (its kernel underflowed).
 long hessian_entries(const Vector& a, double drop, const DualPoint& p) {
@@ -148,6 +146,8 @@ bool newton_applies(const Vector& a, const Vector& b, double drop, const DualPoi
   return kept >= 0 && static_cast<double>(kept) <= kDenseFill * static_cast<double>(a.size()) * static_cast<double>(b.size());
 }
 
+// The Newton direction at p, or false when none is worth taking
+// (newton_applies) or the factorisation failed.
 bool newton_direction(const Vector& a, const Vector& b, double eps, double drop, const DualPoint& p, Vector& df,
                       Vector& dg) {
   const Eigen::Index n = a.size(), m = b.size();
