@@ -20,12 +20,6 @@ namespace {
 // the mass at the unreachable best value, which only lowers the CMF)
 constexpr double kMassTolerance = 1e-13;
 
-std::vector<long> axis_sizes(const std::vector<std::vector<double>>& axis) {
-  std::vector<long> sizes;
-  for (const auto& a : axis) sizes.push_back(static_cast<long>(a.size()));
-  return sizes;
-}
-
 // Replaces the slack w (a row-major array over axes d.., sizes[d..]) by the
 // masses q >= 0 that the greedy assigns in lexicographic order: each grid
 // point gets the largest mass that keeps the CMF of the masses so far at or
@@ -71,9 +65,6 @@ void greedy_masses(std::span<double> w, std::span<const long> sizes) {
   }
 }
 
-void greedy_masses_below(std::vector<double>& w, const std::vector<long>& sizes) {
-  greedy_masses(std::span<double>(w), std::span<const long>(sizes));
-}
 }  // namespace
 
 ShiftedDistribution shifted_distribution(const SampleSet& demos, double epsilon, Sense sense, long max_grid_points) {
@@ -133,7 +124,9 @@ ShiftedDistribution shifted_distribution(const SampleSet& demos, double epsilon,
   for (double& v : f) v = std::max(v - epsilon, 0.0);
   // its mass function: a maximal CMF below it, built greedily (see
   // greedy_masses); for K <= 2 these are its finite differences
-  greedy_masses_below(f, axis_sizes(axis));
+  std::vector<long> sizes;
+  for (const auto& values : axis) sizes.push_back(static_cast<long>(values.size()));
+  greedy_masses(f, sizes);
 
   ShiftedDistribution out;
   out.grid_points = grid;

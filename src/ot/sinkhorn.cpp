@@ -116,10 +116,16 @@ TransportResult solve_sinkhorn(const Vector& a, const Vector& b, const MatrixRef
     const double stage_tolerance = last ? options.tolerance : std::max(options.tolerance, kStageTolerance);
     u = row_on.cast<double>();
     v = col_on.cast<double>();
-    if (newton_mode) {
+    // Newton on the dual from the current duals (in f, g) to this stage's tolerance
+    const auto newton = [&] {
+      const long before = iterations;
       err = detail::newton_dual_ascent(a, b, cost, eps, stage_tolerance, options.max_iterations - iterations,
                                        iterations, f, g);
-      if (err <= stage_tolerance) {
+      used_newton = used_newton || iterations > before;  // (it declines a dense plan)
+      return err <= stage_tolerance;
+    };
+    if (newton_mode) {
+      if (newton()) {
         if (last) {
           at_target = true;
           break;
@@ -168,11 +174,7 @@ TransportResult solve_sinkhorn(const Vector& a, const Vector& b, const MatrixRef
           absorb(eps);
           u = row_on.cast<double>();
           v = col_on.cast<double>();
-          const long before = iterations;
-          err = detail::newton_dual_ascent(a, b, cost, eps, stage_tolerance, options.max_iterations - iterations,
-                                           iterations, f, g);
-          used_newton = used_newton || iterations > before;  // (it declines a dense plan)
-          if (err <= stage_tolerance) {
+          if (newton()) {
             newton_mode = true;
             break;
           }

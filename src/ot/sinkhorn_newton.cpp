@@ -109,8 +109,8 @@ using SparseCols = Eigen::SparseMatrix<double>;
 // off-diagonal entries are -q_jk and, S being a graph Laplacian, each
 // diagonal entry is the sum of its column's q_jk, k != j (c_j - q_jj loses
 // every digit when one row dominates column j). The pinned column's row and
-// column become the identity's, and each diagonal entry gets ridge * c_j.
-void laplacian_in_place(SparseCols& q, const Vector& cols, const Vector& b, Eigen::Index pinned, double ridge) {
+// column become the identity's, and each diagonal entry gets kRidge * c_j.
+void laplacian_in_place(SparseCols& q, const Vector& cols, const Vector& b, Eigen::Index pinned) {
   const Eigen::Index m = b.size();
   Vector diagonal = Vector::Zero(m);
   for (Eigen::Index j = 0; j < q.outerSize(); ++j)
@@ -121,7 +121,7 @@ void laplacian_in_place(SparseCols& q, const Vector& cols, const Vector& b, Eige
   q *= -1;
   for (Eigen::Index j = 0; j < q.outerSize(); ++j)
     for (SparseCols::InnerIterator it(q, j); it; ++it)
-      if (it.row() == j) it.valueRef() = j == pinned ? 1.0 : diagonal[j] + ridge * cols[j];
+      if (it.row() == j) it.valueRef() = j == pinned ? 1.0 : diagonal[j] + kRidge * cols[j];
   for (Eigen::Index j = 0; j < m; ++j)  // columns without entries (zero mass)
     if (q.col(j).nonZeros() == 0) q.coeffRef(j, j) = 1.0;
 }
@@ -141,8 +141,7 @@ long hessian_entries(const Vector& a, double drop, const DualPoint& p) {
 // Whether a Newton step is worth taking at p: false when a row's kernel
 // underflowed or the plan is too dense for a sparse factorisation (Sinkhorn's
 // sweeps are cheap there, its kernel being well conditioned).
-bool newton_applies(const Vector& a, const Vector& b, double drop, const DualPoint& p) {
-  const long kept = hessian_entries(a, drop, p);
+bool newton_applies(const Vector& a, const Vector& b, long kept) {
   return kept >= 0 && static_cast<double>(kept) <= kDenseFill * static_cast<double>(a.size()) * static_cast<double>(b.size());
 }
 
@@ -151,8 +150,8 @@ bool newton_applies(const Vector& a, const Vector& b, double drop, const DualPoi
 bool newton_direction(const Vector& a, const Vector& b, double eps, double drop, const DualPoint& p, Vector& df,
                       Vector& dg) {
   const Eigen::Index n = a.size(), m = b.size();
-  if (!newton_applies(a, b, drop, p)) return false;
   const long kept_entries = hessian_entries(a, drop, p);
+  if (!newton_applies(a, b, kept_entries)) return false;
   std::vector<Eigen::Triplet<double>> entries;
   entries.reserve(static_cast<std::size_t>(kept_entries));
   Vector inv_rows = Vector::Zero(n);
@@ -175,7 +174,7 @@ bool newton_direction(const Vector& a, const Vector& b, double eps, double drop,
     if (b[j] > b[pinned]) pinned = j;
 
   SparseCols schur = SparseCols(plan.transpose()) * SparseRows(inv_rows.asDiagonal() * plan);
-  laplacian_in_place(schur, kept_cols, b, pinned, kRidge);
+  laplacian_in_place(schur, kept_cols, b, pinned);
   const Vector grad_f = (a - p.rows).cwiseProduct((a.array() > 0).cast<double>().matrix());
   const Vector grad_g = (b - p.cols).cwiseProduct((b.array() > 0).cast<double>().matrix());
   Vector rhs = eps * grad_g - plan.transpose() * (eps * grad_f).cwiseProduct(inv_rows);
@@ -206,7 +205,7 @@ double newton_dual_ascent(const Vector& a, const Vector& b, const MatrixRef& cos
   const long budget_end = iterations + budget;
   DualPoint here, trial, candidate;
   evaluate(a, b, cost, eps, f, g, here);
-  if (here.error > tolerance && !newton_applies(a, b, drop, here)) return here.error;
+  if (here.error > tolerance && !newton_applies(a, b, hessian_entries(a, drop, here))) return here.error;
   if (here.error > tolerance) {
     for (int sweep = 0; sweep < kWarmSweeps && iterations < budget_end; ++sweep, ++iterations)
       sinkhorn_sweep(a, b, eps, f, g, here);
