@@ -72,7 +72,8 @@ target_link_libraries(psd_plot PUBLIC psd_core PRIVATE PkgConfig::PLPLOT $<BUILD
 add_library(psd_experiments experiments/lava_world_data.cpp experiments/lava_world.cpp experiments/lava_world_figures.cpp
   experiments/pointbot_data.cpp experiments/pointbot.cpp experiments/pointbot_figures.cpp experiments/policy_tables.cpp
   experiments/policy_runs.cpp experiments/policy_baselines.cpp experiments/policy_units.cpp experiments/policy_experiment.cpp experiments/demonstrations.cpp
-  experiments/demonstration_statistics.cpp)
+  experiments/demonstration_statistics.cpp experiments/readings.cpp experiments/table2_claims.cpp
+  experiments/unit_cache.cpp experiments/study.cpp)
 target_link_libraries(psd_experiments PUBLIC psd_grid psd_policy_env psd_plot PRIVATE $<BUILD_INTERFACE:psd_warnings>)
 
 # psd_policy_env: the environment interface, Point Bot, rollouts and the policy learners (BC, Algorithm 1, PPO, GAIL, SAC).

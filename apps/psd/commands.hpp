@@ -22,6 +22,7 @@ Runner add_certify(CLI::App& app);
 Runner add_fit(CLI::App& app);
 Runner add_reproduce(CLI::App& app);
 Runner add_generate(CLI::App& app);
+Runner add_study(CLI::App& app);
 Runner add_rollout(CLI::App& app);
 Runner add_train(CLI::App& app);
 

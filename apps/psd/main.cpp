@@ -56,6 +56,8 @@ int main(int argc, char** argv) {
   auto run_reproduce = psd::cli::add_reproduce(*reproduce);
   auto* generate = app.add_subcommand("generate", "Regenerate a shipped data set");
   auto run_generate = psd::cli::add_generate(*generate);
+  auto* study = app.add_subcommand("study", "Studies of the paper's readings: table2 (docs/readings.md)");
+  auto run_study = psd::cli::add_study(*study);
   auto* rollout = app.add_subcommand("rollout", "Sample rollouts of a saved policy and write their features");
   auto run_rollout = psd::cli::add_rollout(*rollout);
   auto* train = app.add_subcommand("train", "Train a policy with PSD (Algorithm 1) on a built-in environment");
@@ -74,6 +76,7 @@ int main(int argc, char** argv) {
     if (fit->parsed()) return run_fit();
     if (reproduce->parsed()) return run_reproduce();
     if (generate->parsed()) return run_generate();
+    if (study->parsed()) return run_study();
     if (rollout->parsed()) return run_rollout();
     if (train->parsed()) return run_train();
     return 2;

@@ -10,11 +10,14 @@
 #include "commands.hpp"
 #include "progress.hpp"
 #include "psd/core/distributed.hpp"
+#include "psd/core/error.hpp"
 #include "psd/core/file.hpp"
 #include "psd/experiments/lava_world.hpp"
 #include "psd/experiments/lava_world_data.hpp"
 #include "psd/experiments/pointbot.hpp"
 #include "psd/experiments/pointbot_data.hpp"
+#include "psd/experiments/readings.hpp"
+#include "psd/experiments/study.hpp"
 #include "psd/io/csv.hpp"
 #ifdef PSD_WITH_REACHER
 #include "psd/experiments/reacher.hpp"
@@ -31,9 +34,36 @@ void print_report(const std::string& summary, const std::vector<std::string>& fi
   std::cout << "\n";
 }
 
+// --reading KEY=VALUE: checked by CLI11 against the catalogue (one-line
+// message naming the key and its values); the experiment checks that it has
+// the switch before any work.
+const CLI::Validator kReading(
+    [](std::string& text) {
+      try {
+        experiments::Readings r;
+        r.set(text);
+        return std::string();
+      } catch (const InvalidArgument& e) {
+        return std::string(e.what());
+      }
+    },
+    "KEY=VALUE");
+
+void add_reading_option(CLI::App& app, experiments::Readings& readings, experiments::ReadingScope scope) {
+  app.add_option_function<std::vector<std::string>>(
+         "--reading",
+         [&readings](const std::vector<std::string>& values) {
+           for (const auto& v : values) readings.set(v);
+         },
+         "A reading of the paper other than the headline (docs/readings.md); repeatable:\n" + experiments::readings_help(scope))
+      ->check(kReading)
+      ->take_all();
+}
+
 // The options of a policy-model experiment (pointbot, reacher), bound into
 // its options struct with CLI11's validators; defaults are the experiment's.
-void add_policy_options(CLI::App& app, experiments::PolicyExperimentOptions& o) {
+void add_policy_options(CLI::App& app, experiments::PolicyExperimentOptions& o, experiments::ReadingScope scope) {
+  add_reading_option(app, o.readings, scope);
   app.add_option("--out", o.out_dir, "Output folder")->capture_default_str();
   app.add_option("--data", o.data_dir, "Folder with the demonstration files (default: the shipped data/)")
       ->check(CLI::ExistingDirectory);
@@ -54,13 +84,16 @@ void add_policy_options(CLI::App& app, experiments::PolicyExperimentOptions& o) 
       ->check(kPositive)->capture_default_str();
   app.add_option_function<std::string>(
          "--alpha-update",
-         [&o](const std::string& v) { o.alpha_update = v == "ascent" ? algo::AlphaUpdate::kAscent : algo::AlphaUpdate::kDescent; },
-         "PSD-alpha*'s step on alpha: ascent (adversarial, the default) or descent; the ablation row has the other")
+         [&o](const std::string& v) { o.readings.set("alpha-update=" + v); },
+         "PSD-alpha*'s step on alpha: ascent (adversarial, the default) or descent; the ablation row has the other "
+         "(the same as --reading alpha-update=...)")
       ->check(CLI::IsMember({"ascent", "descent"}))
       ->default_str("ascent");
   app.add_option("--lambda", o.lambda, "Quadratic regularisation of the matching")->check(kPositive)->capture_default_str();
-  app.add_flag("--standardize-features", o.standardize_features,
-               "Ablation: the Algorithm 1 runs scale feature k by K / sigma_k of the training demonstrations (the paper: raw)");
+  app.add_flag_callback(
+      "--standardize-features", [&o] { o.readings.set("train-features=standardized"); },
+      "The Algorithm 1 runs scale feature k by K / sigma_k of the training demonstrations (the paper: raw; the same as "
+      "--reading train-features=standardized)");
   app.add_option("--rollouts", o.rollouts, "Rollouts per PSD iteration")->check(kPositive)->capture_default_str();
   app.add_option("--eval-rollouts", o.eval_rollouts, "Rollouts per policy for the evaluation")
       ->check(kPositive)->capture_default_str();
@@ -126,9 +159,9 @@ Runner add_reproduce(CLI::App& app) {
   lw->add_option("--broil-alpha", lava->broil_alpha, "BROIL's CVaR level in [0, 1)")
       ->check(in_range(0.0, 1.0, true))->capture_default_str();
   auto* pb = app.add_subcommand("pointbot", "Table 2's Point Bot rows, Figures 8, 11 and 12 (Section 4.3)");
-  add_policy_options(*pb, *pointbot);
+  add_policy_options(*pb, *pointbot, experiments::ReadingScope::kPointBot);
   auto* re = app.add_subcommand("reacher", "Table 2's Reacher rows and Figure 8's Reacher panels (Section 4.3)");
-  add_policy_options(*re, *reacher);
+  add_policy_options(*re, *reacher, experiments::ReadingScope::kReacher);
 
   return [=]() {
     if (pb->parsed()) {
@@ -162,9 +195,91 @@ Runner add_reproduce(CLI::App& app) {
   };
 }
 
+Runner add_study(CLI::App& app) {
+  app.require_subcommand(1);
+  auto* t2 = app.add_subcommand("table2",
+                                "Table 2 under the headline reading, each reading of docs/readings.md alone and the all-literal "
+                                "combination: study.csv, study_claims.csv, study.md, study_claims.png/.svg");
+  struct Args {
+    std::string env = "pointbot", out, data_dir;
+    std::uint64_t seed = 0;
+    int seeds = 5, jobs = 0, iterations = 0, alpha_iterations = 0, gail_iterations = 0, eval_rollouts = 0, weights = 0;
+    bool quick = false;
+    std::vector<std::string> readings;
+  };
+  auto a = std::make_shared<Args>();
+  t2->add_option("--env", a->env, "pointbot or reacher")->check(CLI::IsMember({"pointbot", "reacher"}))->capture_default_str();
+  t2->add_option("--out", a->out, "Output folder (default results/study_<env>); each reading in its own subfolder, units "
+                                  "cached in <out>/cache");
+  t2->add_option("--data", a->data_dir, "Folder with the demonstration files (default: the shipped data/)")
+      ->check(CLI::ExistingDirectory);
+  t2->add_option("--seed", a->seed, "First seed")->capture_default_str();
+  t2->add_option("--seeds", a->seeds, "Seeds per reading")->check(kPositive)->capture_default_str();
+  t2->add_option("--readings", a->readings,
+                 "Only these study readings, comma-separated (headline, KEY=VALUE, all-literal; default: all)")
+      ->delimiter(',');
+  t2->add_flag("--quick", a->quick, "The experiments' reduced budgets");
+  t2->add_option("--jobs", a->jobs, "Learners trained at once (0: all cores)")->check(kNonNegative)->capture_default_str();
+  t2->add_option("--iterations", a->iterations, "PSD iterations (default: the experiment's)")->check(kPositive);
+  t2->add_option("--alpha-iterations", a->alpha_iterations, "PSD-alpha* iterations (default: the experiment's)")->check(kPositive);
+  t2->add_option("--gail-iterations", a->gail_iterations, "GAIL, RAIL, InfoGAIL* iterations (default: the experiment's)")
+      ->check(kPositive);
+  t2->add_option("--eval-rollouts", a->eval_rollouts, "Evaluation rollouts per policy (default: the experiment's)")->check(kPositive);
+  t2->add_option("--weights", a->weights, "Random reward weights (default: the experiment's)")->check(kPositive);
+  return [a]() {
+    experiments::StudyOptions s;
+    const bool reacher = a->env == "reacher";
+    experiments::ExperimentRunner run;
+    if (reacher) {
+#ifdef PSD_WITH_REACHER
+      s.experiment = experiments::reacher_options();
+      run = experiments::run_reacher;
+#else
+      throw UsageError("--env reacher: this psd was built without MuJoCo (install libmujoco-dev)");
+#endif
+    } else {
+      s.experiment = experiments::pointbot_options();
+      run = experiments::run_pointbot;
+    }
+    s.scope = reacher ? experiments::ReadingScope::kReacher : experiments::ReadingScope::kPointBot;
+    s.title = reacher ? "Reacher" : "Point Bot";
+    s.only = a->readings;
+    experiments::PolicyExperimentOptions& o = s.experiment;
+    o.out_dir = a->out.empty() ? "results/study_" + a->env : a->out;
+    o.data_dir = a->data_dir.empty() ? find_data_dir(a->env) : a->data_dir;
+    if (reacher && (o.data_dir.empty() || !std::filesystem::exists(o.data_dir + "/demos.csv")))
+      throw UsageError("--env reacher: no demonstrations found (data/reacher/demos.csv); run psd generate reacher or pass --data");
+    o.seed = a->seed;
+    o.seeds = a->seeds;
+    o.quick = a->quick;
+    o.jobs = a->jobs;
+    if (a->iterations) o.iterations = a->iterations;
+    if (a->alpha_iterations) o.alpha_iterations = a->alpha_iterations;
+    if (a->gail_iterations) o.gail_iterations = a->gail_iterations;
+    if (a->eval_rollouts) o.eval_rollouts = a->eval_rollouts;
+    if (a->weights) o.num_weights = a->weights;
+    s.validate();  // every option and reading before any work
+    if (!reporting_rank()) {
+      experiments::run_study(s, run);
+      return 0;
+    }
+    std::cerr << "study table2 (" << a->env << "): output " << o.out_dir << "\n";
+    ProgressLine progress("study");
+    std::mutex mutex;
+    o.on_progress = [&](const std::string& learner, int it, int total, const std::string& detail) {
+      std::lock_guard<std::mutex> lock(mutex);
+      progress.update(it, total, learner + "  " + detail);
+    };
+    const auto rep = experiments::run_study(s, run);
+    progress.finish();
+    print_report(rep.markdown, rep.files);
+    return 0;
+  };
+}
+
 Runner add_generate(CLI::App& app) {
   struct Args {
-    std::string data_set, out;
+    std::string data_set, out, experts_dir, episode = "goal";
     std::uint64_t seed = 7;
     int expert_steps = 30000;
     bool reuse_experts = false, calibrate = false;
@@ -182,6 +297,11 @@ Runner add_generate(CLI::App& app) {
   app.add_option("--seed", args->seed, "pointbot, reacher: seed of the demonstrator (and of the SAC experts)")->capture_default_str();
   app.add_option("--expert-steps", args->expert_steps, "reacher: SAC environment steps per expert")->capture_default_str();
   app.add_flag("--reuse-experts", args->reuse_experts, "reacher: keep the experts already in the folder, regenerate only the demonstrations");
+  app.add_option("--experts", args->experts_dir, "reacher, with --reuse-experts: the folder to read the experts from (default: --out)")
+      ->check(CLI::ExistingDirectory);
+  app.add_option("--episode", args->episode, "pointbot: goal (episodes end at the goal) or fixed-horizon (docs/readings.md)")
+      ->check(CLI::IsMember({"goal", "fixed-horizon"}))
+      ->capture_default_str();
 #ifdef PSD_WITH_REACHER
   app.add_option("--p-max", args->reacher.p_max, "reacher: expert probability of the first demonstration of a target")
       ->check(CLI::Range(0.0, 1.0))->capture_default_str();
@@ -200,8 +320,10 @@ Runner add_generate(CLI::App& app) {
                "reacher: also write calibration.csv, the demonstration statistics of the generator's grid (docs/reacher.md)");
 #endif
   return [args]() {
+    if (!args->experts_dir.empty() && !args->reuse_experts) throw UsageError("--experts: needs --reuse-experts");
     if (args->data_set == "reacher") {
 #ifdef PSD_WITH_REACHER
+      args->reacher.validate();  // before any expert trains
       const std::string dir = args->out.empty() ? "data/reacher" : args->out;
       std::filesystem::create_directories(dir);
       const env::Reacher env;
@@ -210,7 +332,8 @@ Runner add_generate(CLI::App& app) {
       for (int target = 0; target < 2; ++target) {
         const std::string path = dir + (target == 0 ? "/expert_red.json" : "/expert_yellow.json");
         if (args->reuse_experts) {
-          experts.push_back(algo::SacActor::load(path));
+          const std::string from = args->experts_dir.empty() ? dir : args->experts_dir;
+          experts.push_back(algo::SacActor::load(from + (target == 0 ? "/expert_red.json" : "/expert_yellow.json")));
         } else {
           ProgressLine progress(std::string("SAC expert ") + (target == 0 ? "red" : "yellow"));
           auto r = experiments::train_reacher_expert(env, target, args->seed + static_cast<std::uint64_t>(target),
@@ -229,7 +352,6 @@ Runner add_generate(CLI::App& app) {
                                  target == 0 ? "red" : "yellow", sorted[50], sorted[90], sorted.back());
       }
       write_file_atomic(dir + "/expert_final_distances.csv", report);
-      if (args->reacher.p_min > args->reacher.p_max) throw UsageError("--p-min: must be <= --p-max");
       if (args->calibrate) {
         const auto grid = experiments::calibrate_reacher_demos(env, experts[0], experts[1],
                                                                experiments::reacher_calibration_schedules(), 1000, 5);
@@ -246,16 +368,18 @@ Runner add_generate(CLI::App& app) {
                                         env, dir, "demos");
       experiments::write_demonstrations(
           experiments::make_reacher_demos(env, experts[0], experts[1], args->seed + 1, args->reacher), env, dir, "demos_withheld");
-      std::cout << "wrote " << dir << "/expert_red.json, expert_yellow.json, expert_final_distances.csv, demos.csv, "
-                   "demos_withheld.csv (seed + 1) and their _steps.csv\n";
+      std::cout << "wrote " << dir << (args->experts_dir.empty() ? "/expert_red.json, expert_yellow.json, " : "/")
+                << "expert_final_distances.csv, demos.csv, demos_withheld.csv (seed + 1) and their _steps.csv\n";
       return 0;
 #else
       throw UsageError("reacher: this psd was built without MuJoCo (install libmujoco-dev)");
 #endif
     }
     if (args->data_set == "pointbot") {
-      const std::string dir = args->out.empty() ? "data/pointbot" : args->out;
-      const env::PointBot bot;
+      const experiments::Episode episode = args->episode == "goal" ? experiments::Episode::kGoal : experiments::Episode::kFixedHorizon;
+      const std::string sub = experiments::pointbot_data_subdir(episode);
+      const std::string dir = args->out.empty() ? (sub.empty() ? "data/pointbot" : "data/pointbot/" + sub) : args->out;
+      const env::PointBot& bot = experiments::pointbot_environment(episode);
       experiments::write_demonstrations(experiments::make_pointbot_demos(bot, args->seed, false), bot, dir, "demos");
       experiments::write_demonstrations(experiments::make_pointbot_demos(bot, args->seed + 1, false), bot, dir, "demos_withheld");
       experiments::write_demonstrations(experiments::make_pointbot_demos(bot, args->seed, true), bot, dir, "demos_noisy");

@@ -204,7 +204,8 @@ PsdTrainResult train_psd(const env::Environment& env, const SampleSet& demos, co
       log.marginal_error = match.marginal_error;
       // model selection at the reference alpha, so that objectives of different iterations compare
       log.selection_objective = log.objective;
-      if (options.learn_alpha && options.signal != PsdSignal::kAverageSubdominance) {
+      if (options.learn_alpha && options.signal != PsdSignal::kAverageSubdominance &&
+          options.selection == ModelSelection::kReferenceAlpha) {
         const Matrix reference_cost =
             dominance::subdominance_matrix(samples, demo_set, reference_alpha.cwiseProduct(scale), options.margin, Sense::kCost);
         log.selection_objective = ot::solve_quadratic(samples.weights(), demo_set.weights(), reference_cost, qopt).objective;

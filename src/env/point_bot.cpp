@@ -53,7 +53,7 @@ StepOutcome PointBot::step(EnvState& state, const float* action, float* observat
   features[2] += distance;
   observe(st, observation);
   StepOutcome out;
-  out.terminated = distance <= spec_.goal_threshold;
+  out.terminated = spec_.end_at_goal && distance <= spec_.goal_threshold;
   out.truncated = !out.terminated && st.t >= spec_.horizon;
   return out;
 }

@@ -39,8 +39,10 @@ Demonstration demonstrate(const PointBot& env, const std::string& route, std::ui
     const double x = obs[0] * scale, vx = obs[1] * scale, y = obs[2] * scale, vy = obs[3] * scale;
     while (target + 1 < waypoints.size() && std::hypot(waypoints[target].x - x, waypoints[target].y - y) < 12) ++target;
     const double dx = waypoints[target].x - x, dy = waypoints[target].y - y, d = std::hypot(dx, dy);
-    // slow down near the goal, cruise elsewhere
-    const double speed = target + 1 == waypoints.size() ? std::min(options.speed, 0.25 * d + 0.5) : options.speed;
+    // slow down near the goal, cruise elsewhere; without goal termination
+    // the wanted speed falls to zero at the goal, so the point mass settles there
+    const double floor = env.spec().end_at_goal ? 0.5 : 0.0;
+    const double speed = target + 1 == waypoints.size() ? std::min(options.speed, 0.25 * d + floor) : options.speed;
     const double wx = d > 0 ? speed * dx / d : 0, wy = d > 0 ? speed * dy / d : 0;
     const double keep = 1 - env.spec().air_resistance;
     action[0] = static_cast<float>(std::clamp(wx - keep * vx + options.action_noise * rng.normal(), -max_force, max_force));

@@ -39,35 +39,33 @@ double obstacle_free(const std::vector<env::Trajectory>& trajectories) {
   return free / static_cast<double>(trajectories.size());
 }
 
-std::vector<Claim> pointbot_claims(const std::vector<PolicyRow>& table) {
-  const PolicyRow &d = table[0], &b = table[1], &p = table[5], &a = table[6], &sub = table[7];
-  std::vector<Claim> c;
-  c.push_back({fmt::format("PSD and PSD-alpha* keep both modes (share of obstacle-free rollouts {:.2f} and {:.2f}; the "
-                           "demonstrations: {:.2f})", p.mode_share, a.mode_share, d.mode_share),
-               p.mode_share > 0.1 && p.mode_share < 0.9 && a.mode_share > 0.1 && a.mode_share < 0.9});
-  c.push_back({fmt::format("Their minimum Pareto dominance is above zero and above BC's ({:.3f}, {:.3f} vs {:.3f})", p.pareto_min,
-                           a.pareto_min, b.pareto_min),
-               p.pareto_min > 0 && a.pareto_min > 0 && p.pareto_min > b.pareto_min && a.pareto_min > b.pareto_min});
-  c.push_back({fmt::format("Their strict stochastic-dominance rate is far above BC's ({:.3f}, {:.3f} vs {:.3f})", p.strict_rate,
-                           a.strict_rate, b.strict_rate),
-               p.strict_rate > b.strict_rate + 0.1 && a.strict_rate > b.strict_rate + 0.1});
-  c.push_back({fmt::format("PSD-alpha* is ahead of PSD on average Pareto dominance and the strict rate ({:.3f} vs {:.3f}, {:.3f} "
-                           "vs {:.3f}; the paper: .387 vs .326, .657 vs .420)", a.pareto_avg, p.pareto_avg, a.strict_rate, p.strict_rate),
-               a.pareto_avg >= p.pareto_avg && a.strict_rate >= p.strict_rate});
-  c.push_back({fmt::format("Subdominance minimisation keeps one mode (Figure 11; obstacle-free share {:.2f})", sub.mode_share),
-               sub.mode_share < 0.1 || sub.mode_share > 0.9});
-  return c;
-}
-
 }  // namespace
 
+const env::PointBot& pointbot_environment(Episode episode) {
+  static const env::PointBot goal;
+  static const env::PointBot fixed_horizon = [] {
+    env::PointBotSpec spec;
+    spec.end_at_goal = false;
+    return env::PointBot(spec);
+  }();
+  return episode == Episode::kGoal ? goal : fixed_horizon;
+}
+
+std::string pointbot_data_subdir(Episode episode) { return episode == Episode::kGoal ? "" : "fixed_horizon"; }
+
 PolicyExperimentReport run_pointbot(const PolicyExperimentOptions& options) {
-  static const env::PointBot bot;
+  options.readings.validate(ReadingScope::kPointBot);
+  const Episode episode = options.readings.episode;
+  const env::PointBot& bot = pointbot_environment(episode);
+  const std::string dir =
+      options.data_dir.empty() || episode == Episode::kGoal ? options.data_dir : options.data_dir + "/" + pointbot_data_subdir(episode);
   const auto load = [&](const std::string& stem, bool noisy, std::uint64_t seed) {
-    return options.data_dir.empty() ? make_pointbot_demos(bot, seed, noisy) : read_demonstrations(bot, options.data_dir, stem);
+    return dir.empty() ? make_pointbot_demos(bot, seed, noisy) : read_demonstrations(bot, dir, stem);
   };
   PolicyExperiment x;
   x.title = "Point Bot";
+  x.variant = options.readings.get("episode");
+  x.readings_scope = ReadingScope::kPointBot;
   x.env = &bot;
   x.demos = load("demos", false, kPointBotTrainingSeed);
   x.withheld = load("demos_withheld", false, kPointBotWithheldSeed);
@@ -82,10 +80,9 @@ PolicyExperimentReport run_pointbot(const PolicyExperimentOptions& options) {
   x.share_label = "obstacle-free rollouts";
   x.share_name = "obstacle-free share";
   x.share = obstacle_free;
-  x.figures = [&x](const std::string& dir, const PolicyExperimentRollouts& r) {
-    return write_pointbot_figures(dir, bot, x.demos, *x.noisy, r);
+  x.figures = [&x, &bot](const std::string& out, const PolicyExperimentRollouts& r) {
+    return write_pointbot_figures(out, bot, x.demos, *x.noisy, r);
   };
-  x.claims = pointbot_claims;
   x.closing_note = "Our demonstrations are scripted (docs/pointbot.md), not the paper's human ones, so the numbers differ; the "
                    "paper's values are typed in from its Table 2 for comparison.";
   return run_policy_experiment(x, options);

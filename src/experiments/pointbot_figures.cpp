@@ -86,12 +86,14 @@ std::vector<std::string> write_pointbot_figures(const std::string& dir, const en
         map("(f) PSD-alpha*", r.psd_alpha, {}), map("(g) RAIL", r.rail, {}),
         map("(h) subdominance min.", r.subdominance, {})},
        4, 1800, 960);
-  frame = Frame();
-  for (const auto* t : {&noisy.trajectories, &rollouts.bc_noisy, &rollouts.psd_noisy}) frame.include(*t);
-  save("figure12",
-       {map("noisy demonstrations", noisy.trajectories, noisy.labels),
-        map("behaviour cloning", rollouts.bc_noisy, {}), map("PSD", rollouts.psd_noisy, {})},
-       3, 1400, 480);
+  if (!rollouts.psd_noisy.empty()) {  // the noisy-demonstration runs ran (PolicyExperimentOptions::extras)
+    frame = Frame();
+    for (const auto* t : {&noisy.trajectories, &rollouts.bc_noisy, &rollouts.psd_noisy}) frame.include(*t);
+    save("figure12",
+         {map("noisy demonstrations", noisy.trajectories, noisy.labels),
+          map("behaviour cloning", rollouts.bc_noisy, {}), map("PSD", rollouts.psd_noisy, {})},
+         3, 1400, 480);
+  }
   frame = Frame();
   frame.include(r.subdominance);
   save("figure11", {map("subdominance minimisation", r.subdominance, {})}, 1, 520, 480);

@@ -121,13 +121,6 @@ std::vector<env::Trajectory> mixture_evaluation_rollouts(const env::Environment&
   return algo::collect_mixture_rollouts(env, mixture, ro);
 }
 
-namespace {
-const PolicyRow& find_row(const std::vector<PolicyRow>& table, const std::string& method) {
-  for (const auto& r : table)
-    if (r.method == method) return r;
-  throw InvalidArgument("baseline_claims: no row " + method);
-}
-}  // namespace
 
 std::vector<Claim> baseline_claims(const std::vector<PolicyRow>& table, const std::string& share_name) {
   const PolicyRow &demo = find_row(table, "Demonstrations"), &gail = find_row(table, "GAIL"), &rail = find_row(table, "RAIL"),
@@ -136,21 +129,10 @@ std::vector<Claim> baseline_claims(const std::vector<PolicyRow>& table, const st
   std::vector<Claim> c;
   c.push_back({fmt::format("GAIL and RAIL collapse to one mode ({} {:.2f} and {:.2f}; the demonstrations: {:.2f})", share_name,
                            gail.mode_share, rail.mode_share, demo.mode_share),
-               one_mode(gail) && one_mode(rail)});
+               one_mode(gail) && one_mode(rail), "gail-rail-one-mode"});
   c.push_back({fmt::format("InfoGAIL* keeps the modes' proportions ({} {:.2f}) but not the best demonstrations (minimum Pareto "
                            "dominance {:.3f} vs PSD's {:.3f})", share_name, info.mode_share, info.pareto_min, psd.pareto_min),
-               std::abs(info.mode_share - demo.mode_share) < 0.15 && info.pareto_min < psd.pareto_min});
-  std::vector<std::string> behind;
-  for (const char* name : {"Behavior Cloning", "GAIL", "RAIL", "InfoGAIL*"}) {
-    const PolicyRow& b = find_row(table, name);
-    const std::pair<const char*, bool> columns[] = {{"min", psd.pareto_min >= b.pareto_min}, {"avg", psd.pareto_avg >= b.pareto_avg},
-                                                    {"max", psd.pareto_max >= b.pareto_max}, {"strict", psd.strict_rate >= b.strict_rate}};
-    for (const auto& [column, ok] : columns)
-      if (!ok) behind.push_back(fmt::format("{} of {}", column, name));
-  }
-  c.push_back({"PSD is at least as good as every baseline on Pareto min, avg, max and the strict rate" +
-                   (behind.empty() ? std::string() : fmt::format(" (behind on {})", fmt::join(behind, ", "))),
-               behind.empty()});
+               std::abs(info.mode_share - demo.mode_share) < 0.15 && info.pareto_min < psd.pareto_min, "infogail-proportion"});
   return c;
 }
 

@@ -61,9 +61,9 @@ std::vector<TextFile> infogail_files(const env::Environment& env, const InfoGail
 std::vector<env::Trajectory> mixture_evaluation_rollouts(const env::Environment& env, const algo::ModeMixture& mixture,
                                                           int count, std::uint64_t seed);
 
-// The summary lines on the baselines of Table 2: GAIL and RAIL collapse to
-// one mode, InfoGAIL* keeps the modes' proportions but not the best
-// demonstrations, PSD is ahead of every baseline on every column.
+// The summary lines on the baselines of Table 2 beside table2_claims: GAIL
+// and RAIL collapse to one mode, InfoGAIL* keeps the modes' proportions but
+// not the best demonstrations.
 // `share_name` describes PolicyRow::mode_share (e.g. "obstacle-free share").
 std::vector<Claim> baseline_claims(const std::vector<PolicyRow>& table, const std::string& share_name);
 

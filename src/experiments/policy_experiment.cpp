@@ -15,7 +15,9 @@
 #include "psd/core/distributed.hpp"
 #include "psd/core/error.hpp"
 #include "psd/core/file.hpp"
+#include "psd/experiments/table2_claims.hpp"
 #include "psd/plot/figure.hpp"
+#include "unit_cache.hpp"
 
 namespace psd::experiments {
 
@@ -35,14 +37,17 @@ namespace {
 std::string training_summary(const PolicyExperiment& x, const PolicyExperimentOptions& o) {
   return fmt::format(
       "{}{}; {} evaluation rollouts per policy scored against {} withheld demonstrations (training: {}), {} random "
-      "reward weights. PSD: {} iterations, PSD-alpha*: {} (alpha {}, learning rate {}), Adam learning rate {}, lambda {}, {} "
-      "rollouts per iteration, {} features; GAIL, RAIL and each InfoGAIL* mode: {} iterations of {} rollouts. Table cells "
-      "are means ± standard deviations over the seeds; the figures show seed {}.\n\n",
+      "reward weights. PSD: {} iterations, PSD-alpha*: {} (alpha {}, learning rate {}), Adam learning rate {}, lambda {} "
+      "(matching weight {}), {} rollouts per iteration, {} features; GAIL, RAIL and each InfoGAIL* mode: {} iterations of {} "
+      "rollouts. Table cells are means ± standard deviations over the seeds; the figures show seed {}.\n\nReadings "
+      "(docs/readings.md): {}.\n\n",
       o.seeds == 1 ? fmt::format("Seed {}", o.seed) : fmt::format("Seeds {}..{}", o.seed, o.seed + static_cast<std::uint64_t>(o.seeds) - 1),
       o.quick ? " (--quick)" : "", o.eval_rollouts,
       x.withheld.trajectories.size(), x.demos.trajectories.size(), o.num_weights, o.iterations, o.alpha_iterations,
-      o.alpha_update == algo::AlphaUpdate::kAscent ? "ascended" : "descended", o.alpha_learning_rate, o.learning_rate, o.lambda,
-      o.rollouts, o.standardize_features ? "standardised (K / sigma_k)" : "raw", o.gail_iterations, x.baseline_rollouts, o.seed);
+      o.readings.alpha_update == AlphaDirection::kAscent ? "ascended" : "descended", o.alpha_learning_rate, o.learning_rate,
+      o.lambda, o.readings.effective_lambda(o.lambda, o.rollouts), o.rollouts,
+      o.readings.train_features == FeatureScale::kStandardized ? "standardised (K / sigma_k)" : "raw", o.gail_iterations,
+      x.baseline_rollouts, o.seed, o.readings.label());
 }
 
 // "holds on the mean; on 2 of 3 seeds"
@@ -91,11 +96,15 @@ PolicyExperimentReport run_policy_experiment(const PolicyExperiment& x, const Po
     plans[i].figures = i == 0;
   }
   // phase 1: behaviour cloning (and on the noisy set), then every rank gets every policy
-  const std::size_t per_seed_bc = x.noisy ? 2 : 1;
+  const std::size_t per_seed_bc = has_noisy_bc(x, o) ? 2 : 1;
   std::vector<std::string> bc_json(seeds_n * per_seed_bc);
   distributed::run_work_queue(
       comm, bc_json.size(), o.jobs,
-      [&](std::size_t u) { return behavior_cloning_unit(x, o, plans[u / per_seed_bc], u % per_seed_bc == 1); },
+      [&](std::size_t u) {
+        const SeedPlan& plan = plans[u / per_seed_bc];
+        const bool noisy = u % per_seed_bc == 1;
+        return cached_unit(o.cache_dir, bc_unit_key(x, o, plan, noisy), [&] { return behavior_cloning_unit(x, o, plan, noisy); });
+      },
       [&](std::size_t u, std::string&& json) { bc_json[u] = std::move(json); });
   {
     std::string bundle;
@@ -109,11 +118,11 @@ PolicyExperimentReport run_policy_experiment(const PolicyExperiment& x, const Po
   std::vector<SeedStart> starts;
   for (std::size_t i = 0; i < seeds_n; ++i) {
     SeedStart seed_start{algo::GaussianMlp::from_json(bc_json[i * per_seed_bc]), std::nullopt};
-    if (x.noisy) seed_start.bc_noisy = algo::GaussianMlp::from_json(bc_json[i * per_seed_bc + 1]);
+    if (per_seed_bc == 2) seed_start.bc_noisy = algo::GaussianMlp::from_json(bc_json[i * per_seed_bc + 1]);
     starts.push_back(std::move(seed_start));
   }
   // phase 2: every seed x learner; a seed is assembled, written and reported as soon as its last learner is in
-  const auto learners = static_cast<std::size_t>(learners_per_seed(x));
+  const auto learners = static_cast<std::size_t>(learners_per_seed(x, o));
   // queue position q -> unit (seed, learner): each learner for every seed, the longest learners first
   std::vector<std::size_t> unit_of;
   for (int l : learners_longest_first(x, o))
@@ -126,7 +135,10 @@ PolicyExperimentReport run_policy_experiment(const PolicyExperiment& x, const Po
       comm, seeds_n * learners, o.jobs,
       [&](std::size_t q) {
         const std::size_t u = unit_of[q];
-        return encode(learner_unit(x, o, plans[u / learners], starts[u / learners], static_cast<int>(u % learners)));
+        const SeedPlan& plan = plans[u / learners];
+        const int learner = static_cast<int>(u % learners);
+        return cached_unit(o.cache_dir, unit_key(x, o, plan, learner),
+                           [&] { return encode(learner_unit(x, o, plan, starts[u / learners], learner)); });
       },
       [&](std::size_t q, std::string&& bytes) {
         const std::size_t u = unit_of[q], i = u / learners;
@@ -139,7 +151,7 @@ PolicyExperimentReport run_policy_experiment(const PolicyExperiment& x, const Po
         for (const TextFile& f : seeds[i].files) write_file_atomic(plans[i].dir + "/" + f.name, f.text);
         if (o.seeds > 1)
           write_file_atomic(fmt::format("{}/table2_{}_seed_{}.csv", o.out_dir, x.table_stem, plans[i].seed),
-                            table_csv(seeds[i].table, features, x.share_column));
+                            table_csv(seeds[i].table, features, x.share_column, o.readings.label()));
       });
   if (!comm.is_root()) return rep;  // the other ranks only ran units
   for (std::size_t i = 0; i < seeds_n; ++i) {
@@ -150,7 +162,7 @@ PolicyExperimentReport run_policy_experiment(const PolicyExperiment& x, const Po
   rep.table = mean_over_seeds(rep.per_seed);
 
   // outputs
-  write("table2_" + x.table_stem + ".csv", table_csv(rep.table, features, x.share_column));
+  write("table2_" + x.table_stem + ".csv", table_csv(rep.table, features, x.share_column, o.readings.label()));
   write("table2_" + x.table_stem + ".md", table_markdown(rep.table, features, x.share_label));
   if (x.figures)
     for (auto& f : x.figures(o.out_dir, seeds.front().rollouts)) rep.files.push_back(std::move(f));
@@ -164,14 +176,16 @@ PolicyExperimentReport run_policy_experiment(const PolicyExperiment& x, const Po
   std::string sum = "# " + x.title + " (Section 4.3): what holds here\n\n" + training_summary(x, o);
   sum += table_markdown(rep.table, features, x.share_label) + "\n";
   const auto all_claims = [&](const std::vector<PolicyRow>& table) {
-    std::vector<Claim> c = x.claims ? x.claims(table) : std::vector<Claim>{};
+    std::vector<Claim> c = table2_claims(table, o.readings.theta_features, x.share_name);
     for (auto& b : baseline_claims(table, x.share_name)) c.push_back(std::move(b));
     return c;
   };
   std::vector<std::vector<Claim>> per_seed_claims;
   for (const auto& t : rep.per_seed) per_seed_claims.push_back(all_claims(t));
+  rep.claims = table2_claims(rep.table, o.readings.theta_features, x.share_name);
+  for (const auto& t : rep.per_seed) rep.claims_per_seed.push_back(table2_claims(t, o.readings.theta_features, x.share_name));
   sum += claim_lines(all_claims(rep.table), per_seed_claims);
-  if (x.noisy) {
+  if (has_noisy_bc(x, o)) {
     std::vector<std::vector<PolicyRow>> noisy;
     for (const auto& s : seeds) noisy.push_back(s.noisy);
     const std::vector<PolicyRow> n = mean_over_seeds(noisy);

@@ -24,6 +24,7 @@ struct PsdRun {
   algo::AlphaUpdate alpha_update = algo::AlphaUpdate::kAscent;  // with learn_alpha
   // the run's signal where it is not the experiment's (subdominance minimisation: kAverageSubdominance)
   std::optional<algo::PsdSignal> signal;
+  std::uint64_t eval_stream = 0;  // the stream of its evaluation rollouts (policy experiments)
 };
 
 struct PsdRunSettings {

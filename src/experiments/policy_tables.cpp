@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -50,20 +51,49 @@ PolicyRow evaluate_samples(const std::string& method, const SampleSet& samples, 
   return row;
 }
 
+LeaveOneOutPareto leave_one_out_pareto(const SampleSet& demos) {
+  const Eigen::Index n = demos.size();
+  if (n < 2) throw InvalidArgument("leave_one_out_pareto: needs at least two demonstrations");
+  LeaveOneOutPareto out;
+  const Matrix& f = demos.features();
+  for (Eigen::Index j = 0; j < n; ++j) {
+    // the others' weights renormalised; "no worse in every feature" (cost sense) as dominance::pareto_dominance
+    double mass = 0, dominating = 0;
+    for (Eigen::Index i = 0; i < n; ++i) {
+      if (i == j) continue;
+      const double w = demos.weights()[i];
+      mass += w;
+      if ((f.row(i).array() <= f.row(j).array()).all()) dominating += w;
+    }
+    out.per_demo.push_back(mass > 0 ? dominating / mass : 0.0);
+  }
+  out.min = *std::min_element(out.per_demo.begin(), out.per_demo.end());
+  out.max = *std::max_element(out.per_demo.begin(), out.per_demo.end());
+  for (std::size_t j = 0; j < out.per_demo.size(); ++j) out.avg += out.per_demo[j] * demos.weights()[static_cast<Eigen::Index>(j)];
+  return out;
+}
+
 std::vector<PolicyRow> table2_rows(const env::Environment& env, const Demonstrations& training,
                                    const Demonstrations& withheld, const PolicyExperimentRollouts& r, const Matrix& thetas,
                                    const std::function<double(const std::vector<env::Trajectory>&)>& share,
-                                   const std::vector<PaperRow>& paper) {
-  const SampleSet test = env::feature_set(env, withheld.trajectories);
-  std::vector<PolicyRow> rows{
-      evaluate_samples("Demonstrations", env::feature_set(env, training.trajectories), test, thetas, share(training.trajectories), paper)};
+                                   const std::vector<PaperRow>& paper, Scoring scoring) {
+  const SampleSet train = env::feature_set(env, training.trajectories);
+  const SampleSet test = scoring == Scoring::kWithheld ? env::feature_set(env, withheld.trajectories) : train;
+  std::vector<PolicyRow> rows{evaluate_samples(rows::kDemonstrations, train, test, thetas, share(training.trajectories), paper)};
+  if (scoring == Scoring::kTrainingLeaveOneOut) {
+    const LeaveOneOutPareto loo = leave_one_out_pareto(train);
+    rows[0].pareto_min = loo.min;
+    rows[0].pareto_avg = loo.avg;
+    rows[0].pareto_max = loo.max;
+  }
   const std::pair<const char*, const std::vector<env::Trajectory>*> learners[] = {
-      {"Behavior Cloning", &r.bc},     {"GAIL", &r.gail},
-      {"RAIL", &r.rail},               {"InfoGAIL*", &r.infogail},
-      {"PSD", &r.psd},                 {"PSD-alpha*", &r.psd_alpha},
-      {"Subdominance minimisation", &r.subdominance}, {"PSD-alpha* (ablation: alpha descent)", &r.psd_alpha_descent}};
-  for (const auto& [name, trajectories] : learners)
+      {rows::kBehaviorCloning, &r.bc},   {rows::kGail, &r.gail},         {rows::kRail, &r.rail},
+      {rows::kInfoGail, &r.infogail},    {rows::kPsd, &r.psd},           {rows::kPsdAlpha, &r.psd_alpha},
+      {rows::kSubdominance, &r.subdominance}, {rows::kPsdAlphaAblation, &r.psd_alpha_descent}};
+  for (const auto& [name, trajectories] : learners) {
+    if (trajectories->empty() && std::string(name) == rows::kPsdAlphaAblation) continue;  // not run (extras off)
     rows.push_back(evaluate_samples(name, env::feature_set(env, *trajectories), test, thetas, share(*trajectories), paper));
+  }
   return rows;
 }
 
@@ -145,7 +175,7 @@ std::string table_markdown(const std::vector<PolicyRow>& rows, const std::vector
 }
 
 std::string table_csv(const std::vector<PolicyRow>& rows, const std::vector<std::string>& features,
-                      const std::string& share_column) {
+                      const std::string& share_column, const std::string& reading) {
   std::vector<std::string> columns{"pareto_min", "pareto_avg", "pareto_max", "stochastic_rate", "strict_rate",
                                    "strict_rate_standardized", share_column};
   for (const auto& f : features) columns.push_back("first_order_" + f);
@@ -153,13 +183,13 @@ std::string table_csv(const std::vector<PolicyRow>& rows, const std::vector<std:
   t << "method";
   for (const auto& c : columns) t << "," << c;
   for (const auto& c : columns) t << "," << c << "_sd";
-  t << ",seeds,paper_pareto_min,paper_pareto_avg,paper_pareto_max,paper_stochastic\n";
+  t << ",seeds,paper_pareto_min,paper_pareto_avg,paper_pareto_max,paper_stochastic,reading\n";
   for (const auto& r : rows) {
     t << r.method;
     for (double v : flatten(r)) t << fmt::format(",{:.6f}", v);
     for (double v : flatten(r.sd)) t << fmt::format(",{:.6f}", v);
-    t << fmt::format(",{},{},{},{},{}\n", r.seeds, paper(r.paper_min, true), paper(r.paper_avg, true), paper(r.paper_max, true),
-                     paper(r.paper_stochastic, true));
+    t << fmt::format(",{},{},{},{},{},{}\n", r.seeds, paper(r.paper_min, true), paper(r.paper_avg, true), paper(r.paper_max, true),
+                     paper(r.paper_stochastic, true), reading);
   }
   return t.str();
 }

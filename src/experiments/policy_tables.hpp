@@ -19,13 +19,24 @@ PolicyRow evaluate_samples(const std::string& method, const SampleSet& samples, 
 
 // Table 2's rows in the paper's order (Demonstrations, Behavior Cloning,
 // GAIL, RAIL, InfoGAIL*, PSD, PSD-alpha*), then subdominance minimisation and
-// the descent-alpha ablation, all scored against the withheld demonstrations.
-// The Demonstrations row is the training set scored against them (Table 1's
-// protocol).
+// the descent-alpha ablation (when its rollouts are there).
+// Scoring::kWithheld: every learner against the withheld demonstrations,
+// the Demonstrations row the training set against them (Table 1's protocol).
+// Scoring::kTrainingLeaveOneOut: every learner against the training
+// demonstrations; the Demonstrations row's Pareto dominance of demonstration
+// j by the other training demonstrations (never j itself), its stochastic
+// rates those of the set against itself (weak 1, strict 0).
 std::vector<PolicyRow> table2_rows(const env::Environment& env, const Demonstrations& training,
                                    const Demonstrations& withheld, const PolicyExperimentRollouts& rollouts,
                                    const Matrix& thetas, const std::function<double(const std::vector<env::Trajectory>&)>& share,
-                                   const std::vector<PaperRow>& paper);
+                                   const std::vector<PaperRow>& paper, Scoring scoring = Scoring::kWithheld);
+
+// Pareto dominance of each demonstration by the others of its set (leave-one-out): min, avg, max.
+struct LeaveOneOutPareto {
+  double min = 0, avg = 0, max = 0;
+  std::vector<double> per_demo;
+};
+LeaveOneOutPareto leave_one_out_pareto(const SampleSet& demos);
 
 // Row-wise mean and standard deviation over seeds (the tables must list the
 // same methods in the same order).
@@ -36,7 +47,8 @@ using algo::progress_csv;  // progress_<learner>.csv of the PSD runs
 // share_column / share_label: the name of PolicyStats::mode_share in CSV and Markdown.
 std::string table_markdown(const std::vector<PolicyRow>& rows, const std::vector<std::string>& feature_names,
                            const std::string& share_label);
+// reading: the Readings::label of the run, written in a `reading` column
 std::string table_csv(const std::vector<PolicyRow>& rows, const std::vector<std::string>& feature_names,
-                      const std::string& share_column);
+                      const std::string& share_column, const std::string& reading);
 
 }  // namespace psd::experiments

@@ -7,6 +7,7 @@
 
 #include "policy_runs.hpp"
 #include "policy_tables.hpp"
+#include "unit_cache.hpp"
 #include "psd/algo/behavior_cloning.hpp"
 #include "psd/core/error.hpp"
 #include "psd/dominance/stochastic.hpp"
@@ -23,31 +24,39 @@ algo::BehaviorCloningOptions bc_options(const PolicyExperiment& x, const PolicyE
   return bc;
 }
 
+bool has_noisy_runs(const PolicyExperiment& x, const PolicyExperimentOptions& o) { return x.noisy && o.extras; }
+
+algo::AlphaUpdate alpha_update(AlphaDirection d) {
+  return d == AlphaDirection::kAscent ? algo::AlphaUpdate::kAscent : algo::AlphaUpdate::kDescent;
+}
+
 // The Algorithm 1 runs of a seed, in learner order: PSD, PSD-alpha*, its
-// descent ablation, subdominance minimisation (and PSD on the noisy set).
-// The pointers must outlive the runs.
+// descent ablation (extras), subdominance minimisation (and PSD on the noisy
+// set, extras). The pointers must outlive the runs.
 std::vector<PsdRun> psd_runs(const PolicyExperiment& x, const PolicyExperimentOptions& o, const SampleSet* demos,
                              const SampleSet* noisy, const algo::GaussianMlp* bc, const algo::GaussianMlp* bc_noisy) {
-  const algo::AlphaUpdate ablation =
-      o.alpha_update == algo::AlphaUpdate::kAscent ? algo::AlphaUpdate::kDescent : algo::AlphaUpdate::kAscent;
+  const algo::AlphaUpdate update = alpha_update(o.readings.alpha_update);
+  const algo::AlphaUpdate ablation = update == algo::AlphaUpdate::kAscent ? algo::AlphaUpdate::kDescent : algo::AlphaUpdate::kAscent;
   const SeedStreams& st = x.streams;
   std::vector<PsdRun> runs{
-      {"PSD", "psd", demos, bc, false, o.iterations, st.psd, algo::AlphaUpdate::kAscent, std::nullopt},
-      {"PSD-alpha*", "psd_alpha", demos, bc, true, o.alpha_iterations, st.psd + 1, o.alpha_update, std::nullopt},
-      {"PSD-alpha* (ablation: alpha descent)", "psd_alpha_descent", demos, bc, true, o.alpha_iterations, st.psd_alpha_descent,
-       ablation, std::nullopt},
-      {"Subdominance minimisation", "subdominance", demos, bc, false, o.iterations, st.subdominance, algo::AlphaUpdate::kAscent,
-       algo::PsdSignal::kAverageSubdominance}};
-  if (x.noisy)
+      {rows::kPsd, "psd", demos, bc, false, o.iterations, st.psd, algo::AlphaUpdate::kAscent, std::nullopt, st.eval_psd},
+      {rows::kPsdAlpha, "psd_alpha", demos, bc, true, o.alpha_iterations, st.psd + 1, update, std::nullopt, st.eval_psd_alpha}};
+  if (o.extras)
+    runs.push_back({rows::kPsdAlphaAblation, "psd_alpha_descent", demos, bc, true, o.alpha_iterations, st.psd_alpha_descent,
+                    ablation, std::nullopt, st.eval_psd_alpha_descent});
+  runs.push_back({rows::kSubdominance, "subdominance", demos, bc, false, o.iterations, st.subdominance,
+                  algo::AlphaUpdate::kAscent, algo::PsdSignal::kAverageSubdominance, st.eval_subdominance});
+  if (has_noisy_runs(x, o))
     runs.push_back({"PSD (noisy demos)", "psd_noisy", noisy, bc_noisy, false, o.iterations, st.psd + 2,
-                    algo::AlphaUpdate::kAscent, std::nullopt});
+                    algo::AlphaUpdate::kAscent, std::nullopt, st.eval_psd_noisy});
   return runs;
 }
 
-// the evaluation stream of each Algorithm 1 run, in the order of psd_runs()
-std::uint64_t eval_stream(const SeedStreams& s, std::size_t run) {
-  const std::uint64_t streams[] = {s.eval_psd, s.eval_psd_alpha, s.eval_psd_alpha_descent, s.eval_subdominance, s.eval_psd_noisy};
-  return streams[run];
+// The experiment's signal under the eq10-baseline reading.
+algo::PsdSignal signal_of(const PolicyExperiment& x, const PolicyExperimentOptions& o) {
+  if (x.signal == algo::PsdSignal::kDemoNormalization && o.readings.eq10_baseline == Eq10Baseline::kSum)
+    return algo::PsdSignal::kDemoNormalizationSum;
+  return x.signal;
 }
 
 PsdRunSettings psd_settings(const PolicyExperiment& x, const PolicyExperimentOptions& o, const SeedPlan& plan) {
@@ -55,9 +64,11 @@ PsdRunSettings psd_settings(const PolicyExperiment& x, const PolicyExperimentOpt
   settings.trainer.rollouts = o.rollouts;
   settings.trainer.learning_rate = o.learning_rate;
   settings.trainer.alpha_learning_rate = o.alpha_learning_rate;
-  settings.trainer.lambda = o.lambda;
-  settings.standardize_features = o.standardize_features;
-  settings.trainer.signal = x.signal;
+  settings.trainer.lambda = o.readings.effective_lambda(o.lambda, o.rollouts);
+  settings.trainer.selection = o.readings.alpha_selection == AlphaSelection::kUniform ? algo::ModelSelection::kReferenceAlpha
+                                                                                       : algo::ModelSelection::kCurrentAlpha;
+  settings.standardize_features = o.readings.train_features == FeatureScale::kStandardized;
+  settings.trainer.signal = signal_of(x, o);
   settings.trainer.checkpoint_every = x.checkpoint_every;
   settings.seed = plan.seed;
   settings.checkpoint_dir = plan.dir + "/checkpoints";
@@ -70,7 +81,9 @@ PsdRunSettings psd_settings(const PolicyExperiment& x, const PolicyExperimentOpt
   return settings;
 }
 
-int num_psd_runs(const PolicyExperiment& x) { return x.noisy ? 5 : 4; }
+int num_psd_runs(const PolicyExperiment& x, const PolicyExperimentOptions& o) {
+  return 3 + (o.extras ? 1 : 0) + (has_noisy_runs(x, o) ? 1 : 0);
+}
 
 }  // namespace
 
@@ -82,16 +95,18 @@ std::string behavior_cloning_unit(const PolicyExperiment& x, const PolicyExperim
       .policy.to_json();
 }
 
+bool has_noisy_bc(const PolicyExperiment& x, const PolicyExperimentOptions& o) { return has_noisy_runs(x, o); }
+
 // learners of a seed: the Algorithm 1 runs, then GAIL, RAIL, InfoGAIL*, BC
-int learners_per_seed(const PolicyExperiment& x) { return num_psd_runs(x) + 4; }
+int learners_per_seed(const PolicyExperiment& x, const PolicyExperimentOptions& o) { return num_psd_runs(x, o) + 4; }
 
 std::vector<int> learners_longest_first(const PolicyExperiment& x, const PolicyExperimentOptions& o) {
-  const int runs = num_psd_runs(x);
+  const int runs = num_psd_runs(x, o);
   std::vector<int> order{runs + 2, runs, runs + 1};  // InfoGAIL*, GAIL, RAIL
   // the Algorithm 1 runs by their iteration budgets (PSD-alpha* and its ablation: alpha_iterations)
   std::vector<int> psd(static_cast<std::size_t>(runs));
   std::iota(psd.begin(), psd.end(), 0);
-  const auto budget = [&](int r) { return r == 1 || r == 2 ? o.alpha_iterations : o.iterations; };
+  const auto budget = [&](int r) { return r == 1 || (r == 2 && o.extras) ? o.alpha_iterations : o.iterations; };
   std::stable_sort(psd.begin(), psd.end(), [&](int p, int q) { return budget(p) > budget(q); });
   order.insert(order.end(), psd.begin(), psd.end());
   order.push_back(runs + 3);  // BC: evaluation rollouts only
@@ -106,7 +121,7 @@ LearnerResult learner_unit(const PolicyExperiment& x, const PolicyExperimentOpti
     return evaluation_rollouts(env, p, o.eval_rollouts, Rng::child(plan.seed, stream).next_u64());
   };
   const PsdRunSettings settings = psd_settings(x, o, plan);
-  const int runs = num_psd_runs(x);
+  const int runs = num_psd_runs(x, o);
   LearnerResult out;
   if (learner < runs) {  // one Algorithm 1 run
     const SampleSet demo_set = env::feature_set(env, x.demos.trajectories, x.demos.labels);
@@ -116,7 +131,7 @@ LearnerResult learner_unit(const PolicyExperiment& x, const PolicyExperimentOpti
         psd_runs(x, o, &demo_set, noisy_set ? &*noisy_set : nullptr, &start.bc, start.bc_noisy ? &*start.bc_noisy : nullptr);
     const PsdRun& run = all[static_cast<std::size_t>(learner)];
     const algo::PsdTrainResult trained = std::move(train_psd_runs(env, {run}, settings).front());
-    out.rollouts.push_back(eval(trained.best_policy, eval_stream(s, static_cast<std::size_t>(learner))));
+    out.rollouts.push_back(eval(trained.best_policy, run.eval_stream));
     out.files = {{"progress_" + run.file + ".csv", progress_csv(trained.log, env.feature_names())},
                  {run.file + ".json", trained.best_policy.to_json()}};
     if (plan.figures && learner < 2) out.curves.push_back(training_curve_panel(run.name, trained.log));
@@ -151,15 +166,22 @@ LearnerResult learner_unit(const PolicyExperiment& x, const PolicyExperimentOpti
 SeedRun assemble_seed(const PolicyExperiment& x, const PolicyExperimentOptions& o, const SeedPlan& plan,
                       std::vector<LearnerResult>&& learners) {
   const env::Environment& env = *x.env;
-  const int runs = num_psd_runs(x);
-  PSD_ASSERT(static_cast<int>(learners.size()) == learners_per_seed(x), "assemble_seed: a learner is missing");
+  const int runs = num_psd_runs(x, o);
+  PSD_ASSERT(static_cast<int>(learners.size()) == learners_per_seed(x, o), "assemble_seed: a learner is missing");
   const auto take = [&](int learner, std::size_t set = 0) { return std::move(learners[static_cast<std::size_t>(learner)].rollouts.at(set)); };
   SeedRun out;
   PolicyExperimentRollouts& roll = out.rollouts;
-  roll.psd = take(0);
-  roll.psd_alpha = take(1);
-  roll.psd_alpha_descent = take(2);
-  roll.subdominance = take(3);
+  // the Algorithm 1 runs by name, in the order of psd_runs()
+  const std::vector<PsdRun> order = psd_runs(x, o, nullptr, nullptr, nullptr, nullptr);
+  const auto run_index = [&](const std::string& file) {
+    for (std::size_t r = 0; r < order.size(); ++r)
+      if (order[r].file == file) return static_cast<int>(r);
+    return -1;
+  };
+  roll.psd = take(run_index("psd"));
+  roll.psd_alpha = take(run_index("psd_alpha"));
+  if (o.extras) roll.psd_alpha_descent = take(run_index("psd_alpha_descent"));
+  roll.subdominance = take(run_index("subdominance"));
   roll.gail = take(runs);
   roll.rail = take(runs + 1);
   roll.infogail = take(runs + 2);
@@ -167,19 +189,110 @@ SeedRun assemble_seed(const PolicyExperiment& x, const PolicyExperimentOptions& 
   const SampleSet withheld_set = env::feature_set(env, x.withheld.trajectories, x.withheld.labels);
   Rng weight_rng(plan.seed);
   const Matrix thetas = dominance::random_simplex_weights(o.num_weights, withheld_set.num_features(), weight_rng);
-  if (x.noisy) {
-    roll.psd_noisy = take(4);
+  if (has_noisy_runs(x, o)) {
+    roll.psd_noisy = take(run_index("psd_noisy"));
     roll.bc_noisy = take(runs + 3, 1);
     for (const auto& [name, t] : {std::pair{"Behavior Cloning (noisy demos)", &roll.bc_noisy}, {"PSD (noisy demos)", &roll.psd_noisy}})
       out.noisy.push_back(evaluate_samples(name, env::feature_set(env, *t), withheld_set, thetas, x.share(*t), x.paper));
   }
-  out.table = table2_rows(env, x.demos, x.withheld, roll, thetas, x.share, x.paper);
+  out.table = table2_rows(env, x.demos, x.withheld, roll, thetas, x.share, x.paper, o.readings.scoring);
   for (auto& l : learners) {
     for (auto& f : l.files) out.files.push_back(std::move(f));
     for (auto& c : l.curves) out.curves.push_back(std::move(c));
   }
   if (!plan.figures) out.rollouts = {};
   return out;
+}
+
+namespace {
+
+// Bumped whenever a change to the learners or their evaluation changes a
+// unit's bytes for the same inputs, so that old cached units are not read.
+constexpr int kUnitFormat = 1;
+
+std::string bytes_of(const void* data, std::size_t size) { return {static_cast<const char*>(data), size}; }
+
+// a hash of demonstrations' steps, actions, features and labels
+std::string demonstrations_hash(const Demonstrations& d) {
+  std::string b;
+  for (const env::Trajectory& t : d.trajectories) {
+    b += bytes_of(&t.steps, sizeof t.steps);
+    b += bytes_of(t.observations.data(), t.observations.size() * sizeof(float));
+    b += bytes_of(t.actions.data(), t.actions.size() * sizeof(float));
+    b += bytes_of(t.features.data(), static_cast<std::size_t>(t.features.size()) * sizeof(double));
+  }
+  for (const std::string& l : d.labels) b += l + '\n';
+  return hash_hex(b);
+}
+
+nlohmann::json common_key(const PolicyExperiment& x, const PolicyExperimentOptions& o, const SeedPlan& plan) {
+  nlohmann::json k;
+  k["format"] = kUnitFormat;
+  k["experiment"] = x.title;
+  k["variant"] = x.variant;
+  k["demos"] = demonstrations_hash(x.demos);
+  k["seed"] = plan.seed;
+  k["quick"] = o.quick;
+  k["bc_iterations"] = bc_options(x, o, plan.seed).iterations;
+  k["eval_rollouts"] = o.eval_rollouts;
+  return k;
+}
+
+}  // namespace
+
+std::string bc_unit_key(const PolicyExperiment& x, const PolicyExperimentOptions& o, const SeedPlan& plan, bool noisy) {
+  nlohmann::json k = common_key(x, o, plan);
+  k["unit"] = noisy ? "bc_noisy" : "bc";
+  if (noisy) k["noisy_demos"] = demonstrations_hash(*x.noisy);
+  return k.dump();
+}
+
+std::string unit_key(const PolicyExperiment& x, const PolicyExperimentOptions& o, const SeedPlan& plan, int learner) {
+  nlohmann::json k = common_key(x, o, plan);
+  const SeedStreams& s = x.streams;
+  const int runs = num_psd_runs(x, o);
+  if (learner < runs) {
+    const PsdRun run = psd_runs(x, o, nullptr, nullptr, nullptr, nullptr)[static_cast<std::size_t>(learner)];
+    const PsdRunSettings settings = psd_settings(x, o, plan);
+    const algo::PsdTrainerOptions& t = settings.trainer;
+    k["unit"] = run.file;
+    if (run.file == "psd_noisy") k["noisy_demos"] = demonstrations_hash(*x.noisy);
+    k["iterations"] = run.iterations;
+    k["stream"] = run.stream;
+    k["eval_stream"] = run.eval_stream;
+    k["learn_alpha"] = run.learn_alpha;
+    k["signal"] = algo::to_string(run.signal ? *run.signal : t.signal);
+    k["rollouts"] = t.rollouts;
+    k["learning_rate"] = t.learning_rate;
+    k["margin"] = t.margin;
+    k["lambda"] = t.lambda;
+    k["standardize_features"] = settings.standardize_features;
+    if (run.learn_alpha) {
+      k["alpha_update"] = run.alpha_update == algo::AlphaUpdate::kAscent ? "ascent" : "descent";
+      k["alpha_learning_rate"] = t.alpha_learning_rate;
+      k["alpha_floor"] = t.alpha_floor;
+      k["selection"] = t.selection == algo::ModelSelection::kReferenceAlpha ? "uniform" : "current";
+    }
+    k["figures"] = plan.figures && learner < 2;  // its curve panel is part of the unit
+    return k.dump();
+  }
+  const char* names[] = {"gail", "rail", "infogail", "bc_eval"};
+  k["unit"] = names[learner - runs];
+  if (learner < runs + 3) {
+    k["gail_iterations"] = o.gail_iterations;
+    k["baseline_rollouts"] = x.baseline_rollouts;
+    k["baseline_stream"] = s.baselines;
+    k["eval_stream"] = learner == runs ? s.eval_gail : learner == runs + 1 ? s.eval_rail : s.eval_infogail;
+    k["figures"] = plan.figures;
+  } else {
+    k["eval_stream"] = s.eval_bc;
+    k["noisy"] = has_noisy_bc(x, o);
+    if (has_noisy_bc(x, o)) {
+      k["noisy_demos"] = demonstrations_hash(*x.noisy);
+      k["eval_stream_noisy"] = s.eval_bc_noisy;
+    }
+  }
+  return k.dump();
 }
 
 }  // namespace psd::experiments

@@ -42,7 +42,16 @@ struct SeedStart {
 };
 
 // Phase 2: learners per seed (Algorithm 1 runs, GAIL, RAIL, InfoGAIL*, BC).
-int learners_per_seed(const PolicyExperiment& x);
+int learners_per_seed(const PolicyExperiment& x, const PolicyExperimentOptions& o);
+// Whether phase 1 also clones the noisy set (Point Bot with extras).
+bool has_noisy_bc(const PolicyExperiment& x, const PolicyExperimentOptions& o);
+// The key of a unit in PolicyExperimentOptions::cache_dir: a hash of every
+// input its bytes depend on (the experiment and its data variant, the
+// training demonstrations, the seed, the learner and the settings that learner
+// reads), so that readings a learner does not read share its unit. Learner
+// index as in learner_unit; bc_unit: a phase-1 unit (noisy or not).
+std::string unit_key(const PolicyExperiment& x, const PolicyExperimentOptions& o, const SeedPlan& plan, int learner);
+std::string bc_unit_key(const PolicyExperiment& x, const PolicyExperimentOptions& o, const SeedPlan& plan, bool noisy);
 // The learners, the longest first (InfoGAIL*: one GAIL per mode; GAIL, RAIL;
 // PSD-alpha* with its alpha iterations; the other runs; BC's evaluation), so
 // that the queue does not start a long unit last.

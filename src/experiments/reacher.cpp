@@ -80,35 +80,22 @@ plot::Panel path_panel(const env::Reacher& env, const std::string& title, const 
 }
 
 
-std::vector<Claim> reacher_claims(const std::vector<PolicyRow>& table) {
-  const PolicyRow &d = table[0], &b = table[1], &p = table[5], &a = table[6];
-  std::vector<Claim> c;
-  c.push_back({fmt::format("PSD serves both targets in about the demonstrated proportion (red share {:.2f}; demonstrations {:.2f})",
-                           p.mode_share, d.mode_share),
-               std::abs(p.mode_share - d.mode_share) < 0.2});
-  c.push_back({fmt::format("Its minimum Pareto dominance is far above BC's ({:.3f} vs {:.3f}; PSD-alpha* {:.3f})", p.pareto_min,
-                           b.pareto_min, a.pareto_min),
-               p.pareto_min > b.pareto_min + 0.1});
-  c.push_back({fmt::format("Its strict stochastic-dominance rate is above BC's ({:.3f} vs {:.3f}; PSD-alpha* {:.3f})", p.strict_rate,
-                           b.strict_rate, a.strict_rate),
-               p.strict_rate > b.strict_rate});
-  c.push_back({fmt::format("PSD-alpha* is ahead of PSD on minimum Pareto dominance and the strict rate ({:.3f} vs {:.3f}, {:.3f} "
-                           "vs {:.3f}; the paper: .466 vs .452, .662 vs .561)", a.pareto_min, p.pareto_min, a.strict_rate, p.strict_rate),
-               a.pareto_min >= p.pareto_min && a.strict_rate >= p.strict_rate});
-  return c;
-}
-
 }  // namespace
 
 PolicyExperimentReport run_reacher(const PolicyExperimentOptions& options) {
   if (options.data_dir.empty())
     throw InvalidArgument("reacher: the demonstrations folder (data_dir) is required (psd generate reacher)");
+  options.readings.validate(ReadingScope::kReacher);
   static const env::Reacher env;
+  const bool shared = options.readings.expert_p == ExpertProbability::kShared;
+  const std::string data = shared ? options.data_dir + "/" + kReacherSharedPDir : options.data_dir;
   PolicyExperiment x;
   x.title = "Reacher";
+  x.variant = options.readings.get("expert-p");
+  x.readings_scope = ReadingScope::kReacher;
   x.env = &env;
-  x.demos = read_demonstrations(env, options.data_dir, "demos");
-  x.withheld = read_demonstrations(env, options.data_dir, "demos_withheld");
+  x.demos = read_demonstrations(env, data, "demos");
+  x.withheld = read_demonstrations(env, data, "demos_withheld");
   x.signal = algo::PsdSignal::kWeightedBestMatch;  // Section 4.3 for Reacher
   x.checkpoint_every = 50;
   x.baseline_rollouts = options.rollouts;
@@ -140,7 +127,6 @@ PolicyExperimentReport run_reacher(const PolicyExperimentOptions& options) {
                       4, 1800, 960);
     return std::vector<std::string>{dir + "/figure_reacher.png", dir + "/figure_reacher.svg"};
   };
-  x.claims = reacher_claims;
   x.closing_note = "Our experts, targets and demonstrations are our own (docs/reacher.md); the paper's values are typed in from "
                    "its Table 2 for comparison.";
   return run_policy_experiment(x, options);

@@ -36,6 +36,13 @@ namespace psd::algo {
 // {sum alpha = 1, alpha >= floor}.
 enum class AlphaUpdate { kAscent, kDescent };
 
+// Which objective picks the kept policy of a run with learned alpha: each
+// iteration's regularised objective at the reference (uniform) alpha, so that
+// iterations compare under one weighting, or at that iteration's own alpha
+// (C.2's "lowest QP objective value" read literally). With a fixed alpha the
+// two are the same.
+enum class ModelSelection { kReferenceAlpha, kCurrentAlpha };
+
 struct PsdTrainerOptions {
   int iterations = 2000;          // Algorithm 1 iterations (C.2: 2000; PSD-alpha*: 4000)
   int rollouts = 30;              // rollouts per iteration (C.2: 30)
@@ -47,6 +54,7 @@ struct PsdTrainerOptions {
   double alpha_learning_rate = 5e-4;  // Adam on alpha (C.2: 5e-4)
   double alpha_floor = 0.1;       // alpha kept on {sum alpha = 1, alpha >= floor}
   AlphaUpdate alpha_update = AlphaUpdate::kAscent;
+  ModelSelection selection = ModelSelection::kReferenceAlpha;
   // per-feature scale of the subdominance: alpha_eff = alpha * scale. Empty:
   // all ones, the raw features as the paper uses them;
   // standardized_feature_scale() gives the K / sigma_k alternative.
@@ -66,7 +74,8 @@ struct IterationLog {
   int iteration = 0;
   double objective = 0;       // regularised matching objective <gamma, C> + lambda ||gamma||^2 at this iteration's alpha
   double matched = 0;         // <gamma, C>
-  double selection_objective = 0;  // the same objective at the reference (uniform) alpha: what model selection compares
+  double selection_objective = 0;  // what model selection compares: the objective at the reference (uniform) alpha,
+                                   // or with ModelSelection::kCurrentAlpha the objective itself
   double best_objective = 0;  // lowest selection_objective so far
   double pareto_min = 0, pareto_avg = 0;  // of this iteration's rollouts against the demos
   double marginal_error = 0;  // of the regularised matching

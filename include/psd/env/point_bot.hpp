@@ -4,7 +4,7 @@
 // [-max_force, max_force], mass 1 and air resistance:
 //   x' = x + vx,  vx' = (1 - air_resistance) vx + fx + noise,  (same for y)
 // starting near `start` at rest; the episode ends within goal_threshold of
-// the goal or after `horizon` steps. Cost features per trajectory: steps in
+// the goal (when end_at_goal) or after `horizon` steps. Cost features per trajectory: steps in
 // gray (inside an obstacle), steps in white, and the sum over steps of the
 // distance to the goal.
 #include <array>
@@ -29,6 +29,8 @@ struct PointBotSpec {
   double air_resistance = 0.2;
   double noise = 0.05;                    // std of the Gaussian added to each velocity component
   int horizon = 100;
+  // false: every episode runs `horizon` steps, as in PG-BROIL's code (docs/readings.md, `episode`)
+  bool end_at_goal = true;
   // two gray obstacles on the straight line from start to goal (docs/pointbot.md)
   std::vector<Rect> obstacles{{-130, -90, -115, -60}, {-60, -20, -55, -10}};
   // observation = state / observation_scale (keeps tanh units out of saturation)

@@ -19,6 +19,7 @@
 #include "psd/algo/psd_policy_gradient.hpp"
 #include "psd/experiments/demonstrations.hpp"
 #include "psd/experiments/policy_row.hpp"
+#include "psd/experiments/readings.hpp"
 
 namespace psd::experiments {
 
@@ -31,7 +32,7 @@ struct PolicyExperimentOptions {
   std::string out_dir;
   std::string data_dir;          // folder with the demonstration files; empty: the experiment's own (or regenerated)
   std::uint64_t seed = 0;        // every random choice derives from it through the experiment's seed streams
-  int seeds = 3;                 // runs with seeds seed, seed + 1, ...; the table holds their mean and spread
+  int seeds = 5;                 // runs with seeds seed, seed + 1, ...; the table holds their mean and spread (docs/readings.md)
   bool quick = false;            // the experiment's reduced budgets: seconds
   int jobs = 0;                  // learners trained at once (0: hardware concurrency); results do not depend on it
   int iterations = 1;            // PSD and subdominance minimisation (Algorithm 1 iterations)
@@ -39,9 +40,14 @@ struct PolicyExperimentOptions {
   int gail_iterations = 1;       // GAIL, RAIL and each InfoGAIL* mode
   double learning_rate = 3e-4;   // Adam on the policy (PSD runs)
   double alpha_learning_rate = 5e-4;  // Adam on alpha (PSD-alpha*)
-  algo::AlphaUpdate alpha_update = algo::AlphaUpdate::kAscent;  // the PSD-alpha* row (the ablation row has the other)
-  double lambda = 1e-3;          // quadratic regularisation of the matching
-  bool standardize_features = false;  // the Algorithm 1 runs scale feature k by K / sigma_k (an ablation; the paper: raw)
+  double lambda = 1e-3;          // the paper's lambda of the matching (Readings::lambda says what it weighs)
+  Readings readings;             // the readings of the paper (docs/readings.md); default: the headline
+  // the descent-alpha ablation row and (Point Bot) the noisy-demonstration
+  // runs of Figure 12; psd study runs them under the headline reading only
+  bool extras = true;
+  // folder of finished learner units, keyed by a hash of each unit's inputs
+  // (unit_key); a unit found there is read instead of trained. Empty: none.
+  std::string cache_dir;
   int rollouts = 30;             // per PSD iteration
   int eval_rollouts = 1000;      // per learner, for Table 2
   int num_weights = 1000;        // random simplex reward weights for the dominance rates
@@ -55,6 +61,9 @@ struct PolicyExperimentReport {
   // minimisation, PSD-alpha* with descent: means over seeds, PolicyRow::sd the spread
   std::vector<PolicyRow> table;
   std::vector<std::vector<PolicyRow>> per_seed;
+  // table2_claims() on the mean table and on each seed's table
+  std::vector<Claim> claims;
+  std::vector<std::vector<Claim>> claims_per_seed;
   std::vector<std::string> files;
   std::string summary;
   double seconds = 0;
@@ -87,6 +96,10 @@ struct PolicyExperimentRollouts {
 
 struct PolicyExperiment {
   std::string title;                  // "Point Bot": the summary's title
+  // the environment and data variant under the readings ("goal", "fixed-horizon", "schedule", "shared"):
+  // part of every unit's cache key with the training demonstrations themselves
+  std::string variant;
+  ReadingScope readings_scope = ReadingScope::kBoth;  // the readings this experiment has
   const env::Environment* env = nullptr;
   Demonstrations demos;               // training demonstrations
   Demonstrations withheld;            // evaluation demonstrations: the same generator, other seeds
@@ -102,8 +115,6 @@ struct PolicyExperiment {
   std::function<double(const std::vector<env::Trajectory>&)> share;
   // the environment's figures; returns the files written
   std::function<std::vector<std::string>(const std::string& dir, const PolicyExperimentRollouts& rollouts)> figures;
-  // the summary's claims about PSD (before the claims about the baselines, which are shared)
-  std::function<std::vector<Claim>(const std::vector<PolicyRow>& table)> claims;
   std::string closing_note;           // the summary's last paragraph
 };
 

@@ -39,6 +39,23 @@ struct PolicyRow : PolicyStats {
 struct Claim {
   std::string text;  // with the numbers it compares
   bool holds = false;
+  std::string name;  // a short stable name ("psd-min-above-baselines"); empty for the summaries' extra lines
 };
+
+// The rows' method names.
+namespace rows {
+inline constexpr const char* kDemonstrations = "Demonstrations";
+inline constexpr const char* kBehaviorCloning = "Behavior Cloning";
+inline constexpr const char* kGail = "GAIL";
+inline constexpr const char* kRail = "RAIL";
+inline constexpr const char* kInfoGail = "InfoGAIL*";
+inline constexpr const char* kPsd = "PSD";
+inline constexpr const char* kPsdAlpha = "PSD-alpha*";
+inline constexpr const char* kSubdominance = "Subdominance minimisation";
+inline constexpr const char* kPsdAlphaAblation = "PSD-alpha* (ablation: alpha descent)";
+}  // namespace rows
+
+// The row of `method`; InvalidArgument when the table has none.
+const PolicyRow& find_row(const std::vector<PolicyRow>& table, const std::string& method);
 
 }  // namespace psd::experiments

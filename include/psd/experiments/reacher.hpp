@@ -9,11 +9,16 @@ namespace psd::experiments {
 
 // The defaults of Appendix C.2 for Reacher (docs/reacher.md has the
 // readings): 400 PSD and 1000 PSD-alpha* iterations of 60 rollouts, Adam
-// learning rate 3e-3, alpha learning rate 1e-2, lambda 0.01 (the paper:
-// 1000); 300 GAIL iterations; output results/reacher.
+// learning rate 3e-3, alpha learning rate 1e-2, lambda 1000; 300 GAIL
+// iterations; output results/reacher.
 PolicyExperimentOptions reacher_options();
 
-// data_dir (required): folder with demos.csv and demos_steps.csv (psd generate reacher).
+// The folder, inside the data folder, of the demonstrations with one shared
+// expert probability (the reading expert-p=shared, docs/readings.md).
+inline constexpr const char* kReacherSharedPDir = "shared_p";
+
+// data_dir (required): folder with demos.csv, demos_withheld.csv and their
+// _steps.csv (psd generate reacher); expert-p=shared reads data_dir/shared_p.
 PolicyExperimentReport run_reacher(const PolicyExperimentOptions& options);
 
 }  // namespace psd::experiments

@@ -17,6 +17,7 @@ std::string to_string(PsdSignal s) {
     case PsdSignal::kDemoNormalization: return "demo-normalization";
     case PsdSignal::kWeightedBestMatch: return "weighted-best-match";
     case PsdSignal::kAverageSubdominance: return "average-subdominance";
+    case PsdSignal::kDemoNormalizationSum: return "demo-normalization-sum";
   }
   return "unknown";
 }
@@ -25,7 +26,9 @@ PsdSignal parse_psd_signal(std::string_view text) {
   if (text == "demo-normalization") return PsdSignal::kDemoNormalization;
   if (text == "weighted-best-match") return PsdSignal::kWeightedBestMatch;
   if (text == "average-subdominance") return PsdSignal::kAverageSubdominance;
-  throw InvalidArgument("signal must be 'demo-normalization', 'weighted-best-match' or 'average-subdominance', got '" +
+  if (text == "demo-normalization-sum") return PsdSignal::kDemoNormalizationSum;
+  throw InvalidArgument("signal must be 'demo-normalization', 'weighted-best-match', 'average-subdominance' or "
+                        "'demo-normalization-sum', got '" +
                         std::string(text) + "'");
 }
 
@@ -36,7 +39,9 @@ Vector psd_signal(const Matrix& gamma, const Matrix& cost, PsdSignal signal) {
   for (Eigen::Index j = 0; j < m; ++j) {
     const double mass = gamma.col(j).sum();
     const double matched = gamma.col(j).dot(cost.col(j));  // sum_i gamma_ij C_ij
-    if (signal != PsdSignal::kWeightedBestMatch) {  // eq. (10), also for the independent coupling
+    if (signal == PsdSignal::kDemoNormalizationSum) {  // eq. (10) as printed
+      for (Eigen::Index i = 0; i < n; ++i) a[i] += gamma(i, j) * (cost(i, j) - matched);
+    } else if (signal != PsdSignal::kWeightedBestMatch) {  // eq. (10), also for the independent coupling
       const double mean = mass > 0 ? matched / mass : 0.0;
       for (Eigen::Index i = 0; i < n; ++i) a[i] += gamma(i, j) * (cost(i, j) - mean);
     } else {

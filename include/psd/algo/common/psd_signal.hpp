@@ -17,14 +17,20 @@ enum class PsdSignal {
   // trainer uses the independent coupling gamma = a b^T, with which eq. (10)
   // gives a_i = (1/n) (sum_j b_j C_ij - mean_i' sum_j b_j C_i'j).
   kAverageSubdominance,
+  // eq. (10) as printed: a_i = sum_j gamma_ij (C_ij - sum_i' gamma_i'j C_i'j),
+  // the matched sum subtracted instead of the mean (docs/readings.md,
+  // eq10-baseline=sum); these signals do not sum to zero.
+  kDemoNormalizationSum,
 };
 std::string to_string(PsdSignal s);
-PsdSignal parse_psd_signal(std::string_view text);  // "demo-normalization" | "weighted-best-match" | "average-subdominance"
+// "demo-normalization" | "weighted-best-match" | "average-subdominance" | "demo-normalization-sum"
+PsdSignal parse_psd_signal(std::string_view text);
 
 // eq. (10): a_i = sum_j gamma_ij (C_ij - cbar_j), cbar_j = sum_i' gamma_i'j C_i'j / sum_i' gamma_i'j
 // (the gamma-weighted mean cost of demonstration j; docs/pointbot.md explains
 // the normalisation). eq. (11): a_i = sum_j (gamma_ij C_ij - [i = argmin_i' C_i'j] sum_i' gamma_i'j C_i'j).
-// Both sum to zero over i. Larger a_i = worse rollout.
+// Both sum to zero over i (kDemoNormalizationSum, the printed eq. (10), does
+// not). Larger a_i = worse rollout.
 Vector psd_signal(const Matrix& gamma, const Matrix& cost, PsdSignal signal);
 
 // Lines 4-6 of Algorithm 1 for one batch: the subdominance cost (eq. 7),

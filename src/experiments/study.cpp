@@ -1,0 +1,195 @@
+#include "psd/experiments/study.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <chrono>
+#include <filesystem>
+#include <sstream>
+
+#include "psd/core/error.hpp"
+#include "psd/core/file.hpp"
+#include "psd/experiments/table2_claims.hpp"
+#include "psd/plot/figure.hpp"
+
+namespace psd::experiments {
+
+std::vector<StudyReading> study_readings(ReadingScope scope) {
+  std::vector<StudyReading> out{{"headline", Readings{}}};
+  for (const ReadingSwitch* s : reading_switches(scope)) {
+    if (s->key == "demos") continue;  // demos=calibrated: no data yet (docs/readings.md)
+    for (std::size_t v = 1; v < s->values.size(); ++v) {
+      StudyReading r{s->key + "=" + s->values[v], Readings{}};
+      r.readings.set(r.name);
+      out.push_back(std::move(r));
+    }
+  }
+  out.push_back({"all-literal", all_literal_readings(scope)});
+  return out;
+}
+
+void StudyOptions::validate() const {
+  experiment.validate();
+  const std::vector<StudyReading> all = study_readings(scope);
+  for (const std::string& name : only)
+    if (std::none_of(all.begin(), all.end(), [&](const StudyReading& r) { return r.name == name; })) {
+      std::vector<std::string> names;
+      for (const auto& r : all) names.push_back(r.name);
+      throw InvalidArgument(fmt::format("--readings: unknown study reading '{}' (one of: {})", name, fmt::join(names, ", ")));
+    }
+}
+
+namespace {
+
+// the rows of the study's tables, in this order
+const char* const kMethods[] = {rows::kDemonstrations, rows::kBehaviorCloning, rows::kGail,    rows::kRail,
+                                rows::kInfoGail,       rows::kPsd,             rows::kPsdAlpha, rows::kSubdominance};
+
+std::string cell(double mean, double sd, int seeds) {
+  return seeds > 1 ? fmt::format("{:.3f} ± {:.3f}", mean, sd) : fmt::format("{:.3f}", mean);
+}
+
+std::string study_csv(const std::vector<StudyRow>& rows) {
+  std::ostringstream t;
+  t << "reading,method,pareto_min,pareto_min_sd,pareto_avg,pareto_avg_sd,pareto_max,pareto_max_sd,strict_rate,strict_rate_sd,"
+       "strict_rate_standardized,strict_rate_standardized_sd,mode_share,mode_share_sd,seeds\n";
+  for (const StudyRow& r : rows)
+    for (const char* m : kMethods) {
+      const PolicyRow& p = find_row(r.report.table, m);
+      t << fmt::format("{},{},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{}\n", r.reading.name,
+                       p.method, p.pareto_min, p.sd.pareto_min, p.pareto_avg, p.sd.pareto_avg, p.pareto_max, p.sd.pareto_max,
+                       p.strict_rate, p.sd.strict_rate, p.strict_rate_standardized, p.sd.strict_rate_standardized, p.mode_share,
+                       p.sd.mode_share, p.seeds);
+    }
+  return t.str();
+}
+
+int seeds_held(const StudyRow& r, std::size_t claim) {
+  int held = 0;
+  for (const auto& seed : r.report.claims_per_seed) held += seed[claim].holds ? 1 : 0;
+  return held;
+}
+
+std::string claims_csv(const std::vector<StudyRow>& rows) {
+  std::string t = "reading,claim,holds_on_mean,seeds_held,seeds\n";
+  for (const StudyRow& r : rows)
+    for (std::size_t c = 0; c < r.report.claims.size(); ++c)
+      t += fmt::format("{},{},{},{},{}\n", r.reading.name, r.report.claims[c].name, r.report.claims[c].holds ? 1 : 0, seeds_held(r, c),
+                       r.report.claims_per_seed.size());
+  return t;
+}
+
+std::string study_markdown(const StudyOptions& o, const std::vector<StudyRow>& rows, double seconds) {
+  const auto& names = table2_claim_names();
+  std::string md = fmt::format("# Table 2 readings study: {}\n\n", o.title);
+  md += fmt::format(
+      "{} study readings, {} seeds each (seeds {}..{}); every reading's full outputs are in its folder. Cells are means ± "
+      "standard deviations over the seeds. Claims (docs/readings.md): a cell reads 'holds on the mean' (yes/no) and on how many "
+      "seeds it holds. Run time {:.0f} s.\n\n",
+      rows.size(), o.experiment.seeds, o.experiment.seed, o.experiment.seed + static_cast<std::uint64_t>(o.experiment.seeds) - 1,
+      seconds);
+  md += "## Claims × readings\n\n| reading |";
+  for (const auto& n : names) md += " " + n + " |";
+  md += "\n|---|";
+  for (std::size_t c = 0; c < names.size(); ++c) md += "---|";
+  md += "\n";
+  for (const StudyRow& r : rows) {
+    md += "| " + r.reading.name + " |";
+    for (std::size_t c = 0; c < r.report.claims.size(); ++c)
+      md += fmt::format(" {} {}/{} |", r.report.claims[c].holds ? "yes" : "no", seeds_held(r, c), r.report.claims_per_seed.size());
+    md += "\n";
+  }
+  md += "\n## Table 2 cells per reading\n\n";
+  for (const StudyRow& r : rows) {
+    md += fmt::format("### {} ({:.0f} s)\n\nReadings: {}.\n\n", r.reading.name, r.report.seconds, r.reading.readings.label());
+    md += "| Policy | Pareto min | avg | max | strict | strict, standardised θ | mode share |\n|---|---|---|---|---|---|---|\n";
+    for (const char* m : kMethods) {
+      const PolicyRow& p = find_row(r.report.table, m);
+      md += fmt::format("| {} | {} | {} | {} | {} | {} | {} |\n", p.method, cell(p.pareto_min, p.sd.pareto_min, p.seeds),
+                        cell(p.pareto_avg, p.sd.pareto_avg, p.seeds), cell(p.pareto_max, p.sd.pareto_max, p.seeds),
+                        cell(p.strict_rate, p.sd.strict_rate, p.seeds),
+                        cell(p.strict_rate_standardized, p.sd.strict_rate_standardized, p.seeds),
+                        cell(p.mode_share, p.sd.mode_share, p.seeds));
+    }
+    md += "\n";
+    for (const Claim& c : r.report.claims) md += fmt::format("- {}: {}.\n", c.text, c.holds ? "holds on the mean" : "does not hold on the mean");
+    md += "\n";
+  }
+  return md;
+}
+
+// claims (columns) x readings (rows): the share of seeds on which each holds,
+// from red (none) to green (all); a black frame where it holds on the mean
+plot::Panel claims_panel(const StudyOptions& o, const std::vector<StudyRow>& rows) {
+  const auto& names = table2_claim_names();
+  plot::Panel p;
+  p.title = o.title + ": claims x readings (share of seeds; framed: holds on the mean)";
+  p.axes = false;
+  p.legend = false;
+  const double label_width = 3.2;
+  const auto n_claims = static_cast<double>(names.size()), n_rows = static_cast<double>(rows.size());
+  p.x_min = -label_width;
+  p.x_max = n_claims;
+  p.y_min = 0;
+  p.y_max = n_rows + 1.6;
+  for (std::size_t r = 0; r < rows.size(); ++r) {
+    const double y0 = n_rows - 1 - static_cast<double>(r);
+    p.texts.push_back({-label_width + 0.05, y0 + 0.4, rows[r].reading.name, plot::kBlack});
+    const double seeds = static_cast<double>(std::max<std::size_t>(1, rows[r].report.claims_per_seed.size()));
+    for (std::size_t c = 0; c < rows[r].report.claims.size(); ++c) {
+      const double share = seeds_held(rows[r], c) / seeds;
+      const double x0 = static_cast<double>(c);
+      p.cells.push_back({x0 + 0.04, y0 + 0.06, x0 + 0.96, y0 + 0.94,
+                         plot::Color{static_cast<int>(215 - 170 * share), static_cast<int>(60 + 130 * share), 60, 0.85}});
+      p.texts.push_back({x0 + 0.38, y0 + 0.4, fmt::format("{}/{}", seeds_held(rows[r], c), static_cast<int>(seeds)), plot::kBlack});
+      if (rows[r].report.claims[c].holds)
+        for (const auto& [a, b, d, e] : {std::array<double, 4>{0, 0, 1, 0}, {0, 1, 1, 1}, {0, 0, 0, 1}, {1, 0, 1, 1}})
+          p.segments.push_back({x0 + 0.04 + 0.92 * a, y0 + 0.06 + 0.88 * b, x0 + 0.04 + 0.92 * d, y0 + 0.06 + 0.88 * e, plot::kBlack, 2.5});
+    }
+  }
+  for (std::size_t c = 0; c < names.size(); ++c)
+    p.texts.push_back({static_cast<double>(c) + 0.05, n_rows + 0.3 + 0.6 * static_cast<double>(c % 2), names[c], plot::kBlack});
+  return p;
+}
+
+}  // namespace
+
+StudyReport run_study(const StudyOptions& options, const ExperimentRunner& run) {
+  options.validate();
+  const auto start = std::chrono::steady_clock::now();
+  std::vector<StudyReading> readings = study_readings(options.scope);
+  if (!options.only.empty())
+    std::erase_if(readings, [&](const StudyReading& r) {
+      return std::find(options.only.begin(), options.only.end(), r.name) == options.only.end();
+    });
+  const std::string& out = options.experiment.out_dir;
+  StudyReport rep;
+  for (const StudyReading& r : readings) {
+    PolicyExperimentOptions o = options.experiment;
+    o.readings = r.readings;
+    o.extras = r.readings.is_headline();
+    o.out_dir = out + "/" + safe_file_stem(r.name);
+    o.cache_dir = out + "/cache";
+    if (o.on_progress)
+      o.on_progress = [&options, name = r.name](const std::string& learner, int done, int total, const std::string& detail) {
+        options.experiment.on_progress(name + ": " + learner, done, total, detail);
+      };
+    rep.rows.push_back({r, run(o)});
+    if (rep.rows.back().report.table.empty()) return rep;  // an MPI rank other than the root: only the root writes
+  }
+  rep.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const auto write = [&](const std::string& name, const std::string& text) {
+    write_file_atomic(out + "/" + name, text);
+    rep.files.push_back(out + "/" + name);
+  };
+  write("study.csv", study_csv(rep.rows));
+  write("study_claims.csv", claims_csv(rep.rows));
+  rep.markdown = study_markdown(options, rep.rows, rep.seconds);
+  write("study.md", rep.markdown);
+  const int height = 160 + 70 * static_cast<int>(rep.rows.size());
+  plot::save_figure(out + "/study_claims", {claims_panel(options, rep.rows)}, 1, 1500, height);
+  for (const char* ext : {".png", ".svg"}) rep.files.push_back(out + "/study_claims" + ext);
+  return rep;
+}
+
+}  // namespace psd::experiments
