@@ -38,7 +38,7 @@ psd_test(policy_test algo/gaussian_mlp_test.cpp algo/mlp_test.cpp algo/ppo_test.
          env/point_bot_test.cpp)
 target_link_libraries(policy_test PRIVATE psd_policy_env)
 target_sources(policy_test PRIVATE algo/psd_policy_gradient_test.cpp)
-psd_grid_test(pointbot_experiment_test experiments/pointbot_test.cpp)
+psd_grid_test(pointbot_experiment_test experiments/pointbot_test.cpp experiments/readings_test.cpp)
 if(TARGET psd_mujoco)
   psd_test(mujoco_test env/reacher_test.cpp)
   target_link_libraries(mujoco_test PRIVATE psd_mujoco)

@@ -165,11 +165,15 @@ Runner add_reproduce(CLI::App& app) {
 
   return [=]() {
     if (pb->parsed()) {
+      pointbot->validate();  // every option and reading before any work or output
+      pointbot->readings.validate(experiments::ReadingScope::kPointBot);
       if (pointbot->data_dir.empty()) pointbot->data_dir = find_data_dir("pointbot");
       return run_policy("pointbot", *pointbot, experiments::run_pointbot);
     }
     if (re->parsed()) {
 #ifdef PSD_WITH_REACHER
+      reacher->validate();
+      reacher->readings.validate(experiments::ReadingScope::kReacher);
       if (reacher->data_dir.empty()) reacher->data_dir = find_data_dir("reacher");
       if (reacher->data_dir.empty() || !std::filesystem::exists(reacher->data_dir + "/demos.csv"))
         throw UsageError("reacher: no demonstrations found (data/reacher/demos.csv); run psd generate reacher or pass --data");

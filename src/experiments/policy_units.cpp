@@ -265,7 +265,7 @@ std::string unit_key(const PolicyExperiment& x, const PolicyExperimentOptions& o
     k["rollouts"] = t.rollouts;
     k["learning_rate"] = t.learning_rate;
     k["margin"] = t.margin;
-    k["lambda"] = t.lambda;
+    if (k["signal"] != "average-subdominance") k["lambda"] = t.lambda;  // the independent coupling reads no lambda
     k["standardize_features"] = settings.standardize_features;
     if (run.learn_alpha) {
       k["alpha_update"] = run.alpha_update == algo::AlphaUpdate::kAscent ? "ascent" : "descent";

@@ -113,6 +113,19 @@ check "pointbot bad gail iterations" expect_exit 2 "$PSD" reproduce pointbot --g
 check "pointbot bad seeds" expect_exit 2 "$PSD" reproduce pointbot --seeds 0
 check "pointbot bad alpha update" expect_exit 2 "$PSD" reproduce pointbot --alpha-update sideways
 check "pointbot bad alpha update message" one_line_error "--alpha-update"
+# readings: an unknown key or value is a usage error naming it; a switch of the other experiment is refused before any work
+check "pointbot bad reading value" expect_exit 2 "$PSD" reproduce pointbot --reading episode=sometimes --out "$tmp/r_bad"
+check "pointbot bad reading value message" one_line_error "episode"
+check "pointbot unknown reading" expect_exit 2 "$PSD" reproduce pointbot --reading horizon=fixed --out "$tmp/r_bad"
+check "pointbot unknown reading message" one_line_error "unknown reading 'horizon'"
+check "pointbot reacher-only reading" expect_exit 2 "$PSD" reproduce pointbot --reading expert-p=shared --out "$tmp/r_bad"
+check "pointbot reacher-only reading message" one_line_error "expert-p: only reacher has it"
+check "pointbot calibrated demos refused" expect_exit 2 "$PSD" reproduce pointbot --reading demos=calibrated --out "$tmp/r_bad"
+check "no output for refused readings" test ! -e "$tmp/r_bad"
+check "study unknown reading" expect_exit 2 "$PSD" study table2 --readings headline,lambda=huge --out "$tmp/s_bad"
+check "study unknown reading message" one_line_error "unknown study reading 'lambda=huge'"
+check "study no output" test ! -e "$tmp/s_bad"
+check "study help lists the readings" bash -c "'$PSD' reproduce reacher --help | grep -q 'expert-p=schedule|shared'"
 printf 'not json' >"$tmp/bad_policy.json"
 check "rollout bad policy" expect_exit 2 "$PSD" rollout --policy "$tmp/bad_policy.json" --out "$tmp/r2.csv"
 check "rollout bad policy message" one_line_error "bad_policy.json"

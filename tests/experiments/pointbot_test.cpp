@@ -12,6 +12,8 @@
 #include "psd/core/error.hpp"
 #include "psd/experiments/demonstration_statistics.hpp"
 #include "psd/experiments/pointbot_data.hpp"
+#include "psd/experiments/study.hpp"
+#include "psd/experiments/table2_claims.hpp"
 
 namespace psd::experiments {
 
@@ -111,7 +113,8 @@ TEST(PointBotExperiment, QuickRunWritesTheOutputs) {
             "first_order_gray_steps,first_order_white_steps,first_order_goal_distance,pareto_min_sd,pareto_avg_sd,pareto_max_sd,"
             "stochastic_rate_sd,strict_rate_sd,strict_rate_standardized_sd,obstacle_free_fraction_sd,first_order_gray_steps_sd,"
             "first_order_white_steps_sd,first_order_goal_distance_sd,seeds,paper_pareto_min,paper_pareto_avg,paper_pareto_max,"
-            "paper_stochastic");
+            "paper_stochastic,reading");
+  EXPECT_NE(t.find(",headline\n"), std::string::npos);  // the headline reading, on every row
   EXPECT_EQ(std::count(t.begin(), t.end(), '\n'), 10);
   {  // every row has the header's number of fields (no method name may carry a comma)
     std::istringstream lines(t);
@@ -130,6 +133,54 @@ TEST(PointBotExperiment, QuickRunWritesTheOutputs) {
   EXPECT_NE(mixture.find("[0.5,0.5]"), std::string::npos);
   // the summary counts the seeds on which each claim holds
   EXPECT_NE(test::read_text(dir + "/summary.md").find(" of 2 seeds."), std::string::npos);
+  EXPECT_NE(test::read_text(dir + "/summary.md").find("Readings (docs/readings.md): headline."), std::string::npos);
+  ASSERT_EQ(rep.claims.size(), 6u);
+  ASSERT_EQ(rep.claims_per_seed.size(), 2u);
+}
+
+TEST(PointBotExperiment, StudyReusesTheUnitsAReadingDoesNotTouch) {
+  const auto dir = (std::filesystem::temp_directory_path() / "psd_pointbot_study").string();
+  std::filesystem::remove_all(dir);
+  StudyOptions s;
+  s.experiment = pointbot_options();
+  s.experiment.out_dir = dir;
+  s.experiment.data_dir = kShipped;
+  s.experiment.quick = true;
+  s.experiment.seeds = 1;
+  s.scope = ReadingScope::kPointBot;
+  s.title = "Point Bot";
+  const auto units = [&] {
+    int n = 0;
+    for (const auto& e : std::filesystem::directory_iterator(dir + "/cache")) n += e.path().extension() == ".unit" ? 1 : 0;
+    return n;
+  };
+  s.only = {"headline"};
+  const StudyReport headline = run_study(s, run_pointbot);
+  // BC and noisy BC, five Algorithm 1 runs, GAIL, RAIL, InfoGAIL*, BC's evaluation
+  EXPECT_EQ(units(), 11);
+  s.only = {"scoring=training-loo"};
+  const StudyReport loo = run_study(s, run_pointbot);
+  // evaluation only: nothing trained again; one new unit, BC's evaluation without the noisy set (no extras)
+  EXPECT_EQ(units(), 12);
+  s.only = {"lambda=reciprocal"};
+  const StudyReport lambda = run_study(s, run_pointbot);
+  EXPECT_EQ(units(), 14);  // PSD and PSD-alpha* again; subdominance minimisation reads no lambda
+  const auto& h = headline.rows.at(0).report.table;
+  const auto& l = lambda.rows.at(0).report.table;
+  for (const char* m : {rows::kBehaviorCloning, rows::kGail, rows::kSubdominance})
+    EXPECT_EQ(find_row(h, m).pareto_avg, find_row(l, m).pareto_avg) << m;  // the same units, the same numbers
+  // leave-one-out scoring: the Demonstrations row in ninths, every learner scored against the training set
+  const auto& d = find_row(loo.rows.at(0).report.table, rows::kDemonstrations);
+  EXPECT_NEAR(d.pareto_max * 9, std::round(d.pareto_max * 9), 1e-12);
+  EXPECT_EQ(d.strict_rate, 0.0);
+  EXPECT_EQ(d.dominance_rate, 1.0);  // the set against itself
+  EXPECT_NE(find_row(loo.rows.at(0).report.table, rows::kPsd).pareto_avg, find_row(h, rows::kPsd).pareto_avg);
+  for (const char* f : {"study.csv", "study_claims.csv", "study.md", "study_claims.png", "study_claims.svg"})
+    EXPECT_TRUE(std::filesystem::exists(dir + "/" + f)) << f;
+  const std::string claims = test::read_text(dir + "/study_claims.csv");
+  EXPECT_EQ(claims.substr(0, claims.find('\n')), "reading,claim,holds_on_mean,seeds_held,seeds");
+  EXPECT_EQ(std::count(claims.begin(), claims.end(), '\n'), 7);  // header + six claims of the one reading
+  EXPECT_NE(test::read_text(dir + "/lambda_reciprocal/table2_pointbot.csv").find(",lambda=reciprocal\n"), std::string::npos);
 }
 
 TEST(DemonstrationStatistics, HandWorkedSets) {

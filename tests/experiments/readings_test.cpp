@@ -1,0 +1,291 @@
+// The readings of docs/readings.md: each switch does what it says, the
+// claims function on hand-made tables, and the unit cache.
+#include "psd/experiments/readings.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "experiments/policy_tables.hpp"
+#include "experiments/policy_units.hpp"
+#include "psd/algo/behavior_cloning.hpp"
+#include "psd/algo/common/batched_rollout.hpp"
+#include "psd/algo/common/psd_signal.hpp"
+#include "psd/algo/psd_policy_gradient.hpp"
+#include "psd/core/error.hpp"
+#include "psd/experiments/pointbot.hpp"
+#include "psd/experiments/study.hpp"
+#include "psd/experiments/table2_claims.hpp"
+#include "test_util.hpp"
+#include "experiments/unit_cache.hpp"
+
+namespace psd::experiments {
+
+namespace {
+const std::string kShipped = std::string(PSD_SOURCE_DIR) + "/data/pointbot";
+}  // namespace
+
+TEST(Readings, ParseLabelAndScope) {
+  Readings r;
+  EXPECT_EQ(r.label(), "headline");
+  EXPECT_TRUE(r.is_headline());
+  r.set("episode=fixed-horizon");
+  r.set("lambda=per-rollout");
+  EXPECT_EQ(r.episode, Episode::kFixedHorizon);
+  EXPECT_EQ(r.label(), "episode=fixed-horizon;lambda=per-rollout");
+  EXPECT_EQ(r.get("lambda"), "per-rollout");
+  EXPECT_NO_THROW(r.validate(ReadingScope::kPointBot));
+  EXPECT_THROW(r.validate(ReadingScope::kReacher), InvalidArgument);  // Reacher has no episode switch
+  EXPECT_THROW(r.set("episode=sometimes"), InvalidArgument);
+  EXPECT_THROW(r.set("horizon=fixed"), InvalidArgument);
+  EXPECT_THROW(r.set("episode"), InvalidArgument);
+  // lambda's three meanings as our solver's weight on ||gamma||^2
+  Readings l;
+  EXPECT_DOUBLE_EQ(l.effective_lambda(1e-3, 30), 1e-3);
+  l.set("lambda=reciprocal");
+  EXPECT_DOUBLE_EQ(l.effective_lambda(1e-3, 30), 1e3);
+  l.set("lambda=per-rollout");
+  EXPECT_DOUBLE_EQ(l.effective_lambda(1e-3, 30), 0.03);
+  // the all-literal combinations of docs/readings.md
+  EXPECT_EQ(all_literal_readings(ReadingScope::kPointBot).label(),
+            "episode=fixed-horizon;eq10-baseline=sum;alpha-update=descent;alpha-selection=current");
+  EXPECT_EQ(all_literal_readings(ReadingScope::kReacher).label(), "expert-p=shared;alpha-update=descent;alpha-selection=current");
+  // the study: headline, every other value alone (no demos=calibrated: no data), all-literal
+  const auto study = study_readings(ReadingScope::kPointBot);
+  EXPECT_EQ(study.front().name, "headline");
+  EXPECT_EQ(study.back().name, "all-literal");
+  EXPECT_EQ(study.size(), 11u);
+  for (const auto& s : study) EXPECT_NE(s.name, "demos=calibrated");
+}
+
+TEST(Readings, FixedHorizonRunsEveryEpisodeToTheHorizon) {
+  const env::PointBot& fixed = pointbot_environment(Episode::kFixedHorizon);
+  const env::PointBot& goal = pointbot_environment(Episode::kGoal);
+  ASSERT_FALSE(fixed.spec().end_at_goal);
+  const int h = fixed.spec().horizon;
+  // the shipped fixed-horizon demonstrations: gray + white = H on every one
+  const Demonstrations d = read_demonstrations(fixed, kShipped + "/" + pointbot_data_subdir(Episode::kFixedHorizon), "demos");
+  ASSERT_EQ(d.trajectories.size(), 10u);
+  for (const auto& t : d.trajectories) {
+    EXPECT_EQ(t.steps, h);
+    EXPECT_DOUBLE_EQ(t.features[0] + t.features[1], h);
+  }
+  // a policy's rollouts too, while with goal termination the demonstrator stops early
+  const Demonstrations g = read_demonstrations(goal, kShipped, "demos");
+  int early = 0;
+  for (const auto& t : g.trajectories) early += t.steps < h ? 1 : 0;
+  EXPECT_GT(early, 0);
+  algo::BehaviorCloningOptions bc;
+  bc.iterations = 50;
+  const auto policy = algo::behavior_cloning(d.trajectories, fixed.observation_size(), fixed.action_size(), bc).policy;
+  algo::RolloutBatchOptions ro;
+  ro.count = 5;
+  ro.seed = 3;
+  for (const auto& t : algo::collect_rollouts(fixed, policy, ro)) {
+    EXPECT_EQ(t.steps, h);
+    EXPECT_DOUBLE_EQ(t.features[0] + t.features[1], h);
+  }
+}
+
+TEST(Readings, LeaveOneOutNeverComparesADemonstrationWithItself) {
+  // three demonstrations on a line, the best first: (1,1) is dominated by
+  // neither other (with itself it would count 1/3), (3,3) by both
+  Matrix f(3, 2);
+  f << 1, 1, 2, 2, 3, 3;
+  const LeaveOneOutPareto loo = leave_one_out_pareto(SampleSet(f));
+  EXPECT_DOUBLE_EQ(loo.per_demo[0], 0.0);
+  EXPECT_DOUBLE_EQ(loo.per_demo[1], 0.5);
+  EXPECT_DOUBLE_EQ(loo.per_demo[2], 1.0);
+  EXPECT_DOUBLE_EQ(loo.min, 0.0);
+  EXPECT_DOUBLE_EQ(loo.avg, 0.5);
+  EXPECT_DOUBLE_EQ(loo.max, 1.0);
+  // ten demonstrations give ninths, as the paper's Point Bot row (.222 = 20/90, .444 = 4/9)
+  const env::PointBot bot;
+  const Demonstrations d = read_demonstrations(bot, kShipped, "demos");
+  const LeaveOneOutPareto shipped = leave_one_out_pareto(env::feature_set(bot, d.trajectories));
+  for (double p : shipped.per_demo) EXPECT_NEAR(p * 9, std::round(p * 9), 1e-12) << p;
+}
+
+TEST(Readings, PrintedEq10SubtractsTheMatchedSum) {
+  // gamma: 2 rollouts x 2 demonstrations; column sums 0.5, 0.5
+  Matrix gamma(2, 2), cost(2, 2);
+  gamma << 0.4, 0.1, 0.1, 0.4;
+  cost << 1, 3, 5, 2;
+  // column 0: matched sum 0.4*1 + 0.1*5 = 0.9, mean 1.8; column 1: 0.1*3 + 0.4*2 = 1.1, mean 2.2
+  const Vector sum = algo::psd_signal(gamma, cost, algo::PsdSignal::kDemoNormalizationSum);
+  EXPECT_NEAR(sum[0], 0.4 * (1 - 0.9) + 0.1 * (3 - 1.1), 1e-15);
+  EXPECT_NEAR(sum[1], 0.1 * (5 - 0.9) + 0.4 * (2 - 1.1), 1e-15);
+  const Vector mean = algo::psd_signal(gamma, cost, algo::PsdSignal::kDemoNormalization);
+  EXPECT_NEAR(mean[0], 0.4 * (1 - 1.8) + 0.1 * (3 - 2.2), 1e-15);
+  EXPECT_NEAR(mean.sum(), 0.0, 1e-15);  // the mean centres; the printed sum does not
+  EXPECT_GT(sum.sum(), 0.1);
+  EXPECT_EQ(algo::parse_psd_signal("demo-normalization-sum"), algo::PsdSignal::kDemoNormalizationSum);
+}
+
+TEST(Readings, CurrentAlphaSelectionKeepsTheLowestCurrentObjective) {
+  const env::PointBot bot;
+  const Demonstrations d = read_demonstrations(bot, kShipped, "demos");
+  const SampleSet demos = env::feature_set(bot, d.trajectories);
+  algo::BehaviorCloningOptions bc;
+  bc.iterations = 50;
+  const auto init = algo::behavior_cloning(d.trajectories, bot.observation_size(), bot.action_size(), bc).policy;
+  for (const auto selection : {algo::ModelSelection::kCurrentAlpha, algo::ModelSelection::kReferenceAlpha}) {
+    algo::PsdTrainerOptions t;
+    t.iterations = 8;
+    t.rollouts = 6;
+    t.learn_alpha = true;
+    t.alpha_update = algo::AlphaUpdate::kDescent;
+    t.alpha_learning_rate = 0.05;  // alpha moves visibly within 8 iterations
+    t.learning_rate = 1e-3;
+    t.checkpoint_every = 0;
+    t.selection = selection;
+    const algo::PsdTrainResult r = algo::train_psd(bot, demos, init, t);
+    ASSERT_EQ(r.log.size(), 8u);
+    int argmin_current = 0, argmin_reference = 0;
+    bool differ = false;
+    for (int i = 0; i < 8; ++i) {
+      if (r.log[i].objective < r.log[argmin_current].objective) argmin_current = i;
+      if (r.log[i].selection_objective < r.log[argmin_reference].selection_objective) argmin_reference = i;
+      differ = differ || r.log[i].selection_objective != r.log[i].objective;
+    }
+    if (selection == algo::ModelSelection::kCurrentAlpha) {
+      EXPECT_FALSE(differ);  // the selection compares each iteration's own objective
+      EXPECT_EQ(r.best_iteration, argmin_current);
+    } else {
+      EXPECT_TRUE(differ);  // alpha moved away from uniform: the reference objective is another number
+      EXPECT_EQ(r.best_iteration, argmin_reference);
+    }
+  }
+}
+
+namespace {
+PolicyRow row(const char* method, double min, double avg, double strict, double share) {
+  PolicyRow r;
+  r.method = method;
+  r.pareto_min = min;
+  r.pareto_avg = avg;
+  r.pareto_max = avg;
+  r.strict_rate = strict;
+  r.strict_rate_standardized = 1 - strict;  // the other scale ranks the learners the other way
+  r.mode_share = share;
+  return r;
+}
+std::vector<PolicyRow> hand_table() {
+  return {row(rows::kDemonstrations, 0, 0.2, 0, 0.4),  row(rows::kBehaviorCloning, 0.01, 0.15, 0, 0.3),
+          row(rows::kGail, 0, 0.05, 0.2, 0),          row(rows::kRail, 0, 0.02, 0, 1),
+          row(rows::kInfoGail, 0, 0.3, 0.1, 0.45),    row(rows::kPsd, 0.05, 0.25, 0.4, 0.45),
+          row(rows::kPsdAlpha, 0.06, 0.3, 0.5, 0.5), row(rows::kSubdominance, 0, 0.2, 0.9, 0.02)};
+}
+bool holds(const std::vector<Claim>& claims, const std::string& name) {
+  for (const auto& c : claims)
+    if (c.name == name) return c.holds;
+  ADD_FAILURE() << "no claim " << name;
+  return false;
+}
+}  // namespace
+
+TEST(Table2Claims, HandMadeTables) {
+  std::vector<PolicyRow> t = hand_table();
+  auto c = table2_claims(t, FeatureScale::kRaw, "share");
+  ASSERT_EQ(c.size(), 6u);
+  EXPECT_TRUE(holds(c, "psd-min-above-baselines"));      // .05 > BC's .01 > 0
+  EXPECT_FALSE(holds(c, "psd-avg-above-baselines"));     // InfoGAIL*'s .30 > .25
+  EXPECT_TRUE(holds(c, "psd-strict-above-baselines"));   // .4 >= GAIL's .2
+  EXPECT_TRUE(holds(c, "alpha-at-least-psd"));
+  EXPECT_TRUE(holds(c, "psd-modes-in-proportion"));      // |.45 - .4| <= .1
+  EXPECT_TRUE(holds(c, "subdominance-one-mode"));        // .02 < .1, min 0 < .05
+  // the standardised scale reverses the strict rates: PSD .6 < BC's 1.0
+  c = table2_claims(t, FeatureScale::kStandardized, "share");
+  EXPECT_FALSE(holds(c, "psd-strict-above-baselines"));
+  EXPECT_FALSE(holds(c, "alpha-at-least-psd"));          // .5 < .6
+  // each claim flips when its number crosses
+  t[5].pareto_min = 0;  // zero is not above zero
+  EXPECT_FALSE(holds(table2_claims(t, FeatureScale::kRaw, "share"), "psd-min-above-baselines"));
+  t = hand_table();
+  t[4].pareto_avg = 0.25;  // a tie is "at least"
+  EXPECT_TRUE(holds(table2_claims(t, FeatureScale::kRaw, "share"), "psd-avg-above-baselines"));
+  t[5].mode_share = 0.55;  // .15 from the demonstrations
+  EXPECT_FALSE(holds(table2_claims(t, FeatureScale::kRaw, "share"), "psd-modes-in-proportion"));
+  t = hand_table();
+  t[7].mode_share = 0.5;
+  EXPECT_FALSE(holds(table2_claims(t, FeatureScale::kRaw, "share"), "subdominance-one-mode"));
+  t = hand_table();
+  t[6].pareto_avg = 0.2;
+  EXPECT_FALSE(holds(table2_claims(t, FeatureScale::kRaw, "share"), "alpha-at-least-psd"));
+  t.pop_back();  // no subdominance row
+  EXPECT_THROW(table2_claims(t, FeatureScale::kRaw, "share"), InvalidArgument);
+}
+
+TEST(UnitCache, ReusesAUnitAndRecomputesWhenItsKeyChanges) {
+  const auto dir = (std::filesystem::temp_directory_path() / "psd_unit_cache_test").string();
+  std::filesystem::remove_all(dir);
+  int computed = 0;
+  const auto unit = [&] {
+    ++computed;
+    return std::string("bytes\0with a zero", 17);
+  };
+  EXPECT_EQ(cached_unit(dir, "key a", unit), std::string("bytes\0with a zero", 17));
+  EXPECT_EQ(cached_unit(dir, "key a", unit), std::string("bytes\0with a zero", 17));
+  EXPECT_EQ(computed, 1);
+  cached_unit(dir, "key b", unit);
+  EXPECT_EQ(computed, 2);
+  cached_unit("", "key a", unit);  // no folder: no cache
+  EXPECT_EQ(computed, 3);
+}
+
+TEST(UnitCache, KeysFollowTheInputsEachLearnerReads) {
+  static const env::PointBot& bot = pointbot_environment(Episode::kGoal);
+  PolicyExperiment x;
+  x.title = "Point Bot";
+  x.variant = "goal";
+  x.env = &bot;
+  x.demos = read_demonstrations(bot, kShipped, "demos");
+  x.withheld = read_demonstrations(bot, kShipped, "demos_withheld");
+  PolicyExperimentOptions o = pointbot_options();
+  o.extras = false;
+  SeedPlan plan;
+  plan.seed = 3;
+  // learners without extras: PSD, PSD-alpha*, subdominance, then GAIL, RAIL, InfoGAIL*, BC
+  const int psd = 0, alpha = 1, gail = 3, bc = 6;
+  const auto keys = [&](const PolicyExperimentOptions& opt) {
+    return std::vector<std::string>{unit_key(x, opt, plan, psd), unit_key(x, opt, plan, alpha), unit_key(x, opt, plan, gail),
+                                    unit_key(x, opt, plan, bc)};
+  };
+  const auto base = keys(o);
+  // an evaluation-only reading changes no unit
+  PolicyExperimentOptions scoring = o;
+  scoring.readings.set("scoring=training-loo");
+  scoring.readings.set("theta-features=standardized");
+  EXPECT_EQ(keys(scoring), base);
+  // lambda changes the Algorithm 1 runs only
+  PolicyExperimentOptions lambda = o;
+  lambda.readings.set("lambda=reciprocal");
+  auto k = keys(lambda);
+  EXPECT_NE(k[0], base[0]);
+  EXPECT_NE(k[1], base[1]);
+  EXPECT_EQ(k[2], base[2]);
+  EXPECT_EQ(k[3], base[3]);
+  // alpha's selection changes PSD-alpha* only
+  PolicyExperimentOptions selection = o;
+  selection.readings.set("alpha-selection=current");
+  k = keys(selection);
+  EXPECT_EQ(k[0], base[0]);
+  EXPECT_NE(k[1], base[1]);
+  EXPECT_EQ(k[2], base[2]);
+  // other demonstrations or another seed change every unit
+  PolicyExperiment other = x;
+  other.demos.trajectories[0].actions[0] += 1e-3f;
+  EXPECT_NE(unit_key(other, o, plan, gail), base[2]);
+  EXPECT_NE(unit_key(other, o, plan, bc), base[3]);
+  SeedPlan next = plan;
+  next.seed = 4;
+  EXPECT_NE(unit_key(x, o, next, gail), base[2]);
+  // a budget changes the learners that read it
+  PolicyExperimentOptions budget = o;
+  budget.gail_iterations = 7;
+  k = keys(budget);
+  EXPECT_EQ(k[0], base[0]);
+  EXPECT_NE(k[2], base[2]);
+}
+
+}  // namespace psd::experiments
