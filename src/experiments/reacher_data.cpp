@@ -45,9 +45,10 @@ void ReacherDemoOptions::validate() const {
 std::string to_string(ReacherMixing m) { return m == ReacherMixing::kPerStep ? "per-step" : "per-trajectory"; }
 
 Demonstrations make_reacher_demos(const env::Reacher& env, const algo::SacActor& red, const algo::SacActor& yellow,
-                                  std::uint64_t seed, const ReacherDemoOptions& o) {
+                                  std::uint64_t seed, const ReacherDemoOptions& o, std::vector<double>* expert_fraction) {
   o.validate();
   Demonstrations out;
+  if (expert_fraction) expert_fraction->clear();
   for (int target = 0; target < 2; ++target) {
     const algo::SacActor& expert = target == 0 ? red : yellow;
     algo::MlpWorkspace ws;
@@ -55,8 +56,10 @@ Demonstrations make_reacher_demos(const env::Reacher& env, const algo::SacActor&
       const double p = o.p_max - (o.p_max - o.p_min) * i / static_cast<double>(o.per_target - 1);
       Rng rng = Rng::child(seed, 100ULL * target + static_cast<std::uint64_t>(i));
       const bool expert_episode = o.mixing == ReacherMixing::kPerTrajectory && rng.uniform() < p;
+      int expert_steps = 0;
       const auto act = [&](const float* obs, float* a) {
         const bool use_expert = o.mixing == ReacherMixing::kPerStep ? rng.uniform() < p : expert_episode;
+        expert_steps += use_expert ? 1 : 0;
         if (use_expert) {
           if (o.sampled_expert)
             expert.sample(obs, a, rng, ws);
@@ -68,6 +71,7 @@ Demonstrations make_reacher_demos(const env::Reacher& env, const algo::SacActor&
         }
       };
       out.trajectories.push_back(env::rollout(env, Rng::child(seed, 1000ULL + 100ULL * target + i).next_u64(), act));
+      if (expert_fraction) expert_fraction->push_back(expert_steps / static_cast<double>(out.trajectories.back().steps));
       out.labels.push_back(target == 0 ? "red" : "yellow");
       out.ids.push_back(out.labels.back() + "-" + std::to_string(i));
     }

@@ -39,6 +39,37 @@ TEST(ReacherData, RegeneratingFromTheShippedExpertsReproducesTheFeatures) {
   EXPECT_EQ(std::count(demos.labels.begin(), demos.labels.end(), "red"), 15);
 }
 
+TEST(ReacherData, SharedExpertProbabilityVariant) {
+  // expert-p=shared (docs/readings.md): one p for every demonstration; the
+  // share of expert steps per demonstration has mean p, while the schedule's
+  // falls from p_max to p_min
+  const env::Reacher env;
+  const auto red = algo::SacActor::load(kShipped + "/expert_red.json");
+  const auto yellow = algo::SacActor::load(kShipped + "/expert_yellow.json");
+  experiments::ReacherDemoOptions shared;
+  shared.p_max = shared.p_min = 0.85;
+  std::vector<double> fraction;
+  const auto made = experiments::make_reacher_demos(env, red, yellow, 7, shared, &fraction);
+  ASSERT_EQ(fraction.size(), 30u);
+  double mean = 0;
+  for (double f : fraction) mean += f / 30;
+  EXPECT_NEAR(mean, 0.85, 0.03);  // 1500 steps: the sd of the mean is 0.009
+  std::vector<double> schedule;
+  experiments::make_reacher_demos(env, red, yellow, 7, {}, &schedule);
+  double first = 0, last = 0;
+  for (int t = 0; t < 2; ++t) {
+    first += (schedule[15 * t] + schedule[15 * t + 1] + schedule[15 * t + 2]) / 6;
+    last += (schedule[15 * t + 12] + schedule[15 * t + 13] + schedule[15 * t + 14]) / 6;
+  }
+  EXPECT_GT(first, 0.95);  // p = 1.0, 0.98, 0.96
+  EXPECT_LT(last, 0.8);    // p = 0.74, 0.72, 0.7
+  // the shipped variant is this generator's output (training seed 7)
+  const SampleSet shipped = io::read_sample_set_csv(kShipped + "/" + experiments::kReacherSharedPDir + "/demos.csv");
+  const SampleSet mine = env::feature_set(env, made.trajectories);
+  ASSERT_EQ(shipped.size(), 30);
+  EXPECT_LE((mine.features() - shipped.features()).cwiseAbs().maxCoeff(), 1e-6 * shipped.features().cwiseAbs().maxCoeff());
+}
+
 TEST(ReacherData, CalibrationPointsCarryTheStatisticsOfTheirDrawsAndTheRuleOrdersThem) {
   const env::Reacher env;
   const auto red = algo::SacActor::load(kShipped + "/expert_red.json");

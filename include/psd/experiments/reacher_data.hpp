@@ -45,9 +45,12 @@ struct ReacherDemoOptions {
 
 // per_target demonstrations per target (labels red | yellow, ids <label>-<i>).
 // Stored with write_demonstrations(); the withheld set is the same call with
-// another seed (psd generate reacher uses seed + 1).
+// another seed (psd generate reacher uses seed + 1). expert_fraction, when
+// given, receives per demonstration the share of its steps that took the
+// expert's action.
 Demonstrations make_reacher_demos(const env::Reacher& env, const algo::SacActor& red, const algo::SacActor& yellow,
-                                  std::uint64_t seed, const ReacherDemoOptions& options = {});
+                                  std::uint64_t seed, const ReacherDemoOptions& options = {},
+                                  std::vector<double>* expert_fraction = nullptr);
 
 // One point of the calibration grid: its options and the demonstration
 // statistics averaged over `pairs` (training seed s, withheld seed s + 1)
