@@ -126,29 +126,30 @@ plot::Panel claims_panel(const StudyOptions& o, const std::vector<StudyRow>& row
   p.title = o.title + ": claims x readings (share of seeds; framed: holds on the mean)";
   p.axes = false;
   p.legend = false;
-  const double label_width = 3.2;
+  const double label_width = 3.4;
   const auto n_claims = static_cast<double>(names.size()), n_rows = static_cast<double>(rows.size());
   p.x_min = -label_width;
-  p.x_max = n_claims;
+  p.x_max = n_claims + 0.9;
   p.y_min = 0;
-  p.y_max = n_rows + 1.6;
+  p.y_max = n_rows + 1.5;
   for (std::size_t r = 0; r < rows.size(); ++r) {
     const double y0 = n_rows - 1 - static_cast<double>(r);
-    p.texts.push_back({-label_width + 0.05, y0 + 0.4, rows[r].reading.name, plot::kBlack});
+    p.texts.push_back({-label_width + 0.05, y0 + 0.4, rows[r].reading.name, plot::kBlack, 0.0, 0.7});
     const double seeds = static_cast<double>(std::max<std::size_t>(1, rows[r].report.claims_per_seed.size()));
     for (std::size_t c = 0; c < rows[r].report.claims.size(); ++c) {
       const double share = seeds_held(rows[r], c) / seeds;
       const double x0 = static_cast<double>(c);
       p.cells.push_back({x0 + 0.04, y0 + 0.06, x0 + 0.96, y0 + 0.94,
                          plot::Color{static_cast<int>(215 - 170 * share), static_cast<int>(60 + 130 * share), 60, 0.85}});
-      p.texts.push_back({x0 + 0.38, y0 + 0.4, fmt::format("{}/{}", seeds_held(rows[r], c), static_cast<int>(seeds)), plot::kBlack});
+      p.texts.push_back({x0 + 0.5, y0 + 0.4, fmt::format("{}/{}", seeds_held(rows[r], c), static_cast<int>(seeds)), plot::kBlack, 0.5, 0.8});
       if (rows[r].report.claims[c].holds)
         for (const auto& [a, b, d, e] : {std::array<double, 4>{0, 0, 1, 0}, {0, 1, 1, 1}, {0, 0, 0, 1}, {1, 0, 1, 1}})
           p.segments.push_back({x0 + 0.04 + 0.92 * a, y0 + 0.06 + 0.88 * b, x0 + 0.04 + 0.92 * d, y0 + 0.06 + 0.88 * e, plot::kBlack, 2.5});
     }
   }
+  // the claims' names in three staggered rows above their columns
   for (std::size_t c = 0; c < names.size(); ++c)
-    p.texts.push_back({static_cast<double>(c) + 0.05, n_rows + 0.3 + 0.6 * static_cast<double>(c % 2), names[c], plot::kBlack});
+    p.texts.push_back({static_cast<double>(c) + 0.5, n_rows + 0.2 + 0.4 * static_cast<double>(c % 3), names[c], plot::kBlack, 0.5, 0.6});
   return p;
 }
 
@@ -186,7 +187,7 @@ StudyReport run_study(const StudyOptions& options, const ExperimentRunner& run) 
   write("study_claims.csv", claims_csv(rep.rows));
   rep.markdown = study_markdown(options, rep.rows, rep.seconds);
   write("study.md", rep.markdown);
-  const int height = 160 + 70 * static_cast<int>(rep.rows.size());
+  const int height = 120 + 60 * static_cast<int>(rep.rows.size());
   plot::save_figure(out + "/study_claims", {claims_panel(options, rep.rows)}, 1, 1500, height);
   for (const char* ext : {".png", ".svg"}) rep.files.push_back(out + "/study_claims" + ext);
   return rep;

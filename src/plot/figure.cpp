@@ -116,8 +116,10 @@ void render(const std::vector<Panel>& panels, int columns) {
     for (const auto& s : p.series) draw_series(s);
     for (const auto& t : p.texts) {
       set_color(1, t.color);
-      plptex(t.x, t.y, 1, 0, 0.5, t.text.c_str());
+      plschr(0, t.size);
+      plptex(t.x, t.y, 1, 0, t.justify, t.text.c_str());
     }
+    plschr(0, 1.0);
     set_color(1, kBlack);
     plschr(0, 0.9);
     if (p.axes) plbox("bcnst", 0, 0, "bcnstv", 0, 0);

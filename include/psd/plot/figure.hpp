@@ -40,6 +40,8 @@ struct Text {
   double x, y;
   std::string text;
   Color color = kBlack;
+  double justify = 0.5;  // where (x, y) lies along the text: 0 its left end, 0.5 its centre, 1 its right end
+  double size = 1.0;     // character height relative to the default
 };
 
 struct Panel {
