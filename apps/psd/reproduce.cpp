@@ -320,9 +320,11 @@ Runner add_generate(CLI::App& app) {
       ->check(CLI::IsMember({"per-step", "per-trajectory"}))
       ->default_str(experiments::to_string(experiments::ReacherDemoOptions{}.mixing));
   app.add_flag("--sampled-expert", args->reacher.sampled_expert, "reacher: sample the expert's Gaussian instead of its mean action");
-  app.add_flag("--calibrate", args->calibrate,
-               "reacher: also write calibration.csv, the demonstration statistics of the generator's grid (docs/reacher.md)");
 #endif
+  app.add_flag("--calibrate", args->calibrate,
+               "reacher: also write calibration.csv, the demonstration statistics of the generator's grid (docs/reacher.md); "
+               "pointbot: also calibration.csv and calibrated/, the demonstrator nearest the paper's Demonstrations row "
+               "(docs/readings.md, demos=calibrated)");
   return [args]() {
     if (!args->experts_dir.empty() && !args->reuse_experts) throw UsageError("--experts: needs --reuse-experts");
     if (args->data_set == "reacher") {
@@ -384,6 +386,23 @@ Runner add_generate(CLI::App& app) {
       const std::string sub = experiments::pointbot_data_subdir(episode);
       const std::string dir = args->out.empty() ? (sub.empty() ? "data/pointbot" : "data/pointbot/" + sub) : args->out;
       const env::PointBot& bot = experiments::pointbot_environment(episode);
+      if (args->calibrate) {
+        if (episode != experiments::Episode::kGoal) throw UsageError("--calibrate: for --episode goal only");
+        const auto grid = experiments::calibrate_pointbot_demos(bot, experiments::pointbot_calibration_noise(),
+                                                                experiments::pointbot_calibration_jitter(), 1000, 5);
+        std::filesystem::create_directories(dir);
+        write_file_atomic(dir + "/calibration.csv", experiments::pointbot_calibration_csv(grid));
+        const auto& best = grid.front();
+        const std::string cal = dir + "/" + experiments::kPointBotCalibratedDir;
+        experiments::write_demonstrations(experiments::make_pointbot_demos(bot, args->seed, best.options), bot, cal, "demos");
+        experiments::write_demonstrations(experiments::make_pointbot_demos(bot, args->seed + 1, best.options), bot, cal,
+                                          "demos_withheld");
+        experiments::write_demonstrations(experiments::make_pointbot_demos(bot, args->seed, true), bot, cal, "demos_noisy");
+        std::cout << fmt::format("calibration: action noise {}, waypoint jitter {}: leave-one-out Pareto {:.3f} / {:.3f} / {:.3f} "
+                                 "(the paper's row .000 / .222 / .444); wrote {}/calibration.csv and {}/\n",
+                                 best.options.action_noise, best.options.waypoint_jitter, best.pareto_min, best.pareto_avg,
+                                 best.pareto_max, dir, cal);
+      }
       experiments::write_demonstrations(experiments::make_pointbot_demos(bot, args->seed, false), bot, dir, "demos");
       experiments::write_demonstrations(experiments::make_pointbot_demos(bot, args->seed + 1, false), bot, dir, "demos_withheld");
       experiments::write_demonstrations(experiments::make_pointbot_demos(bot, args->seed, true), bot, dir, "demos_noisy");

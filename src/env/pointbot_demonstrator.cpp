@@ -59,6 +59,10 @@ std::vector<Demonstration> pointbot_demonstrations(const PointBot& env, std::uin
     o.waypoint_jitter = 15;
     o.action_noise = 0.35;
   }
+  return pointbot_demonstrations(env, seed, o);
+}
+
+std::vector<Demonstration> pointbot_demonstrations(const PointBot& env, std::uint64_t seed, const DemonstratorOptions& o) {
   const std::vector<std::string> routes{"avoid",    "avoid",    "avoid",    "avoid",    "avoid-first",
                                         "straight", "straight", "straight", "straight", "avoid-second"};
   std::vector<Demonstration> out;

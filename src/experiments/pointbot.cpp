@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 #include "pointbot_figures.hpp"
+#include "psd/core/error.hpp"
 #include "psd/experiments/pointbot_data.hpp"
 
 namespace psd::experiments {
@@ -56,15 +57,19 @@ std::string pointbot_data_subdir(Episode episode) { return episode == Episode::k
 PolicyExperimentReport run_pointbot(const PolicyExperimentOptions& options) {
   options.readings.validate(ReadingScope::kPointBot);
   const Episode episode = options.readings.episode;
+  const bool calibrated = options.readings.pointbot_demos == PointBotDemos::kCalibrated;
+  if (calibrated && options.data_dir.empty())
+    throw InvalidArgument("reading demos=calibrated: needs the data folder (psd generate pointbot --calibrate)");
   const env::PointBot& bot = pointbot_environment(episode);
-  const std::string dir =
-      options.data_dir.empty() || episode == Episode::kGoal ? options.data_dir : options.data_dir + "/" + pointbot_data_subdir(episode);
+  std::string dir = options.data_dir;
+  if (!dir.empty() && episode != Episode::kGoal) dir += "/" + pointbot_data_subdir(episode);
+  if (calibrated) dir += std::string("/") + kPointBotCalibratedDir;
   const auto load = [&](const std::string& stem, bool noisy, std::uint64_t seed) {
     return dir.empty() ? make_pointbot_demos(bot, seed, noisy) : read_demonstrations(bot, dir, stem);
   };
   PolicyExperiment x;
   x.title = "Point Bot";
-  x.variant = options.readings.get("episode");
+  x.variant = options.readings.get("episode") + (calibrated ? ",calibrated" : "");
   x.readings_scope = ReadingScope::kPointBot;
   x.env = &bot;
   x.demos = load("demos", false, kPointBotTrainingSeed);

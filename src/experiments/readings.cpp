@@ -113,8 +113,8 @@ void Readings::validate(ReadingScope scope) const {
   for (const Binding& b : bindings())
     if (b.get(*this) != 0 && !applies(b.info.scope, scope))
       throw InvalidArgument(fmt::format("reading {}: only {} has it", b.info.key, scope_name(b.info.scope)));
-  if (pointbot_demos == PointBotDemos::kCalibrated)
-    throw InvalidArgument("reading demos=calibrated: the calibrated Point Bot demonstrations are not built yet (docs/readings.md)");
+  if (pointbot_demos == PointBotDemos::kCalibrated && episode != Episode::kGoal)
+    throw InvalidArgument("reading demos=calibrated: calibrated for episode=goal only");
 }
 
 double Readings::effective_lambda(double paper_lambda, int rollouts) const {

@@ -17,7 +17,6 @@ namespace psd::experiments {
 std::vector<StudyReading> study_readings(ReadingScope scope) {
   std::vector<StudyReading> out{{"headline", Readings{}}};
   for (const ReadingSwitch* s : reading_switches(scope)) {
-    if (s->key == "demos") continue;  // demos=calibrated: no data yet (docs/readings.md)
     for (std::size_t v = 1; v < s->values.size(); ++v) {
       StudyReading r{s->key + "=" + s->values[v], Readings{}};
       r.readings.set(r.name);

@@ -120,7 +120,8 @@ check "pointbot unknown reading" expect_exit 2 "$PSD" reproduce pointbot --readi
 check "pointbot unknown reading message" one_line_error "unknown reading 'horizon'"
 check "pointbot reacher-only reading" expect_exit 2 "$PSD" reproduce pointbot --reading expert-p=shared --out "$tmp/r_bad"
 check "pointbot reacher-only reading message" one_line_error "expert-p: only reacher has it"
-check "pointbot calibrated demos refused" expect_exit 2 "$PSD" reproduce pointbot --reading demos=calibrated --out "$tmp/r_bad"
+check "pointbot calibrated fixed-horizon refused" expect_exit 2 "$PSD" reproduce pointbot --reading demos=calibrated \
+  --reading episode=fixed-horizon --out "$tmp/r_bad"
 check "no output for refused readings" test ! -e "$tmp/r_bad"
 check "study unknown reading" expect_exit 2 "$PSD" study table2 --readings headline,lambda=huge --out "$tmp/s_bad"
 check "study unknown reading message" one_line_error "unknown study reading 'lambda=huge'"

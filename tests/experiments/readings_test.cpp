@@ -14,6 +14,7 @@
 #include "psd/algo/psd_policy_gradient.hpp"
 #include "psd/core/error.hpp"
 #include "psd/experiments/pointbot.hpp"
+#include "psd/experiments/pointbot_data.hpp"
 #include "psd/experiments/study.hpp"
 #include "psd/experiments/table2_claims.hpp"
 #include "test_util.hpp"
@@ -50,12 +51,18 @@ TEST(Readings, ParseLabelAndScope) {
   EXPECT_EQ(all_literal_readings(ReadingScope::kPointBot).label(),
             "episode=fixed-horizon;eq10-baseline=sum;alpha-update=descent;alpha-selection=current");
   EXPECT_EQ(all_literal_readings(ReadingScope::kReacher).label(), "expert-p=shared;alpha-update=descent;alpha-selection=current");
-  // the study: headline, every other value alone (no demos=calibrated: no data), all-literal
+  // the study: headline, every other value alone, all-literal
   const auto study = study_readings(ReadingScope::kPointBot);
   EXPECT_EQ(study.front().name, "headline");
   EXPECT_EQ(study.back().name, "all-literal");
-  EXPECT_EQ(study.size(), 11u);
-  for (const auto& s : study) EXPECT_NE(s.name, "demos=calibrated");
+  EXPECT_EQ(study.size(), 12u);
+  EXPECT_EQ(study_readings(ReadingScope::kReacher).size(), 10u);  // no episode, demos or eq10-baseline
+  // the calibrated demonstrations exist for goal-terminated episodes only
+  Readings c;
+  c.set("demos=calibrated");
+  EXPECT_NO_THROW(c.validate(ReadingScope::kPointBot));
+  c.set("episode=fixed-horizon");
+  EXPECT_THROW(c.validate(ReadingScope::kPointBot), InvalidArgument);
 }
 
 TEST(Readings, FixedHorizonRunsEveryEpisodeToTheHorizon) {
@@ -85,6 +92,31 @@ TEST(Readings, FixedHorizonRunsEveryEpisodeToTheHorizon) {
     EXPECT_EQ(t.steps, h);
     EXPECT_DOUBLE_EQ(t.features[0] + t.features[1], h);
   }
+}
+
+TEST(Readings, CalibratedDemonstratorIsTheGridPointNearestThePaperRow) {
+  const env::PointBot& bot = pointbot_environment(Episode::kGoal);
+  const auto grid = calibrate_pointbot_demos(bot, {0.1, 0.75}, {0, 5}, 1000, 2);
+  ASSERT_EQ(grid.size(), 4u);
+  for (std::size_t i = 1; i < grid.size(); ++i) EXPECT_LE(grid[i - 1].distance, grid[i].distance);
+  // each point's statistics are the leave-one-out rows of its own draws
+  const auto& p = grid.back();
+  double avg = 0;
+  for (std::uint64_t s : {1000, 1001})
+    avg += leave_one_out_pareto(env::feature_set(bot, make_pointbot_demos(bot, s, p.options).trajectories)).avg / 2;
+  EXPECT_NEAR(p.pareto_avg, avg, 1e-12);
+  EXPECT_NEAR(p.distance, p.pareto_min + std::abs(p.pareto_avg - 0.222) + std::abs(p.pareto_max - 0.444), 1e-12);
+  // the shipped calibrated set is the front point of the shipped grid, training seed 7
+  const std::string shipped = test::read_text(kShipped + "/calibration.csv");
+  const std::string front = shipped.substr(shipped.find('\n') + 1);
+  env::DemonstratorOptions best;
+  best.action_noise = std::stod(front.substr(0, front.find(',')));
+  best.waypoint_jitter = std::stod(front.substr(front.find(',') + 1));
+  const Demonstrations made = make_pointbot_demos(bot, kPointBotTrainingSeed, best);
+  const Demonstrations read = read_demonstrations(bot, kShipped + "/" + kPointBotCalibratedDir, "demos");
+  ASSERT_EQ(read.trajectories.size(), made.trajectories.size());
+  for (std::size_t i = 0; i < made.trajectories.size(); ++i)
+    EXPECT_NEAR((read.trajectories[i].features - made.trajectories[i].features).cwiseAbs().maxCoeff(), 0.0, 1e-9);
 }
 
 TEST(Readings, LeaveOneOutNeverComparesADemonstrationWithItself) {

@@ -33,5 +33,7 @@ Demonstration demonstrate(const PointBot& env, const std::string& route, std::ui
 // avoid-first; oblivious: 4 x straight + 1 x avoid-second); `noisy` uses
 // jitter 15 and action noise 0.35 (Figure 12).
 std::vector<Demonstration> pointbot_demonstrations(const PointBot& env, std::uint64_t seed, bool noisy);
+// The same routes with the demonstrator's options given.
+std::vector<Demonstration> pointbot_demonstrations(const PointBot& env, std::uint64_t seed, const DemonstratorOptions& options);
 
 }  // namespace psd::env
