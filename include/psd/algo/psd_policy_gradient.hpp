@@ -100,14 +100,16 @@ using IterationCallback = std::function<void(const IterationLog&)>;
 
 // demos: the demonstration features (cost sense, the env's feature names).
 // With several ranks, the result of the root is the run's; the other ranks
-// return their copy of the final policy (equal to the root's) and no log,
-// and on_iteration is called on the root only.
+// return their copy of the final policy (equal to the root's) and a log of
+// their own timings (the matching's fields, computed on the root, stay zero
+// there), and on_iteration is called on the root only.
 PsdTrainResult train_psd(const env::Environment& env, const SampleSet& demos, const GaussianMlp& initial,
                          const PsdTrainerOptions& options, const IterationCallback& on_iteration = {});
 
 // The log as CSV, one row per iteration (the progress_<learner>.csv files):
 // objectives, Pareto dominance, marginal error, mean features and alpha
-// under the environment's feature names, then the three time/ columns (s).
+// under the environment's feature names, then the four time/ columns (s):
+// rollout, matching, update, communication.
 std::string progress_csv(const std::vector<IterationLog>& log, const std::vector<std::string>& feature_names);
 
 // scale_k = K / sigma_k with sigma_k the demonstrations' standard deviation
