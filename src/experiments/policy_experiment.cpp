@@ -96,7 +96,7 @@ PolicyExperimentReport run_policy_experiment(const PolicyExperiment& x, const Po
     plans[i].figures = i == 0;
   }
   // phase 1: behaviour cloning (and on the noisy set), then every rank gets every policy
-  const std::size_t per_seed_bc = has_noisy_bc(x, o) ? 2 : 1;
+  const std::size_t per_seed_bc = runs_noisy_set(x, o) ? 2 : 1;
   std::vector<std::string> bc_json(seeds_n * per_seed_bc);
   distributed::run_work_queue(
       comm, bc_json.size(), o.jobs,
@@ -175,17 +175,17 @@ PolicyExperimentReport run_policy_experiment(const PolicyExperiment& x, const Po
   // summary: what holds, on the mean and per seed
   std::string sum = "# " + x.title + " (Section 4.3): what holds here\n\n" + training_summary(x, o);
   sum += table_markdown(rep.table, features, x.share_label) + "\n";
-  const auto all_claims = [&](const std::vector<PolicyRow>& table) {
-    std::vector<Claim> c = table2_claims(table, o.readings.theta_features, x.share_name);
+  // Table 2's claims (table2_claims), then the lines on the baselines
+  rep.claims = table2_claims(rep.table, o.readings.theta_features, x.share_name);
+  for (const auto& t : rep.per_seed) rep.claims_per_seed.push_back(table2_claims(t, o.readings.theta_features, x.share_name));
+  const auto with_baselines = [&](std::vector<Claim> c, const std::vector<PolicyRow>& table) {
     for (auto& b : baseline_claims(table, x.share_name)) c.push_back(std::move(b));
     return c;
   };
   std::vector<std::vector<Claim>> per_seed_claims;
-  for (const auto& t : rep.per_seed) per_seed_claims.push_back(all_claims(t));
-  rep.claims = table2_claims(rep.table, o.readings.theta_features, x.share_name);
-  for (const auto& t : rep.per_seed) rep.claims_per_seed.push_back(table2_claims(t, o.readings.theta_features, x.share_name));
-  sum += claim_lines(all_claims(rep.table), per_seed_claims);
-  if (has_noisy_bc(x, o)) {
+  for (std::size_t i = 0; i < rep.per_seed.size(); ++i) per_seed_claims.push_back(with_baselines(rep.claims_per_seed[i], rep.per_seed[i]));
+  sum += claim_lines(with_baselines(rep.claims, rep.table), per_seed_claims);
+  if (runs_noisy_set(x, o)) {
     std::vector<std::vector<PolicyRow>> noisy;
     for (const auto& s : seeds) noisy.push_back(s.noisy);
     const std::vector<PolicyRow> n = mean_over_seeds(noisy);

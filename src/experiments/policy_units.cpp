@@ -24,8 +24,6 @@ algo::BehaviorCloningOptions bc_options(const PolicyExperiment& x, const PolicyE
   return bc;
 }
 
-bool has_noisy_runs(const PolicyExperiment& x, const PolicyExperimentOptions& o) { return x.noisy && o.extras; }
-
 algo::AlphaUpdate alpha_update(AlphaDirection d) {
   return d == AlphaDirection::kAscent ? algo::AlphaUpdate::kAscent : algo::AlphaUpdate::kDescent;
 }
@@ -46,7 +44,7 @@ std::vector<PsdRun> psd_runs(const PolicyExperiment& x, const PolicyExperimentOp
                     ablation, std::nullopt, st.eval_psd_alpha_descent});
   runs.push_back({rows::kSubdominance, "subdominance", demos, bc, false, o.iterations, st.subdominance,
                   algo::AlphaUpdate::kAscent, algo::PsdSignal::kAverageSubdominance, st.eval_subdominance});
-  if (has_noisy_runs(x, o))
+  if (runs_noisy_set(x, o))
     runs.push_back({"PSD (noisy demos)", "psd_noisy", noisy, bc_noisy, false, o.iterations, st.psd + 2,
                     algo::AlphaUpdate::kAscent, std::nullopt, st.eval_psd_noisy});
   return runs;
@@ -82,7 +80,7 @@ PsdRunSettings psd_settings(const PolicyExperiment& x, const PolicyExperimentOpt
 }
 
 int num_psd_runs(const PolicyExperiment& x, const PolicyExperimentOptions& o) {
-  return 3 + (o.extras ? 1 : 0) + (has_noisy_runs(x, o) ? 1 : 0);
+  return 3 + (o.extras ? 1 : 0) + (runs_noisy_set(x, o) ? 1 : 0);
 }
 
 }  // namespace
@@ -95,7 +93,7 @@ std::string behavior_cloning_unit(const PolicyExperiment& x, const PolicyExperim
       .policy.to_json();
 }
 
-bool has_noisy_bc(const PolicyExperiment& x, const PolicyExperimentOptions& o) { return has_noisy_runs(x, o); }
+bool runs_noisy_set(const PolicyExperiment& x, const PolicyExperimentOptions& o) { return x.noisy && o.extras; }
 
 // learners of a seed: the Algorithm 1 runs, then GAIL, RAIL, InfoGAIL*, BC
 int learners_per_seed(const PolicyExperiment& x, const PolicyExperimentOptions& o) { return num_psd_runs(x, o) + 4; }
@@ -189,7 +187,7 @@ SeedRun assemble_seed(const PolicyExperiment& x, const PolicyExperimentOptions& 
   const SampleSet withheld_set = env::feature_set(env, x.withheld.trajectories, x.withheld.labels);
   Rng weight_rng(plan.seed);
   const Matrix thetas = dominance::random_simplex_weights(o.num_weights, withheld_set.num_features(), weight_rng);
-  if (has_noisy_runs(x, o)) {
+  if (runs_noisy_set(x, o)) {
     roll.psd_noisy = take(run_index("psd_noisy"));
     roll.bc_noisy = take(runs + 3, 1);
     for (const auto& [name, t] : {std::pair{"Behavior Cloning (noisy demos)", &roll.bc_noisy}, {"PSD (noisy demos)", &roll.psd_noisy}})
@@ -286,8 +284,8 @@ std::string unit_key(const PolicyExperiment& x, const PolicyExperimentOptions& o
     k["figures"] = plan.figures;
   } else {
     k["eval_stream"] = s.eval_bc;
-    k["noisy"] = has_noisy_bc(x, o);
-    if (has_noisy_bc(x, o)) {
+    k["noisy"] = runs_noisy_set(x, o);
+    if (runs_noisy_set(x, o)) {
       k["noisy_demos"] = demonstrations_hash(*x.noisy);
       k["eval_stream_noisy"] = s.eval_bc_noisy;
     }

@@ -43,8 +43,8 @@ struct SeedStart {
 
 // Phase 2: learners per seed (Algorithm 1 runs, GAIL, RAIL, InfoGAIL*, BC).
 int learners_per_seed(const PolicyExperiment& x, const PolicyExperimentOptions& o);
-// Whether phase 1 also clones the noisy set (Point Bot with extras).
-bool has_noisy_bc(const PolicyExperiment& x, const PolicyExperimentOptions& o);
+// Whether the noisy training set is used: behaviour cloning and PSD on it (Point Bot with extras).
+bool runs_noisy_set(const PolicyExperiment& x, const PolicyExperimentOptions& o);
 // The key of a unit in PolicyExperimentOptions::cache_dir: a hash of every
 // input its bytes depend on (the experiment and its data variant, the
 // training demonstrations, the seed, the learner and the settings that learner
