@@ -42,7 +42,8 @@ struct Readings {
   // "headline", or the changed switches as "key=value;key=value" in catalogue order.
   std::string label() const;
   bool is_headline() const { return label() == "headline"; }
-  // InvalidArgument when a switch is changed that `scope` does not have.
+  // InvalidArgument when a switch is changed that `scope` does not have, or
+  // for demos=calibrated with episode=fixed-horizon (no such data).
   void validate(ReadingScope scope) const;
 
   // The matching's lambda as our solver takes it (weight on ||gamma||^2,

@@ -20,8 +20,7 @@ struct StudyReading {
 };
 
 // The study's rows for an experiment: the headline, each value of each of its
-// switches alone (those whose data exist: not demos=calibrated), and the
-// all-literal combination.
+// switches alone, and the all-literal combination.
 std::vector<StudyReading> study_readings(ReadingScope scope);
 
 using ExperimentRunner = std::function<PolicyExperimentReport(const PolicyExperimentOptions&)>;
