@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <sstream>
 
+#include "psd/core/distributed.hpp"
 #include "psd/core/error.hpp"
 #include "psd/core/file.hpp"
 #include "psd/experiments/table2_claims.hpp"
@@ -174,9 +175,9 @@ StudyReport run_study(const StudyOptions& options, const ExperimentRunner& run) 
       o.on_progress = [&options, name = r.name](const std::string& learner, int done, int total, const std::string& detail) {
         options.experiment.on_progress(name + ": " + learner, done, total, detail);
       };
-    rep.rows.push_back({r, run(o)});
-    if (rep.rows.back().report.table.empty()) return rep;  // an MPI rank other than the root: only the root writes
+    rep.rows.push_back({r, run(o)});  // collective under MPI: every rank runs every reading
   }
+  if (!distributed::Communicator::world().is_root()) return rep;  // the root alone writes
   rep.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const auto write = [&](const std::string& name, const std::string& text) {
     write_file_atomic(out + "/" + name, text);

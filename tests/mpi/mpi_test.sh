@@ -46,6 +46,13 @@ for f in progress_psd.csv seed_1/progress_psd_alpha.csv; do
 done
 echo "pointbot --quick --seeds 2: the same tables and policies with 1 and 2 ranks"
 
+# the readings study: every rank runs every reading (a collective run each), the root alone writes
+study=(study table2 --env pointbot --quick --seeds 2 --readings headline,lambda=reciprocal)
+"$psd" "${study[@]}" --out "$tmp/st1" >/dev/null 2>&1
+timeout 600 "${mpi[@]}" "$psd" "${study[@]}" --out "$tmp/st2" >"$tmp/st2.log" 2>&1 || { cat "$tmp/st2.log"; fail "study under mpirun"; }
+same "$tmp/st1" "$tmp/st2" study.csv study_claims.csv headline/table2_pointbot.csv lambda_reciprocal/table2_pointbot.csv
+echo "study table2 --quick --seeds 2: the same study with 1 and 2 ranks"
+
 # data-parallel Algorithm 1: each rank collects half of each iteration's rollouts
 train=(train --iterations 12 --rollouts 9 --bc-iterations 100 --learn-alpha --seed 3)
 "$psd" "${train[@]}" --out "$tmp/t1.json" --log "$tmp/t1.csv" >/dev/null 2>&1
