@@ -123,8 +123,10 @@ by quadratically regularised OT (eq. 8 with lam ||gamma||^2, the paper's
 MOSEK lambda = 0.001) and returns a dict:
   advantages      (N,) the per-rollout signal of eq. (10) ('demo-normalization')
                   or eq. (11) ('weighted-best-match'); 'average-subdominance'
-                  is subdominance minimisation (independent coupling). They
-                  sum to zero; a_i > 0 means rollout i is worse than the
+                  is subdominance minimisation (independent coupling);
+                  'demo-normalization-sum' is eq. (10) as printed, the
+                  matched sum subtracted (docs/readings.md). All but the
+                  last sum to zero; a_i > 0 means rollout i is worse than the
                   demonstrations it is matched to. The REINFORCE step of
                   Algorithm 1 minimises  sum_i a_i log pi(xi_i)  (so
                   loss = (advantages * log_prob_per_rollout).sum()).

@@ -1,5 +1,7 @@
 #include "psd/dominance/pareto.hpp"
 
+#include "psd/core/error.hpp"
+
 namespace psd::dominance {
 
 namespace {
@@ -23,6 +25,27 @@ ParetoDominance pareto_dominance(const SampleSet& imitator, const SampleSet& dem
   out.min = out.per_demo.minCoeff();
   out.max = out.per_demo.maxCoeff();
   out.avg = out.per_demo.dot(demos.weights());
+  return out;
+}
+
+ParetoDominance leave_one_out_pareto_dominance(const SampleSet& set, Sense sense) {
+  const Matrix& f = set.features();
+  const Vector& w = set.weights();
+  if (f.rows() < 2) throw InvalidArgument("leave_one_out_pareto_dominance: needs at least two rows");
+  ParetoDominance out;
+  out.per_demo = Vector::Zero(f.rows());
+  for (Eigen::Index j = 0; j < f.rows(); ++j) {
+    double others = 0;
+    for (Eigen::Index i = 0; i < f.rows(); ++i) {
+      if (i == j) continue;
+      others += w[i];
+      if (no_worse(f.row(i).transpose(), f.row(j).transpose(), sense)) out.per_demo[j] += w[i];
+    }
+    out.per_demo[j] = others > 0 ? out.per_demo[j] / others : 0.0;
+  }
+  out.min = out.per_demo.minCoeff();
+  out.max = out.per_demo.maxCoeff();
+  out.avg = out.per_demo.dot(w);
   return out;
 }
 

@@ -5,8 +5,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "policy_tables.hpp"
 #include "psd/core/error.hpp"
+#include "psd/dominance/pareto.hpp"
 
 namespace psd::experiments {
 
@@ -47,7 +47,7 @@ std::vector<PointBotCalibrationPoint> calibrate_pointbot_demos(const env::PointB
       p.options.waypoint_jitter = jitter;
       for (int d = 0; d < draws; ++d) {
         const Demonstrations demos = make_pointbot_demos(bot, seed + static_cast<std::uint64_t>(d), p.options);
-        const LeaveOneOutPareto loo = leave_one_out_pareto(env::feature_set(bot, demos.trajectories));
+        const auto loo = dominance::leave_one_out_pareto_dominance(env::feature_set(bot, demos.trajectories), Sense::kCost);
         p.pareto_min += loo.min / draws;
         p.pareto_avg += loo.avg / draws;
         p.pareto_max += loo.max / draws;

@@ -2,7 +2,6 @@
 
 #include <fmt/format.h>
 
-#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -51,28 +50,6 @@ PolicyRow evaluate_samples(const std::string& method, const SampleSet& samples, 
   return row;
 }
 
-LeaveOneOutPareto leave_one_out_pareto(const SampleSet& demos) {
-  const Eigen::Index n = demos.size();
-  if (n < 2) throw InvalidArgument("leave_one_out_pareto: needs at least two demonstrations");
-  LeaveOneOutPareto out;
-  const Matrix& f = demos.features();
-  for (Eigen::Index j = 0; j < n; ++j) {
-    // the others' weights renormalised; "no worse in every feature" (cost sense) as dominance::pareto_dominance
-    double mass = 0, dominating = 0;
-    for (Eigen::Index i = 0; i < n; ++i) {
-      if (i == j) continue;
-      const double w = demos.weights()[i];
-      mass += w;
-      if ((f.row(i).array() <= f.row(j).array()).all()) dominating += w;
-    }
-    out.per_demo.push_back(mass > 0 ? dominating / mass : 0.0);
-  }
-  out.min = *std::min_element(out.per_demo.begin(), out.per_demo.end());
-  out.max = *std::max_element(out.per_demo.begin(), out.per_demo.end());
-  for (std::size_t j = 0; j < out.per_demo.size(); ++j) out.avg += out.per_demo[j] * demos.weights()[static_cast<Eigen::Index>(j)];
-  return out;
-}
-
 std::vector<PolicyRow> table2_rows(const env::Environment& env, const Demonstrations& training,
                                    const Demonstrations& withheld, const PolicyExperimentRollouts& r, const Matrix& thetas,
                                    const std::function<double(const std::vector<env::Trajectory>&)>& share,
@@ -81,7 +58,7 @@ std::vector<PolicyRow> table2_rows(const env::Environment& env, const Demonstrat
   const SampleSet test = scoring == Scoring::kWithheld ? env::feature_set(env, withheld.trajectories) : train;
   std::vector<PolicyRow> rows{evaluate_samples(rows::kDemonstrations, train, test, thetas, share(training.trajectories), paper)};
   if (scoring == Scoring::kTrainingLeaveOneOut) {
-    const LeaveOneOutPareto loo = leave_one_out_pareto(train);
+    const auto loo = dominance::leave_one_out_pareto_dominance(train, Sense::kCost);
     rows[0].pareto_min = loo.min;
     rows[0].pareto_avg = loo.avg;
     rows[0].pareto_max = loo.max;
@@ -148,12 +125,11 @@ namespace {
 // a paper value, or a dash (Markdown) / empty field (CSV) where the paper has none
 std::string paper(double v, bool csv) { return std::isnan(v) ? (csv ? "" : "—") : fmt::format("{:.3f}", v); }
 
-// "0.123" for one seed, "0.123 ± 0.045" for several
-std::string cell(double mean, double sd, int seeds, int digits = 3) {
+}  // namespace
+
+std::string mean_sd_cell(double mean, double sd, int seeds, int digits) {
   return seeds > 1 ? fmt::format("{:.{}f} ± {:.{}f}", mean, digits, sd, digits) : fmt::format("{:.{}f}", mean, digits);
 }
-
-}  // namespace
 
 std::string table_markdown(const std::vector<PolicyRow>& rows, const std::vector<std::string>& features,
                            const std::string& share_label) {
@@ -164,11 +140,11 @@ std::string table_markdown(const std::vector<PolicyRow>& rows, const std::vector
     std::vector<std::string> fo;
     for (std::size_t k = 0; k < r.first_order.size(); ++k) fo.push_back(fmt::format("{:.2f}", r.first_order[k]));
     md += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", r.method,
-                      cell(r.pareto_min, r.sd.pareto_min, r.seeds), cell(r.pareto_avg, r.sd.pareto_avg, r.seeds),
-                      cell(r.pareto_max, r.sd.pareto_max, r.seeds), cell(r.dominance_rate, r.sd.dominance_rate, r.seeds),
-                      cell(r.strict_rate, r.sd.strict_rate, r.seeds),
-                      cell(r.strict_rate_standardized, r.sd.strict_rate_standardized, r.seeds), fmt::join(fo, " / "),
-                      cell(r.mode_share, r.sd.mode_share, r.seeds, 2), paper(r.paper_min, false), paper(r.paper_avg, false),
+                      mean_sd_cell(r.pareto_min, r.sd.pareto_min, r.seeds), mean_sd_cell(r.pareto_avg, r.sd.pareto_avg, r.seeds),
+                      mean_sd_cell(r.pareto_max, r.sd.pareto_max, r.seeds), mean_sd_cell(r.dominance_rate, r.sd.dominance_rate, r.seeds),
+                      mean_sd_cell(r.strict_rate, r.sd.strict_rate, r.seeds),
+                      mean_sd_cell(r.strict_rate_standardized, r.sd.strict_rate_standardized, r.seeds), fmt::join(fo, " / "),
+                      mean_sd_cell(r.mode_share, r.sd.mode_share, r.seeds, 2), paper(r.paper_min, false), paper(r.paper_avg, false),
                       paper(r.paper_max, false), paper(r.paper_stochastic, false));
   }
   return md;

@@ -31,18 +31,15 @@ std::vector<PolicyRow> table2_rows(const env::Environment& env, const Demonstrat
                                    const Matrix& thetas, const std::function<double(const std::vector<env::Trajectory>&)>& share,
                                    const std::vector<PaperRow>& paper, Scoring scoring = Scoring::kWithheld);
 
-// Pareto dominance of each demonstration by the others of its set (leave-one-out): min, avg, max.
-struct LeaveOneOutPareto {
-  double min = 0, avg = 0, max = 0;
-  std::vector<double> per_demo;
-};
-LeaveOneOutPareto leave_one_out_pareto(const SampleSet& demos);
 
 // Row-wise mean and standard deviation over seeds (the tables must list the
 // same methods in the same order).
 std::vector<PolicyRow> mean_over_seeds(const std::vector<std::vector<PolicyRow>>& per_seed);
 
 using algo::progress_csv;  // progress_<learner>.csv of the PSD runs
+
+// "0.123" for one seed, "0.123 ± 0.045" (mean ± sd) for several.
+std::string mean_sd_cell(double mean, double sd, int seeds, int digits = 3);
 
 // share_column / share_label: the name of PolicyStats::mode_share in CSV and Markdown.
 std::string table_markdown(const std::vector<PolicyRow>& rows, const std::vector<std::string>& feature_names,

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "psd/core/distributed.hpp"
+#include "policy_tables.hpp"
 #include "psd/core/error.hpp"
 #include "psd/core/file.hpp"
 #include "psd/experiments/table2_claims.hpp"
@@ -45,9 +46,6 @@ namespace {
 const char* const kMethods[] = {rows::kDemonstrations, rows::kBehaviorCloning, rows::kGail,    rows::kRail,
                                 rows::kInfoGail,       rows::kPsd,             rows::kPsdAlpha, rows::kSubdominance};
 
-std::string cell(double mean, double sd, int seeds) {
-  return seeds > 1 ? fmt::format("{:.3f} ± {:.3f}", mean, sd) : fmt::format("{:.3f}", mean);
-}
 
 std::string study_csv(const std::vector<StudyRow>& rows) {
   std::ostringstream t;
@@ -105,11 +103,11 @@ std::string study_markdown(const StudyOptions& o, const std::vector<StudyRow>& r
     md += "| Policy | Pareto min | avg | max | strict | strict, standardised θ | mode share |\n|---|---|---|---|---|---|---|\n";
     for (const char* m : kMethods) {
       const PolicyRow& p = find_row(r.report.table, m);
-      md += fmt::format("| {} | {} | {} | {} | {} | {} | {} |\n", p.method, cell(p.pareto_min, p.sd.pareto_min, p.seeds),
-                        cell(p.pareto_avg, p.sd.pareto_avg, p.seeds), cell(p.pareto_max, p.sd.pareto_max, p.seeds),
-                        cell(p.strict_rate, p.sd.strict_rate, p.seeds),
-                        cell(p.strict_rate_standardized, p.sd.strict_rate_standardized, p.seeds),
-                        cell(p.mode_share, p.sd.mode_share, p.seeds));
+      md += fmt::format("| {} | {} | {} | {} | {} | {} | {} |\n", p.method, mean_sd_cell(p.pareto_min, p.sd.pareto_min, p.seeds),
+                        mean_sd_cell(p.pareto_avg, p.sd.pareto_avg, p.seeds), mean_sd_cell(p.pareto_max, p.sd.pareto_max, p.seeds),
+                        mean_sd_cell(p.strict_rate, p.sd.strict_rate, p.seeds),
+                        mean_sd_cell(p.strict_rate_standardized, p.sd.strict_rate_standardized, p.seeds),
+                        mean_sd_cell(p.mode_share, p.sd.mode_share, p.seeds));
     }
     md += "\n";
     for (const Claim& c : r.report.claims) md += fmt::format("- {}: {}.\n", c.text, c.holds ? "holds on the mean" : "does not hold on the mean");

@@ -13,6 +13,7 @@
 #include "psd/algo/common/psd_signal.hpp"
 #include "psd/algo/psd_policy_gradient.hpp"
 #include "psd/core/error.hpp"
+#include "psd/dominance/pareto.hpp"
 #include "psd/experiments/pointbot.hpp"
 #include "psd/experiments/pointbot_data.hpp"
 #include "psd/experiments/study.hpp"
@@ -103,7 +104,8 @@ TEST(Readings, CalibratedDemonstratorIsTheGridPointNearestThePaperRow) {
   const auto& p = grid.back();
   double avg = 0;
   for (std::uint64_t s : {1000, 1001})
-    avg += leave_one_out_pareto(env::feature_set(bot, make_pointbot_demos(bot, s, p.options).trajectories)).avg / 2;
+    avg += dominance::leave_one_out_pareto_dominance(env::feature_set(bot, make_pointbot_demos(bot, s, p.options).trajectories),
+                                                     Sense::kCost).avg / 2;
   EXPECT_NEAR(p.pareto_avg, avg, 1e-12);
   EXPECT_NEAR(p.distance, p.pareto_min + std::abs(p.pareto_avg - 0.222) + std::abs(p.pareto_max - 0.444), 1e-12);
   // the shipped calibrated set is the front point of the shipped grid, training seed 7
@@ -124,7 +126,7 @@ TEST(Readings, LeaveOneOutNeverComparesADemonstrationWithItself) {
   // neither other (with itself it would count 1/3), (3,3) by both
   Matrix f(3, 2);
   f << 1, 1, 2, 2, 3, 3;
-  const LeaveOneOutPareto loo = leave_one_out_pareto(SampleSet(f));
+  const auto loo = dominance::leave_one_out_pareto_dominance(SampleSet(f), Sense::kCost);
   EXPECT_DOUBLE_EQ(loo.per_demo[0], 0.0);
   EXPECT_DOUBLE_EQ(loo.per_demo[1], 0.5);
   EXPECT_DOUBLE_EQ(loo.per_demo[2], 1.0);
@@ -134,7 +136,7 @@ TEST(Readings, LeaveOneOutNeverComparesADemonstrationWithItself) {
   // ten demonstrations give ninths, as the paper's Point Bot row (.222 = 20/90, .444 = 4/9)
   const env::PointBot bot;
   const Demonstrations d = read_demonstrations(bot, kShipped, "demos");
-  const LeaveOneOutPareto shipped = leave_one_out_pareto(env::feature_set(bot, d.trajectories));
+  const auto shipped = dominance::leave_one_out_pareto_dominance(env::feature_set(bot, d.trajectories), Sense::kCost);
   for (double p : shipped.per_demo) EXPECT_NEAR(p * 9, std::round(p * 9), 1e-12) << p;
 }
 

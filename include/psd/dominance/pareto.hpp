@@ -16,6 +16,11 @@ struct ParetoDominance {
 // and >= for rewards. O(N M K).
 ParetoDominance pareto_dominance(const SampleSet& imitator, const SampleSet& demos, Sense sense);
 
+// Leave-one-out: P(another row of `set` no worse than row j), the other rows'
+// weights renormalised, for every row j; a row is never compared with
+// itself. Needs at least two rows. O(N^2 K).
+ParetoDominance leave_one_out_pareto_dominance(const SampleSet& set, Sense sense);
+
 // Indices of the rows of `set` not Pareto-dominated by another row (a row
 // dominates another if it is no worse everywhere and better somewhere;
 // identical rows keep the first). O(N^2 K).

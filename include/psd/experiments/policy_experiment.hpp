@@ -58,7 +58,8 @@ struct PolicyExperimentOptions {
 
 struct PolicyExperimentReport {
   // Demonstrations, BC, GAIL, RAIL, InfoGAIL*, PSD, PSD-alpha*, subdominance
-  // minimisation, PSD-alpha* with descent: means over seeds, PolicyRow::sd the spread
+  // minimisation, then (with extras) PSD-alpha* with the other alpha
+  // direction: means over seeds, PolicyRow::sd the spread
   std::vector<PolicyRow> table;
   std::vector<std::vector<PolicyRow>> per_seed;
   // table2_claims() on the mean table and on each seed's table
