@@ -46,6 +46,8 @@ endif()
 if(TARGET psd_reacher)
   psd_grid_test(reacher_test experiments/reacher_test.cpp)
   target_link_libraries(reacher_test PRIVATE psd_reacher)
+  # the SAC experts of psd generate reacher, stopped by SIGTERM and resumed
+  add_test(NAME sac_resume_test COMMAND bash ${PROJECT_SOURCE_DIR}/tests/cli/sac_resume_test.sh $<TARGET_FILE:psd>)
 endif()
 
 # The installed tree: headers, libraries, psdConfig.cmake and the CLI, used by

@@ -285,8 +285,8 @@ Runner add_generate(CLI::App& app) {
   struct Args {
     std::string data_set, out, experts_dir, episode = "goal";
     std::uint64_t seed = 7;
-    int expert_steps = 30000;
-    bool reuse_experts = false, calibrate = false;
+    int expert_steps = 30000, checkpoint_every = 5000;
+    bool reuse_experts = false, calibrate = false, resume = false;
 #ifdef PSD_WITH_REACHER
     experiments::ReacherDemoOptions reacher;
 #endif
@@ -301,6 +301,11 @@ Runner add_generate(CLI::App& app) {
   app.add_option("--seed", args->seed, "pointbot, reacher: seed of the demonstrator (and of the SAC experts)")->capture_default_str();
   app.add_option("--expert-steps", args->expert_steps, "reacher: SAC environment steps per expert")->capture_default_str();
   app.add_flag("--reuse-experts", args->reuse_experts, "reacher: keep the experts already in the folder, regenerate only the demonstrations");
+  app.add_option("--checkpoint-every", args->checkpoint_every,
+                 "reacher: SAC steps between checkpoints in <out>/checkpoints (at the next episode end; 0: none)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  app.add_flag("--resume", args->resume, "reacher: continue each expert from its checkpoint in <out>/checkpoints (the same expert, byte for byte)");
   app.add_option("--experts", args->experts_dir, "reacher, with --reuse-experts: the folder to read the experts from (default: --out)")
       ->check(CLI::ExistingDirectory);
   app.add_option("--episode", args->episode, "pointbot: goal (episodes end at the goal) or fixed-horizon (docs/readings.md)")
@@ -327,6 +332,8 @@ Runner add_generate(CLI::App& app) {
                "(docs/readings.md, demos=calibrated)");
   return [args]() {
     if (!args->experts_dir.empty() && !args->reuse_experts) throw UsageError("--experts: needs --reuse-experts");
+    if (args->resume && args->reuse_experts) throw UsageError("--resume: resumes training the experts; --reuse-experts trains none");
+    if (args->resume && args->data_set != "reacher") throw UsageError("--resume: for reacher only (the other data sets train nothing)");
     if (args->data_set == "reacher") {
 #ifdef PSD_WITH_REACHER
       args->reacher.validate();  // before any expert trains
@@ -342,10 +349,17 @@ Runner add_generate(CLI::App& app) {
           experts.push_back(algo::SacActor::load(from + (target == 0 ? "/expert_red.json" : "/expert_yellow.json")));
         } else {
           ProgressLine progress(std::string("SAC expert ") + (target == 0 ? "red" : "yellow"));
+          experiments::ExpertCheckpoints checkpoints;
+          if (args->checkpoint_every > 0 || args->resume) {
+            std::filesystem::create_directories(dir + "/checkpoints");
+            checkpoints.path = dir + (target == 0 ? "/checkpoints/sac_red.json" : "/checkpoints/sac_yellow.json");
+            checkpoints.every = args->checkpoint_every;
+            checkpoints.resume = args->resume && std::filesystem::exists(checkpoints.path);
+          }
           auto r = experiments::train_reacher_expert(env, target, args->seed + static_cast<std::uint64_t>(target),
                                                      args->expert_steps, [&](const algo::SacProgress& p) {
             progress.update(p.step, args->expert_steps, fmt::format("return {:.2f}  alpha {:.3f}", p.last_return, p.alpha));
-          });
+          }, checkpoints);
           progress.finish();
           r.actor.save(path);
           experts.push_back(std::move(r.actor));

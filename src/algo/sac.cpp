@@ -3,7 +3,10 @@
 // backward passes written out on psd's dense layers.
 #include "psd/algo/sac.hpp"
 
+#include "common/checkpoint.hpp"
 #include "common/model_json.hpp"
+
+#include <fmt/format.h>
 
 #include <algorithm>
 #include <atomic>
@@ -28,6 +31,8 @@ void SacOptions::validate() const {
   if (eval_every < 0 || eval_episodes < 1) throw InvalidArgument("SacOptions: need eval_every >= 0 and eval_episodes >= 1");
   if (!(learning_rate > 0) || !(discount > 0 && discount <= 1) || !(polyak >= 0 && polyak < 1))
     throw InvalidArgument("SacOptions: need learning_rate > 0, discount in (0, 1], polyak in [0, 1)");
+  if (checkpoint_every < 0) throw InvalidArgument("SacOptions: need checkpoint_every >= 0");
+  if (checkpoint_every > 0 && checkpoint_path.empty()) throw InvalidArgument("SacOptions: checkpoint_every > 0 needs a checkpoint_path");
 }
 
 namespace {
@@ -426,39 +431,188 @@ double evaluate_actor(const env::Environment& env, const RewardFunction& reward,
 
 }  // namespace
 
+namespace {
+
+constexpr const char* kSacCheckpointFormat = "psd-sac-checkpoint-1";
+
+// The options that decide the numbers (jobs and the checkpoint settings do not).
+nlohmann::json numeric_options(const SacOptions& o) {
+  return {{"total_steps", o.total_steps}, {"start_steps", o.start_steps},     {"update_after", o.update_after},
+          {"batch_size", o.batch_size},   {"hidden", o.hidden},               {"buffer_size", o.buffer_size},
+          {"learning_rate", o.learning_rate}, {"discount", o.discount},       {"polyak", o.polyak},
+          {"eval_every", o.eval_every},   {"eval_episodes", o.eval_episodes}, {"seed", o.seed}};
+}
+
+// Everything train_sac changes as it goes; a checkpoint is this, in JSON.
+struct SacState {
+  SacState(SacNetworks networks, double lr, int capacity, int no, int na)
+      : n(std::move(networks)),
+        actor_opt(static_cast<int>(n.actor.parameters().size()), lr),
+        q1_opt(n.q1.num_parameters(), lr),
+        q2_opt(n.q2.num_parameters(), lr),
+        alpha_opt(1, lr),
+        buffer(capacity, no, na) {}
+  SacNetworks n;
+  Adam actor_opt, q1_opt, q2_opt, alpha_opt;
+  ReplayBuffer buffer;
+  int step = 0;               // environment steps done
+  std::uint64_t episode = 0;  // the episode under way (its reset seed is Rng::child(seed, episode))
+  double last_return = 0, q_loss = 0;
+  std::vector<double> episode_returns, eval_returns;
+  int best_step = 0;
+  VectorF best_params;
+};
+
+// rows [0, size) of a replay matrix, row after row
+std::vector<float> buffer_rows(const MatrixF& m, int size) {
+  return {m.data(), m.data() + static_cast<std::ptrdiff_t>(size) * m.cols()};
+}
+void read_buffer_rows(const nlohmann::json& j, MatrixF& m, int size) {
+  const auto v = j.get<std::vector<float>>();
+  if (v.size() != static_cast<std::size_t>(size) * static_cast<std::size_t>(m.cols()))
+    throw InvalidArgument("the replay buffer has another size");
+  std::copy(v.begin(), v.end(), m.data());
+}
+void read_same_size(const nlohmann::json& j, VectorF& into, const char* what) {
+  VectorF v = checkpoint::vector_f(j);
+  if (v.size() != into.size()) throw InvalidArgument(std::string(what) + " has another size");
+  into = std::move(v);
+}
+
+void write_sac_checkpoint(const std::string& path, const SacOptions& o, const SacState& s, const Rng& rng, bool finished) {
+  using checkpoint::to_std;
+  const ReplayBuffer& b = s.buffer;
+  nlohmann::json j;
+  j["format"] = kSacCheckpointFormat;
+  j["options"] = numeric_options(o);
+  j["finished"] = finished;
+  j["step"] = s.step;
+  j["episode"] = s.episode;
+  j["rng"] = rng.state();
+  j["actor"] = to_std(s.n.actor.parameters());
+  j["q1"] = to_std(s.n.q1.parameters());
+  j["q2"] = to_std(s.n.q2.parameters());
+  j["q1_target"] = to_std(s.n.q1_target.parameters());
+  j["q2_target"] = to_std(s.n.q2_target.parameters());
+  j["log_alpha"] = s.n.log_alpha;
+  j["actor_adam"] = checkpoint::adam_json(s.actor_opt);
+  j["q1_adam"] = checkpoint::adam_json(s.q1_opt);
+  j["q2_adam"] = checkpoint::adam_json(s.q2_opt);
+  j["alpha_adam"] = checkpoint::adam_json(s.alpha_opt);
+  j["buffer"] = {{"head", b.head},
+                 {"size", b.size},
+                 {"observations", buffer_rows(b.obs, b.size)},
+                 {"actions", buffer_rows(b.act, b.size)},
+                 {"next_observations", buffer_rows(b.next, b.size)},
+                 {"rewards", std::vector<float>(b.rew.data(), b.rew.data() + b.size)},
+                 {"done", std::vector<float>(b.done.data(), b.done.data() + b.size)}};
+  j["last_return"] = s.last_return;
+  j["q_loss"] = s.q_loss;
+  j["episode_returns"] = s.episode_returns;
+  j["eval_returns"] = s.eval_returns;
+  j["best_step"] = s.best_step;
+  j["best_actor"] = to_std(s.best_params);
+  write_file_atomic(path, j.dump());
+}
+
+// Restores s and rng from the checkpoint at path; returns whether it is the
+// final one. InputError naming the file for anything that does not fit o.
+bool read_sac_checkpoint(const std::string& path, const SacOptions& o, SacState& s, Rng& rng) {
+  const nlohmann::json j = checkpoint::read_file(path, kSacCheckpointFormat);
+  try {
+    const nlohmann::json want = numeric_options(o), have = j.at("options");
+    for (const auto& [key, value] : want.items())
+      if (!have.contains(key) || have.at(key) != value)
+        throw InvalidArgument(fmt::format("written with {} {}, this run has {}", key, have.contains(key) ? have.at(key).dump() : "unset",
+                                          value.dump()));
+    const int step = j.at("step").get<int>(), head = j.at("buffer").at("head").get<int>(), size = j.at("buffer").at("size").get<int>();
+    const int capacity = static_cast<int>(s.buffer.rew.size());
+    const bool finished = j.at("finished").get<bool>();
+    if (step < 0 || step > o.total_steps || (finished && step != o.total_steps))
+      throw InvalidArgument(fmt::format("step {} is outside 0..{}", step, o.total_steps));
+    if (size < 0 || size > capacity || size > step || head < 0 || head >= capacity || (size < capacity && head != size))
+      throw InvalidArgument("the replay buffer's cursor does not fit its capacity");
+    rng.set_state(j.at("rng").get<std::string>());
+    read_same_size(j.at("actor"), s.n.actor.parameters(), "the actor");
+    read_same_size(j.at("q1"), s.n.q1.parameters(), "critic q1");
+    read_same_size(j.at("q2"), s.n.q2.parameters(), "critic q2");
+    read_same_size(j.at("q1_target"), s.n.q1_target.parameters(), "target q1");
+    read_same_size(j.at("q2_target"), s.n.q2_target.parameters(), "target q2");
+    s.n.log_alpha = j.at("log_alpha").get<float>();
+    checkpoint::read_adam(j.at("actor_adam"), s.actor_opt);
+    checkpoint::read_adam(j.at("q1_adam"), s.q1_opt);
+    checkpoint::read_adam(j.at("q2_adam"), s.q2_opt);
+    checkpoint::read_adam(j.at("alpha_adam"), s.alpha_opt);
+    const nlohmann::json& b = j.at("buffer");
+    read_buffer_rows(b.at("observations"), s.buffer.obs, size);
+    read_buffer_rows(b.at("actions"), s.buffer.act, size);
+    read_buffer_rows(b.at("next_observations"), s.buffer.next, size);
+    const auto rewards = b.at("rewards").get<std::vector<float>>(), done = b.at("done").get<std::vector<float>>();
+    if (rewards.size() != static_cast<std::size_t>(size) || done.size() != static_cast<std::size_t>(size))
+      throw InvalidArgument("the replay buffer has another size");
+    std::copy(rewards.begin(), rewards.end(), s.buffer.rew.data());
+    std::copy(done.begin(), done.end(), s.buffer.done.data());
+    s.buffer.head = head;
+    s.buffer.size = size;
+    s.step = step;
+    s.episode = j.at("episode").get<std::uint64_t>();
+    s.last_return = j.at("last_return").get<double>();
+    s.q_loss = j.at("q_loss").get<double>();
+    s.episode_returns = j.at("episode_returns").get<std::vector<double>>();
+    s.eval_returns = j.at("eval_returns").get<std::vector<double>>();
+    if (o.eval_every > 0 && s.eval_returns.size() != static_cast<std::size_t>(step / o.eval_every))
+      throw InvalidArgument("the number of evaluations does not fit the step");
+    s.best_step = j.at("best_step").get<int>();
+    read_same_size(j.at("best_actor"), s.best_params, "the best actor");
+    return finished;
+  } catch (const std::exception& e) {
+    throw InputError(path, 0, 0, e.what());
+  }
+}
+
+// the best evaluation so far (the first of equal ones), -inf before any
+double best_of(const std::vector<double>& evals) {
+  double best = -INFINITY;
+  for (double e : evals) best = std::max(best, e);
+  return best;
+}
+
+}  // namespace
+
 SacResult train_sac(const env::Environment& env, const RewardFunction& reward, const SacOptions& o,
                     const std::function<void(const SacProgress&)>& on_progress) {
   o.validate();
   const int no = env.observation_size(), na = env.action_size(), bs = o.batch_size;
   TwoLanes lanes(resolve_jobs(o.jobs) >= 2);
   Rng rng(o.seed);  // initial weights, exploration, minibatches and the actor's noise, in that order of use
-  SacNetworks n = make_sac_networks(no, na, o.hidden, rng);
-  const auto lr = o.learning_rate;
-  Adam actor_opt(static_cast<int>(n.actor.parameters().size()), lr), q1_opt(n.q1.num_parameters(), lr), q2_opt(n.q2.num_parameters(), lr);
-  Adam alpha_opt(1, lr);
+  SacState st(make_sac_networks(no, na, o.hidden, rng), o.learning_rate, o.buffer_size > 0 ? o.buffer_size : o.total_steps, no, na);
+  SacNetworks& n = st.n;
+  st.best_params = n.actor.parameters();
   VectorF g_actor(n.actor.parameters().size()), g1(n.q1.num_parameters()), g2(n.q2.num_parameters());
   VectorF log_alpha = VectorF::Zero(1), g_alpha(1);
   const double target_entropy = -static_cast<double>(na);
+  const bool finished = !o.resume_from.empty() && read_sac_checkpoint(o.resume_from, o, st, rng);
 
-  ReplayBuffer buffer(o.buffer_size > 0 ? o.buffer_size : o.total_steps, no, na);
   SacBatch batch{MatrixF(bs, no), MatrixF(bs, na), MatrixF(bs, no), MatrixF(bs, na), VectorF(bs), VectorF(bs)};
   MatrixF next_noise(bs, na), one_noise(1, na);
   StepScratch scratch;
   ActorPass act_pass;
   MlpWorkspace eval_ws;
 
-  SacResult result{n.actor, {}, {}, 0, 1.0};
-  VectorF best_params = n.actor.parameters();
-  double best_eval = -INFINITY;
+  double best_eval = best_of(st.eval_returns);
   auto state = env.new_state();
   std::vector<float> obs(no), next(no), action(na);
   std::vector<double> features(env.feature_names().size());
-  std::uint64_t episode = 0;
-  env.reset(*state, Rng::child(o.seed, episode).next_u64(), obs.data());
+  // a checkpoint lies on an episode boundary, so the episode restarts from its seed
+  if (!finished) env.reset(*state, Rng::child(o.seed, st.episode).next_u64(), obs.data());
   double ep_return = 0;
   SacProgress progress;
   progress.total_steps = o.total_steps;
-  for (int t = 0; t < o.total_steps; ++t) {
+  progress.last_return = st.last_return;
+  progress.q_loss = st.q_loss;
+  const auto next_checkpoint_after = [&](int done) { return o.checkpoint_every > 0 ? (done / o.checkpoint_every + 1) * o.checkpoint_every : 0; };
+  int next_checkpoint = next_checkpoint_after(st.step);
+  for (int t = finished ? o.total_steps : st.step; t < o.total_steps; ++t) {
     // act: uniform at first, then a sample of the actor
     if (t < o.start_steps) {
       for (int k = 0; k < na; ++k) action[k] = static_cast<float>(2 * rng.uniform() - 1);
@@ -471,48 +625,54 @@ SacResult train_sac(const env::Environment& env, const RewardFunction& reward, c
     const env::StepOutcome out = env.step(*state, action.data(), next.data(), features.data());
     const double r = reward(obs.data(), action.data(), features.data());
     ep_return += r;
-    buffer.add(obs.data(), action.data(), r, next.data(), out.terminated);  // truncation is not a terminal state
+    st.buffer.add(obs.data(), action.data(), r, next.data(), out.terminated);  // truncation is not a terminal state
     obs = next;
-    if (out.terminated || out.truncated) {
-      result.episode_returns.push_back(ep_return);
-      progress.last_return = ep_return;
+    const bool episode_ended = out.terminated || out.truncated;
+    if (episode_ended) {
+      st.episode_returns.push_back(ep_return);
+      st.last_return = progress.last_return = ep_return;
       ep_return = 0;
-      env.reset(*state, Rng::child(o.seed, ++episode).next_u64(), obs.data());
+      env.reset(*state, Rng::child(o.seed, ++st.episode).next_u64(), obs.data());
     }
     if (t >= o.update_after) {
-      buffer.sample(rng, batch, next_noise);
+      st.buffer.sample(rng, batch, next_noise);
       // critics, then the actor on the updated critics, then the temperature with the actor's log probabilities
       lanes.both([&] { g1.setZero(); }, [&] { g2.setZero(); });
-      progress.q_loss = critic_losses(n, batch, next_noise, o.discount, lanes, scratch, &g1, &g2);
-      lanes.both([&] { q1_opt.step(n.q1.parameters(), g1); }, [&] { q2_opt.step(n.q2.parameters(), g2); });
+      st.q_loss = progress.q_loss = critic_losses(n, batch, next_noise, o.discount, lanes, scratch, &g1, &g2);
+      lanes.both([&] { st.q1_opt.step(n.q1.parameters(), g1); }, [&] { st.q2_opt.step(n.q2.parameters(), g2); });
       g_actor.setZero();
       actor_loss(n, batch, lanes, scratch, &g_actor);
-      actor_opt.step(n.actor.parameters(), g_actor);
+      st.actor_opt.step(n.actor.parameters(), g_actor);
       g_alpha[0] = static_cast<float>(-(scratch.now.logp.cast<double>().mean() + target_entropy));
       log_alpha[0] = n.log_alpha;
-      alpha_opt.step(log_alpha, g_alpha);
+      st.alpha_opt.step(log_alpha, g_alpha);
       n.log_alpha = log_alpha[0];
       // Polyak averaging of the targets
       const auto p = static_cast<float>(o.polyak);
       lanes.both([&] { n.q1_target.parameters() = p * n.q1_target.parameters() + (1 - p) * n.q1.parameters(); },
                  [&] { n.q2_target.parameters() = p * n.q2_target.parameters() + (1 - p) * n.q2.parameters(); });
     }
+    st.step = t + 1;
     progress.step = t + 1;
     progress.alpha = std::exp(n.log_alpha);
     if (o.eval_every > 0 && (t + 1) % o.eval_every == 0) {
       const double mean = evaluate_actor(env, reward, n.actor, o, eval_ws);
-      result.eval_returns.push_back(mean);
+      st.eval_returns.push_back(mean);
       if (mean > best_eval) {
         best_eval = mean;
-        result.best_step = t + 1;
-        best_params = n.actor.parameters();
+        st.best_step = t + 1;
+        st.best_params = n.actor.parameters();
       }
+    }
+    if (next_checkpoint > 0 && episode_ended && st.step >= next_checkpoint && st.step < o.total_steps) {
+      write_sac_checkpoint(o.checkpoint_path, o, st, rng, false);
+      next_checkpoint = next_checkpoint_after(st.step);
     }
     if (on_progress && ((t + 1) % 500 == 0 || t + 1 == o.total_steps)) on_progress(progress);
   }
-  result.actor = n.actor;
-  if (best_eval > -INFINITY) result.actor.parameters() = best_params;
-  result.alpha = std::exp(n.log_alpha);
+  if (!o.checkpoint_path.empty() && !finished) write_sac_checkpoint(o.checkpoint_path, o, st, rng, true);
+  SacResult result{n.actor, std::move(st.episode_returns), std::move(st.eval_returns), st.best_step, std::exp(n.log_alpha)};
+  if (best_eval > -INFINITY) result.actor.parameters() = st.best_params;
   return result;
 }
 

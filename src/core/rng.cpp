@@ -1,7 +1,11 @@
 #include "psd/core/rng.hpp"
 
+#include <cerrno>
 #include <cmath>
+#include <cstdlib>
 #include <numbers>
+#include <sstream>
+#include <vector>
 
 #include "psd/core/error.hpp"
 
@@ -13,6 +17,34 @@ Rng Rng::child(std::uint64_t seed, std::uint64_t stream_id) {
   z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
   z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
   return Rng(z ^ (z >> 31));
+}
+
+std::string Rng::state() const {
+  std::ostringstream out;
+  out << engine_;
+  return out.str();
+}
+
+void Rng::set_state(const std::string& text) {
+  // checked here rather than trusted to operator>>: libstdc++ reads the
+  // position without checking it, and a position past the state is undefined
+  constexpr std::size_t kWords = std::mt19937_64::state_size;
+  std::istringstream in(text);
+  std::vector<std::uint64_t> words;
+  for (std::string token; in >> token;) {
+    if (token.empty() || token.size() > 20 || token.find_first_not_of("0123456789") != std::string::npos || words.size() > kWords)
+      throw InvalidArgument("Rng::set_state: not a std::mt19937_64 state");
+    errno = 0;
+    const unsigned long long v = std::strtoull(token.c_str(), nullptr, 10);
+    if (errno == ERANGE) throw InvalidArgument("Rng::set_state: not a std::mt19937_64 state");
+    words.push_back(v);
+  }
+  if (words.size() != kWords + 1 || words.back() > kWords) throw InvalidArgument("Rng::set_state: not a std::mt19937_64 state");
+  std::istringstream checked(text);
+  std::mt19937_64 engine;
+  checked >> engine;
+  if (checked.fail()) throw InvalidArgument("Rng::set_state: not a std::mt19937_64 state");
+  engine_ = engine;
 }
 
 double Rng::uniform() {

@@ -12,11 +12,15 @@
 namespace psd::experiments {
 
 algo::SacResult train_reacher_expert(const env::Reacher& env, int target, std::uint64_t seed, int steps,
-                                      const std::function<void(const algo::SacProgress&)>& on_progress) {
+                                      const std::function<void(const algo::SacProgress&)>& on_progress,
+                                      const ExpertCheckpoints& checkpoints) {
   algo::SacOptions o;
   o.total_steps = steps;
   o.hidden = kReacherExpertHidden;
   o.seed = seed;
+  o.checkpoint_path = checkpoints.path;
+  o.checkpoint_every = checkpoints.path.empty() ? 0 : checkpoints.every;
+  if (checkpoints.resume) o.resume_from = checkpoints.path;
   const auto reward = [target](const float*, const float* a, const double* f) {
     return -f[target] - (static_cast<double>(a[0]) * a[0] + static_cast<double>(a[1]) * a[1]);
   };

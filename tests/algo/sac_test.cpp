@@ -7,6 +7,9 @@
 #include <cmath>
 #include <filesystem>
 #include <numeric>
+#include <string>
+
+#include <unistd.h>
 
 #include "psd/core/error.hpp"
 #include "psd/core/file.hpp"
@@ -180,12 +183,90 @@ TEST(Sac, ImprovesTheReturnOnAOneDimensionalTask) {
   EXPECT_EQ(r.actor.parameters(), again.actor.parameters());
 }
 
+namespace {
+
+// a short run on the toy task whose replay ring wraps (capacity 300 of 900
+// steps), with evaluations, checkpoints every 150 steps at episode ends
+SacOptions resumable_options(const std::string& checkpoint) {
+  SacOptions o;
+  o.total_steps = 900;
+  o.start_steps = 100;
+  o.update_after = 100;
+  o.hidden = 16;
+  o.batch_size = 32;
+  o.buffer_size = 300;
+  o.learning_rate = 3e-3;
+  o.eval_every = 200;
+  o.eval_episodes = 2;
+  o.seed = 5;
+  o.jobs = 1;
+  o.checkpoint_every = 150;
+  o.checkpoint_path = checkpoint;
+  return o;
+}
+
+double toy_reward(const float*, const float*, const double* f) { return -f[0]; }
+
+struct Interrupted {};
+
+}  // namespace
+
+TEST(Sac, InterruptedAndResumedGivesTheSameExpertByteForByte) {
+  const test::ReachHalf toy;
+  const auto dir = std::filesystem::temp_directory_path() / ("psd_sac_resume_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const std::string whole = (dir / "whole.json").string(), cut = (dir / "cut.json").string();
+  const SacResult straight = train_sac(toy, toy_reward, resumable_options(whole));
+
+  // stopped at step 500 (the progress report there throws): the last checkpoint is at step 460
+  SacOptions o = resumable_options(cut);
+  EXPECT_THROW(train_sac(toy, toy_reward, o, [](const SacProgress& p) { if (p.step == 500) throw Interrupted{}; }), Interrupted);
+  const std::string at_stop = read_file(cut);
+  EXPECT_NE(at_stop.find("\"step\":460"), std::string::npos) << "the checkpoint is not the one at step 460";
+  o.resume_from = cut;
+  o.jobs = 2;  // the thread count may change across a resume
+  const SacResult resumed = train_sac(toy, toy_reward, o);
+  EXPECT_EQ(resumed.actor.to_json(), straight.actor.to_json());
+  EXPECT_EQ(resumed.episode_returns, straight.episode_returns);
+  EXPECT_EQ(resumed.eval_returns, straight.eval_returns);
+  EXPECT_EQ(resumed.best_step, straight.best_step);
+  EXPECT_EQ(resumed.alpha, straight.alpha);
+  // the final checkpoints agree byte for byte: replay ring, RNG, optimisers and targets included
+  EXPECT_EQ(read_file(cut), read_file(whole));
+
+  // resuming from the final checkpoint trains nothing and returns the same expert
+  const SacResult again = train_sac(toy, toy_reward, o, [](const SacProgress&) { ADD_FAILURE() << "a step ran"; });
+  EXPECT_EQ(again.actor.to_json(), straight.actor.to_json());
+  EXPECT_EQ(again.eval_returns, straight.eval_returns);
+
+  // another setting, a truncated file, a cursor past the ring: InputError naming the file, nothing trained
+  SacOptions other = o;
+  other.learning_rate = 1e-3;
+  try {
+    train_sac(toy, toy_reward, other);
+    ADD_FAILURE() << "a checkpoint of other options was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("learning_rate"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(cut), std::string::npos) << e.what();
+  }
+  write_file_atomic(cut, at_stop.substr(0, at_stop.size() / 2));
+  EXPECT_THROW(train_sac(toy, toy_reward, o), InputError);
+  std::string past = at_stop;
+  past.replace(past.find("\"head\":"), 8, "\"head\":9");  // head 9xx >= capacity 300
+  write_file_atomic(cut, past);
+  EXPECT_THROW(train_sac(toy, toy_reward, o), InputError);
+  std::filesystem::remove_all(dir);
+}
+
 TEST(SacOptions, ValidateNamesTheConstraint) {
   SacOptions o;
   o.update_after = o.total_steps + 1;
   EXPECT_THROW(o.validate(), InvalidArgument);
   o = SacOptions{};
   o.polyak = 1;
+  EXPECT_THROW(o.validate(), InvalidArgument);
+  o = SacOptions{};
+  o.checkpoint_every = 100;  // without a path
   EXPECT_THROW(o.validate(), InvalidArgument);
 }
 

@@ -1,6 +1,10 @@
 #include "psd/core/rng.hpp"
 
 #include <gtest/gtest.h>
+#include <string>
+#include <vector>
+
+#include "psd/core/error.hpp"
 
 namespace psd {
 
@@ -33,6 +37,36 @@ TEST(Rng, DirichletOnesIsOnTheSimplexWithUniformMean) {
     mean += x / 20000;
   }
   for (int k = 0; k < 3; ++k) EXPECT_NEAR(mean[k], 1.0 / 3, 0.01);
+}
+
+}  // namespace psd
+
+namespace psd {
+
+TEST(Rng, StateRestoresTheStreamExactly) {
+  Rng a(42);
+  for (int i = 0; i < 500; ++i) a.normal();  // somewhere inside a block of the engine
+  const std::string saved = a.state();
+  std::vector<std::uint64_t> expected;
+  for (int i = 0; i < 1000; ++i) expected.push_back(a.next_u64());
+  Rng b(7);
+  b.set_state(saved);
+  for (int i = 0; i < 1000; ++i) ASSERT_EQ(b.next_u64(), expected[static_cast<std::size_t>(i)]) << "draw " << i;
+}
+
+TEST(Rng, SetStateRefusesWhatIsNotAStateAndKeepsItsOwn) {
+  Rng a(3);
+  const std::string good = a.state();
+  const std::uint64_t next = Rng(3).next_u64();
+  // too short, a word that is not a number, a position past the state, a word past 2^64, one word too many
+  const std::string cut = good.substr(0, good.rfind(' '));
+  const std::string past = cut + " 313";
+  const std::string word = "x" + good.substr(good.find(' '));
+  const std::string huge = "18446744073709551616" + good.substr(good.find(' '));
+  for (const std::string& bad : {std::string(), cut, past, word, huge, good + " 1"}) {
+    EXPECT_THROW(a.set_state(bad), InvalidArgument) << bad.substr(0, 40);
+  }
+  EXPECT_EQ(a.next_u64(), next);
 }
 
 }  // namespace psd

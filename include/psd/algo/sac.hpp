@@ -37,6 +37,16 @@ struct SacOptions {
   std::uint64_t seed = 0;
   int jobs = 0;              // threads for the twin critics and the actor's two row halves (0: hardware
                              // concurrency); the numbers are the same for any value
+  // Checkpoints: the whole training state (networks, targets, temperature,
+  // the four Adam states, the replay ring and its cursor, the RNG, the
+  // episode counter, returns and evaluations so far) as JSON, written through
+  // write_file_atomic() at the first episode boundary at or after every
+  // `checkpoint_every` steps (0: never) and once more when training ends.
+  // A run resumed from any of them gives the same result, byte for byte, as
+  // one never stopped; resuming from the final one returns at once.
+  int checkpoint_every = 0;
+  std::string checkpoint_path;  // needed when checkpoint_every > 0; empty: no checkpoints
+  std::string resume_from;      // a checkpoint written with the same options (jobs aside); InputError naming the file otherwise
   void validate() const;     // InvalidArgument naming the field and its constraint
 };
 

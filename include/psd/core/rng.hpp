@@ -4,6 +4,7 @@
 // standard library. No global state: every randomized function takes an Rng&.
 #include <cstdint>
 #include <random>
+#include <string>
 
 #include "psd/core/types.hpp"
 
@@ -16,6 +17,12 @@ class Rng {
   static Rng child(std::uint64_t seed, std::uint64_t stream_id);
 
   std::uint64_t next_u64() { return engine_(); }
+  // The engine's whole state as text (std::mt19937_64's stream format: 313
+  // decimal numbers), for checkpoints; set_state(state()) continues the
+  // stream exactly where it was. set_state throws InvalidArgument on text
+  // that is not such a state and then leaves this Rng unchanged.
+  std::string state() const;
+  void set_state(const std::string& text);
   // Uniform on the open interval (0, 1), 53 random bits.
   double uniform();
   // Uniform integer in [0, n), n >= 1 (rejection sampling, unbiased).

@@ -19,9 +19,17 @@ inline constexpr int kReacherExpertHidden = 256;
 // Table 2's Demonstrations row for Reacher (Pareto min, avg, max): the calibration target.
 inline constexpr double kPaperDemonstrationsRow[3] = {0.000, 0.144, 0.333};
 
+// Where an expert's SAC checkpoints go (algo::SacOptions' checkpoint fields).
+struct ExpertCheckpoints {
+  std::string path;   // empty: none
+  int every = 0;      // environment steps between checkpoints
+  bool resume = false;  // continue from `path`
+};
+
 // SAC on the reward -(distance to the target) - ||a||^2; target 0 red, 1 yellow.
 algo::SacResult train_reacher_expert(const env::Reacher& env, int target, std::uint64_t seed, int steps,
-                                      const std::function<void(const algo::SacProgress&)>& on_progress = {});
+                                      const std::function<void(const algo::SacProgress&)>& on_progress = {},
+                                      const ExpertCheckpoints& checkpoints = {});
 
 // Final fingertip distance to the target over `episodes` deterministic episodes.
 std::vector<double> expert_final_distances(const env::Reacher& env, const algo::SacActor& actor, int target, int episodes,
