@@ -1,5 +1,8 @@
 #pragma once
 // Shared tolerances and random instances for psd's tests.
+#include <sys/resource.h>
+
+#include <csignal>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -36,5 +39,28 @@ inline std::string read_text(const std::string& path) {
   s << in.rdbuf();
   return s.str();
 }
+
+// While alive, every write past `bytes` bytes of a file fails with EFBIG
+// (RLIMIT_FSIZE, SIGXFSZ ignored): a disk that fills up in the middle of a file.
+class FileSizeLimit {
+ public:
+  explicit FileSizeLimit(rlim_t bytes) {
+    getrlimit(RLIMIT_FSIZE, &saved_);
+    previous_ = std::signal(SIGXFSZ, SIG_IGN);
+    rlimit r = saved_;
+    r.rlim_cur = bytes;
+    setrlimit(RLIMIT_FSIZE, &r);
+  }
+  ~FileSizeLimit() {
+    setrlimit(RLIMIT_FSIZE, &saved_);
+    std::signal(SIGXFSZ, previous_);
+  }
+  FileSizeLimit(const FileSizeLimit&) = delete;
+  FileSizeLimit& operator=(const FileSizeLimit&) = delete;
+
+ private:
+  rlimit saved_{};
+  void (*previous_)(int) = nullptr;
+};
 
 }  // namespace psd::test

@@ -1,8 +1,11 @@
 #include "psd/core/file.hpp"
 
+#include <fcntl.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <sstream>
 
@@ -12,19 +15,40 @@ namespace psd {
 
 void write_file_atomic(const std::string& path, const std::string& content) {
   const std::string tmp = path + ".tmp." + std::to_string(::getpid());
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw InputError(path, 0, 0, "cannot write file");
-    out << content;
-    out.flush();
-    if (!out) {
-      std::remove(tmp.c_str());
-      throw InputError(path, 0, 0, "write failed");
+  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0) throw InputError(path, 0, 0, std::string("cannot write file: ") + std::strerror(errno));
+  // every byte, then fsync, then the rename: a crash at any point leaves
+  // either the old file or the whole new one under `path`
+  const char* data = content.data();
+  std::size_t left = content.size();
+  int error = 0;
+  while (left > 0 && error == 0) {
+    const ssize_t n = ::write(fd, data, left);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) {
+      error = n < 0 ? errno : EIO;
+      break;
     }
+    data += n;
+    left -= static_cast<std::size_t>(n);
   }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    std::remove(tmp.c_str());
-    throw InputError(path, 0, 0, "cannot rename temporary file into place");
+  if (::close(fd) != 0 && error == 0) error = errno;
+  if (error != 0) {
+    ::unlink(tmp.c_str());
+    throw InputError(path, 0, 0, std::string("write failed: ") + std::strerror(error));
+  }
+  replace_file(tmp, path);
+}
+
+void replace_file(const std::string& tmp, const std::string& path) {
+  int error = 0;
+  const int fd = ::open(tmp.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0 || ::fsync(fd) != 0) error = errno;
+  if (fd >= 0) ::close(fd);
+  if (error == 0 && std::rename(tmp.c_str(), path.c_str()) != 0) error = errno;
+  if (error != 0) {
+    ::unlink(tmp.c_str());
+    throw InputError(path, 0, 0, std::string("cannot move the written file into place: ") + std::strerror(error));
   }
 }
 

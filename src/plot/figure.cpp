@@ -9,12 +9,31 @@
 #include <mutex>
 
 #include "psd/core/error.hpp"
+#include "psd/core/file.hpp"
 
 namespace psd::plot {
 
 namespace {
 
 std::mutex plplot_mutex;
+
+// PLplot reports no write errors (a full disk gives a truncated file and a
+// message on stderr), so a figure counts as written when it ends as its
+// format ends: a PNG with its IEND chunk, an SVG with its closing tag.
+bool figure_is_complete(const std::string& path, const std::string& ext) {
+  std::string text;
+  try {
+    text = read_file(path);
+  } catch (const InputError&) {
+    return false;
+  }
+  if (ext == "png") {
+    static const std::string iend("\0\0\0\0IEND\xAE\x42\x60\x82", 12);
+    return text.size() >= iend.size() && text.compare(text.size() - iend.size(), iend.size(), iend) == 0;
+  }
+  const auto end = text.find_last_not_of(" \t\r\n");
+  return end != std::string::npos && end + 1 >= 6 && text.compare(end + 1 - 6, 6, "</svg>") == 0;
+}
 
 void set_color(int index, const Color& c) {
   plscol0a(index, c.r, c.g, c.b, c.alpha);
@@ -142,7 +161,11 @@ void save_figure(const std::string& stem, const std::vector<Panel>& panels, int 
     plscolbg(255, 255, 255);
     plspage(0, 0, width, height, 0, 0);
     render(panels, columns);
-    if (std::rename(tmp.c_str(), path.c_str()) != 0) throw InputError(path, 0, 0, "cannot write figure");
+    if (!figure_is_complete(tmp, ext)) {
+      std::remove(tmp.c_str());
+      throw InputError(path, 0, 0, "write failed: PLplot left the figure incomplete (is the disk full?)");
+    }
+    replace_file(tmp, path);
   }
 }
 

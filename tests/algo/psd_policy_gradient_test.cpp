@@ -1,16 +1,19 @@
 #include "psd/algo/psd_policy_gradient.hpp"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <memory>
 
 #include "psd/algo/behavior_cloning.hpp"
 #include "psd/algo/common/psd_signal.hpp"
 #include "psd/env/pointbot_demonstrator.hpp"
 #include "psd/core/error.hpp"
 #include "psd/dominance/subdominance.hpp"
+#include "test_util.hpp"
 
 namespace psd::algo {
 
@@ -212,6 +215,40 @@ TEST(PsdTrainer, ResumingFromACheckpointReproducesTheRun) {
   }
   EXPECT_EQ(resumed.final_policy.parameters(), straight.final_policy.parameters());
   EXPECT_EQ(resumed.best_objective, straight.best_objective);
+}
+
+TEST(PsdTrainer, ACheckpointWriteThatFailsHalfWayLeavesThePreviousCheckpoint) {
+  const Fixture fx = make_fixture();
+  const auto ckpt = (std::filesystem::temp_directory_path() / ("psd_trainer_fault_" + std::to_string(::getpid()) + ".json")).string();
+  std::filesystem::remove(ckpt);
+  PsdTrainerOptions o;
+  o.iterations = 6;
+  o.learning_rate = 1e-3;
+  o.seed = 8;
+  const PsdTrainResult straight = train_psd(fx.bot, fx.demo_set, fx.init, o);
+  PsdTrainerOptions faulty = o;
+  faulty.checkpoint_every = 2;
+  faulty.checkpoint_path = ckpt;
+  // after the checkpoint at iteration 2 is on disk, the disk "fills up": the
+  // next checkpoint (iteration 4) fails part way through its file
+  std::string good;
+  std::unique_ptr<test::FileSizeLimit> full;
+  const auto fill_disk = [&](const IterationLog& l) {
+    if (l.iteration != 2) return;  // iteration 2 is the third; the checkpoint after two iterations exists
+    good = test::read_text(ckpt);
+    full = std::make_unique<test::FileSizeLimit>(good.size() / 2);
+  };
+  EXPECT_THROW(train_psd(fx.bot, fx.demo_set, fx.init, faulty, fill_disk), InputError);
+  full.reset();
+  ASSERT_FALSE(good.empty());
+  EXPECT_EQ(test::read_text(ckpt), good) << "the failed write damaged the previous checkpoint";
+  // and the run resumes from it to the same end as a run never stopped
+  PsdTrainerOptions resume = o;
+  resume.resume_from = ckpt;
+  const PsdTrainResult resumed = train_psd(fx.bot, fx.demo_set, fx.init, resume);
+  EXPECT_EQ(resumed.final_policy.parameters(), straight.final_policy.parameters());
+  EXPECT_EQ(resumed.best_objective, straight.best_objective);
+  std::filesystem::remove(ckpt);
 }
 
 }  // namespace psd::algo

@@ -4,9 +4,16 @@
 
 namespace psd {
 
-// Writes content to path.tmp.<pid> and renames it onto path, so readers never
-// see a half-written file. Throws InputError naming the path on failure.
+// Writes content to path.tmp.<pid>, fsyncs it and renames it onto path, so
+// readers never see a half-written file and a kill or a failed write at any
+// point leaves the previous file intact. On failure the temporary file is
+// removed and InputError "PATH:0:0: write failed: <reason>" is thrown.
 void write_file_atomic(const std::string& path, const std::string& content);
+
+// The last step of such a write for a file that another library wrote to
+// `tmp` (PLplot's figures): fsyncs tmp and renames it onto path; on failure
+// removes tmp and throws InputError naming path.
+void replace_file(const std::string& tmp, const std::string& path);
 
 // `text` (a label, a mode name) made safe as part of a file name: every
 // character outside [A-Za-z0-9_-] becomes '_' (so no '/', no "..", no

@@ -58,7 +58,8 @@ struct Panel {
 };
 
 // Draws panels in a grid of `columns` and writes <stem>.png and <stem>.svg
-// (each through a temporary name). width/height in pixels.
+// (each through a temporary name, checked complete, then renamed: a failed
+// write throws InputError and leaves the previous figure). width/height in pixels.
 void save_figure(const std::string& stem, const std::vector<Panel>& panels, int columns, int width, int height);
 
 }  // namespace psd::plot
