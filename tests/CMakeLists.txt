@@ -84,4 +84,7 @@ if(PSD_HAVE_MPI AND PSD_MPIEXEC)
            $<TARGET_FILE:work_queue_mpi>)
   # two ranks of two threads on a two-core machine: alone, not beside another test
   set_tests_properties(mpi_test PROPERTIES RUN_SERIAL TRUE)
+  # a sweep under mpirun stopped by SIGTERM, resumed on 2 ranks and on 1
+  add_test(NAME mpi_resume_test COMMAND bash ${PROJECT_SOURCE_DIR}/tests/mpi/mpi_resume_test.sh $<TARGET_FILE:psd> ${PSD_MPIEXEC})
+  set_tests_properties(mpi_resume_test PROPERTIES RUN_SERIAL TRUE)
 endif()

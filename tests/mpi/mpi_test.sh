@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Under mpirun -np 2 against one process (issue 14): the work queue program,
+# Under mpirun -np 2 against one process: the work queue program,
 # psd reproduce lava-world and pointbot --quick (the same tables, the same
 # policies), and data-parallel psd train (the same policy and log, bit for
 # bit, resumed across a checkpoint).
