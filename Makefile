@@ -3,8 +3,8 @@
 #              (the Lava World experiment of Section 4.2: Table 1, Figures 4-6)
 #   make test  installs what is missing, builds, and runs the whole test suite:
 #              ctest in build/, then the unit tests under ASan + UBSan
-#              (make sanitize, build-asan/) and the CSV/evaluate fuzzer for
-#              $(FUZZ_SECONDS) s (make fuzz, build-fuzz/)
+#              (make sanitize, build-asan/) and the fuzzers of every file reader,
+#              $(FUZZ_SECONDS) s in all (make fuzz, build-fuzz/, scripts/fuzz.sh)
 BUILD ?= build
 JOBS ?= 2
 # Debian's Python (numpy, pytest, PyTorch, POT from deps.sh), not a python3
@@ -50,10 +50,8 @@ sanitize: deps
 fuzz: deps
 	CC=clang-14 CXX=clang++-14 cmake -S . -B $(FUZZ_BUILD) -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
 	  -DPSD_FUZZ=ON -DPSD_SANITIZE=address,undefined -DPSD_BUILD_PYTHON=OFF -DPSD_BUILD_TESTS=OFF -DPSD_BUILD_BENCH=OFF -DPSD_WITH_MPI=OFF
-	cmake --build $(FUZZ_BUILD) -j $(JOBS) --target psd_evaluate_fuzzer
-	bash scripts/fuzz_corpus.sh $(FUZZ_BUILD)/corpus
-	$(FUZZ_BUILD)/tests/fuzz/psd_evaluate_fuzzer -max_total_time=$(FUZZ_SECONDS) -max_len=4096 -print_final_stats=1 \
-	  $(FUZZ_BUILD)/corpus
+	cmake --build $(FUZZ_BUILD) -j $(JOBS) --target psd_fuzzers
+	bash scripts/fuzz.sh $(FUZZ_BUILD) $(FUZZ_SECONDS)
 
 bench: build
 	$(BUILD)/bin/psd_bench --benchmark_min_time=1

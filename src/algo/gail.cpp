@@ -169,27 +169,27 @@ void write_checkpoint(const std::string& path, int next_iteration, const Gaussia
   write_file_atomic(path, j.dump());
 }
 
-int read_checkpoint(const std::string& path, GaussianMlp& policy, PpoUpdater& ppo, Discriminator& disc,
+int read_checkpoint(const std::string& path, int total_iterations, GaussianMlp& policy, PpoUpdater& ppo, Discriminator& disc,
                     std::vector<GailIterationLog>& log) {
   const nlohmann::json j = checkpoint::read_file(path, kFormat);
   try {
-    auto same_shape = [](const VectorF& a, const VectorF& b) {
-      if (a.size() != b.size()) throw InvalidArgument("a network in the checkpoint has another shape");
-    };
     GaussianMlp p = GaussianMlp::from_json(j.at("policy").dump());
     Mlp v = Mlp::from_json(j.at("value").dump()), d = Mlp::from_json(j.at("discriminator").dump());
-    same_shape(p.parameters(), policy.parameters());
-    same_shape(v.parameters(), ppo.value().parameters());
-    same_shape(d.parameters(), disc.network().parameters());
-    policy = std::move(p);
-    ppo.value() = std::move(v);
-    disc.network() = std::move(d);
+    checkpoint::check_same_shape(p, policy, "policy");
+    checkpoint::check_same_shape(v, ppo.value(), "value network");
+    checkpoint::check_same_shape(d, disc.network(), "discriminator");
+    const int iteration = j.at("iteration").get<int>();
+    auto read_log = j.at("log").get<std::vector<GailIterationLog>>();
+    checkpoint::check_iteration(iteration, read_log.size(), total_iterations);
     checkpoint::read_adam(j.at("policy_adam"), ppo.policy_adam());
     checkpoint::read_adam(j.at("value_adam"), ppo.value_adam());
     checkpoint::read_adam(j.at("discriminator_adam"), disc.adam());
-    ppo.set_value_fitted(j.at("iteration").get<int>() > 0);
-    log = j.at("log").get<std::vector<GailIterationLog>>();
-    return j.at("iteration").get<int>();
+    policy = std::move(p);
+    ppo.value() = std::move(v);
+    disc.network() = std::move(d);
+    ppo.set_value_fitted(iteration > 0);
+    log = std::move(read_log);
+    return iteration;
   } catch (const std::exception& e) {
     throw InputError(path, 0, 0, e.what());
   }
@@ -218,7 +218,7 @@ GailResult train_gail(const env::Environment& env, const std::vector<env::Trajec
   PpoUpdater ppo(policy, options.ppo, init_rng);
   GailResult result{policy, disc.network(), {}};
   int first = 0;
-  if (!options.resume_from.empty()) first = read_checkpoint(options.resume_from, policy, ppo, disc, result.log);
+  if (!options.resume_from.empty()) first = read_checkpoint(options.resume_from, options.iterations, policy, ppo, disc, result.log);
 
   std::vector<VectorF> rewards;
   const auto gamma = options.ppo.gamma;

@@ -108,21 +108,31 @@ void write_checkpoint(const std::string& path, const GaussianMlp& policy, const 
   write_file_atomic(path, j.dump());
 }
 
-void read_checkpoint(const std::string& path, GaussianMlp& policy, TrainerState& s) {
+void read_checkpoint(const std::string& path, int total_iterations, GaussianMlp& policy, TrainerState& s) {
   const nlohmann::json j = checkpoint::read_file(path, "psd-trainer-checkpoint-3");
   try {
     GaussianMlp loaded = GaussianMlp::from_json(j.at("policy").dump());
-    if (loaded.num_parameters() != policy.num_parameters()) throw InvalidArgument("checkpoint policy has another shape");
-    policy = std::move(loaded);
-    s.iteration = j.at("iteration");
-    s.alpha = checkpoint::vector_d(j.at("alpha"));
+    checkpoint::check_same_shape(loaded, policy, "policy");
+    const auto k = s.alpha.size();
+    Vector alpha = checkpoint::vector_d(j.at("alpha")), best_alpha = checkpoint::vector_d(j.at("best_alpha"));
+    VectorF best_params = checkpoint::vector_f(j.at("best_params"));
+    if (alpha.size() != k || best_alpha.size() != k) throw InvalidArgument("the checkpoint's alpha has another number of features");
+    if (best_params.size() != policy.parameters().size()) throw InvalidArgument("the checkpoint's best policy has another shape");
+    const int iteration = j.at("iteration").get<int>();
+    auto log = j.at("log").get<std::vector<IterationLog>>();
+    checkpoint::check_iteration(iteration, log.size(), total_iterations);
+    for (const IterationLog& l : log)
+      if (l.alpha.size() != k || l.mean_features.size() != k) throw InvalidArgument("a log entry has another number of features");
     checkpoint::read_adam(j.at("adam"), s.policy_adam);
     checkpoint::read_adam(j.at("alpha_adam"), s.alpha_adam);
+    policy = std::move(loaded);
+    s.iteration = iteration;
+    s.alpha = std::move(alpha);
     s.best_objective = j.at("best_objective");
     s.best_iteration = j.at("best_iteration");
-    s.best_params = checkpoint::vector_f(j.at("best_params"));
-    s.best_alpha = checkpoint::vector_d(j.at("best_alpha"));
-    s.log = j.at("log").get<std::vector<IterationLog>>();
+    s.best_params = std::move(best_params);
+    s.best_alpha = std::move(best_alpha);
+    s.log = std::move(log);
   } catch (const std::exception& e) {
     throw InputError(path, 0, 0, e.what());
   }
@@ -143,7 +153,7 @@ PsdTrainResult train_psd(const env::Environment& env, const SampleSet& demos, co
   const Vector reference_alpha = Vector::Constant(k, 1.0 / k);  // alpha's start and the model-selection weighting
   TrainerState st{0, reference_alpha, Adam(policy.num_parameters(), options.learning_rate),
                   Adam(k, options.alpha_learning_rate), INFINITY, 0, policy.parameters(), Vector::Constant(k, 1.0 / k), {}};
-  if (!options.resume_from.empty()) read_checkpoint(options.resume_from, policy, st);
+  if (!options.resume_from.empty()) read_checkpoint(options.resume_from, options.iterations, policy, st);
 
   PsdTrainResult result{policy, policy, st.best_alpha, st.best_iteration, st.best_objective, {}};
   const int no = env.observation_size(), na = env.action_size();

@@ -3,8 +3,29 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
+#include <vector>
+
+#include "psd/algo/common/mlp.hpp"
+#include "psd/algo/infogail_oracle.hpp"
+#include "psd/algo/sac.hpp"
+#include "psd/core/error.hpp"
 
 namespace psd::algo {
+
+// Found by the model fuzzer: a "format" that is not a string, or a file that
+// is not an object, escaped the readers as nlohmann's type_error (exit 1, a
+// library's message) instead of InvalidArgument naming the file kind.
+TEST(ModelFiles, AFormatThatIsNotAStringIsRefusedAsInvalidArgument) {
+  const std::vector<std::string> bad = {R"({"actIvation":"tanh","format":[[0.0003,-0.18]]})", R"({"format":3})", R"([1, 2])",
+                                        R"("psd-gaussian-mlp-1")", R"({"format":null,"layer_sizes":[1,1]})"};
+  for (const std::string& text : bad) {
+    EXPECT_THROW(GaussianMlp::from_json(text), InvalidArgument) << text;
+    EXPECT_THROW(SacActor::from_json(text), InvalidArgument) << text;
+    EXPECT_THROW(Mlp::from_json(text), InvalidArgument) << text;
+    EXPECT_THROW(ModeMixture::from_json(text), InvalidArgument) << text;
+  }
+}
 
 TEST(GaussianMlp, JsonRoundTripGivesIdenticalActions) {
   Rng rng(1);

@@ -1,6 +1,7 @@
 #include "psd/algo/psd_policy_gradient.hpp"
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 #include <unistd.h>
 
 #include <algorithm>
@@ -12,6 +13,7 @@
 #include "psd/algo/common/psd_signal.hpp"
 #include "psd/env/pointbot_demonstrator.hpp"
 #include "psd/core/error.hpp"
+#include "psd/core/file.hpp"
 #include "psd/dominance/subdominance.hpp"
 #include "test_util.hpp"
 
@@ -248,6 +250,51 @@ TEST(PsdTrainer, ACheckpointWriteThatFailsHalfWayLeavesThePreviousCheckpoint) {
   const PsdTrainResult resumed = train_psd(fx.bot, fx.demo_set, fx.init, resume);
   EXPECT_EQ(resumed.final_policy.parameters(), straight.final_policy.parameters());
   EXPECT_EQ(resumed.best_objective, straight.best_objective);
+  std::filesystem::remove(ckpt);
+}
+
+TEST(PsdTrainer, ACheckpointThatDoesNotFitTheRunIsRefusedNamingTheFile) {
+  const Fixture fx = make_fixture();
+  const auto ckpt = (std::filesystem::temp_directory_path() / ("psd_trainer_misfit_" + std::to_string(::getpid()) + ".json")).string();
+  PsdTrainerOptions o;
+  o.iterations = 4;
+  o.learning_rate = 1e-3;
+  o.seed = 2;
+  o.checkpoint_every = 4;
+  o.checkpoint_path = ckpt;
+  train_psd(fx.bot, fx.demo_set, fx.init, o);
+  const nlohmann::json good = nlohmann::json::parse(test::read_text(ckpt));
+  o.checkpoint_every = 0;
+  o.resume_from = ckpt;
+  const auto refused = [&](const nlohmann::json& j, int iterations, const std::string& words) {
+    write_file_atomic(ckpt, j.dump());
+    PsdTrainerOptions r = o;
+    r.iterations = iterations;
+    try {
+      train_psd(fx.bot, fx.demo_set, fx.init, r);
+      ADD_FAILURE() << "accepted: " << words;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(ckpt), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find(words), std::string::npos) << e.what();
+    }
+  };
+  // a run shorter than the checkpoint: before, it silently returned the longer run's policy
+  refused(good, 3, "outside 0..3");
+  nlohmann::json j = good;
+  j["iteration"] = -2;  // before: iterations -2 and -1 ran with their own seeds
+  refused(j, 4, "outside 0..4");
+  j = good;
+  j["log"].erase(j["log"].begin());
+  refused(j, 4, "log has 3 iterations");
+  j = good;
+  j["alpha"].push_back(0.0);  // a fourth feature: before, read past alpha's end in the matching
+  refused(j, 4, "alpha");
+  j = good;
+  j["policy"]["layer_sizes"][0] = 5;  // the same parameter count could hide another input size
+  refused(j, 4, "policy");
+  // a format that is not a string, a file that is not an object: before, nlohmann's type_error escaped
+  refused(nlohmann::json{{"format", 3}}, 4, "not a psd-trainer-checkpoint-3 checkpoint");
+  refused(nlohmann::json::array({1, 2}), 4, "not a psd-trainer-checkpoint-3 checkpoint");
   std::filesystem::remove(ckpt);
 }
 

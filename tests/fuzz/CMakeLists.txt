@@ -1,7 +1,20 @@
-# libFuzzer (clang) over the CSV reader and the evaluate pipeline. Configure a
-# separate build with clang and -DPSD_FUZZ=ON (`make fuzz` does); the whole
-# library is then compiled with ASan + UBSan and fuzzer coverage.
-add_executable(psd_evaluate_fuzzer evaluate_fuzzer.cpp)
-target_link_libraries(psd_evaluate_fuzzer PRIVATE psd_core psd_io psd_warnings)
-target_compile_options(psd_evaluate_fuzzer PRIVATE -fsanitize=fuzzer)
-target_link_options(psd_evaluate_fuzzer PRIVATE -fsanitize=fuzzer)
+# libFuzzer (clang) targets, one per reader of a file a user gives psd.
+# Configure a separate build with clang and -DPSD_FUZZ=ON (`make fuzz` does);
+# the whole library is then compiled with ASan + UBSan and fuzzer coverage.
+# scripts/fuzz.sh builds the seed corpora and runs every target.
+function(psd_fuzzer name)
+  add_executable(psd_${name}_fuzzer ${name}_fuzzer.cpp)
+  target_link_libraries(psd_${name}_fuzzer PRIVATE ${ARGN} psd_warnings)
+  target_compile_options(psd_${name}_fuzzer PRIVATE -fsanitize=fuzzer)
+  target_link_options(psd_${name}_fuzzer PRIVATE -fsanitize=fuzzer)
+endfunction()
+psd_fuzzer(evaluate psd_core psd_io)                  # sample-set CSVs and the evaluate pipeline
+psd_fuzzer(weights psd_core psd_io)                   # reward-weight CSVs
+psd_fuzzer(model psd_core psd_policy_env)             # policy, SAC actor, network and mixture JSON
+psd_fuzzer(checkpoint psd_core psd_policy_env)        # PSD, GAIL and SAC checkpoints
+psd_fuzzer(demonstrations psd_core psd_experiments)   # <stem>.csv + <stem>_steps.csv
+# the seeds only psd can make (checkpoints, models); a plain program
+add_executable(psd_fuzz_seeds fuzz_seeds.cpp)
+target_link_libraries(psd_fuzz_seeds PRIVATE psd_core psd_policy_env psd_warnings)
+add_custom_target(psd_fuzzers DEPENDS psd_evaluate_fuzzer psd_weights_fuzzer psd_model_fuzzer psd_checkpoint_fuzzer
+                                      psd_demonstrations_fuzzer psd_fuzz_seeds)

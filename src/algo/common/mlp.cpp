@@ -23,7 +23,7 @@ nlohmann::json parse_model_json(const std::string& text, const std::string& what
   } catch (const std::exception& e) {
     throw InvalidArgument(what + " is not JSON: " + e.what());
   }
-  if (!j.is_object() || j.value("format", "") != format) throw InvalidArgument(what + ": unknown format (want " + format + ")");
+  if (!has_format(j, format)) throw InvalidArgument(what + ": unknown format (want " + format + ")");
   return j;
 }
 

@@ -7,6 +7,13 @@
 
 namespace psd::algo {
 
+// Whether j is an object whose "format" is the string `format` (never throws,
+// whatever j holds).
+inline bool has_format(const nlohmann::json& j, const std::string& format) {
+  const auto it = j.is_object() ? j.find("format") : j.end();
+  return it != j.end() && it->is_string() && it->get_ref<const std::string&>() == format;
+}
+
 // The parsed model file `text`; InvalidArgument "<what> is not JSON: ..." or
 // "<what>: unknown format (want <format>)" otherwise.
 nlohmann::json parse_model_json(const std::string& text, const std::string& what, const std::string& format);
