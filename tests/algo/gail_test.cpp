@@ -127,6 +127,17 @@ TEST(Gail, MovesThePolicyTowardsTheDemonstrationsAndResumes) {
   EXPECT_EQ(resumed.log[5].pareto_avg, uninterrupted.log[5].pareto_avg);
   EXPECT_EQ(resumed.policy.parameters(), uninterrupted.policy.parameters());
   EXPECT_EQ(straight.log.size(), 4u);
+  // a run shorter than its checkpoint is refused naming the file (before: the
+  // four-iteration policy came back as a three-iteration run's)
+  GailOptions shorter = b;
+  shorter.iterations = 3;
+  try {
+    train_gail(env, demos, init, shorter);
+    ADD_FAILURE() << "a checkpoint past the run's iterations was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("gail_checkpoint.json"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("outside 0..3"), std::string::npos) << e.what();
+  }
 }
 
 TEST(InfoGailOracle, ModesAreDrawnInProportion) {
