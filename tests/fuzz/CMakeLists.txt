@@ -5,6 +5,7 @@
 function(psd_fuzzer name)
   add_executable(psd_${name}_fuzzer ${name}_fuzzer.cpp)
   target_link_libraries(psd_${name}_fuzzer PRIVATE ${ARGN} psd_warnings)
+  target_include_directories(psd_${name}_fuzzer PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   target_compile_options(psd_${name}_fuzzer PRIVATE -fsanitize=fuzzer)
   target_link_options(psd_${name}_fuzzer PRIVATE -fsanitize=fuzzer)
 endfunction()
@@ -16,5 +17,6 @@ psd_fuzzer(demonstrations psd_core psd_experiments)   # <stem>.csv + <stem>_step
 # the seeds only psd can make (checkpoints, models); a plain program
 add_executable(psd_fuzz_seeds fuzz_seeds.cpp)
 target_link_libraries(psd_fuzz_seeds PRIVATE psd_core psd_policy_env psd_warnings)
+target_include_directories(psd_fuzz_seeds PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 add_custom_target(psd_fuzzers DEPENDS psd_evaluate_fuzzer psd_weights_fuzzer psd_model_fuzzer psd_checkpoint_fuzzer
                                       psd_demonstrations_fuzzer psd_fuzz_seeds)

@@ -26,7 +26,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     (void)algo::train_gail(f.bot, f.demos, f.policy, o);
   });
   fuzz::refusal_allowed([&] {
-    static const fuzz::HalfwayTask task;
+    static const test::ReachHalf task;
     algo::SacOptions o = fuzz::sac_options();
     o.resume_from = path;
     (void)algo::train_sac(task, fuzz::sac_reward, o);

@@ -39,7 +39,7 @@ int main(int argc, char** argv) {
   algo::ModeMixture mix{{"avoid", "oblivious"}, {gail.policy, f.policy}, {0.4, 0.6}};
   write_file_atomic(out + "/model/mixture.json", mix.to_json());
 
-  const fuzz::HalfwayTask task;
+  const test::ReachHalf task;
   algo::SacOptions s = fuzz::sac_options();
   s.checkpoint_every = 20;
   s.checkpoint_path = out + "/checkpoint/sac_finished.json";

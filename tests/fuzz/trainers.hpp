@@ -1,14 +1,12 @@
 #pragma once
 // The tiny trainings behind the checkpoint fuzzer and its seeds: PSD
-// (Algorithm 1) and GAIL on Point Bot, SAC on a one-dimensional task with
-// 20-step episodes. The seed generator writes checkpoints with exactly these
-// options, and the fuzzer resumes from its inputs with them, so a seed that
-// survives mutation runs the trainer on.
-#include <algorithm>
-#include <cmath>
-#include <memory>
-#include <string>
+// (Algorithm 1) and GAIL on Point Bot, SAC on the one-dimensional task of
+// the SAC tests (test::ReachHalf, 20-step episodes). The seed generator
+// writes checkpoints with exactly these options, and the fuzzer resumes from
+// its inputs with them, so a seed that survives mutation runs the trainer on.
 #include <vector>
+
+#include "algo/toy_env.hpp"  // test::ReachHalf, the SAC task
 
 #include "psd/algo/behavior_cloning.hpp"
 #include "psd/algo/gail.hpp"
@@ -66,35 +64,6 @@ inline algo::GailOptions gail_options() {
   o.seed = 1;
   return o;
 }
-
-// x in [-1, 1] moved by 0.2 a for 20 steps; the feature sums |x - 0.5|
-class HalfwayTask : public env::Environment {
- public:
-  struct State : env::EnvState {
-    double x = 0;
-  };
-  std::string name() const override { return "halfway"; }
-  int observation_size() const override { return 1; }
-  int action_size() const override { return 1; }
-  int max_steps() const override { return 20; }
-  std::vector<std::string> feature_names() const override { return {"distance"}; }
-  std::unique_ptr<env::EnvState> new_state() const override { return std::make_unique<State>(); }
-  void reset(env::EnvState& s, std::uint64_t seed, float* obs) const override {
-    auto& st = static_cast<State&>(s);
-    Rng rng(seed);
-    st.x = -0.5 + 0.2 * (rng.uniform() - 0.5);
-    st.t = 0;
-    obs[0] = static_cast<float>(st.x);
-  }
-  env::StepOutcome step(env::EnvState& s, const float* a, float* obs, double* f) const override {
-    auto& st = static_cast<State&>(s);
-    st.x = std::clamp(st.x + 0.2 * std::clamp(static_cast<double>(a[0]), -1.0, 1.0), -1.0, 1.0);
-    ++st.t;
-    f[0] += std::abs(st.x - 0.5);
-    obs[0] = static_cast<float>(st.x);
-    return {false, st.t >= 20};
-  }
-};
 
 inline algo::SacOptions sac_options() {
   algo::SacOptions o;
