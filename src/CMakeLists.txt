@@ -35,6 +35,7 @@ target_sources(psd_core PRIVATE
   ot/one_sided.cpp
   ot/sorted_1d.cpp
   dominance/subdominance.cpp
+  dominance/match.cpp
   dominance/pareto.cpp
   dominance/stochastic.cpp
   dominance/risk.cpp

@@ -31,8 +31,8 @@ Runner add_certify(CLI::App& app) {
     if (!e->count() && !c->count()) throw UsageError("certify: give --epsilon or --confidence");
     if (e->count() && !(args->epsilon > 0 && args->epsilon <= 1)) throw UsageError("--epsilon must be in (0, 1]");
     if (c->count() && !(args->confidence > 0 && args->confidence < 1)) throw UsageError("--confidence must be in (0, 1)");
-    const Sense sense = parse_sense_option(args->sense);
-    const SamplePair data = read_sample_pair(args->demos, args->imitator);
+    const Sense sense = parse_sense(args->sense);
+    const SamplePair data = io::read_sample_pair(args->demos, args->imitator);
     const long n = data.demos.size(), k = data.demos.num_features();
     const double epsilon = e->count() ? args->epsilon : dominance::generalization_epsilon(n, k, args->confidence);
     if (!(epsilon <= 1))

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "psd/core/sample_set.hpp"
+#include "psd/io/csv.hpp"
 #include "psd/core/sense.hpp"
 #include "psd/env/environment.hpp"
 
@@ -32,20 +33,14 @@ struct UsageError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// Reads the two sample files and orders the imitator's features like the demos'.
-struct SamplePair {
-  SampleSet demos;
-  SampleSet imitator;
-};
-SamplePair read_sample_pair(const std::string& demos_path, const std::string& imitator_path);
+using io::SamplePair;  // io::read_sample_pair: the two files, the imitator aligned to the demos
 
 // Parses "1,2.5,3" into numbers; `option` names the flag in error messages.
 std::vector<double> parse_number_list(const std::string& text, const std::string& option);
 
-// --alpha: empty text gives ones(k); otherwise exactly k positive numbers.
+// --alpha: empty text gives ones(k); otherwise the numbers as given (the
+// library checks their count and sign, with the message psd.* gives too).
 Vector parse_alpha(const std::string& text, int k);
-
-Sense parse_sense_option(const std::string& text);
 
 // data/<name> next to the installed binary (../share/psd/data), in the
 // source tree of this build, or empty when neither has a demos.csv.
@@ -60,5 +55,8 @@ extern const CLI::Validator kPositive;     // a number > 0
 extern const CLI::Validator kNonNegative;  // a number >= 0
 // a number in [low, high] (or [low, high) when open_high)
 CLI::Validator in_range(double low, double high, bool open_high = false);
+// A validator from a library parser: `parse` throws InvalidArgument, whose
+// message becomes the option's (CLI11 prefixes the flag).
+CLI::Validator library_check(const std::string& name, std::function<void(const std::string&)> parse);
 
 }  // namespace psd::cli

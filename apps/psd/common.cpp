@@ -35,23 +35,6 @@ std::string find_data_dir(const std::string& name) {
   return "";
 }
 
-SamplePair read_sample_pair(const std::string& demos_path, const std::string& imitator_path) {
-  SampleSet demos = io::read_sample_set_csv(demos_path);
-  SampleSet imitator = io::read_sample_set_csv(imitator_path);
-  auto sorted = [](std::vector<std::string> v) {
-    std::sort(v.begin(), v.end());
-    return v;
-  };
-  if (sorted(demos.names()) != sorted(imitator.names())) {
-    std::string d, i;
-    for (const auto& s : demos.names()) d += (d.empty() ? "" : ",") + s;
-    for (const auto& s : imitator.names()) i += (i.empty() ? "" : ",") + s;
-    throw InputError(imitator_path, 1, 0, "feature columns [" + i + "] differ from " + demos_path + "'s [" + d + "]");
-  }
-  imitator = imitator.reordered(demos.names());
-  return {std::move(demos), std::move(imitator)};
-}
-
 std::vector<double> parse_number_list(const std::string& text, const std::string& option) {
   std::vector<double> out;
   std::size_t pos = 0;
@@ -71,20 +54,20 @@ std::vector<double> parse_number_list(const std::string& text, const std::string
 Vector parse_alpha(const std::string& text, int k) {
   if (text.empty()) return Vector::Ones(k);
   const auto values = parse_number_list(text, "--alpha");
-  if (static_cast<int>(values.size()) != k)
-    throw UsageError("--alpha: expected " + std::to_string(k) + " values (one per feature), got " +
-                     std::to_string(values.size()));
-  for (double v : values)
-    if (!(v > 0)) throw UsageError("--alpha: every entry must be > 0 (Theorem 3.6 needs alpha > 0)");
-  return Eigen::Map<const Vector>(values.data(), k);
+  return Eigen::Map<const Vector>(values.data(), static_cast<Eigen::Index>(values.size()));
 }
 
-Sense parse_sense_option(const std::string& text) {
-  try {
-    return parse_sense(text);
-  } catch (const InvalidArgument& e) {
-    throw UsageError(std::string("--sense: ") + e.what());
-  }
+CLI::Validator library_check(const std::string& name, std::function<void(const std::string&)> parse) {
+  return CLI::Validator(
+      [parse = std::move(parse)](std::string& text) {
+        try {
+          parse(text);
+        } catch (const InvalidArgument& e) {
+          return std::string(e.what());
+        }
+        return std::string();
+      },
+      name);
 }
 
 namespace {

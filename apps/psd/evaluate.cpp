@@ -81,15 +81,10 @@ Runner add_evaluate(CLI::App& app) {
 
   return [args]() {
     dominance::EvaluateOptions opt;
-    opt.sense = parse_sense_option(args->sense);
-    if (args->random_weights < 1) throw UsageError("--random-weights must be >= 1");
+    opt.sense = parse_sense(args->sense);
     if (args->pss_budget < 1) throw UsageError("--pss-budget must be >= 1");
-    if (!(args->margin >= 0)) throw UsageError("--margin must be >= 0");
-    opt.levels = parse_number_list(args->levels, "--levels");
-    for (std::size_t i = 0; i < opt.levels.size(); ++i)
-      if (!(opt.levels[i] > 0 && opt.levels[i] <= 1) || (i && !(opt.levels[i] > opt.levels[i - 1])))
-        throw UsageError("--levels must be strictly increasing values in (0, 1]");
-    const SamplePair data = read_sample_pair(args->demos, args->imitator);
+    opt.levels = parse_number_list(args->levels, "--levels");  // their range and order: EvaluateOptions::validate
+    const SamplePair data = io::read_sample_pair(args->demos, args->imitator);
     const int k = data.demos.num_features();
     opt.alpha = parse_alpha(args->alpha, k);
     opt.margin = args->margin;

@@ -30,11 +30,10 @@ Runner add_fit(CLI::App& app) {
   app.add_flag("--no-prune", args->no_prune, "Keep candidates that another candidate Pareto-dominates");
   app.add_option("--out", args->out, "Imitator distribution CSV: the kept candidate rows with a weight column")->required();
   return [args]() {
-    const Sense sense = parse_sense_option(args->sense);
-    if (!(args->margin >= 0)) throw UsageError("--margin must be >= 0");
+    const Sense sense = parse_sense(args->sense);
     if (!(args->lambda > 0)) throw UsageError("--lambda must be > 0");
     // the candidates play the imitator's role in read_sample_pair
-    const SamplePair data = read_sample_pair(args->demos, args->candidates);
+    const SamplePair data = io::read_sample_pair(args->demos, args->candidates);
     algo::FullyRealizableOptions o;
     o.alpha = parse_alpha(args->alpha, data.demos.num_features());
     o.margin = args->margin;

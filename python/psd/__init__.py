@@ -40,6 +40,7 @@ released while psd computes.
 
 from ._psd import (
     InputError,
+    MatchResult,
     SampleSet,
     TransportResult,
     bound,
@@ -64,6 +65,7 @@ __version__ = "0.1.0"
 
 __all__ = [
     "InputError",
+    "MatchResult",
     "SampleSet",
     "TransportResult",
     "bound",
@@ -85,6 +87,6 @@ __all__ = [
 ]
 
 # the classes and the exception are documented as members of psd
-for _name in ("InputError", "SampleSet", "TransportResult"):
+for _name in ("InputError", "MatchResult", "SampleSet", "TransportResult"):
     globals()[_name].__module__ = "psd"
 del _name

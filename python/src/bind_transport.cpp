@@ -7,6 +7,7 @@
 #include "bindings.hpp"
 #include "convert.hpp"
 #include "psd/core/error.hpp"
+#include "psd/dominance/match.hpp"
 #include "psd/dominance/subdominance.hpp"
 #include "psd/ot/exact.hpp"
 #include "psd/ot/quadratic.hpp"
@@ -89,38 +90,81 @@ void bind_transport(py::module_& m) {
       .def_readonly("seconds", &ot::TransportResult::seconds)
       .def("__repr__", [](const ot::TransportResult& r) { return "psd.TransportResult(" + r.brief() + ")"; });
 
+  // psd.match's result: dominance::MatchResult with its plan as Python users want it
+  struct MatchAnswer {
+    dominance::MatchResult result;
+    Eigen::Index rows = 0, cols = 0;  // N, M
+    bool dense = false;               // the exact plan as an N x M array instead of scipy.sparse COO
+  };
+  py::class_<MatchAnswer>(m, "MatchResult",
+                          "Eq. (8)'s matching (rows: imitator, columns: demos), from the library call behind `psd match`.")
+      .def_property_readonly("value", [](const MatchAnswer& a) { return a.result.value; }, "<gamma, C>")
+      .def_property_readonly("objective", [](const MatchAnswer& a) { return a.result.objective; },
+                             "value plus the regularisation term (== value for the exact solver)")
+      .def_property_readonly(
+          "plan",
+          [](const MatchAnswer& a) -> py::object {
+            const dominance::MatchResult& r = a.result;
+            if (r.solver != dominance::MatchSolver::kExact) return to_numpy(Matrix(r.dense_plan));
+            const dominance::SparsePlan& p = r.sparse_plan;
+            if (a.dense) {
+              Matrix plan = Matrix::Zero(a.rows, a.cols);
+              for (std::size_t e = 0; e < p.mass.size(); ++e) plan(p.rows[e], p.cols[e]) = p.mass[e];
+              return to_numpy(std::move(plan));
+            }
+            py::array_t<double> mass(static_cast<py::ssize_t>(p.mass.size()), p.mass.data());
+            py::array_t<int> rows(static_cast<py::ssize_t>(p.rows.size()), p.rows.data());
+            py::array_t<int> cols(static_cast<py::ssize_t>(p.cols.size()), p.cols.data());
+            return py::module_::import("scipy.sparse")
+                .attr("coo_matrix")(py::make_tuple(mass, py::make_tuple(rows, cols)), py::arg("shape") = py::make_tuple(a.rows, a.cols));
+          },
+          "the coupling: scipy.sparse.coo_matrix of the non-zero entries for solver='exact' (an N x M array with "
+          "dense=True), an N x M array for the regularised solvers")
+      .def_property_readonly("row_dual", [](const MatchAnswer& a) { return to_numpy(Vector(a.result.row_dual)); },
+                             "f (exact: f_i + g_j <= C_ij; NaN for rows of zero weight)")
+      .def_property_readonly("col_dual", [](const MatchAnswer& a) { return to_numpy(Vector(a.result.col_dual)); }, "g")
+      .def_property_readonly("marginal_error", [](const MatchAnswer& a) { return a.result.marginal_error; },
+                             "max |plan marginal - given marginal|")
+      .def_property_readonly("status", [](const MatchAnswer& a) { return ot::to_string(a.result.status); },
+                             "'optimal', 'iteration_limit' or 'not_converged'")
+      .def_property_readonly("message", [](const MatchAnswer& a) { return a.result.message; })
+      .def_property_readonly("solver", [](const MatchAnswer& a) { return dominance::to_string(a.result.solver); })
+      .def_property_readonly("iterations", [](const MatchAnswer& a) { return a.result.iterations; },
+                             "pivots (exact), sweeps (sinkhorn), Newton steps (quadratic)")
+      .def_property_readonly("seconds", [](const MatchAnswer& a) { return a.result.seconds; })
+      .def("__repr__", [](const MatchAnswer& a) {
+        return fmt::format("psd.MatchResult(solver={}, value={:.6g}, status={}, iterations={})", dominance::to_string(a.result.solver),
+                           a.result.value, ot::to_string(a.result.status), a.result.iterations);
+      });
+
   m.def(
       "match",
       [](const py::object& imitator_arg, const py::object& demos_arg, const py::object& alpha, double margin,
-         const std::string& sense, const std::string& solver, const py::object& reg) {
+         const std::string& sense, const std::string& solver, const py::object& reg, bool dense) {
         const SamplePair p(imitator_arg, demos_arg);
-        const SampleSet& imitator = p.imitator;
-        const SampleSet& demos = p.demos;
-        const Sense s = parse_sense(sense);
-        const Vector a = alpha_or_ones(alpha, demos.num_features());
-        if (solver != "exact" && solver != "sinkhorn" && solver != "quadratic")
-          throw InvalidArgument("solver must be 'exact', 'sinkhorn' or 'quadratic', got '" + solver + "'");
-        if (solver == "exact" && !reg.is_none()) throw InvalidArgument("reg applies to the sinkhorn and quadratic solvers only");
-        ot::SinkhornOptions sinkhorn;
-        ot::QuadraticOptions quadratic;
-        if (!reg.is_none()) sinkhorn.epsilon = quadratic.lambda = reg.cast<double>();
+        dominance::MatchOptions o;
+        o.solver = dominance::parse_match_solver(solver);
+        if (!reg.is_none()) o.reg = reg.cast<double>();
+        o.alpha = alpha_or_ones(alpha, p.demos.num_features());
+        o.margin = margin;
+        o.sense = parse_sense(sense);
+        MatchAnswer answer{{}, p.imitator.size(), p.demos.size(), dense};
         py::gil_scoped_release release;
-        const Matrix cost = dominance::subdominance_matrix(imitator, demos, a, margin, s);
-        const Vector& wa = imitator.weights();
-        const Vector& wb = demos.weights();
-        if (solver == "exact") return ot::solve_exact(wa, wb, cost);
-        if (solver == "sinkhorn") return ot::solve_sinkhorn(wa, wb, cost, sinkhorn);
-        return ot::solve_quadratic(wa, wb, cost, quadratic);
+        answer.result = dominance::match(p.imitator, p.demos, o);
+        return answer;
       },
       py::arg("imitator"), py::arg("demos"), py::arg("alpha") = py::none(), py::arg("margin") = 0.0,
-      py::arg("sense") = "cost", py::arg("solver") = "exact", py::arg("reg") = py::none(),
+      py::arg("sense") = "cost", py::arg("solver") = "exact", py::arg("reg") = py::none(), py::arg("dense") = false,
       R"doc(Matched subdominance, eq. (8): OT between the imitator and the demonstrations
-with the subdominance cost of eq. (7), as `psd match`.
+with the subdominance cost of eq. (7); the same library call as `psd match`.
 
-solver: 'exact' (network simplex; value 0 certifies PSD, Theorem 3.6),
+solver: 'exact' (network simplex on costs priced from the features: memory
+O((N + M) K), no N x M cost; value 0 certifies PSD, Theorem 3.6),
 'sinkhorn' (entropic, reg = epsilon, default 0.01) or 'quadratic'
 (reg = lambda ||gamma||^2, default 0.001: the paper's MOSEK regularisation).
-Returns a TransportResult: .value, .plan (N x M), .status, .marginal_error, .iterations.)doc");
+Returns a MatchResult: .value, .plan (scipy.sparse COO for 'exact', dense
+with dense=True; N x M array otherwise), .status, .marginal_error,
+.iterations, .row_dual, .col_dual.)doc");
 
   m.def(
       "emd",

@@ -49,7 +49,16 @@ SamplePair::SamplePair(py::handle imitator_object, py::handle demos_object, cons
   const bool demos_bare = !py::isinstance<SampleSet>(demos_object) && !is_path(demos_object);
   if (demos_bare && !imitator_bare) demos = renamed(demos, imitator.names(), "demos", imitator_argument);
   else if (imitator_bare && !demos_bare) imitator = renamed(imitator, demos.names(), imitator_argument, "demos");
-  if (imitator.names() != demos.names()) imitator = imitator.reordered(demos.names());
+  if (imitator.names() != demos.names()) {
+    // the CLI's check and message: files by their paths (InputError, as psd
+    // evaluate reports it), other objects by their argument names
+    const std::string mismatch = io::feature_mismatch(imitator, demos, is_path(demos_object) ? path_string(demos_object) : "demos");
+    if (!mismatch.empty()) {
+      if (is_path(imitator_object)) throw InputError(path_string(imitator_object), 1, 0, mismatch);
+      throw InvalidArgument(std::string(imitator_argument) + ": " + mismatch);
+    }
+    imitator = imitator.reordered(demos.names());
+  }
 }
 
 Matrix to_matrix(py::handle object, const char* argument) {
@@ -68,10 +77,7 @@ Vector to_vector(py::handle object, const char* argument) {
 
 Vector alpha_or_ones(py::handle object, int k) {
   if (object.is_none()) return Vector::Ones(k);
-  Vector alpha = to_vector(object, "alpha");
-  if (alpha.size() != k)
-    throw InvalidArgument(fmt::format("alpha: expected {} values (one per feature), got {}", k, alpha.size()));
-  return alpha;
+  return to_vector(object, "alpha");  // its size and entries are checked by the library, as for the CLI
 }
 
 py::array_t<double> to_numpy(Matrix&& value) {

@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -175,6 +176,27 @@ SampleSet parse_sample_set_csv(const std::string& content, const std::string& pa
   if (weight_col >= 0 && !std::isfinite(weights.sum()))
     throw InputError(path, 1, t.header[weight_col].column, "the weights sum to more than the largest double; scale them down");
   return SampleSet(std::move(features), std::move(weights), std::move(names), std::move(labels), std::move(ids));
+}
+
+std::string feature_mismatch(const SampleSet& imitator, const SampleSet& demos, const std::string& demos_source) {
+  auto sorted = [](std::vector<std::string> v) {
+    std::sort(v.begin(), v.end());
+    return v;
+  };
+  if (sorted(demos.names()) == sorted(imitator.names())) return "";
+  std::string d, i;
+  for (const auto& s : demos.names()) d += (d.empty() ? "" : ",") + s;
+  for (const auto& s : imitator.names()) i += (i.empty() ? "" : ",") + s;
+  return "feature columns [" + i + "] differ from " + demos_source + "'s [" + d + "]";
+}
+
+SamplePair read_sample_pair(const std::string& demos_path, const std::string& imitator_path) {
+  SampleSet demos = read_sample_set_csv(demos_path);
+  SampleSet imitator = read_sample_set_csv(imitator_path);
+  const std::string mismatch = feature_mismatch(imitator, demos, demos_path);
+  if (!mismatch.empty()) throw InputError(imitator_path, 1, 0, mismatch);
+  imitator = imitator.reordered(demos.names());
+  return {std::move(demos), std::move(imitator)};
 }
 
 Matrix read_weights_csv(const std::string& path, const std::vector<std::string>& names) {

@@ -63,7 +63,7 @@ check "mismatch message" one_line_error "differ"
 check "missing file" expect_exit 2 "$PSD" evaluate --demos "$tmp/nope.csv" --imitator "$ex/imitator.csv"
 check "missing message" one_line_error "nope.csv: cannot open file"
 check "bad alpha" expect_exit 2 "$PSD" evaluate --demos "$ex/demos.csv" --imitator "$ex/imitator.csv" --alpha 1,0
-check "alpha message" one_line_error "\-\-alpha"
+check "alpha message" one_line_error "alpha\[1\] = 0 must be finite and > 0"
 check "bad sense" expect_exit 2 "$PSD" evaluate --demos "$ex/demos.csv" --imitator "$ex/imitator.csv" --sense best
 check "bad levels" expect_exit 2 "$PSD" evaluate --demos "$ex/demos.csv" --imitator "$ex/imitator.csv" --levels 0.5,0.2
 check "unknown option" expect_exit 2 "$PSD" evaluate --demos "$ex/demos.csv" --imitator "$ex/imitator.csv" --frobnicate

@@ -41,6 +41,55 @@ def test_weights_file_errors_are_input_errors(tmp_path, two_modes):
         psd.evaluate(two_modes / "demos.csv", two_modes / "imitator.csv", weights=bad)
 
 
+@pytest.mark.parametrize("args, call", [
+    # the bad inputs of tests/cli/cli_test.sh that psd.evaluate and psd.match also take
+    (["evaluate", "--demos", "{ex}/demos.csv", "--imitator", "{tmp}/other.csv"],
+     lambda ex, tmp: psd.evaluate(f"{ex}/demos.csv", f"{tmp}/other.csv")),
+    (["evaluate", "--demos", "{tmp}/nope.csv", "--imitator", "{ex}/imitator.csv"],
+     lambda ex, tmp: psd.evaluate(f"{tmp}/nope.csv", f"{ex}/imitator.csv")),
+    (["evaluate", "--demos", "{ex}/demos.csv", "--imitator", "{ex}/imitator.csv", "--alpha", "1,0"],
+     lambda ex, tmp: psd.evaluate(f"{ex}/demos.csv", f"{ex}/imitator.csv", alpha=[1.0, 0.0])),
+    (["evaluate", "--demos", "{ex}/demos.csv", "--imitator", "{ex}/imitator.csv", "--alpha", "1"],
+     lambda ex, tmp: psd.evaluate(f"{ex}/demos.csv", f"{ex}/imitator.csv", alpha=[1.0])),
+    (["evaluate", "--demos", "{ex}/demos.csv", "--imitator", "{ex}/imitator.csv", "--sense", "best"],
+     lambda ex, tmp: psd.evaluate(f"{ex}/demos.csv", f"{ex}/imitator.csv", sense="best")),
+    (["evaluate", "--demos", "{ex}/demos.csv", "--imitator", "{ex}/imitator.csv", "--margin", "-1"],
+     lambda ex, tmp: psd.evaluate(f"{ex}/demos.csv", f"{ex}/imitator.csv", margin=-1.0)),
+    (["evaluate", "--demos", "{ex}/demos.csv", "--imitator", "{ex}/imitator.csv", "--levels", "0.5,0.2"],
+     lambda ex, tmp: psd.evaluate(f"{ex}/demos.csv", f"{ex}/imitator.csv", levels=[0.5, 0.2])),
+    (["evaluate", "--demos", "{ex}/demos.csv", "--imitator", "{ex}/imitator.csv", "--random-weights", "0"],
+     lambda ex, tmp: psd.evaluate(f"{ex}/demos.csv", f"{ex}/imitator.csv", n_weights=0)),
+    (["match", "--demos", "{ex}/demos.csv", "--imitator", "{tmp}/other.csv", "--out", "{tmp}/m.csv"],
+     lambda ex, tmp: psd.match(f"{tmp}/other.csv", f"{ex}/demos.csv")),
+    (["match", "--demos", "{ex}/demos.csv", "--imitator", "{ex}/imitator.csv", "--solver", "magic", "--out", "{tmp}/m.csv"],
+     lambda ex, tmp: psd.match(f"{ex}/imitator.csv", f"{ex}/demos.csv", solver="magic")),
+    (["match", "--demos", "{ex}/demos.csv", "--imitator", "{ex}/imitator.csv", "--reg", "0.1", "--out", "{tmp}/m.csv"],
+     lambda ex, tmp: psd.match(f"{ex}/imitator.csv", f"{ex}/demos.csv", reg=0.1)),
+    (["match", "--demos", "{ex}/demos.csv", "--imitator", "{ex}/imitator.csv", "--solver", "sinkhorn", "--reg", "-1",
+      "--out", "{tmp}/m.csv"],
+     lambda ex, tmp: psd.match(f"{ex}/imitator.csv", f"{ex}/demos.csv", solver="sinkhorn", reg=-1.0)),
+    (["match", "--demos", "{ex}/demos.csv", "--imitator", "{ex}/imitator.csv", "--margin", "-1", "--out", "{tmp}/m.csv"],
+     lambda ex, tmp: psd.match(f"{ex}/imitator.csv", f"{ex}/demos.csv", margin=-1.0)),
+    (["match", "--demos", "{ex}/demos.csv", "--imitator", "{ex}/imitator.csv", "--alpha", "1,-2", "--out", "{tmp}/m.csv"],
+     lambda ex, tmp: psd.match(f"{ex}/imitator.csv", f"{ex}/demos.csv", alpha=[1.0, -2.0])),
+])
+def test_the_cli_and_python_give_the_same_message(tmp_path, cli, two_modes, args, call):
+    write(tmp_path / "other.csv", "time,speed\n1,2\n")
+    run = cli(*[a.format(ex=two_modes, tmp=tmp_path) for a in args], check=False)
+    with pytest.raises(ValueError) as info:
+        call(two_modes, tmp_path)
+    assert run.returncode == 2, run.stderr
+    lines = run.stderr.strip().splitlines()
+    assert len(lines) == 1, run.stderr
+    # the CLI prefixes "psd: error: " and, for a value CLI11 checks, names the flag
+    # ("--solver: ") and points to --help
+    message = lines[0].removeprefix(CLI_PREFIX).removesuffix(" (see --help)")
+    if message.startswith("--"):
+        message = message.split(": ", 1)[1]
+    assert message == str(info.value)
+    assert not (tmp_path / "m.csv").exists()
+
+
 @pytest.mark.parametrize("call, message", [
     (lambda d, i: psd.evaluate(d, i, sense="better"), "sense"),
     (lambda d, i: psd.evaluate(d, i, alpha=[1.0]), "alpha"),
@@ -50,7 +99,8 @@ def test_weights_file_errors_are_input_errors(tmp_path, two_modes):
     (lambda d, i: psd.evaluate(d, i, n_weights=0), "random_weights"),
     (lambda d, i: psd.evaluate(d, i, weights=[[1.0, -2.0]]), ">= 0|theta"),
     (lambda d, i: psd.evaluate(d, np.ones((2, 3))), "imitator has 3 features but demos has 2"),
-    (lambda d, i: psd.evaluate(d, psd.SampleSet([[1.0, 2.0]], names=["time", "speed"])), "feature names differ"),
+    (lambda d, i: psd.evaluate(d, psd.SampleSet([[1.0, 2.0]], names=["time", "speed"])),
+     r"imitator: feature columns \[time,speed\] differ from demos's \[time,risk\]"),
     (lambda d, i: psd.match(i, d, solver="simplex"), "solver"),
     (lambda d, i: psd.match(i, d, reg=0.1), "reg"),
     (lambda d, i: psd.bound(10, 2), "exactly one"),

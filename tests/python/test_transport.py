@@ -115,7 +115,8 @@ def test_match_is_bit_identical_to_the_cli(tmp_path, cli, two_modes, solver):
               "--margin", "0.5", "--solver", solver, "--out", out)
     r = psd.match(two_modes / "imitator_average.csv", two_modes / "demos.csv", margin=0.5, solver=solver)
     assert f"{r.value:.10g}" in run.stdout
-    np.testing.assert_array_equal(read_plan(out, *r.plan.shape), r.plan)
+    plan = r.plan.toarray() if solver == "exact" else r.plan  # the exact plan is scipy.sparse
+    np.testing.assert_array_equal(read_plan(out, *r.plan.shape), plan)
     assert r.status == "optimal" and r.iterations >= 0 and r.marginal_error < 1e-8
 
 
@@ -124,7 +125,12 @@ def test_match_value_is_eq8_by_hand():
     # each imitator sample is one unit worse in both features than one demo
     r = psd.match([[2.0, 4.0], [4.0, 2.0]], [[1.0, 3.0], [3.0, 1.0]])
     assert r.value == pytest.approx(2.0, abs=1e-14)
-    np.testing.assert_array_equal(r.plan, [[0.5, 0.0], [0.0, 0.5]])
+    np.testing.assert_array_equal(r.plan.toarray(), [[0.5, 0.0], [0.0, 0.5]])
+    assert r.plan.format == "coo" and r.plan.nnz == 2  # the non-zero entries only
+    dense = psd.match([[2.0, 4.0], [4.0, 2.0]], [[1.0, 3.0], [3.0, 1.0]], dense=True)
+    np.testing.assert_array_equal(dense.plan, [[0.5, 0.0], [0.0, 0.5]])
+    # certificate: f_i + g_j <= C_ij with equality on the plan's support, a.f + b.g = value
+    assert np.dot([0.5, 0.5], r.row_dual) + np.dot([0.5, 0.5], r.col_dual) == pytest.approx(2.0, abs=1e-12)
     assert psd.match([[0.0, 2.0], [2.0, 0.0]], [[1.0, 3.0], [3.0, 1.0]], margin=1.0).value == pytest.approx(0.0, abs=1e-14)
 
 
