@@ -47,9 +47,12 @@ void Rng::set_state(const std::string& text) {
   engine_ = engine;
 }
 
-double Rng::uniform() {
-  // 53 high bits, shifted by half a step so that 0 and 1 never occur
-  return (static_cast<double>(engine_() >> 11) + 0.5) * 0x1.0p-53;
+double Rng::open_unit_interval(std::uint64_t engine_output) {
+  // 53 high bits, shifted by half a step so that 0 never occurs; for the top
+  // value (2^53 - 1/2) 2^-53 rounds to 1.0 (a tie, to even), so it is pinned
+  // to 1 - 2^-53, the largest double below 1. Every other value is unchanged.
+  const double u = (static_cast<double>(engine_output >> 11) + 0.5) * 0x1.0p-53;
+  return u < 1.0 ? u : 0x1.fffffffffffffp-1;
 }
 
 std::uint64_t Rng::uniform_int(std::uint64_t n) {

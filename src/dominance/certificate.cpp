@@ -215,7 +215,7 @@ GeneralizationCertificate certify_generalization(const SampleSet& imitator, cons
       }
     }
   }
-  c.certified = c.matched_value <= 1e-12;
+  c.certified = c.matched_value <= kCertifiedMatchedValue;
   return c;
 }
 

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "psd/core/error.hpp"
+#include "psd/dominance/match.hpp"
 #include "psd/dominance/subdominance.hpp"
 
 namespace psd::dominance {
@@ -41,7 +42,11 @@ EvaluationReport evaluate(const SampleSet& imitator, const SampleSet& demos, con
 
   r.alpha = options.alpha.size() ? options.alpha : Vector::Ones(k);
   r.margin = options.margin;
-  r.matched_subdominance = matched_subdominance(imitator, demos, r.alpha, r.margin, options.sense).value;
+  MatchOptions exact;  // eq. (8) on costs priced from the features: O((N + M) K) memory
+  exact.alpha = r.alpha;
+  exact.margin = r.margin;
+  exact.sense = options.sense;
+  r.matched_subdominance = match(imitator, demos, exact).value;
   r.pss = pluralistic_subdominance(imitator, demos, options.sense, options.pss);
 
   if (options.weights) {

@@ -14,6 +14,7 @@
 #include "psd/core/file.hpp"
 #include "psd/core/distributed.hpp"
 #include "psd/core/parallel.hpp"
+#include "psd/dominance/certificate.hpp"
 #include "psd/io/eigen_json.hpp"
 #include "psd/algo/broil.hpp"
 #include "psd/algo/fully_realizable_psd.hpp"
@@ -243,7 +244,7 @@ LavaWorldReport run_lava_world(const LavaWorldOptions& options_in) {
       row.dominance_rate += r.rate[m].back() / ns;
       row.weak_rate += r.weak_rate[m] / ns;
       row.matched_subdominance += r.matched[m] / ns;
-      row.certified_fraction += (r.matched[m] <= 1e-12 ? 1.0 : 0.0) / ns;
+      row.certified_fraction += (r.matched[m] <= dominance::kCertifiedMatchedValue ? 1.0 : 0.0) / ns;
     }
     rep.table.push_back(row);
     for (int s = 0; s < nsizes; ++s) {

@@ -70,3 +70,19 @@ TEST(Rng, SetStateRefusesWhatIsNotAStateAndKeepsItsOwn) {
 }
 
 }  // namespace psd
+
+namespace psd {
+
+TEST(Rng, UniformIsOpenAtBothEndsForTheExtremeEngineOutputs) {
+  // the lowest and the highest 53-bit values the engine can give
+  EXPECT_GT(Rng::open_unit_interval(0), 0.0);
+  EXPECT_EQ(Rng::open_unit_interval(0), 0x1.0p-54);
+  EXPECT_LT(Rng::open_unit_interval(~0ULL), 1.0);  // was exactly 1.0: log(1 - u) and Box-Muller's log(u2) edge
+  EXPECT_EQ(Rng::open_unit_interval(~0ULL), 0x1.fffffffffffffp-1);
+  // the low 11 bits are dropped; neighbours of the top stay below 1 and ordered
+  EXPECT_EQ(Rng::open_unit_interval(~0ULL), Rng::open_unit_interval(~0ULL - 2047));
+  EXPECT_LT(Rng::open_unit_interval(~0ULL - 2048), 1.0);
+  EXPECT_LE(Rng::open_unit_interval(~0ULL - 2048), Rng::open_unit_interval(~0ULL));
+}
+
+}  // namespace psd

@@ -35,8 +35,8 @@ struct SacOptions {
   int eval_every = 2000;     // steps between deterministic evaluations (0: never); the best actor is kept
   int eval_episodes = 5;     // episodes per evaluation (seeded apart from training)
   std::uint64_t seed = 0;
-  int jobs = 0;              // threads for the twin critics and the actor's two row halves (0: hardware
-                             // concurrency); the numbers are the same for any value
+  int jobs = 0;              // threads for the twin critics and the actor's two row halves (0: this process's share of the
+                             // cores, resolve_jobs); the numbers are the same for any value
   // Checkpoints: the whole training state (networks, targets, temperature,
   // the four Adam states, the replay ring and its cursor, the RNG, the
   // episode counter, returns and evaluations so far) as JSON, written through

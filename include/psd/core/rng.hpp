@@ -24,7 +24,11 @@ class Rng {
   std::string state() const;
   void set_state(const std::string& text);
   // Uniform on the open interval (0, 1), 53 random bits.
-  double uniform();
+  double uniform() { return open_unit_interval(engine_()); }
+  // What uniform() makes of one engine output: (bits >> 11) + 1/2 steps of
+  // 2^-53, which is never 0 and, for the top 53-bit value, is rounded to the
+  // largest double below 1 instead of to 1.
+  static double open_unit_interval(std::uint64_t engine_output);
   // Uniform integer in [0, n), n >= 1 (rejection sampling, unbiased).
   std::uint64_t uniform_int(std::uint64_t n);
   // Standard normal (Box-Muller on uniform()).

@@ -41,12 +41,17 @@ struct ShiftedDistribution {
 ShiftedDistribution shifted_distribution(const SampleSet& demos, double epsilon, Sense sense,
                                          long max_grid_points = 20'000'000);
 
+// A matched value at or below this counts as zero: the exact solver's masses
+// and costs carry rounding of this order, never a real gap (Theorem 3.6 and
+// 3.8 read "== 0" in exact arithmetic).
+inline constexpr double kCertifiedMatchedValue = 1e-12;
+
 struct GeneralizationCertificate {
   double epsilon = 0;
   double confidence = 0;     // 1 - N K exp(-2 N epsilon^2), clamped to [0, 1]
   int n_demos = 0, k = 0;
   Sense sense = Sense::kCost;
-  bool certified = false;    // matched_value == 0: PSD over the population with probability >= confidence
+  bool certified = false;    // matched_value <= kCertifiedMatchedValue: PSD over the population with probability >= confidence
   double matched_value = 0;  // max over the worst-case point of OT_{subdom_{1,0}}(imitator, realizable + u delta)
   double unrealizable_mass = 0;
   double extra_shift = 0;    // ShiftedDistribution::extra_shift (counted in unrealizable_mass)

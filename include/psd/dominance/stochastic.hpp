@@ -35,7 +35,7 @@ struct DominanceRate {
 };
 
 // Dominance for every row of thetas (T x K). Rows are split over `threads`
-// workers (0 = hardware concurrency); the result does not depend on it.
+// workers (0: this process's share of the cores, resolve_jobs); the result does not depend on it.
 DominanceRate dominance_rate(const SampleSet& imitator, const SampleSet& demos, const Matrix& thetas, Sense sense,
                              int threads = 0);
 

@@ -14,7 +14,7 @@ struct LavaWorldOptions {
   int num_weights = 1000;     // random simplex reward weights for the dominance rate
   std::uint64_t seed = 0;     // seeds the splits, the weights and the MCMC chains
   bool quick = false;         // 3 splits, 200 weights, short MCMC: seconds, for tests
-  int jobs = 0;               // worker threads over splits (0: hardware concurrency)
+  int jobs = 0;               // worker threads over splits (0: this process's share of the cores, resolve_jobs)
   double broil_lambda = 0.5;  // BROIL's weight on expected return
   double broil_alpha = 0.95;  // BROIL's CVaR level
   std::function<void(int done, int total)> on_progress;  // called after each split

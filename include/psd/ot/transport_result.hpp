@@ -9,8 +9,9 @@ namespace psd::ot {
 
 enum class Status {
   kOptimal,         // solved to the solver's optimality criterion
-  kIterationLimit,  // stopped at max_iterations; plan is feasible but maybe not optimal
-  kNotConverged,    // marginals or optimality tolerance not reached
+  kIterationLimit,  // the exact solver stopped at max_iterations pivots: the plan is feasible but maybe not optimal
+  kNotConverged,    // a regularised solver (Sinkhorn, quadratic) stopped at max_iterations or stalled before its
+                    // tolerance: the plan's marginals are off by marginal_error
 };
 std::string to_string(Status status);
 
