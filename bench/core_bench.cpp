@@ -37,7 +37,7 @@ void BM_ExactOT(benchmark::State& state) {
 }
 BENCHMARK(BM_ExactOT)->Args({30, 10})->Args({100, 100})->Args({1000, 1000})->Args({3000, 3000})->Unit(benchmark::kMillisecond);
 
-// issue 13's Sinkhorn instance: 1000 x 1000, K = 3 subdominance cost,
+// the Sinkhorn instance of docs/performance.md: 1000 x 1000, K = 3 subdominance cost,
 // uniform marginals, marginals to 1e-9; reg = 10^-range(1)
 void BM_Sinkhorn(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0));
@@ -71,7 +71,7 @@ void BM_DominanceRate(benchmark::State& state) {
 }
 BENCHMARK(BM_DominanceRate)->Args({1000, 1})->Args({1000, 2})->Unit(benchmark::kMillisecond)->UseRealTime();
 
-// issue 15's targets: K = 3 at 200 x 200 and K = 4 at 100 x 100 exact; K = 3
+// the PSS targets of docs/performance.md: K = 3 at 200 x 200 and K = 4 at 100 x 100 exact; K = 3
 // at 1000 x 1000 and K = 5 at 100 x 100 as measured (budget: 5 million regions)
 void BM_PssBracket(benchmark::State& state) {
   const int k = static_cast<int>(state.range(0)), n = static_cast<int>(state.range(1));

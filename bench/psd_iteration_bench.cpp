@@ -1,6 +1,6 @@
 // One Algorithm 1 iteration on Point Bot, by phase: 30 rollouts of 100 steps
 // through the 4 x 64 tanh policy, the regularised matching against the 10
-// demonstrations, and the REINFORCE update (issue 4's speed target).
+// demonstrations, and the REINFORCE update (the per-iteration time in docs/performance.md).
 #include <benchmark/benchmark.h>
 
 #include "psd/algo/behavior_cloning.hpp"

@@ -1,6 +1,6 @@
 #!/usr/bin/python3
 """Times a straightforward vectorised PyTorch version of one Algorithm 1
-iteration on Point Bot, the reference point of issue 4's speed target.
+iteration on Point Bot, the reference point of the per-iteration speed in docs/performance.md.
 
 Checking only (never a runtime dependency). Needs Debian's python3-torch and
 python3-pot (scripts/deps.sh installs them).

@@ -76,7 +76,7 @@ if(PSD_BUILD_PYTHON)
                    ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/tests/python)
 endif()
 
-# MPI (issue 14): mpirun -np 2 against one process; docs/scaling.md.
+# MPI: mpirun -np 2 against one process; docs/scaling.md.
 if(PSD_HAVE_MPI AND PSD_MPIEXEC)
   add_executable(work_queue_mpi mpi/work_queue_mpi.cpp)
   target_link_libraries(work_queue_mpi PRIVATE psd_core psd_warnings)

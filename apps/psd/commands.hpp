@@ -3,6 +3,7 @@
 // and returns the function that runs it after parsing.
 #include <CLI/CLI.hpp>
 #include <functional>
+#include <iostream>
 #include <memory>
 #include <string>
 #include <vector>
@@ -55,6 +56,20 @@ extern const CLI::Validator kPositive;     // a number > 0
 extern const CLI::Validator kNonNegative;  // a number >= 0
 // a number in [low, high] (or [low, high) when open_high)
 CLI::Validator in_range(double low, double high, bool open_high = false);
+// `old_name` kept for the scripts that use it: another spelling of the
+// option `new_name` (added before, bound to the same variable), excluded with
+// it, that prints "psd: warning: OLD is deprecated; use NEW" on stderr when
+// given. Returns the option for its checks.
+template <class T>
+CLI::Option* add_deprecated_alias(CLI::App& app, const std::string& old_name, const std::string& new_name, T& variable) {
+  CLI::Option* canonical = app.get_option(new_name);
+  return app.add_option(old_name, variable, "Deprecated spelling of " + new_name)
+      ->each([old_name, new_name](const std::string&) {
+        std::cerr << "psd: warning: " << old_name << " is deprecated; use " << new_name << "\n";
+      })
+      ->excludes(canonical);
+}
+
 // A validator from a library parser: `parse` throws InvalidArgument, whose
 // message becomes the option's (CLI11 prefixes the flag).
 CLI::Validator library_check(const std::string& name, std::function<void(const std::string&)> parse);

@@ -21,7 +21,7 @@ struct EvaluateArgs {
   std::uint64_t seed = 0;
   double margin = 0;
   long pss_budget = dominance::PssOptions{}.max_nodes;
-  int threads = 0;
+  int jobs = 0;
 };
 
 void print_summary(std::ostream& out, const dominance::EvaluationReport& r) {
@@ -75,8 +75,9 @@ Runner add_evaluate(CLI::App& app) {
                  "Branch-and-bound regions for the PSS bracket of Def. 3.2 when K >= 3 (each one sorted 1-D "
                  "coupling, O((N + M) log(N + M)); large ones also one exact OT); the bracket is valid at any budget")
       ->capture_default_str();
-  app.add_option("--threads", args->threads, "Worker threads for the dominance rate (0: all cores); results do not depend on it")
+  app.add_option("--jobs", args->jobs, "Worker threads for the dominance rate (0: all cores); results do not depend on it")
       ->capture_default_str();
+  add_deprecated_alias(app, "--threads", "--jobs", args->jobs);
   app.add_option("--json", args->json, "Also write the report as JSON to FILE, or to standard output with '-'");
 
   return [args]() {
@@ -90,7 +91,7 @@ Runner add_evaluate(CLI::App& app) {
     opt.margin = args->margin;
     opt.random_weights = args->random_weights;
     opt.seed = args->seed;
-    opt.threads = args->threads;
+    opt.jobs = args->jobs;
     opt.pss.max_nodes = args->pss_budget;
     opt.pss.seed = args->seed;
     // the K >= 3 bracket can take a while on large sets: report progress on stderr after 2 s

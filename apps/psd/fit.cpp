@@ -22,7 +22,8 @@ Runner add_fit(CLI::App& app) {
   app.add_option("--sense", args->sense, "cost (lower is better) or reward")->capture_default_str();
   app.add_option("--alpha", args->alpha, "Subdominance weights alpha_k > 0 of eq. (7), comma-separated (default ones)");
   app.add_option("--margin", args->margin, "Subdominance margin beta >= 0 of eq. (7) (Sec. 4.2: 0.5)")->capture_default_str();
-  app.add_option("--lambda", args->lambda, "Regularisation weight lambda > 0 of eq. (9) (Sec. 4.2: 0.001)")->capture_default_str();
+  app.add_option("--reg", args->lambda, "Regularisation weight lambda > 0 of eq. (9) (Sec. 4.2: 0.001)")->capture_default_str();
+  add_deprecated_alias(app, "--lambda", "--reg", args->lambda);
   app.add_option("--regularizer", args->regularizer,
                  "marginal: lambda ||P_pi||^2 on the imitator distribution (Sec. 4.2); plan: lambda ||gamma||^2")
       ->check(CLI::IsMember({"marginal", "plan"}))
@@ -31,7 +32,7 @@ Runner add_fit(CLI::App& app) {
   app.add_option("--out", args->out, "Imitator distribution CSV: the kept candidate rows with a weight column")->required();
   return [args]() {
     const Sense sense = parse_sense(args->sense);
-    if (!(args->lambda > 0)) throw UsageError("--lambda must be > 0");
+    if (!(args->lambda > 0)) throw UsageError("--reg must be > 0");
     // the candidates play the imitator's role in read_sample_pair
     const SamplePair data = io::read_sample_pair(args->demos, args->candidates);
     algo::FullyRealizableOptions o;

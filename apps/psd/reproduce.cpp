@@ -89,7 +89,8 @@ void add_policy_options(CLI::App& app, experiments::PolicyExperimentOptions& o, 
          "(the same as --reading alpha-update=...)")
       ->check(CLI::IsMember({"ascent", "descent"}))
       ->default_str("ascent");
-  app.add_option("--lambda", o.lambda, "Quadratic regularisation of the matching")->check(kPositive)->capture_default_str();
+  app.add_option("--reg", o.lambda, "Quadratic regularisation weight lambda of the matching")->check(kPositive)->capture_default_str();
+  add_deprecated_alias(app, "--lambda", "--reg", o.lambda)->check(kPositive);
   app.add_flag_callback(
       "--standardize-features", [&o] { o.readings.set("train-features=standardized"); },
       "The Algorithm 1 runs scale feature k by K / sigma_k of the training demonstrations (the paper: raw; the same as "

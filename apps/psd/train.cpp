@@ -58,7 +58,10 @@ Runner add_train(CLI::App& app) {
       ->check(kPositive)->capture_default_str();
   app.add_option("--learning-rate", t.learning_rate, "Adam learning rate of the policy (C.2: 3e-5)")
       ->check(kPositive)->capture_default_str();
-  app.add_option("--lambda", t.lambda, "Quadratic regularisation of the matching (C.2: 0.001)")->check(kPositive)->capture_default_str();
+  app.add_option("--reg", t.lambda, "Quadratic regularisation weight lambda of the matching (C.2: 0.001)")
+      ->check(kPositive)
+      ->capture_default_str();
+  add_deprecated_alias(app, "--lambda", "--reg", t.lambda)->check(kPositive);
   app.add_option("--margin", t.margin, "Subdominance margin beta (C.2: 0.001)")->check(kNonNegative)->capture_default_str();
   app.add_option("--signal", args->signal,
                  "Per-rollout signal: demo-normalization (eq. 10), weighted-best-match (eq. 11) or average-subdominance "

@@ -85,7 +85,7 @@ def train_psd(initial, demo_features, iterations, rollouts, learning_rate, seed,
     start = time.time()
     for it in range(iterations):
         observations, actions, features = collect(policy, rollouts, seed + it)
-        out = psd.signal(features, demo_features, margin=1e-3, lam=1e-3, signal="demo-normalization")
+        out = psd.signal(features, demo_features, margin=1e-3, reg=1e-3, signal="demo-normalization")
         if out["objective"] < best_objective:  # the policy that produced these rollouts
             best, best_objective, best_iteration = copy.deepcopy(policy), out["objective"], it
         loss = (torch.as_tensor(out["advantages"], dtype=torch.float32) *

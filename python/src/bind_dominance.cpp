@@ -33,7 +33,7 @@ void bind_dominance(py::module_& m) {
       "evaluate",
       [](const py::object& demos_arg, const py::object& imitator_arg, const py::object& weights, int n_weights,
          std::uint64_t seed, const std::string& sense, const py::object& alpha, double margin,
-         const std::vector<double>& levels, long pss_budget, int threads) {
+         const std::vector<double>& levels, long pss_budget, const py::object& jobs, const py::object& threads) {
         const SamplePair p(imitator_arg, demos_arg);
         const SampleSet& demos = p.demos;
         dominance::EvaluateOptions o;
@@ -44,7 +44,7 @@ void bind_dominance(py::module_& m) {
         o.random_weights = n_weights;
         o.seed = seed;
         o.levels = levels;
-        o.threads = threads;
+        o.jobs = static_cast<int>(renamed_keyword(jobs, threads, "jobs", "threads", 0));
         o.pss.max_nodes = pss_budget;
         o.pss.seed = seed;
         nlohmann::json report;
@@ -56,7 +56,8 @@ void bind_dominance(py::module_& m) {
       },
       py::arg("demos"), py::arg("imitator"), py::kw_only(), py::arg("weights") = py::none(), py::arg("n_weights") = 1000,
       py::arg("seed") = 0, py::arg("sense") = "cost", py::arg("alpha") = py::none(), py::arg("margin") = 0.0,
-      py::arg("levels") = default_levels, py::arg("pss_budget") = dominance::PssOptions{}.max_nodes, py::arg("threads") = 0,
+      py::arg("levels") = default_levels, py::arg("pss_budget") = dominance::PssOptions{}.max_nodes, py::arg("jobs") = py::none(),
+      py::arg("threads") = py::none(),
       R"doc(The full `psd evaluate` report as a dict with exactly the keys of `psd evaluate --json`.
 
 demos, imitator: SampleSet, CSV path or 2-D array (N x K; the imitator's
@@ -108,18 +109,20 @@ than f(demo_j) in every feature), and its min, demonstration-weighted avg and ma
   m.def(
       "dominance_rate",
       [](const py::object& imitator_arg, const py::object& demos_arg, const py::object& thetas, const std::string& sense,
-         int threads) {
+         const py::object& jobs, const py::object& threads) {
+        const int workers = static_cast<int>(renamed_keyword(jobs, threads, "jobs", "threads", 0));
         const SamplePair p(imitator_arg, demos_arg);
         const Matrix t = thetas_from(thetas, p.demos);
         const Sense s = parse_sense(sense);
         dominance::DominanceRate r;
         {
           py::gil_scoped_release release;
-          r = dominance::dominance_rate(p.imitator, p.demos, t, s, threads);
+          r = dominance::dominance_rate(p.imitator, p.demos, t, s, workers);
         }
         return py::make_tuple(r.rate, r.strict_rate);
       },
-      py::arg("imitator"), py::arg("demos"), py::arg("thetas"), py::arg("sense") = "cost", py::arg("threads") = 0,
+      py::arg("imitator"), py::arg("demos"), py::arg("thetas"), py::arg("sense") = "cost", py::arg("jobs") = py::none(),
+      py::arg("threads") = py::none(),
       R"doc(First-order stochastic dominance of the linear reward theta.f (Def. 2.4) for
 every row of thetas (T x K array or CSV path): returns (weak, strict), the
 fractions of rows where the imitator dominates (strictly) the demonstrations.)doc");

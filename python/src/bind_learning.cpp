@@ -28,15 +28,15 @@ SampleSet features_with_weights(const py::object& features, const py::object& we
 void bind_learning(py::module_& m) {
   m.def(
       "fit",
-      [](const py::object& candidates_arg, const py::object& demos_arg, double margin, double lam, const std::string& sense,
-         const py::object& alpha, const std::string& regularizer, bool prune, bool full_output) -> py::object {
+      [](const py::object& candidates_arg, const py::object& demos_arg, double margin, const py::object& reg, const std::string& sense,
+         const py::object& alpha, const std::string& regularizer, bool prune, bool full_output, const py::object& lam) -> py::object {
         const SamplePair p(candidates_arg, demos_arg, "candidates");
         const SampleSet& candidates = p.imitator;
         const SampleSet& demos = p.demos;
         algo::FullyRealizableOptions o;
         o.alpha = alpha_or_ones(alpha, demos.num_features());
         o.margin = margin;
-        o.lambda = lam;
+        o.lambda = renamed_keyword(reg, lam, "reg", "lam", 1e-3);
         o.regularizer = ot::parse_one_sided_regularizer(regularizer);
         o.prune = prune;
         const Sense s = parse_sense(sense);
@@ -56,13 +56,13 @@ void bind_learning(py::module_& m) {
         d["converged"] = r.converged;
         return d;
       },
-      py::arg("candidates"), py::arg("demos"), py::arg("margin") = 0.5, py::arg("lam") = 1e-3, py::kw_only(),
+      py::arg("candidates"), py::arg("demos"), py::arg("margin") = 0.5, py::arg("reg") = py::none(), py::kw_only(),
       py::arg("sense") = "cost", py::arg("alpha") = py::none(), py::arg("regularizer") = "marginal",
-      py::arg("prune") = true, py::arg("full_output") = false,
+      py::arg("prune") = true, py::arg("full_output") = false, py::arg("lam") = py::none(),
       R"doc(The fully realizable PSD imitator of Def. 3.7 / eq. (9), as `psd fit`: a
 distribution over the candidate trajectories minimising the matched
-subdominance against the demonstrations plus lam ||P_pi||^2
-(regularizer='marginal', Sec. 4.2) or lam ||gamma||^2 ('plan'), with margin
+subdominance against the demonstrations plus reg ||P_pi||^2 (default 0.001;
+regularizer='marginal', Sec. 4.2) or reg ||gamma||^2 ('plan'), with margin
 beta (Sec. 4.2: 0.5) and alpha (default ones). Candidates Pareto-dominated by
 another candidate are pruned first unless prune=False.
 
@@ -73,8 +73,8 @@ objective, optimality_gap (certified) and converged.)doc");
   m.def(
       "signal",
       [](const py::object& rollout_features, const py::object& demo_features, const py::object& rollout_weights,
-         const py::object& demo_weights, const py::object& alpha, double margin, double lam, const std::string& signal,
-         const std::string& sense) {
+         const py::object& demo_weights, const py::object& alpha, double margin, const py::object& reg, const std::string& signal,
+         const std::string& sense, const py::object& lam) {
         SampleSet rollouts = features_with_weights(rollout_features, rollout_weights, "rollout_features");
         SampleSet demos = features_with_weights(demo_features, demo_weights, "demo_features");
         if (rollouts.num_features() != demos.num_features())
@@ -91,7 +91,7 @@ objective, optimality_gap (certified) and converged.)doc");
         algo::PsdStepOptions o;
         o.alpha = alpha_or_ones(alpha, demos.num_features());
         o.margin = margin;
-        o.lambda = lam;
+        o.lambda = renamed_keyword(reg, lam, "reg", "lam", 1e-3);
         o.signal = algo::parse_psd_signal(signal);
         algo::PsdStep step;
         Vector gradient;
@@ -113,14 +113,15 @@ objective, optimality_gap (certified) and converged.)doc");
       },
       py::arg("rollout_features"), py::arg("demo_features"), py::kw_only(), py::arg("rollout_weights") = py::none(),
       py::arg("demo_weights") = py::none(), py::arg("alpha") = py::none(), py::arg("margin") = 1e-3,
-      py::arg("lam") = 1e-3, py::arg("signal") = "demo-normalization", py::arg("sense") = "cost",
+      py::arg("reg") = py::none(), py::arg("signal") = "demo-normalization", py::arg("sense") = "cost",
+      py::arg("lam") = py::none(),
       R"doc(One matching step of Algorithm 1 for a policy-gradient loop of your own.
 
 rollout_features (N x K) and demo_features (M x K), cost sense by default
 (sense='reward' negates both), with optional probabilities. Builds the
 subdominance cost of eq. (7) (alpha, margin beta: C.2 uses 0.001), matches
-by quadratically regularised OT (eq. 8 with lam ||gamma||^2, the paper's
-MOSEK lambda = 0.001) and returns a dict:
+by quadratically regularised OT (eq. 8 with reg ||gamma||^2, the paper's
+MOSEK lambda = 0.001, the default) and returns a dict:
   advantages      (N,) the per-rollout signal of eq. (10) ('demo-normalization')
                   or eq. (11) ('weighted-best-match'); 'average-subdominance'
                   is subdominance minimisation (independent coupling);
@@ -132,7 +133,7 @@ MOSEK lambda = 0.001) and returns a dict:
                   loss = (advantages * log_prob_per_rollout).sum()).
   plan            (N, M) the matching gamma
   cost            (N, M) the subdominance matrix
-  objective       <gamma, C> + lam ||gamma||^2; value: <gamma, C>
+  objective       <gamma, C> + reg ||gamma||^2; value: <gamma, C>
   alpha_gradient  (K,) d<gamma, C>/d alpha with gamma fixed (PSD-alpha*:
                   ascend it, then project alpha back onto {sum = 1, alpha >= floor})
 Same numbers as the C++ trainer's step for the same batch.)doc");

@@ -75,6 +75,17 @@ Vector to_vector(py::handle object, const char* argument) {
   return Eigen::Map<const Vector>(array.data(), array.shape(0));
 }
 
+double renamed_keyword(const py::object& value, const py::object& old_value, const char* new_name, const char* old_name,
+                       double default_value) {
+  if (!old_value.is_none()) {
+    if (!value.is_none()) throw InvalidArgument(fmt::format("{} and {} are the same keyword: give {} only", new_name, old_name, new_name));
+    const std::string message = fmt::format("{} is deprecated; use {}", old_name, new_name);
+    if (PyErr_WarnEx(PyExc_DeprecationWarning, message.c_str(), 2) != 0) throw py::error_already_set();
+    return old_value.cast<double>();
+  }
+  return value.is_none() ? default_value : value.cast<double>();
+}
+
 Vector alpha_or_ones(py::handle object, int k) {
   if (object.is_none()) return Vector::Ones(k);
   return to_vector(object, "alpha");  // its size and entries are checked by the library, as for the CLI

@@ -40,6 +40,12 @@ std::string path_string(py::handle object);
 Matrix to_matrix(py::handle object, const char* argument);
 // A 1-D float64 vector; None gives an empty vector.
 Vector to_vector(py::handle object, const char* argument);
+// A keyword renamed for one vocabulary (docs/glossary.md): the value of
+// `value` (the new keyword) or, when only the old one was passed, `old_value`
+// with a DeprecationWarning "OLD is deprecated; use NEW"; both: InvalidArgument.
+double renamed_keyword(const py::object& value, const py::object& old_value, const char* new_name, const char* old_name,
+                       double default_value);
+
 // Alpha of eq. (7): None gives ones(k); otherwise k values.
 Vector alpha_or_ones(py::handle object, int k);
 

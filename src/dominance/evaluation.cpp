@@ -38,7 +38,7 @@ EvaluationReport evaluate(const SampleSet& imitator, const SampleSet& demos, con
     Rng rng(options.seed);
     thetas = random_simplex_weights(options.random_weights, k, rng);
   }
-  r.stochastic = dominance_rate(imitator, demos, thetas, options.sense, options.threads);
+  r.stochastic = dominance_rate(imitator, demos, thetas, options.sense, options.jobs);
 
   r.alpha = options.alpha.size() ? options.alpha : Vector::Ones(k);
   r.margin = options.margin;

@@ -118,7 +118,7 @@ StochasticDominance stochastic_dominance(const SampleSet& imitator, const Sample
 }
 
 DominanceRate dominance_rate(const SampleSet& imitator, const SampleSet& demos, const Matrix& thetas, Sense sense,
-                             int threads) {
+                             int jobs) {
   require_same_features(imitator, demos);
   if (thetas.cols() != imitator.num_features())
     throw InvalidArgument(fmt::format("weights have {} columns but there are {} features", thetas.cols(),
@@ -131,7 +131,7 @@ DominanceRate dominance_rate(const SampleSet& imitator, const SampleSet& demos, 
   // chunks of 64 weights from the work queue, each with its own buffers
   constexpr int kChunk = 64;
   const double sign = reward_sign(sense);
-  run_in_parallel(static_cast<std::size_t>((count + kChunk - 1) / kChunk), threads, [&](std::size_t chunk) {
+  run_in_parallel(static_cast<std::size_t>((count + kChunk - 1) / kChunk), jobs, [&](std::size_t chunk) {
     std::vector<Atom> imit, demo;
     std::vector<std::uint64_t> keys;
     Vector scores, theta;

@@ -127,7 +127,7 @@ std::string table_markdown(const std::vector<MethodRow>& rows) {
       "|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& r : rows)
     md += fmt::format("| {} | {:.3f} | {:.3f} | {:.3f} | {:.3f} | {:.3f} | {:.3f} | {:.2f} | {:.2f} | {:.2f} | {:.2f} |\n", r.method,
-                      r.pareto_min, r.pareto_avg, r.pareto_max, r.dominance_rate, r.weak_rate, r.matched_subdominance,
+                      r.pareto_min, r.pareto_avg, r.pareto_max, r.strict_rate, r.weak_rate, r.matched_subdominance,
                       r.certified_fraction, r.paper_min, r.paper_avg, r.paper_max);
   return md;
 }
@@ -241,7 +241,7 @@ LavaWorldReport run_lava_world(const LavaWorldOptions& options_in) {
       row.pareto_min += r.pareto[m].min / ns;
       row.pareto_avg += r.pareto[m].avg / ns;
       row.pareto_max += r.pareto[m].max / ns;
-      row.dominance_rate += r.rate[m].back() / ns;
+      row.strict_rate += r.rate[m].back() / ns;
       row.weak_rate += r.weak_rate[m] / ns;
       row.matched_subdominance += r.matched[m] / ns;
       row.certified_fraction += (r.matched[m] <= dominance::kCertifiedMatchedValue ? 1.0 : 0.0) / ns;
@@ -267,7 +267,7 @@ LavaWorldReport run_lava_world(const LavaWorldOptions& options_in) {
         "paper_pareto_min,paper_pareto_avg,paper_pareto_max\n";
   for (const auto& r : rep.table)
     t1 << fmt::format("{},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{:.4f},{:.2f},{:.2f},{:.2f}\n", r.method, r.pareto_min,
-                      r.pareto_avg, r.pareto_max, r.dominance_rate, r.weak_rate, r.matched_subdominance, r.certified_fraction,
+                      r.pareto_avg, r.pareto_max, r.strict_rate, r.weak_rate, r.matched_subdominance, r.certified_fraction,
                       r.paper_min, r.paper_avg, r.paper_max);
   f6 << "method,n_train,strict_rate_mean,strict_rate_stderr,splits\n";
   for (std::size_t m = 0; m < nm; ++m)

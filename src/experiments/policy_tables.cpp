@@ -29,7 +29,7 @@ PolicyRow evaluate_samples(const std::string& method, const SampleSet& samples, 
   row.pareto_min = p.min;
   row.pareto_avg = p.avg;
   row.pareto_max = p.max;
-  row.dominance_rate = d.rate;
+  row.weak_rate = d.rate;
   row.strict_rate = d.strict_rate;
   // the same weights on features in units of the withheld demonstrations' spread
   const Vector inverse_sigma = feature_standard_deviation(demos).cwiseMax(1e-12).cwiseInverse();
@@ -78,7 +78,7 @@ namespace {
 
 // the numbers of a PolicyStats in a fixed order, and back
 std::vector<double> flatten(const PolicyStats& s) {
-  std::vector<double> v{s.pareto_min, s.pareto_avg, s.pareto_max, s.dominance_rate, s.strict_rate, s.strict_rate_standardized,
+  std::vector<double> v{s.pareto_min, s.pareto_avg, s.pareto_max, s.weak_rate, s.strict_rate, s.strict_rate_standardized,
                         s.mode_share};
   v.insert(v.end(), s.first_order.begin(), s.first_order.end());
   return v;
@@ -86,7 +86,7 @@ std::vector<double> flatten(const PolicyStats& s) {
 
 PolicyStats unflatten(const std::vector<double>& v) {
   PolicyStats s;
-  s.pareto_min = v[0], s.pareto_avg = v[1], s.pareto_max = v[2], s.dominance_rate = v[3], s.strict_rate = v[4];
+  s.pareto_min = v[0], s.pareto_avg = v[1], s.pareto_max = v[2], s.weak_rate = v[3], s.strict_rate = v[4];
   s.strict_rate_standardized = v[5], s.mode_share = v[6];
   s.first_order.assign(v.begin() + 7, v.end());
   return s;
@@ -141,7 +141,7 @@ std::string table_markdown(const std::vector<PolicyRow>& rows, const std::vector
     for (std::size_t k = 0; k < r.first_order.size(); ++k) fo.push_back(fmt::format("{:.2f}", r.first_order[k]));
     md += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", r.method,
                       mean_sd_cell(r.pareto_min, r.sd.pareto_min, r.seeds), mean_sd_cell(r.pareto_avg, r.sd.pareto_avg, r.seeds),
-                      mean_sd_cell(r.pareto_max, r.sd.pareto_max, r.seeds), mean_sd_cell(r.dominance_rate, r.sd.dominance_rate, r.seeds),
+                      mean_sd_cell(r.pareto_max, r.sd.pareto_max, r.seeds), mean_sd_cell(r.weak_rate, r.sd.weak_rate, r.seeds),
                       mean_sd_cell(r.strict_rate, r.sd.strict_rate, r.seeds),
                       mean_sd_cell(r.strict_rate_standardized, r.sd.strict_rate_standardized, r.seeds), fmt::join(fo, " / "),
                       mean_sd_cell(r.mode_share, r.sd.mode_share, r.seeds, 2), paper(r.paper_min, false), paper(r.paper_avg, false),

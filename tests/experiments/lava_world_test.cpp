@@ -54,7 +54,7 @@ TEST(LavaWorldExperiment, QuickRunWritesEveryOutputWithItsColumns) {
     EXPECT_LE(row.pareto_avg, row.pareto_max + 1e-12);
   }
   // PSD dominates the withheld demonstrations more often than the demonstrations themselves
-  EXPECT_GT(rep.table.back().dominance_rate, rep.table.front().dominance_rate);
+  EXPECT_GT(rep.table.back().strict_rate, rep.table.front().strict_rate);
   const std::string f6 = test::read_text(dir + "/figure6.csv");
   EXPECT_EQ(std::count(f6.begin(), f6.end(), '\n'), 1 + 5 * 11);
   // one worker gives the same numbers

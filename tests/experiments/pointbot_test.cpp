@@ -173,7 +173,7 @@ TEST(PointBotExperiment, StudyReusesTheUnitsAReadingDoesNotTouch) {
   const auto& d = find_row(loo.rows.at(0).report.table, rows::kDemonstrations);
   EXPECT_NEAR(d.pareto_max * 9, std::round(d.pareto_max * 9), 1e-12);
   EXPECT_EQ(d.strict_rate, 0.0);
-  EXPECT_EQ(d.dominance_rate, 1.0);  // the set against itself
+  EXPECT_EQ(d.weak_rate, 1.0);  // the set against itself
   EXPECT_NE(find_row(loo.rows.at(0).report.table, rows::kPsd).pareto_avg, find_row(h, rows::kPsd).pareto_avg);
   for (const char* f : {"study.csv", "study_claims.csv", "study.md", "study_claims.png", "study_claims.svg"})
     EXPECT_TRUE(std::filesystem::exists(dir + "/" + f)) << f;

@@ -31,7 +31,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     imitator = imitator.reordered(demos.names());
     psd::dominance::EvaluateOptions options;
     options.random_weights = 16;
-    options.threads = 1;
+    options.jobs = 1;
     options.pss.max_nodes = 8;
     options.pss.random_starts = 4;
     options.margin = 0.25;

@@ -82,7 +82,7 @@ TEST(SinkhornOT, SatisfiesMarginalsAndApproachesExactOT) {
 }
 
 // eq. (7)'s cost on uniform features in [0, 1)^3 (alpha = 1, beta = 0):
-// C_ij = sum_k [x_ik - y_jk]_+, the instance family of issue 13's benchmark
+// C_ij = sum_k [x_ik - y_jk]_+, the instance family of the Sinkhorn benchmark (bench/core_bench.cpp)
 Matrix subdominance_cost(Rng& rng, int n, int m) {
   Matrix x(n, 3), y(m, 3);
   for (int i = 0; i < n; ++i)

@@ -117,3 +117,17 @@ def test_invalid_arguments_raise_value_error(two_modes, call, message):
     with pytest.raises(ValueError, match=message) as info:
         call(demos, imitator)
     assert not isinstance(info.value, psd.InputError)
+
+
+def test_renamed_keywords_warn_and_give_the_same_numbers(two_modes):
+    """One vocabulary (docs/glossary.md): reg and jobs; lam and threads still work, with a DeprecationWarning."""
+    d, i = two_modes / "demos.csv", two_modes / "imitator.csv"
+    with pytest.warns(DeprecationWarning, match="lam is deprecated; use reg"):
+        old = psd.fit(i, d, lam=0.01)
+    np.testing.assert_array_equal(old, psd.fit(i, d, reg=0.01))
+    # reg reaches the solver: the objective carries reg ||P||^2
+    assert psd.fit(i, d, reg=10.0, full_output=True)["objective"] > psd.fit(i, d, reg=0.01, full_output=True)["objective"] + 1
+    with pytest.warns(DeprecationWarning, match="threads is deprecated; use jobs"):
+        assert psd.evaluate(d, i, threads=1) == psd.evaluate(d, i, jobs=1)
+    with pytest.raises(ValueError, match="give reg only"):
+        psd.signal([[1.0, 2.0]], [[1.0, 1.0]], reg=0.1, lam=0.1)

@@ -22,7 +22,7 @@ struct EvaluateOptions {
   std::uint64_t seed = 0;      // seed of the random weights
   std::vector<double> levels{0.1, 0.25, 0.5, 0.75, 0.9};  // VaR / CVaR levels, increasing in (0, 1]
   PssOptions pss;
-  int threads = 0;  // for the dominance rate; 0: this process's share of the cores (resolve_jobs)
+  int jobs = 0;  // threads for the dominance rate; 0: this process's share of the cores (resolve_jobs)
   void validate(int num_features) const;
 };
 

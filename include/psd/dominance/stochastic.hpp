@@ -34,10 +34,10 @@ struct DominanceRate {
   std::vector<StochasticDominance> per_weight;  // one per theta row
 };
 
-// Dominance for every row of thetas (T x K). Rows are split over `threads`
+// Dominance for every row of thetas (T x K). Rows are split over `jobs`
 // workers (0: this process's share of the cores, resolve_jobs); the result does not depend on it.
 DominanceRate dominance_rate(const SampleSet& imitator, const SampleSet& demos, const Matrix& thetas, Sense sense,
-                             int threads = 0);
+                             int jobs = 0);
 
 // count x k matrix of weights drawn uniformly from the simplex (Dirichlet(1,...,1)).
 Matrix random_simplex_weights(int count, int k, Rng& rng);

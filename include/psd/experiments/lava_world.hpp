@@ -24,7 +24,7 @@ struct LavaWorldOptions {
 struct MethodRow {
   std::string method;
   double pareto_min = 0, pareto_avg = 0, pareto_max = 0;  // means over splits (12 training demos)
-  double dominance_rate = 0;        // strict stochastic-dominance rate, mean over splits (Table 1's and Figure 6's rate)
+  double strict_rate = 0;           // strict stochastic-dominance rate, mean over splits (Table 1's and Figure 6's rate)
   double weak_rate = 0;             // weak, mean over splits
   double matched_subdominance = 0;  // mean eq. (8) value against the withheld half
   double certified_fraction = 0;    // splits whose eq. (8) value is zero (PSD certified)

@@ -20,7 +20,7 @@ struct PaperRow {
 // standard deviation over seeds.
 struct PolicyStats {
   double pareto_min = 0, pareto_avg = 0, pareto_max = 0;  // Pareto dominance of each withheld demonstration
-  double dominance_rate = 0;  // weak stochastic dominance, fraction of the random reward weights (raw features)
+  double weak_rate = 0;       // weak stochastic dominance, fraction of the random reward weights (raw features)
   double strict_rate = 0;     // strict: the headline, as the paper's "strictly better"
   double strict_rate_standardized = 0;  // strict, the weights applied to f_k / sigma_k (sigma: the withheld demonstrations')
   std::vector<double> first_order;      // per feature: 1 if f_k alone strictly first-order dominates, else 0
