@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "common/checkpoint.hpp"
+#include "common/softplus.hpp"
 #include "common/iteration_loop.hpp"
 #include "psd/core/file.hpp"
 #include "psd/algo/common/batched_rollout.hpp"
@@ -18,8 +19,6 @@ namespace psd::algo {
 
 namespace {
 
-// log(1 + e^x) without overflow
-float softplus(float x) { return x > 0 ? x + std::log1p(std::exp(-x)) : std::log1p(std::exp(x)); }
 float sigmoid(float x) { return 1.0f / (1.0f + std::exp(-x)); }
 
 }  // namespace

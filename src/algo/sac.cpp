@@ -4,6 +4,7 @@
 #include "psd/algo/sac.hpp"
 
 #include "common/checkpoint.hpp"
+#include "common/softplus.hpp"
 #include "common/model_json.hpp"
 
 #include <fmt/format.h>
@@ -40,8 +41,6 @@ namespace {
 constexpr float kLogStdMin = -20, kLogStdMax = 2;
 const float kHalfLog2Pi = static_cast<float>(0.5 * std::log(2 * std::numbers::pi));
 const float kLog2 = static_cast<float>(std::numbers::ln2);
-
-float softplus(float x) { return x > 0 ? x + std::log1p(std::exp(-x)) : std::log1p(std::exp(x)); }
 
 // Reusable buffers of one actor pass: the squashed actions, their log
 // probabilities and the standard deviations (for the backward pass).

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <map>
+#include <tuple>
 
 #include "psd/core/error.hpp"
 
@@ -63,28 +64,37 @@ Vector GridWorld::features_of(const std::string& actions) const {
   return f;
 }
 
+std::map<std::pair<int, int>, double> goal_arrivals(const GridWorld& world,
+                                                    const std::function<double(int t, int cell, int action)>& weight) {
+  using Key = std::tuple<int, int, int>;  // cell, white, red
+  std::map<Key, double> mass{{{world.start(), 0, 0}, 1.0}};
+  std::map<std::pair<int, int>, double> arrivals;  // (white, red) -> mass
+  for (int t = 0; t < world.horizon(); ++t) {
+    std::map<Key, double> next;
+    for (const auto& [key, p] : mass) {
+      const auto [cell, white, red] = key;
+      for (int a = 0; a < kNumGridActions; ++a) {
+        const double q = p * weight(t, cell, a);
+        if (q <= 0) continue;
+        const int to = world.step(cell, a);
+        const int w = white + (world.is_lava(to) ? 0 : 1), r = red + (world.is_lava(to) ? 1 : 0);
+        if (to == world.goal()) arrivals[{w, r}] += q;
+        else next[{to, w, r}] += q;
+      }
+    }
+    mass = std::move(next);
+  }
+  return arrivals;
+}
+
 GridWorld lava_world() {
   return GridWorld({".....", "SLLL.", "...L.", "...LG"}, 10);
 }
 
 std::vector<FeatureClass> enumerate_goal_features(const GridWorld& world) {
-  // path counts by dynamic programming over (cell, white, red)
-  using Key = std::tuple<int, int, int>;
-  std::map<Key, double> frontier{{{world.start(), 0, 0}, 1.0}};
-  std::map<std::pair<int, int>, double> counts;  // (red, white) -> paths
-  for (int t = 0; t < world.horizon(); ++t) {
-    std::map<Key, double> next;
-    for (const auto& [key, count] : frontier) {
-      const auto [cell, white, red] = key;
-      for (int a = 0; a < kNumGridActions; ++a) {
-        const int to = world.step(cell, a);
-        const int w = white + (world.is_lava(to) ? 0 : 1), r = red + (world.is_lava(to) ? 1 : 0);
-        if (to == world.goal()) counts[{r, w}] += count;
-        else next[{to, w, r}] += count;
-      }
-    }
-    frontier = std::move(next);
-  }
+  // path counts, keyed (red, white) for the (red, white) order of the classes
+  std::map<std::pair<int, int>, double> counts;
+  for (const auto& [wr, count] : goal_arrivals(world, [](int, int, int) { return 1.0; })) counts[{wr.second, wr.first}] = count;
   // representatives: the first goal-reaching sequence of each class in action order
   std::map<std::pair<int, int>, std::string> first;
   std::string path;

@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -39,6 +40,12 @@ void LavaWorldOptions::validate() const {
 namespace {
 
 const std::vector<std::string> kMethods{"Demonstrations", "MaxEnt IRL", "LPAL", "BROIL", "PSD"};
+// a method's place in kMethods (and in fit_all's result)
+std::size_t method_index(const std::string& name) {
+  const auto it = std::find(kMethods.begin(), kMethods.end(), name);
+  PSD_ASSERT(it != kMethods.end(), "lava world: no method " + name);
+  return static_cast<std::size_t>(it - kMethods.begin());
+}
 // Table 1 of the paper (min, avg, max), typed in from the paper for comparison
 const double kPaperTable1[5][3] = {{0.08, 0.16, 0.50}, {0.00, 0.33, 1.00}, {0.00, 0.46, 1.00}, {0.00, 0.15, 1.00},
                                    {0.08, 0.47, 0.92}};
@@ -98,6 +105,11 @@ std::vector<SampleSet> fit_all(const Context& c, const SampleSet& train, std::ui
   return out;
 }
 
+// the seed of the learners fitted on the first n training demonstrations of `split`
+std::uint64_t fit_seed(std::uint64_t seed, int split, int n) {
+  return Rng::child(seed, 1000003ULL * static_cast<std::uint64_t>(split + 1) + static_cast<std::uint64_t>(n)).next_u64();
+}
+
 SplitResult run_split(const Context& c, std::uint64_t seed, int split) {
   const std::vector<int> order = split_order(seed, split, c.data.demos.size());
   const SampleSet test = c.data.demos.subset({order.begin() + kTrainHalf, order.end()});
@@ -105,8 +117,7 @@ SplitResult run_split(const Context& c, std::uint64_t seed, int split) {
   r.rate.assign(kMethods.size(), std::vector<double>(kTrainHalf - kMinTrain + 1));
   for (int n = kMinTrain; n <= kTrainHalf; ++n) {
     const SampleSet train = c.data.demos.subset({order.begin(), order.begin() + n});
-    const std::uint64_t mcmc_seed = Rng::child(seed, 1000003ULL * (split + 1) + n).next_u64();
-    const auto imitators = fit_all(c, train, mcmc_seed);
+    const auto imitators = fit_all(c, train, fit_seed(seed, split, n));
     for (std::size_t m = 0; m < kMethods.size(); ++m) {
       const auto d = dominance::dominance_rate(imitators[m], test, c.thetas, Sense::kCost, 1);
       r.rate[m][n - kMinTrain] = d.strict_rate;
@@ -291,10 +302,11 @@ LavaWorldReport run_lava_world(const LavaWorldOptions& options_in) {
     const SampleSet train = c.data.demos.subset({order.begin(), order.begin() + kTrainHalf});
     const SampleSet test = c.data.demos.subset({order.begin() + kTrainHalf, order.end()});
     algo::FullyRealizableResult psd_fit{c.data.candidates, {}, {}, 0, 0, false};
-    const auto imitators = fit_all(c, train, Rng::child(o.seed, 1000003ULL + kTrainHalf).next_u64(), &psd_fit);
+    const auto imitators = fit_all(c, train, fit_seed(o.seed, 0, kTrainHalf), &psd_fit);
     const auto test_match = dominance::matched_subdominance(psd_fit.imitator, test, Vector::Ones(2), 0.0, Sense::kCost);
     for (const auto& f : write_lava_world_figures(o.out_dir, c.world, train, test, psd_fit, test_match.match.plan,
-                                                  {test, imitators[4], imitators[1], imitators[3]},
+                                                  {test, imitators[method_index("PSD")], imitators[method_index("MaxEnt IRL")],
+                                                   imitators[method_index("BROIL")]},
                                                   {"demos (test)", "PSD", "MaxEnt IRL", "BROIL (Regret)"},
                                                   kMethods, rep.train_sizes, rep.rate_mean, rep.rate_stderr))
       rep.files.push_back(f);

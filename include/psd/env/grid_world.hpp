@@ -4,7 +4,10 @@
 // wall leaves the agent in place. An episode ends on entering the goal or at
 // the horizon. Each step adds the feature vector of the cell it ends on:
 // (1, 0) for a white cell, (0, 1) for a red (lava) cell.
+#include <functional>
+#include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "psd/core/sample_set.hpp"
@@ -63,5 +66,15 @@ struct FeatureClass {
 // action sequence. Exact: dynamic programming over (cell, features) for the
 // counts, depth-first search in action order for the representatives.
 std::vector<FeatureClass> enumerate_goal_features(const GridWorld& world);
+
+// The forward pass over (cell, white steps, red steps) both of the above
+// rest on: `mass` starts as 1 at the start cell; at each of the horizon's
+// steps every state's mass times weight(t, cell, action) (skipped when not
+// > 0) moves along each action, and what enters the goal is added to the
+// returned map at (white, red). weight = policy probabilities gives
+// trajectory probabilities; weight = 1 gives path counts. O(horizon x
+// states x actions) with states the reachable (cell, white, red).
+std::map<std::pair<int, int>, double> goal_arrivals(const GridWorld& world,
+                                                    const std::function<double(int t, int cell, int action)>& weight);
 
 }  // namespace psd::env

@@ -9,24 +9,7 @@ namespace psd::algo {
 using env::kNumGridActions;
 
 TrajectoryDistribution trajectory_distribution(const env::GridWorld& world, const GridPolicy& policy) {
-  using Key = std::tuple<int, int, int>;  // cell, white, red
-  std::map<Key, double> mass{{{world.start(), 0, 0}, 1.0}};
-  std::map<std::pair<int, int>, double> done;  // (white, red) -> probability
-  for (int t = 0; t < world.horizon(); ++t) {
-    std::map<Key, double> next;
-    for (const auto& [key, p] : mass) {
-      const auto [cell, white, red] = key;
-      for (int a = 0; a < kNumGridActions; ++a) {
-        const double q = p * policy.prob(t, cell, a);
-        if (q <= 0) continue;
-        const int to = world.step(cell, a);
-        const int w = white + (world.is_lava(to) ? 0 : 1), r = red + (world.is_lava(to) ? 1 : 0);
-        if (to == world.goal()) done[{w, r}] += q;
-        else next[{to, w, r}] += q;
-      }
-    }
-    mass = std::move(next);
-  }
+  const auto done = env::goal_arrivals(world, [&](int t, int cell, int a) { return policy.prob(t, cell, a); });
   if (done.empty()) throw InvalidArgument("trajectory_distribution: the policy never reaches the goal");
   Matrix f(static_cast<Eigen::Index>(done.size()), 2);
   Vector w(static_cast<Eigen::Index>(done.size()));
