@@ -1,3 +1,3 @@
 add_executable(psd_bench core_bench.cpp psd_iteration_bench.cpp sac_bench.cpp)
-target_link_libraries(psd_bench PRIVATE psd_core psd_policy_env benchmark::benchmark psd_warnings)
+target_link_libraries(psd_bench PRIVATE psd_algo benchmark::benchmark psd_warnings)
 set_target_properties(psd_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)

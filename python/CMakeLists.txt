@@ -10,7 +10,7 @@ pybind11_add_module(psd_python MODULE
   src/bind_transport.cpp
   src/bind_dominance.cpp
   src/bind_learning.cpp)
-target_link_libraries(psd_python PRIVATE psd_core psd_io psd_grid psd_policy_env psd_warnings)
+target_link_libraries(psd_python PRIVATE psd_io psd_algo psd_warnings)
 set_target_properties(psd_python PROPERTIES OUTPUT_NAME _psd LIBRARY_OUTPUT_DIRECTORY ${PSD_PYTHON_PACKAGE_DIR})
 configure_file(psd/__init__.py ${PSD_PYTHON_PACKAGE_DIR}/__init__.py COPYONLY)
 

@@ -1,6 +1,14 @@
 include(GNUInstallDirs)
 
-# psd_core: Eigen only (sample sets, transport, dominance mathematics).
+# One library per folder of include/psd and src/, each linking what its own
+# sources use (exported as psd::<folder>): a program that needs eq. (8) links
+# psd::dominance and gets neither MPI, MuJoCo, PLplot nor Clp. Two targets
+# stand apart from their folder, each to keep an optional dependency where
+# it is used: psd::distributed (core/distributed.cpp, the one user of MPI)
+# and psd::reacher (the MuJoCo experiments of experiments/).
+
+# psd::core: sample sets, random numbers, senses, the LP simplex, the work
+# queue, files (Eigen, fmt, threads).
 add_library(psd_core
   core/error.cpp
   core/rng.cpp
@@ -8,104 +16,94 @@ add_library(psd_core
   core/sense.cpp
   core/simplex.cpp
   core/parallel.cpp
-  core/distributed.cpp
   core/file.cpp
-  ot/transport_result.cpp
-  ot/network_simplex.cpp
-  ot/exact.cpp
 )
 target_include_directories(psd_core PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(psd_core PUBLIC Eigen3::Eigen fmt::fmt Threads::Threads PRIVATE $<BUILD_INTERFACE:psd_warnings>)
-target_compile_options(psd_core PRIVATE -fopenmp-simd)
-if(PSD_HAVE_MPI)
-  # private: no psd header includes mpi.h; the static library's users link MPI too
-  target_link_libraries(psd_core PRIVATE MPI::MPI_CXX)
-  target_compile_definitions(psd_core PRIVATE PSD_HAVE_MPI)
-endif()
 # -march=native is part of the interface: Eigen's fixed-size types and their
 # alignment follow the vector width, so everything that shares Eigen objects
 # with psd (our targets, a find_package(psd) consumer) compiles with it too.
 if(PSD_NATIVE)
   target_compile_options(psd_core PUBLIC -march=native)
 endif()
-target_sources(psd_core PRIVATE
-  ot/sinkhorn.cpp
-  ot/sinkhorn_newton.cpp
-  ot/quadratic.cpp
-  ot/one_sided.cpp
-  ot/sorted_1d.cpp
-  dominance/subdominance.cpp
-  dominance/match.cpp
-  dominance/pareto.cpp
-  dominance/stochastic.cpp
-  dominance/risk.cpp
-  dominance/pss.cpp
-  dominance/bound.cpp
-  dominance/certificate.cpp
-)
-target_sources(psd_core PRIVATE dominance/evaluation.cpp)
 
-# psd_io: CSV and JSON files.
+# psd::distributed: ranks, collectives and the shared work queue under
+# mpirun (one process without MPI).
+add_library(psd_distributed core/distributed.cpp)
+target_link_libraries(psd_distributed PUBLIC psd_core PRIVATE $<BUILD_INTERFACE:psd_warnings>)
+if(PSD_HAVE_MPI)
+  # private: no psd header includes mpi.h; the static library's users link MPI too
+  target_link_libraries(psd_distributed PRIVATE MPI::MPI_CXX)
+  target_compile_definitions(psd_distributed PRIVATE PSD_HAVE_MPI)
+endif()
+
+# psd::ot: exact (network simplex), entropic, quadratic, one-sided and 1-D transport.
+add_library(psd_ot ot/transport_result.cpp ot/network_simplex.cpp ot/exact.cpp ot/sinkhorn.cpp ot/sinkhorn_newton.cpp
+  ot/quadratic.cpp ot/one_sided.cpp ot/sorted_1d.cpp)
+target_link_libraries(psd_ot PUBLIC psd_core PRIVATE $<BUILD_INTERFACE:psd_warnings>)
+target_compile_options(psd_ot PRIVATE -fopenmp-simd)
+
+# psd::dominance: subdominance (eq. 7), its matching (eq. 8), Pareto and
+# stochastic dominance, risk measures, PSS, the bound and the certificate.
+add_library(psd_dominance dominance/subdominance.cpp dominance/match.cpp dominance/pareto.cpp dominance/stochastic.cpp
+  dominance/risk.cpp dominance/pss.cpp dominance/bound.cpp dominance/certificate.cpp dominance/evaluation.cpp)
+target_link_libraries(psd_dominance PUBLIC psd_ot PRIVATE $<BUILD_INTERFACE:psd_warnings>)
+target_compile_options(psd_dominance PRIVATE -fopenmp-simd)
+
+# psd::io: CSV and JSON files.
 add_library(psd_io io/csv.cpp io/json.cpp)
-target_link_libraries(psd_io PUBLIC psd_core nlohmann_json::nlohmann_json PRIVATE $<BUILD_INTERFACE:psd_warnings>)
+target_link_libraries(psd_io PUBLIC psd_dominance nlohmann_json::nlohmann_json PRIVATE $<BUILD_INTERFACE:psd_warnings>)
 
-# psd_clp: COIN-OR Clp wrappers (LP / convex QP), used to cross-check solvers.
+# psd::clp: COIN-OR Clp wrappers (LP / convex QP): LPAL's and BROIL's programs, and the solvers' cross-checks.
 add_library(psd_clp solvers/clp_qp.cpp)
 target_link_libraries(psd_clp PUBLIC psd_core PRIVATE PkgConfig::CLP $<BUILD_INTERFACE:psd_warnings>)
 
-# psd_grid: grid worlds, the fully realizable PSD learner and the grid baselines (Clp for the LPs).
-add_library(psd_grid
-  env/grid_world.cpp
-  algo/fully_realizable_psd.cpp
-  algo/common/grid_policy.cpp
-  algo/lpal.cpp
-  algo/bayesian_irl.cpp
-  algo/broil.cpp
-  algo/maxent_irl.cpp
-)
-target_link_libraries(psd_grid PUBLIC psd_core psd_io psd_clp PRIVATE $<BUILD_INTERFACE:psd_warnings>)
+# psd::env: the environment interface, trajectories, the grid worlds and Point Bot.
+add_library(psd_env env/grid_world.cpp env/point_bot.cpp env/pointbot_demonstrator.cpp env/trajectory.cpp)
+target_link_libraries(psd_env PUBLIC psd_core PRIVATE $<BUILD_INTERFACE:psd_warnings>)
 
-# psd_plot: figures with PLplot's cairo drivers (PNG and SVG).
+# psd::algo: the learners: eq. (9), the grid baselines, behaviour cloning,
+# Algorithm 1 (data-parallel under MPI), PPO, GAIL / RAIL / InfoGAIL*, SAC.
+add_library(psd_algo
+  algo/fully_realizable_psd.cpp algo/common/grid_policy.cpp algo/lpal.cpp algo/bayesian_irl.cpp algo/broil.cpp algo/maxent_irl.cpp
+  algo/common/mlp.cpp algo/common/gaussian_mlp.cpp algo/common/batched_rollout.cpp algo/common/psd_signal.cpp
+  algo/behavior_cloning.cpp algo/common/checkpoint.cpp algo/psd_policy_gradient.cpp algo/ppo.cpp algo/gail.cpp
+  algo/infogail_oracle.cpp algo/sac.cpp)
+# Clp: the LPs and QPs of LPAL and BROIL (grid_policy.hpp names its programs)
+target_link_libraries(psd_algo PUBLIC psd_env psd_dominance psd_distributed psd_clp nlohmann_json::nlohmann_json
+  PRIVATE $<BUILD_INTERFACE:psd_warnings>)
+
+# psd::plot: figures with PLplot's cairo drivers (PNG and SVG).
 add_library(psd_plot plot/figure.cpp)
 target_link_libraries(psd_plot PUBLIC psd_core PRIVATE PkgConfig::PLPLOT $<BUILD_INTERFACE:psd_warnings>)
 
-# psd_experiments: the `psd reproduce` experiments.
+# psd::experiments: the `psd reproduce` experiments and `psd study`.
 add_library(psd_experiments experiments/lava_world_data.cpp experiments/lava_world.cpp experiments/lava_world_figures.cpp
   experiments/pointbot_data.cpp experiments/pointbot.cpp experiments/pointbot_figures.cpp experiments/policy_tables.cpp
-  experiments/policy_runs.cpp experiments/policy_baselines.cpp experiments/policy_units.cpp experiments/policy_experiment.cpp experiments/demonstrations.cpp
-  experiments/demonstration_statistics.cpp experiments/readings.cpp experiments/table2_claims.cpp
+  experiments/policy_runs.cpp experiments/policy_baselines.cpp experiments/policy_units.cpp experiments/policy_experiment.cpp
+  experiments/demonstrations.cpp experiments/demonstration_statistics.cpp experiments/readings.cpp experiments/table2_claims.cpp
   experiments/unit_cache.cpp experiments/study.cpp)
-target_link_libraries(psd_experiments PUBLIC psd_grid psd_policy_env psd_plot PRIVATE $<BUILD_INTERFACE:psd_warnings>)
+target_link_libraries(psd_experiments PUBLIC psd_algo psd_io psd_plot PRIVATE $<BUILD_INTERFACE:psd_warnings>)
 
-# psd_policy_env: the environment interface, Point Bot, rollouts and the policy learners (BC, Algorithm 1, PPO, GAIL, SAC).
-add_library(psd_policy_env env/point_bot.cpp env/pointbot_demonstrator.cpp env/trajectory.cpp
-  algo/common/mlp.cpp algo/common/gaussian_mlp.cpp algo/common/batched_rollout.cpp algo/common/psd_signal.cpp
-  algo/behavior_cloning.cpp algo/common/checkpoint.cpp algo/psd_policy_gradient.cpp algo/ppo.cpp algo/gail.cpp algo/infogail_oracle.cpp
-  algo/sac.cpp)
-target_link_libraries(psd_policy_env PUBLIC psd_core psd_io PRIVATE nlohmann_json::nlohmann_json $<BUILD_INTERFACE:psd_warnings>)
-
-# psd_mujoco: the MuJoCo Reacher (optional: needs libmujoco-dev).
+# psd::mujoco: the MuJoCo Reacher (optional: needs libmujoco-dev).
 if(mujoco_FOUND)
   add_library(psd_mujoco mujoco/reacher.cpp)
-  target_link_libraries(psd_mujoco PUBLIC psd_core PRIVATE mujoco::mujoco fmt::fmt $<BUILD_INTERFACE:psd_warnings>)
+  target_link_libraries(psd_mujoco PUBLIC psd_env PRIVATE mujoco::mujoco fmt::fmt $<BUILD_INTERFACE:psd_warnings>)
 endif()
 
-# psd_reacher: the Reacher experts, demonstrations and experiment (MuJoCo).
+# psd::reacher: the Reacher experts, demonstrations and experiment (MuJoCo).
 if(TARGET psd_mujoco)
   add_library(psd_reacher experiments/reacher_data.cpp experiments/reacher.cpp)
   target_link_libraries(psd_reacher PUBLIC psd_experiments psd_mujoco PRIVATE $<BUILD_INTERFACE:psd_warnings>)
 endif()
 
-# exported names: psd::core, psd::io, psd::clp, psd::grid, psd::plot, psd::policy, psd::experiments (+ psd::mujoco, psd::reacher)
-set(PSD_LIBRARIES psd_core psd_io psd_clp psd_grid psd_plot psd_policy_env psd_experiments)
+# exported as psd::<name without the psd_ prefix>
+set(PSD_LIBRARIES psd_core psd_distributed psd_ot psd_dominance psd_io psd_clp psd_env psd_algo psd_plot psd_experiments)
 if(TARGET psd_reacher)
   list(APPEND PSD_LIBRARIES psd_mujoco psd_reacher)
 endif()
 foreach(lib ${PSD_LIBRARIES})
   string(REGEX REPLACE "^psd_" "" export_name ${lib})
-  if(lib STREQUAL "psd_policy_env")
-    set(export_name policy)
-  endif()
   set_target_properties(${lib} PROPERTIES EXPORT_NAME ${export_name})
   add_library(psd::${export_name} ALIAS ${lib})
 endforeach()

@@ -3,7 +3,7 @@ include(GoogleTest)
 function(psd_test name)
   add_executable(${name} ${ARGN})
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests ${PROJECT_SOURCE_DIR}/src)
-  target_link_libraries(${name} PRIVATE psd_core psd_io psd_clp GTest::gtest GTest::gtest_main psd_warnings)
+  target_link_libraries(${name} PRIVATE psd_io psd_clp psd_distributed GTest::gtest GTest::gtest_main psd_warnings)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
@@ -28,7 +28,7 @@ add_test(NAME cli_test COMMAND ${CMAKE_COMMAND} -E env PSD=$<TARGET_FILE:psd> EX
 
 function(psd_grid_test name)
   psd_test(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE psd_grid psd_experiments)
+  target_link_libraries(${name} PRIVATE psd_experiments)
   target_compile_definitions(${name} PRIVATE PSD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endfunction()
 psd_grid_test(env_test env/grid_world_test.cpp)
@@ -38,7 +38,7 @@ psd_grid_test(experiments_test experiments/lava_world_test.cpp)
 psd_test(policy_test algo/gaussian_mlp_test.cpp algo/mlp_test.cpp algo/ppo_test.cpp algo/gail_test.cpp algo/sac_test.cpp
          algo/batched_rollout_test.cpp
          env/point_bot_test.cpp)
-target_link_libraries(policy_test PRIVATE psd_policy_env)
+target_link_libraries(policy_test PRIVATE psd_algo)
 target_sources(policy_test PRIVATE algo/psd_policy_gradient_test.cpp)
 psd_grid_test(pointbot_experiment_test experiments/pointbot_test.cpp experiments/readings_test.cpp)
 if(TARGET psd_mujoco)
@@ -79,7 +79,7 @@ endif()
 # MPI: mpirun -np 2 against one process; docs/scaling.md.
 if(PSD_HAVE_MPI AND PSD_MPIEXEC)
   add_executable(work_queue_mpi mpi/work_queue_mpi.cpp)
-  target_link_libraries(work_queue_mpi PRIVATE psd_core psd_warnings)
+  target_link_libraries(work_queue_mpi PRIVATE psd_distributed psd_warnings)
   add_test(NAME mpi_test COMMAND bash ${PROJECT_SOURCE_DIR}/tests/mpi/mpi_test.sh $<TARGET_FILE:psd> ${PSD_MPIEXEC}
            $<TARGET_FILE:work_queue_mpi>)
   # two ranks of two threads on a two-core machine: alone, not beside another test

@@ -121,7 +121,7 @@ void bind_transport(py::module_& m) {
           "the coupling: scipy.sparse.coo_matrix of the non-zero entries for solver='exact' (an N x M array with "
           "dense=True), an N x M array for the regularised solvers")
       .def_property_readonly("row_dual", [](const MatchAnswer& a) { return to_numpy(Vector(a.result.row_dual)); },
-                             "f (exact: f_i + g_j <= C_ij; NaN for rows of zero weight)")
+                             "f (exact: f_i + g_j <= C_ij; for a row of zero weight the largest such value)")
       .def_property_readonly("col_dual", [](const MatchAnswer& a) { return to_numpy(Vector(a.result.col_dual)); }, "g")
       .def_property_readonly("marginal_error", [](const MatchAnswer& a) { return a.result.marginal_error; },
                              "max |plan marginal - given marginal|")

@@ -45,6 +45,7 @@ MatchResult match(const SampleSet& imitator, const SampleSet& demos, const Match
     out.sparse_plan = std::move(r.plan);
     out.row_dual = std::move(r.row_dual);
     out.col_dual = std::move(r.col_dual);
+    out.marginal_error = r.marginal_error;
     out.status = r.status;
     if (r.status != ot::Status::kOptimal) out.message = "network simplex: pivot limit reached";
     out.iterations = r.iterations;

@@ -4,13 +4,30 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <optional>
+#include <vector>
 
 #include <fmt/format.h>
 
-#include "../ot/network_simplex.hpp"
+#include "../ot/exact_glue.hpp"
+#include "../ot/network_simplex_impl.hpp"
+#include "subdominance_cost.hpp"
 #include "psd/core/error.hpp"
 
+namespace psd::ot::detail {
+// the network simplex on costs priced from the features (the member templates are in network_simplex_impl.hpp)
+template class TransportSimplex<dominance::detail::SubdominanceCost>;
+}  // namespace psd::ot::detail
+
 namespace psd::dominance {
+
+namespace {
+std::vector<int> all_indices(int count) {
+  std::vector<int> out(static_cast<std::size_t>(count));
+  for (int i = 0; i < count; ++i) out[static_cast<std::size_t>(i)] = i;
+  return out;
+}
+}  // namespace
 
 void validate_alpha_beta(const Vector& alpha, double beta, int num_features) {
   if (alpha.size() != num_features)
@@ -27,8 +44,7 @@ double subdominance(const Eigen::Ref<const Vector>& imitator, const Eigen::Ref<c
   if (demo.size() != imitator.size()) throw InvalidArgument("subdominance: feature vectors differ in length");
   const double s = reward_sign(sense);  // reward: demo - imitator; cost: imitator - demo
   double total = 0;
-  for (Eigen::Index k = 0; k < imitator.size(); ++k)
-    total += std::max(alpha[k] * s * (demo[k] - imitator[k]) + beta, 0.0);
+  for (Eigen::Index k = 0; k < imitator.size(); ++k) total += detail::subdominance_term(alpha[k] * s, demo[k], imitator[k], beta);
   return total;
 }
 
@@ -36,16 +52,14 @@ Matrix subdominance_matrix(const SampleSet& imitator, const SampleSet& demos, co
                            Sense sense) {
   require_same_features(imitator, demos);
   validate_alpha_beta(alpha, beta, imitator.num_features());
-  const double s = reward_sign(sense);
-  const Matrix& x = imitator.features();
-  const Matrix& y = demos.features();
-  Matrix c(x.rows(), y.rows());
-  for (Eigen::Index i = 0; i < x.rows(); ++i)
-    for (Eigen::Index j = 0; j < y.rows(); ++j) {
-      double total = 0;
-      for (Eigen::Index k = 0; k < x.cols(); ++k) total += std::max(alpha[k] * s * (y(j, k) - x(i, k)) + beta, 0.0);
-      c(i, j) = total;
-    }
+  const detail::SubdominanceLayout layout(imitator, all_indices(imitator.size()), demos, all_indices(demos.size()), alpha, sense);
+  const detail::SubdominanceCost cost = layout.cost(beta);
+  Matrix c(imitator.size(), demos.size());
+  std::vector<double> row(static_cast<std::size_t>(demos.size()));
+  for (int i = 0; i < imitator.size(); ++i) {
+    const double* r = cost.row(i, 0, demos.size(), row.data());
+    for (int j = 0; j < demos.size(); ++j) c(i, j) = r[j];
+  }
   return c;
 }
 
@@ -66,29 +80,11 @@ SparseMatchedSubdominance matched_subdominance_sparse(const SampleSet& imitator,
   const int k = imitator.num_features();
   validate_alpha_beta(alpha, beta, k);
   options.validate();
-  const double s = reward_sign(sense);
 
-  // rows and columns with positive mass; b rescaled to a's total
-  std::vector<int> rows, cols;
-  for (int i = 0; i < imitator.size(); ++i)
-    if (imitator.weights()[i] > 0) rows.push_back(i);
-  for (int j = 0; j < demos.size(); ++j)
-    if (demos.weights()[j] > 0) cols.push_back(j);
-  const int n = static_cast<int>(rows.size()), m = static_cast<int>(cols.size());
-  std::vector<double> x(static_cast<std::size_t>(n) * k), y(static_cast<std::size_t>(k) * m), as(k);
-  Vector a(n), b(m);  // Eigen vectors: their sums round as solve_exact's do (same alignment, same order)
-  for (int r = 0; r < n; ++r) {
-    a[r] = imitator.weights()[rows[r]];
-    for (int f = 0; f < k; ++f) x[static_cast<std::size_t>(r) * k + f] = imitator.features()(rows[r], f);
-  }
-  for (int q = 0; q < m; ++q) {
-    b[q] = demos.weights()[cols[q]];
-    for (int f = 0; f < k; ++f) y[static_cast<std::size_t>(f) * m + q] = demos.features()(cols[q], f);
-  }
-  const double total_a = a.sum();
-  b *= total_a / b.sum();
-  for (int f = 0; f < k; ++f) as[f] = alpha[f] * s;
-  const ot::detail::SubdominanceCost cost{x.data(), y.data(), as.data(), k, m, beta};
+  const ot::detail::PositiveSupport support = ot::detail::positive_support(imitator.weights(), demos.weights());
+  const int n = static_cast<int>(support.rows.size()), m = static_cast<int>(support.cols.size());
+  const detail::SubdominanceLayout layout(imitator, support.rows, demos, support.cols, alpha, sense);
+  const detail::SubdominanceCost cost = layout.cost(beta);
   // the largest cost scales the simplex's tolerance: exact, as the dense path
   // takes it, so that both make the same pivots (one O(N M K) pass)
   double max_cost = 0;
@@ -96,32 +92,29 @@ SparseMatchedSubdominance matched_subdominance_sparse(const SampleSet& imitator,
     std::vector<double> row(static_cast<std::size_t>(m));
     for (int r = 0; r < n; ++r) max_cost = std::max(max_cost, ot::detail::max_abs_cost(cost.row(r, 0, m, row.data()), m));
   }
-  ot::detail::TransportSimplex<ot::detail::SubdominanceCost> simplex(cost, a.data(), b.data(), n, m, max_cost);
-  const auto stats = simplex.run(options.max_iterations, options.block_size);
+  // the duals of zero-weight rows and columns need their costs: priced from every row and column
+  std::optional<detail::SubdominanceLayout> full;
+  if (n < imitator.size() || m < demos.size())
+    full.emplace(imitator, all_indices(imitator.size()), demos, all_indices(demos.size()), alpha, sense);
+  const ot::detail::BasicSolution solution = ot::detail::solve_on_support(
+      support, imitator.weights(), demos.weights(), cost, max_cost, options, [&](int i, int j) { return full->cost(beta)(i, j); });
+  const auto& stats = solution.stats;
 
   SparseMatchedSubdominance out;
-  const double crumb = 1e-14 * total_a;  // flows below this are rounding of the augmentations
-  struct Entry {
-    int i, j;
-    double mass;
-  };
-  std::vector<Entry> entries;
-  entries.reserve(static_cast<std::size_t>(n + m));
-  simplex.for_each_basic_arc([&](int i, int j, double flow) {
-    if (flow <= crumb) return;
-    entries.push_back({i, j, flow});
-    out.value += flow * cost(i, j);
+  out.value = solution.value;
+  std::vector<std::size_t> order(solution.mass.size());
+  for (std::size_t e = 0; e < order.size(); ++e) order[e] = e;
+  std::sort(order.begin(), order.end(), [&](std::size_t p, std::size_t q) {
+    return solution.rows[p] != solution.rows[q] ? solution.rows[p] < solution.rows[q] : solution.cols[p] < solution.cols[q];
   });
-  std::sort(entries.begin(), entries.end(), [](const Entry& p, const Entry& q) { return p.i != q.i ? p.i < q.i : p.j < q.j; });
-  for (const Entry& e : entries) {
-    out.plan.rows.push_back(rows[e.i]);
-    out.plan.cols.push_back(cols[e.j]);
-    out.plan.mass.push_back(e.mass);
+  for (std::size_t e : order) {
+    out.plan.rows.push_back(solution.rows[e]);
+    out.plan.cols.push_back(solution.cols[e]);
+    out.plan.mass.push_back(solution.mass[e]);
   }
-  out.row_dual = Vector::Constant(imitator.size(), std::numeric_limits<double>::quiet_NaN());
-  out.col_dual = Vector::Constant(demos.size(), std::numeric_limits<double>::quiet_NaN());
-  for (int r = 0; r < n; ++r) out.row_dual[rows[r]] = simplex.row_potential(r);
-  for (int q = 0; q < m; ++q) out.col_dual[cols[q]] = simplex.col_potential(q);
+  out.row_dual = solution.row_dual;
+  out.col_dual = solution.col_dual;
+  out.marginal_error = solution.marginal_error;
   out.status = stats.optimal ? ot::Status::kOptimal : ot::Status::kIterationLimit;
   out.iterations = stats.pivots;
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

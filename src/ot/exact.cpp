@@ -1,11 +1,12 @@
-// Glue between solve_exact() and the network simplex: validation, removal of
-// zero-weight rows and columns, and scattering of plan and duals back.
+// solve_exact(): validation, the dense cost model, and the plan as an N x M
+// matrix; the rest (zero-weight rows and columns, crumbs, duals) is
+// exact_glue.hpp's, shared with the implicit-cost solve.
 #include "psd/ot/exact.hpp"
 
 #include <chrono>
 #include <limits>
 
-#include "network_simplex.hpp"
+#include "exact_glue.hpp"
 #include "psd/core/error.hpp"
 
 namespace psd::ot {
@@ -20,12 +21,9 @@ TransportResult solve_exact(const Vector& a, const Vector& b, const MatrixRef& c
   options.validate();
   validate_transport_inputs(a, b, cost, "solve_exact");
 
-  // keep rows and columns with positive mass; rescale b to a's total
-  std::vector<int> rows, cols;
-  for (int i = 0; i < a.size(); ++i)
-    if (a[i] > 0) rows.push_back(i);
-  for (int j = 0; j < b.size(); ++j)
-    if (b[j] > 0) cols.push_back(j);
+  const detail::PositiveSupport support = detail::positive_support(a, b);
+  const auto& rows = support.rows;
+  const auto& cols = support.cols;
   const int n = static_cast<int>(rows.size()), m = static_cast<int>(cols.size());
   // the simplex reads the cost as one row-major block: copy only when rows or
   // columns are dropped or the view is strided
@@ -34,50 +32,22 @@ TransportResult solve_exact(const Vector& a, const Vector& b, const MatrixRef& c
   if (!compact) {
     reduced_cost.resize(n, m);
     for (int r = 0; r < n; ++r)
-      for (int c = 0; c < m; ++c) reduced_cost(r, c) = cost(rows[r], cols[c]);
+      for (int c = 0; c < m; ++c) reduced_cost(r, c) = cost(rows[static_cast<std::size_t>(r)], cols[static_cast<std::size_t>(c)]);
   }
   const Eigen::Map<const Matrix> c(compact ? cost.data() : reduced_cost.data(), n, m);
-  Vector ra(n), rb(m);
-  for (int r = 0; r < n; ++r) ra[r] = a[rows[r]];
-  for (int q = 0; q < m; ++q) rb[q] = b[cols[q]];
-  rb *= ra.sum() / rb.sum();
-
-  detail::TransportSimplex<detail::DenseCost> simplex(detail::DenseCost{c.data(), m}, ra.data(), rb.data(), n, m,
-                                                      detail::max_abs_cost(c.data(), static_cast<std::int64_t>(n) * m));
-  const auto stats = simplex.run(options.max_iterations, options.block_size);
+  const detail::BasicSolution solution = detail::solve_on_support(
+      support, a, b, detail::DenseCost{c.data(), m}, detail::max_abs_cost(c.data(), static_cast<std::int64_t>(n) * m), options,
+      [&](int i, int j) { return cost(i, j); });
+  const auto& stats = solution.stats;
 
   TransportResult result;
   result.plan = Matrix::Zero(a.size(), b.size());
-  // value and marginals from the n + m - 1 basic arcs (the rest carry zero)
-  Vector row_mass = Vector::Zero(a.size()), col_mass = Vector::Zero(b.size());
-  // flows below 1e-14 of the total are rounding crumbs of the augmentations
-  const double crumb = 1e-14 * ra.sum();
-  simplex.for_each_basic_arc([&](int i, int j, double flow) {
-    if (flow <= crumb) return;
-    result.plan(rows[i], cols[j]) = flow;
-    result.value += flow * c(i, j);
-    row_mass[rows[i]] += flow;
-    col_mass[cols[j]] += flow;
-  });
-  result.row_dual = Vector::Zero(a.size());
-  result.col_dual = Vector::Zero(b.size());
-  for (int r = 0; r < n; ++r) result.row_dual[rows[r]] = simplex.row_potential(r);
-  for (int q = 0; q < m; ++q) result.col_dual[cols[q]] = simplex.col_potential(q);
-  // duals of dropped rows / columns: the largest value keeping f_i + g_j <= C_ij
-  for (int i = 0; i < a.size(); ++i) {
-    if (a[i] > 0) continue;
-    double f = std::numeric_limits<double>::infinity();
-    for (int q = 0; q < m; ++q) f = std::min(f, cost(i, cols[q]) - result.col_dual[cols[q]]);
-    result.row_dual[i] = f;
-  }
-  for (int j = 0; j < b.size(); ++j) {
-    if (b[j] > 0) continue;
-    double g = std::numeric_limits<double>::infinity();
-    for (int i = 0; i < a.size(); ++i) g = std::min(g, cost(i, j) - result.row_dual[i]);
-    result.col_dual[j] = g;
-  }
+  for (std::size_t e = 0; e < solution.mass.size(); ++e) result.plan(solution.rows[e], solution.cols[e]) = solution.mass[e];
+  result.value = solution.value;
+  result.row_dual = solution.row_dual;
+  result.col_dual = solution.col_dual;
   result.objective = result.value;
-  result.marginal_error = std::max((row_mass - a).cwiseAbs().maxCoeff(), (col_mass - b).cwiseAbs().maxCoeff());
+  result.marginal_error = solution.marginal_error;
   result.iterations = stats.pivots;
   result.status = stats.optimal ? Status::kOptimal : Status::kIterationLimit;
   result.message = stats.optimal ? "network simplex: optimal" : "network simplex: pivot limit reached";

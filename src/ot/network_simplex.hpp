@@ -1,10 +1,13 @@
 #pragma once
 // Internal: transportation network simplex on an implicit complete bipartite
 // graph (arc e = i * m + j from supply i to demand j; nothing stored per arc).
-// The arc costs come from a cost model: DenseCost reads a row-major matrix
-// (solve_exact), SubdominanceCost evaluates eq. (7) from the features
-// (dominance::matched_subdominance_sparse, no N x M storage). Callers must
-// pass positive weights with equal totals.
+// The arc costs come from a cost model: any type with `double operator()(int
+// i, int j)` and `const double* row(int i, int j0, int len, double* scratch)`
+// (the costs C_i,j0 .. C_i,j0+len-1, in scratch or in place). DenseCost reads
+// a row-major matrix (solve_exact); dominance's SubdominanceCost evaluates
+// eq. (7) from the features (no N x M storage). The member templates are in
+// network_simplex_impl.hpp. Callers must pass positive weights with equal
+// totals.
 #include <algorithm>
 #include <cstdint>
 #include <vector>
@@ -20,25 +23,6 @@ struct DenseCost {
   const double* row(int i, int j0, int /*len*/, double* /*scratch*/) const {
     return cost + static_cast<std::int64_t>(i) * m + j0;
   }
-};
-
-// C_ij = sum_k [as_k (y_jk - x_ik) + beta]_+ with as_k = alpha_k * reward_sign:
-// the subdominance of eq. (7), bit for bit as subdominance_matrix computes it.
-// x: n x k row-major (imitator), y: k columns of m (demonstrations, one
-// contiguous array per feature, so a row of costs vectorises over j).
-struct SubdominanceCost {
-  const double* x;
-  const double* y;
-  const double* as;
-  int k, m;
-  double beta;
-  double operator()(int i, int j) const {
-    double total = 0;
-    for (int f = 0; f < k; ++f) total += std::max(as[f] * (y[static_cast<std::int64_t>(f) * m + j] - x[static_cast<std::int64_t>(i) * k + f]) + beta, 0.0);
-    return total;
-  }
-  // writes C_i,j0 .. C_i,j0+len-1 into scratch (vectorised over j) and returns it
-  const double* row(int i, int j0, int len, double* scratch) const;
 };
 
 struct SimplexStats {

@@ -69,6 +69,23 @@ TEST(MatchedSubdominance, SparseSolveFromFeaturesEqualsTheDenseSolve) {
     for (int j = 0; j < m; ++j)
       if (wb[j] > 0) dual += demos.weights()[j] * sparse.col_dual[j];
     EXPECT_NEAR(dual, sparse.value, 1e-10);
+    // one definition of the duals, zero-weight rows and columns included: the
+    // same numbers as the dense solve's (they were NaN here before), feasible
+    // on every arc, and tight for the dropped ones (the largest feasible value)
+    EXPECT_EQ(sparse.row_dual, dense.match.row_dual) << "trial " << trial;
+    EXPECT_EQ(sparse.col_dual, dense.match.col_dual) << "trial " << trial;
+    const Matrix cost = subdominance_matrix(imit, demos, alpha, beta, sense);
+    for (int i = 0; i < n; ++i) {
+      double slack = INFINITY;
+      for (int j = 0; j < m; ++j) {
+        EXPECT_LE(sparse.row_dual[i] + sparse.col_dual[j], cost(i, j) + 1e-12) << "trial " << trial;
+        slack = std::min(slack, cost(i, j) - sparse.row_dual[i] - sparse.col_dual[j]);
+      }
+      if (wa[i] == 0) {
+        EXPECT_NEAR(slack, 0.0, 1e-12) << "a dropped row's dual is not the largest feasible one";
+      }
+    }
+    EXPECT_LE(sparse.marginal_error, 1e-12);
   }
 }
 

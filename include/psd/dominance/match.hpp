@@ -46,8 +46,8 @@ struct MatchResult {
   // `dense_plan` and `sparse_plan` empty.
   SparsePlan sparse_plan;
   Matrix dense_plan;
-  Vector row_dual, col_dual;  // kExact: f, g with f_i + g_j <= C_ij (NaN for rows and columns of zero weight)
-  double marginal_error = 0;  // max |plan marginal - given marginal| (kExact: 0 up to rounding of the masses)
+  Vector row_dual, col_dual;  // kExact: f, g with f_i + g_j <= C_ij (zero-weight rows and columns: the largest such value)
+  double marginal_error = 0;  // max |plan marginal - given marginal| (kExact: rounding of the masses)
   ot::Status status = ot::Status::kOptimal;
   std::string message;        // why status is not kOptimal (empty otherwise)
   long iterations = 0;        // pivots (exact), sweeps (Sinkhorn), Newton steps (quadratic)

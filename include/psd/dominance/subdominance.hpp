@@ -43,7 +43,8 @@ struct SparseMatchedSubdominance {
   double value = 0;   // eq. (8), the same number matched_subdominance gives
   SparsePlan plan;    // entries in increasing (row, column) order
   Vector row_dual;    // f (imitator) and g (demonstrations) with f_i + g_j <= C_ij, a.f + b.g = value;
-  Vector col_dual;    // NaN for rows and columns of zero weight (not part of the solve)
+  Vector col_dual;    // rows and columns of zero weight get the largest value keeping f_i + g_j <= C_ij, as in solve_exact
+  double marginal_error = 0;  // max |plan marginal - given marginal| (rounding of the masses)
   ot::Status status = ot::Status::kOptimal;
   long iterations = 0;  // network simplex pivots
   double seconds = 0;
