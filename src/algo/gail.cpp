@@ -13,7 +13,6 @@
 #include "psd/core/error.hpp"
 #include "psd/dominance/pareto.hpp"
 #include "psd/dominance/risk.hpp"
-#include "psd/io/csv.hpp"
 
 namespace psd::algo {
 

@@ -14,7 +14,6 @@
 #include "psd/core/error.hpp"
 #include "psd/dominance/pareto.hpp"
 #include "psd/dominance/subdominance.hpp"
-#include "psd/io/csv.hpp"
 #include "psd/ot/quadratic.hpp"
 
 namespace psd::algo {
