@@ -21,17 +21,14 @@ Runner add_bound(CLI::App& app) {
   auto* c = app.add_option("--confidence", args->confidence, "Confidence in (0,1): print the smallest epsilon");
   e->excludes(c);
   return [args, e, c]() {
-    if (!e->count() && !c->count()) throw UsageError("bound: give --epsilon or --confidence");
+    const auto b = dominance::epsilon_and_confidence(args->n, args->k, e->count() ? std::optional(args->epsilon) : std::nullopt,
+                                                     c->count() ? std::optional(args->confidence) : std::nullopt);
     if (e->count()) {
-      if (!(args->epsilon > 0)) throw UsageError("--epsilon must be > 0");
-      const double conf = dominance::generalization_confidence(args->n, args->k, args->epsilon);
       std::cout << fmt::format("N = {}, K = {}, epsilon = {}: confidence 1 - N K exp(-2 N eps^2) = {:.10g}\n", args->n,
-                               args->k, args->epsilon, conf);
+                               args->k, args->epsilon, b.confidence);
     } else {
-      if (!(args->confidence > 0 && args->confidence < 1)) throw UsageError("--confidence must be in (0, 1)");
-      const double eps = dominance::generalization_epsilon(args->n, args->k, args->confidence);
       std::cout << fmt::format("N = {}, K = {}, confidence {}: epsilon = {:.10g}\n", args->n, args->k,
-                               args->confidence, eps);
+                               args->confidence, b.epsilon);
     }
     return 0;
   };

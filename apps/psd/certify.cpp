@@ -28,16 +28,11 @@ Runner add_certify(CLI::App& app) {
   app.add_option("--sense", args->sense, "cost (lower is better) or reward")->capture_default_str();
   app.add_option("--json", args->json, "Also write the certificate as JSON to FILE, or to standard output with '-'");
   return [args, e, c]() {
-    if (!e->count() && !c->count()) throw UsageError("certify: give --epsilon or --confidence");
-    if (e->count() && !(args->epsilon > 0 && args->epsilon <= 1)) throw UsageError("--epsilon must be in (0, 1]");
-    if (c->count() && !(args->confidence > 0 && args->confidence < 1)) throw UsageError("--confidence must be in (0, 1)");
     const Sense sense = parse_sense(args->sense);
     const SamplePair data = io::read_sample_pair(args->demos, args->imitator);
-    const long n = data.demos.size(), k = data.demos.num_features();
-    const double epsilon = e->count() ? args->epsilon : dominance::generalization_epsilon(n, k, args->confidence);
-    if (!(epsilon <= 1))
-      throw UsageError(fmt::format("--confidence {} needs epsilon {:.4g} > 1 with N = {}: more demonstrations are needed",
-                                   args->confidence, epsilon, n));
+    const double epsilon = dominance::certificate_epsilon(data.demos.size(), data.demos.num_features(),
+                                                          e->count() ? std::optional(args->epsilon) : std::nullopt,
+                                                          c->count() ? std::optional(args->confidence) : std::nullopt);
     const auto r = dominance::certify_generalization(data.imitator, data.demos, epsilon, sense);
     const nlohmann::json j = io::to_json(r);
     std::ostream& text = args->json == "-" ? std::cerr : std::cout;

@@ -32,7 +32,6 @@ Runner add_fit(CLI::App& app) {
   app.add_option("--out", args->out, "Imitator distribution CSV: the kept candidate rows with a weight column")->required();
   return [args]() {
     const Sense sense = parse_sense(args->sense);
-    if (!(args->lambda > 0)) throw UsageError("--reg must be > 0");
     // the candidates play the imitator's role in read_sample_pair
     const SamplePair data = io::read_sample_pair(args->demos, args->candidates);
     algo::FullyRealizableOptions o;

@@ -3,6 +3,8 @@
 #include <pybind11/eigen.h>
 #include <pybind11/stl.h>
 
+#include <optional>
+
 #include "bindings.hpp"
 #include "convert.hpp"
 #include "psd/core/error.hpp"
@@ -14,6 +16,13 @@
 #include "psd/io/json.hpp"
 
 namespace psd::python {
+
+namespace {
+std::optional<double> optional_double(const py::object& value) {
+  if (value.is_none()) return std::nullopt;
+  return value.cast<double>();
+}
+}  // namespace
 
 namespace {
 
@@ -185,19 +194,12 @@ conical reward (Theorem 3.3). Returns lower, upper, theta, exact, nodes, method.
   m.def(
       "bound",
       [](long n, long k, const py::object& epsilon, const py::object& confidence) {
-        if (epsilon.is_none() == confidence.is_none()) throw InvalidArgument("bound: give exactly one of epsilon and confidence");
+        const auto b = dominance::epsilon_and_confidence(n, k, optional_double(epsilon), optional_double(confidence));
         py::dict d;
         d["n"] = n;
         d["k"] = k;
-        if (!epsilon.is_none()) {
-          const double e = epsilon.cast<double>();
-          d["epsilon"] = e;
-          d["confidence"] = dominance::generalization_confidence(n, k, e);
-        } else {
-          const double c = confidence.cast<double>();
-          d["epsilon"] = dominance::generalization_epsilon(n, k, c);
-          d["confidence"] = c;
-        }
+        d["epsilon"] = b.epsilon;
+        d["confidence"] = b.confidence;
         return d;
       },
       py::arg("n"), py::arg("k"), py::arg("epsilon") = py::none(), py::arg("confidence") = py::none(),
@@ -211,16 +213,9 @@ Returns a dict with n, k, epsilon, confidence.)doc");
       "certify",
       [](const py::object& demos_arg, const py::object& imitator_arg, const py::object& epsilon,
          const py::object& confidence, const std::string& sense) {
-        if (epsilon.is_none() == confidence.is_none()) throw InvalidArgument("certify: give exactly one of epsilon and confidence");
         const SamplePair p(imitator_arg, demos_arg);
-        double e = 0;
-        if (!epsilon.is_none()) {
-          e = epsilon.cast<double>();
-        } else {
-          const double c = confidence.cast<double>();
-          if (!(c > 0 && c < 1)) throw InvalidArgument(fmt::format("certify: confidence must be in (0, 1), got {}", c));
-          e = dominance::generalization_epsilon(p.demos.size(), p.demos.num_features(), c);
-        }
+        const double e =
+            dominance::certificate_epsilon(p.demos.size(), p.demos.num_features(), optional_double(epsilon), optional_double(confidence));
         nlohmann::json report;
         {
           py::gil_scoped_release release;

@@ -10,7 +10,7 @@ namespace psd::algo {
 
 void FullyRealizableOptions::validate(int num_features) const {
   dominance::validate_alpha_beta(alpha.size() ? alpha : Vector::Ones(num_features), margin, num_features);
-  if (!(lambda > 0)) throw InvalidArgument(fmt::format("FullyRealizableOptions.lambda must be > 0, got {}", lambda));
+  if (!(lambda > 0)) throw InvalidArgument(fmt::format("lambda (reg) must be > 0, got {}", lambda));
   if (max_iterations < 1) throw InvalidArgument("FullyRealizableOptions.max_iterations must be >= 1");
   if (!(tolerance > 0)) throw InvalidArgument("FullyRealizableOptions.tolerance must be > 0");
 }

@@ -31,4 +31,10 @@ double generalization_epsilon(long n, long k, double confidence) {
   return std::sqrt(std::max(arg, 0.0) / (2.0 * nd));
 }
 
+EpsilonConfidence epsilon_and_confidence(long n, long k, std::optional<double> epsilon, std::optional<double> confidence) {
+  if (epsilon.has_value() == confidence.has_value()) throw InvalidArgument("give exactly one of epsilon and confidence");
+  if (epsilon) return {*epsilon, generalization_confidence(n, k, *epsilon)};
+  return {generalization_epsilon(n, k, *confidence), *confidence};
+}
+
 }  // namespace psd::dominance

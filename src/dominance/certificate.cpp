@@ -173,6 +173,16 @@ ShiftedDistribution shifted_distribution(const SampleSet& demos, double epsilon,
   return out;
 }
 
+double certificate_epsilon(long n, long k, std::optional<double> epsilon, std::optional<double> confidence) {
+  const EpsilonConfidence b = epsilon_and_confidence(n, k, epsilon, confidence);
+  if (!(b.epsilon > 0 && b.epsilon <= 1)) {
+    if (epsilon) throw InvalidArgument(fmt::format("epsilon must be in (0, 1], got {}", b.epsilon));
+    throw InvalidArgument(fmt::format("confidence {} needs epsilon {:.4g} > 1 with N = {}: more demonstrations are needed",
+                                      b.confidence, b.epsilon, n));
+  }
+  return b.epsilon;
+}
+
 GeneralizationCertificate certify_generalization(const SampleSet& imitator, const SampleSet& demos, double epsilon,
                                                  Sense sense) {
   require_same_features(imitator, demos);

@@ -72,6 +72,19 @@ def test_weights_file_errors_are_input_errors(tmp_path, two_modes):
      lambda ex, tmp: psd.match(f"{ex}/imitator.csv", f"{ex}/demos.csv", margin=-1.0)),
     (["match", "--demos", "{ex}/demos.csv", "--imitator", "{ex}/imitator.csv", "--alpha", "1,-2", "--out", "{tmp}/m.csv"],
      lambda ex, tmp: psd.match(f"{ex}/imitator.csv", f"{ex}/demos.csv", alpha=[1.0, -2.0])),
+    (["fit", "--candidates", "{ex}/imitator.csv", "--demos", "{ex}/demos.csv", "--reg", "0", "--out", "{tmp}/m.csv"],
+     lambda ex, tmp: psd.fit(f"{ex}/imitator.csv", f"{ex}/demos.csv", reg=0.0)),
+    (["bound", "--n", "100", "--k", "2"], lambda ex, tmp: psd.bound(100, 2)),
+    (["bound", "--n", "100", "--k", "2", "--epsilon", "-0.1"], lambda ex, tmp: psd.bound(100, 2, epsilon=-0.1)),
+    (["bound", "--n", "100", "--k", "2", "--confidence", "1"], lambda ex, tmp: psd.bound(100, 2, confidence=1.0)),
+    (["certify", "--demos", "{ex}/demos.csv", "--imitator", "{ex}/imitator.csv"],
+     lambda ex, tmp: psd.certify(f"{ex}/demos.csv", f"{ex}/imitator.csv")),
+    (["certify", "--demos", "{ex}/demos.csv", "--imitator", "{ex}/imitator.csv", "--epsilon", "0"],
+     lambda ex, tmp: psd.certify(f"{ex}/demos.csv", f"{ex}/imitator.csv", epsilon=0.0)),
+    (["certify", "--demos", "{ex}/demos.csv", "--imitator", "{ex}/imitator.csv", "--confidence", "1"],
+     lambda ex, tmp: psd.certify(f"{ex}/demos.csv", f"{ex}/imitator.csv", confidence=1.0)),
+    (["certify", "--demos", "{ex}/demos.csv", "--imitator", "{ex}/imitator.csv", "--confidence", "0.999999"],
+     lambda ex, tmp: psd.certify(f"{ex}/demos.csv", f"{ex}/imitator.csv", confidence=0.999999)),
 ])
 def test_the_cli_and_python_give_the_same_message(tmp_path, cli, two_modes, args, call):
     write(tmp_path / "other.csv", "time,speed\n1,2\n")

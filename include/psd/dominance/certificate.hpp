@@ -7,6 +7,7 @@
 // mass apart as Appendix B describes, and decides whether the imitator's
 // matched subdominance (alpha = 1, beta = 0) against the rest is zero.
 // docs/math.md states the reading of Appendix B and works a 1-D example.
+#include <optional>
 #include "psd/core/sample_set.hpp"
 #include "psd/core/sense.hpp"
 
@@ -64,6 +65,13 @@ struct GeneralizationCertificate {
 // mass u is matched to a realizable demonstration xi_wc chosen adversarially
 // (Appendix B): the imitator must beat realizable + u delta_{xi_wc} for every
 // Pareto-maximal demonstration xi_wc. One exact OT per such demonstration.
+// The epsilon of a certificate from exactly one of epsilon (in (0, 1]) and
+// confidence (in (0, 1): the smallest epsilon reaching it), as `psd certify`
+// and psd.certify take them. InvalidArgument for neither or both, a value out
+// of range, or a confidence that needs epsilon > 1 ("more demonstrations are
+// needed").
+double certificate_epsilon(long n, long k, std::optional<double> epsilon, std::optional<double> confidence);
+
 GeneralizationCertificate certify_generalization(const SampleSet& imitator, const SampleSet& demos, double epsilon,
                                                  Sense sense);
 
