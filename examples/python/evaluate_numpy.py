@@ -37,6 +37,6 @@ for name, imitator in [("plural", plural), ("average", average)]:
         print(f"          theta {w['theta']}: CVaR_0.1 of the reward  imitator {w['imitator']['cvar'][0]:.2f}"
               f"  demos {w['demos']['cvar'][0]:.2f}   dominates: {w['dominates']}")
 
-# the matching behind eq. (8), with the plan as a numpy array
+# the matching behind eq. (8); the exact plan is a scipy.sparse matrix of its non-zero entries
 m = psd.match(plural, demos.features, margin=0.3)
 print(f"matched subdominance with margin 0.3: {m.value:.4g} ({m.status}); plan shape {m.plan.shape}")
