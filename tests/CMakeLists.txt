@@ -26,27 +26,27 @@ endif()
 add_test(NAME cli_test COMMAND ${CMAKE_COMMAND} -E env PSD=$<TARGET_FILE:psd> EXAMPLES=${PROJECT_SOURCE_DIR}/examples
          WITH_REACHER=${PSD_CLI_WITH_REACHER} bash ${PROJECT_SOURCE_DIR}/tests/cli/cli_test.sh)
 
-function(psd_grid_test name)
+function(psd_experiments_test name)
   psd_test(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE psd_experiments)
   target_compile_definitions(${name} PRIVATE PSD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endfunction()
-psd_grid_test(env_test env/grid_world_test.cpp)
-psd_grid_test(algo_test algo/grid_baselines_test.cpp algo/fully_realizable_psd_test.cpp)
-psd_grid_test(experiments_test experiments/lava_world_test.cpp)
+psd_experiments_test(env_test env/grid_world_test.cpp)
+psd_experiments_test(algo_test algo/grid_baselines_test.cpp algo/fully_realizable_psd_test.cpp)
+psd_experiments_test(experiments_test experiments/lava_world_test.cpp)
 
 psd_test(policy_test algo/gaussian_mlp_test.cpp algo/mlp_test.cpp algo/ppo_test.cpp algo/gail_test.cpp algo/sac_test.cpp
          algo/batched_rollout_test.cpp
          env/point_bot_test.cpp)
 target_link_libraries(policy_test PRIVATE psd_algo)
 target_sources(policy_test PRIVATE algo/psd_policy_gradient_test.cpp)
-psd_grid_test(pointbot_experiment_test experiments/pointbot_test.cpp experiments/readings_test.cpp)
+psd_experiments_test(pointbot_experiment_test experiments/pointbot_test.cpp experiments/readings_test.cpp)
 if(TARGET psd_mujoco)
   psd_test(mujoco_test env/reacher_test.cpp)
   target_link_libraries(mujoco_test PRIVATE psd_mujoco)
 endif()
 if(TARGET psd_reacher)
-  psd_grid_test(reacher_test experiments/reacher_test.cpp)
+  psd_experiments_test(reacher_test experiments/reacher_test.cpp)
   target_link_libraries(reacher_test PRIVATE psd_reacher)
   # the SAC experts of psd generate reacher, stopped by SIGTERM and resumed
   add_test(NAME sac_resume_test COMMAND bash ${PROJECT_SOURCE_DIR}/tests/cli/sac_resume_test.sh $<TARGET_FILE:psd>)
