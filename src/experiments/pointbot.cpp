@@ -25,13 +25,13 @@ PolicyExperimentOptions pointbot_options() {
 namespace {
 
 // Table 2, Point Bot columns of the paper (Pareto min, avg, max; stochastic), typed in for comparison
-const std::vector<PaperRow> kPaper{{"Demonstrations", 0.000, 0.222, 0.444, 0.000},
-                                   {"Behavior Cloning", 0.001, 0.180, 0.353, 0.000},
-                                   {"GAIL", 0.000, 0.015, 0.031, 0.002},
-                                   {"RAIL", 0.000, 0.004, 0.031, 0.000},
-                                   {"InfoGAIL*", 0.000, 0.227, 0.496, 0.000},
-                                   {"PSD", 0.070, 0.326, 0.493, 0.420},
-                                   {"PSD-alpha*", 0.080, 0.387, 0.642, 0.657}};
+const std::vector<PaperRow> kPaper{{Learner::kDemonstrations, 0.000, 0.222, 0.444, 0.000},
+                                   {Learner::kBehaviorCloning, 0.001, 0.180, 0.353, 0.000},
+                                   {Learner::kGail, 0.000, 0.015, 0.031, 0.002},
+                                   {Learner::kRail, 0.000, 0.004, 0.031, 0.000},
+                                   {Learner::kInfoGail, 0.000, 0.227, 0.496, 0.000},
+                                   {Learner::kPsd, 0.070, 0.326, 0.493, 0.420},
+                                   {Learner::kPsdAlpha, 0.080, 0.387, 0.642, 0.657}};
 
 // share of trajectories that never enter gray
 double obstacle_free(const std::vector<env::Trajectory>& trajectories) {

@@ -123,8 +123,8 @@ std::vector<env::Trajectory> mixture_evaluation_rollouts(const env::Environment&
 
 
 std::vector<Claim> baseline_claims(const std::vector<PolicyRow>& table, const std::string& share_name) {
-  const PolicyRow &demo = find_row(table, "Demonstrations"), &gail = find_row(table, "GAIL"), &rail = find_row(table, "RAIL"),
-                  &info = find_row(table, "InfoGAIL*"), &psd = find_row(table, "PSD");
+  const PolicyRow &demo = find_row(table, Learner::kDemonstrations), &gail = find_row(table, Learner::kGail),
+                  &rail = find_row(table, Learner::kRail), &info = find_row(table, Learner::kInfoGail), &psd = find_row(table, Learner::kPsd);
   auto one_mode = [](const PolicyRow& r) { return r.mode_share < 0.1 || r.mode_share > 0.9; };
   std::vector<Claim> c;
   c.push_back({fmt::format("GAIL and RAIL collapse to one mode ({} {:.2f} and {:.2f}; the demonstrations: {:.2f})", share_name,

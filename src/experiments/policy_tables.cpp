@@ -41,7 +41,7 @@ PolicyRow evaluate_samples(const std::string& method, const SampleSet& samples, 
   row.sd.first_order.assign(row.first_order.size(), 0.0);
   row.mode_share = share;
   for (const auto& pr : paper)
-    if (method == pr.method) {
+    if (method == to_string(pr.method)) {
       row.paper_min = pr.min;
       row.paper_avg = pr.avg;
       row.paper_max = pr.max;
@@ -56,7 +56,7 @@ std::vector<PolicyRow> table2_rows(const env::Environment& env, const Demonstrat
                                    const std::vector<PaperRow>& paper, Scoring scoring) {
   const SampleSet train = env::feature_set(env, training.trajectories);
   const SampleSet test = scoring == Scoring::kWithheld ? env::feature_set(env, withheld.trajectories) : train;
-  std::vector<PolicyRow> rows{evaluate_samples(rows::kDemonstrations, train, test, thetas, share(training.trajectories), paper)};
+  std::vector<PolicyRow> rows{evaluate_samples(to_string(Learner::kDemonstrations), train, test, thetas, share(training.trajectories), paper)};
   if (scoring == Scoring::kTrainingLeaveOneOut) {
     const auto loo = dominance::leave_one_out_pareto_dominance(train, Sense::kCost);
     rows[0].pareto_min = loo.min;
@@ -64,11 +64,11 @@ std::vector<PolicyRow> table2_rows(const env::Environment& env, const Demonstrat
     rows[0].pareto_max = loo.max;
   }
   const std::pair<const char*, const std::vector<env::Trajectory>*> learners[] = {
-      {rows::kBehaviorCloning, &r.bc},   {rows::kGail, &r.gail},         {rows::kRail, &r.rail},
-      {rows::kInfoGail, &r.infogail},    {rows::kPsd, &r.psd},           {rows::kPsdAlpha, &r.psd_alpha},
-      {rows::kSubdominance, &r.subdominance}, {rows::kPsdAlphaAblation, &r.psd_alpha_descent}};
+      {to_string(Learner::kBehaviorCloning), &r.bc},   {to_string(Learner::kGail), &r.gail},         {to_string(Learner::kRail), &r.rail},
+      {to_string(Learner::kInfoGail), &r.infogail},    {to_string(Learner::kPsd), &r.psd},           {to_string(Learner::kPsdAlpha), &r.psd_alpha},
+      {to_string(Learner::kSubdominance), &r.subdominance}, {to_string(Learner::kPsdAlphaDescent), &r.psd_alpha_descent}};
   for (const auto& [name, trajectories] : learners) {
-    if (trajectories->empty() && std::string(name) == rows::kPsdAlphaAblation) continue;  // not run (extras off)
+    if (trajectories->empty() && std::string(name) == to_string(Learner::kPsdAlphaDescent)) continue;  // not run (extras off)
     rows.push_back(evaluate_samples(name, env::feature_set(env, *trajectories), test, thetas, share(*trajectories), paper));
   }
   return rows;

@@ -37,15 +37,15 @@ std::vector<PsdRun> psd_runs(const PolicyExperiment& x, const PolicyExperimentOp
   const algo::AlphaUpdate ablation = update == algo::AlphaUpdate::kAscent ? algo::AlphaUpdate::kDescent : algo::AlphaUpdate::kAscent;
   const SeedStreams& st = x.streams;
   std::vector<PsdRun> runs{
-      {rows::kPsd, "psd", demos, bc, false, o.iterations, st.psd, algo::AlphaUpdate::kAscent, std::nullopt, st.eval_psd},
-      {rows::kPsdAlpha, "psd_alpha", demos, bc, true, o.alpha_iterations, st.psd + 1, update, std::nullopt, st.eval_psd_alpha}};
+      {to_string(Learner::kPsd), "psd", demos, bc, false, o.iterations, st.psd, algo::AlphaUpdate::kAscent, std::nullopt, st.eval_psd},
+      {to_string(Learner::kPsdAlpha), "psd_alpha", demos, bc, true, o.alpha_iterations, st.psd + 1, update, std::nullopt, st.eval_psd_alpha}};
   if (o.extras)
-    runs.push_back({rows::kPsdAlphaAblation, "psd_alpha_descent", demos, bc, true, o.alpha_iterations, st.psd_alpha_descent,
+    runs.push_back({to_string(Learner::kPsdAlphaDescent), "psd_alpha_descent", demos, bc, true, o.alpha_iterations, st.psd_alpha_descent,
                     ablation, std::nullopt, st.eval_psd_alpha_descent});
-  runs.push_back({rows::kSubdominance, "subdominance", demos, bc, false, o.iterations, st.subdominance,
+  runs.push_back({to_string(Learner::kSubdominance), "subdominance", demos, bc, false, o.iterations, st.subdominance,
                   algo::AlphaUpdate::kAscent, algo::PsdSignal::kAverageSubdominance, st.eval_subdominance});
   if (runs_noisy_set(x, o))
-    runs.push_back({"PSD (noisy demos)", "psd_noisy", noisy, bc_noisy, false, o.iterations, st.psd + 2,
+    runs.push_back({to_string(Learner::kPsdNoisy), "psd_noisy", noisy, bc_noisy, false, o.iterations, st.psd + 2,
                     algo::AlphaUpdate::kAscent, std::nullopt, st.eval_psd_noisy});
   return runs;
 }

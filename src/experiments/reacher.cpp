@@ -27,13 +27,13 @@ PolicyExperimentOptions reacher_options() {
 namespace {
 
 // Table 2, Reacher columns of the paper, typed in for comparison
-const std::vector<PaperRow> kPaper{{"Demonstrations", 0.000, 0.144, 0.333, 0.000},
-                                   {"Behavior Cloning", 0.001, 0.154, 0.290, 0.000},
-                                   {"GAIL", 0.000, 0.005, 0.023, 0.425},
-                                   {"RAIL", 0.000, 0.000, 0.000, 0.000},
-                                   {"InfoGAIL*", 0.409, 0.474, 0.500, 0.071},
-                                   {"PSD", 0.452, 0.498, 0.547, 0.561},
-                                   {"PSD-alpha*", 0.466, 0.500, 0.534, 0.662}};
+const std::vector<PaperRow> kPaper{{Learner::kDemonstrations, 0.000, 0.144, 0.333, 0.000},
+                                   {Learner::kBehaviorCloning, 0.001, 0.154, 0.290, 0.000},
+                                   {Learner::kGail, 0.000, 0.005, 0.023, 0.425},
+                                   {Learner::kRail, 0.000, 0.000, 0.000, 0.000},
+                                   {Learner::kInfoGail, 0.409, 0.474, 0.500, 0.071},
+                                   {Learner::kPsd, 0.452, 0.498, 0.547, 0.561},
+                                   {Learner::kPsdAlpha, 0.466, 0.500, 0.534, 0.662}};
 
 // share of trajectories whose last fingertip position is nearer the red target
 double red_share(const env::Reacher& env, const std::vector<env::Trajectory>& trs) {

@@ -43,8 +43,8 @@ void StudyOptions::validate() const {
 namespace {
 
 // the rows of the study's tables, in this order
-const char* const kMethods[] = {rows::kDemonstrations, rows::kBehaviorCloning, rows::kGail,    rows::kRail,
-                                rows::kInfoGail,       rows::kPsd,             rows::kPsdAlpha, rows::kSubdominance};
+const char* const kMethods[] = {to_string(Learner::kDemonstrations), to_string(Learner::kBehaviorCloning), to_string(Learner::kGail),    to_string(Learner::kRail),
+                                to_string(Learner::kInfoGail),       to_string(Learner::kPsd),             to_string(Learner::kPsdAlpha), to_string(Learner::kSubdominance)};
 
 
 std::string study_csv(const std::vector<StudyRow>& rows) {

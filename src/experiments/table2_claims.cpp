@@ -9,6 +9,22 @@
 
 namespace psd::experiments {
 
+const char* to_string(Learner learner) {
+  switch (learner) {
+    case Learner::kDemonstrations: return "Demonstrations";
+    case Learner::kBehaviorCloning: return "Behavior Cloning";
+    case Learner::kGail: return "GAIL";
+    case Learner::kRail: return "RAIL";
+    case Learner::kInfoGail: return "InfoGAIL*";
+    case Learner::kPsd: return "PSD";
+    case Learner::kPsdAlpha: return "PSD-alpha*";
+    case Learner::kSubdominance: return "Subdominance minimisation";
+    case Learner::kPsdAlphaDescent: return "PSD-alpha* (ablation: alpha descent)";
+    case Learner::kPsdNoisy: return "PSD (noisy demos)";
+  }
+  return "?";
+}
+
 const PolicyRow& find_row(const std::vector<PolicyRow>& table, const std::string& method) {
   for (const auto& r : table)
     if (r.method == method) return r;
@@ -26,10 +42,10 @@ const std::vector<std::string>& table2_claim_names() {
 }
 
 std::vector<Claim> table2_claims(const std::vector<PolicyRow>& table, FeatureScale theta_features, const std::string& share_name) {
-  const PolicyRow &demo = find_row(table, rows::kDemonstrations), &psd = find_row(table, rows::kPsd),
-                  &alpha = find_row(table, rows::kPsdAlpha), &sub = find_row(table, rows::kSubdominance);
-  const std::vector<const PolicyRow*> baselines{&find_row(table, rows::kBehaviorCloning), &find_row(table, rows::kGail),
-                                                &find_row(table, rows::kRail), &find_row(table, rows::kInfoGail)};
+  const PolicyRow &demo = find_row(table, Learner::kDemonstrations), &psd = find_row(table, Learner::kPsd),
+                  &alpha = find_row(table, Learner::kPsdAlpha), &sub = find_row(table, Learner::kSubdominance);
+  const std::vector<const PolicyRow*> baselines{&find_row(table, Learner::kBehaviorCloning), &find_row(table, Learner::kGail),
+                                                &find_row(table, Learner::kRail), &find_row(table, Learner::kInfoGail)};
   const auto strict = [&](const PolicyRow& r) { return strict_rate(r, theta_features); };
   // the best baseline on a column, with its name
   const auto best = [&](auto column) {

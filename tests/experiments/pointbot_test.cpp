@@ -167,14 +167,14 @@ TEST(PointBotExperiment, StudyReusesTheUnitsAReadingDoesNotTouch) {
   EXPECT_EQ(units(), 14);  // PSD and PSD-alpha* again; subdominance minimisation reads no lambda
   const auto& h = headline.rows.at(0).report.table;
   const auto& l = lambda.rows.at(0).report.table;
-  for (const char* m : {rows::kBehaviorCloning, rows::kGail, rows::kSubdominance})
+  for (const char* m : {to_string(Learner::kBehaviorCloning), to_string(Learner::kGail), to_string(Learner::kSubdominance)})
     EXPECT_EQ(find_row(h, m).pareto_avg, find_row(l, m).pareto_avg) << m;  // the same units, the same numbers
   // leave-one-out scoring: the Demonstrations row in ninths, every learner scored against the training set
-  const auto& d = find_row(loo.rows.at(0).report.table, rows::kDemonstrations);
+  const auto& d = find_row(loo.rows.at(0).report.table, Learner::kDemonstrations);
   EXPECT_NEAR(d.pareto_max * 9, std::round(d.pareto_max * 9), 1e-12);
   EXPECT_EQ(d.strict_rate, 0.0);
   EXPECT_EQ(d.weak_rate, 1.0);  // the set against itself
-  EXPECT_NE(find_row(loo.rows.at(0).report.table, rows::kPsd).pareto_avg, find_row(h, rows::kPsd).pareto_avg);
+  EXPECT_NE(find_row(loo.rows.at(0).report.table, Learner::kPsd).pareto_avg, find_row(h, Learner::kPsd).pareto_avg);
   for (const char* f : {"study.csv", "study_claims.csv", "study.md", "study_claims.png", "study_claims.svg"})
     EXPECT_TRUE(std::filesystem::exists(dir + "/" + f)) << f;
   const std::string claims = test::read_text(dir + "/study_claims.csv");

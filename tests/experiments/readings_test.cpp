@@ -205,10 +205,10 @@ PolicyRow row(const char* method, double min, double avg, double strict, double 
   return r;
 }
 std::vector<PolicyRow> hand_table() {
-  return {row(rows::kDemonstrations, 0, 0.2, 0, 0.4),  row(rows::kBehaviorCloning, 0.01, 0.15, 0, 0.3),
-          row(rows::kGail, 0, 0.05, 0.2, 0),          row(rows::kRail, 0, 0.02, 0, 1),
-          row(rows::kInfoGail, 0, 0.3, 0.1, 0.45),    row(rows::kPsd, 0.05, 0.25, 0.4, 0.45),
-          row(rows::kPsdAlpha, 0.06, 0.3, 0.5, 0.5), row(rows::kSubdominance, 0, 0.2, 0.9, 0.02)};
+  return {row(to_string(Learner::kDemonstrations), 0, 0.2, 0, 0.4),  row(to_string(Learner::kBehaviorCloning), 0.01, 0.15, 0, 0.3),
+          row(to_string(Learner::kGail), 0, 0.05, 0.2, 0),          row(to_string(Learner::kRail), 0, 0.02, 0, 1),
+          row(to_string(Learner::kInfoGail), 0, 0.3, 0.1, 0.45),    row(to_string(Learner::kPsd), 0.05, 0.25, 0.4, 0.45),
+          row(to_string(Learner::kPsdAlpha), 0.06, 0.3, 0.5, 0.5), row(to_string(Learner::kSubdominance), 0, 0.2, 0.9, 0.02)};
 }
 bool holds(const std::vector<Claim>& claims, const std::string& name) {
   for (const auto& c : claims)

@@ -10,9 +10,28 @@ namespace psd::experiments {
 
 inline constexpr double kNoValue = std::numeric_limits<double>::quiet_NaN();
 
+// The learners of the policy experiments (and the Demonstrations row), by
+// the names Table 2's rows give them.
+enum class Learner {
+  kDemonstrations,
+  kBehaviorCloning,
+  kGail,
+  kRail,
+  kInfoGail,
+  kPsd,
+  kPsdAlpha,
+  kSubdominance,
+  kPsdAlphaDescent,  // the ablation row (extras)
+  kPsdNoisy,         // PSD on the noisy demonstrations (Point Bot's Figure 12)
+};
+// The row's method name: "Demonstrations", "Behavior Cloning", "GAIL", "RAIL",
+// "InfoGAIL*", "PSD", "PSD-alpha*", "Subdominance minimisation",
+// "PSD-alpha* (ablation: alpha descent)", "PSD (noisy demos)".
+const char* to_string(Learner learner);
+
 // One paper row of Table 2 (Pareto min, avg, max; stochastic), typed in for comparison.
 struct PaperRow {
-  const char* method;
+  Learner method;
   double min, avg, max, stochastic;
 };
 
@@ -42,20 +61,9 @@ struct Claim {
   std::string name;  // a short stable name ("psd-min-above-baselines"); empty for the summaries' extra lines
 };
 
-// The rows' method names.
-namespace rows {
-inline constexpr const char* kDemonstrations = "Demonstrations";
-inline constexpr const char* kBehaviorCloning = "Behavior Cloning";
-inline constexpr const char* kGail = "GAIL";
-inline constexpr const char* kRail = "RAIL";
-inline constexpr const char* kInfoGail = "InfoGAIL*";
-inline constexpr const char* kPsd = "PSD";
-inline constexpr const char* kPsdAlpha = "PSD-alpha*";
-inline constexpr const char* kSubdominance = "Subdominance minimisation";
-inline constexpr const char* kPsdAlphaAblation = "PSD-alpha* (ablation: alpha descent)";
-}  // namespace rows
 
 // The row of `method`; InvalidArgument when the table has none.
 const PolicyRow& find_row(const std::vector<PolicyRow>& table, const std::string& method);
+inline const PolicyRow& find_row(const std::vector<PolicyRow>& table, Learner learner) { return find_row(table, to_string(learner)); }
 
 }  // namespace psd::experiments
