@@ -21,14 +21,16 @@ std::string detail(const algo::GailIterationLog& l) {
 }  // namespace
 
 BaselineSettings baseline_settings(const PsdRunSettings& psd, const algo::BehaviorCloningOptions& bc, int iterations,
-                                   int rollouts, std::uint64_t seed_stream) {
+                                   int rollouts, const SeedStreams& streams) {
   BaselineSettings b;
   b.gail.iterations = iterations;
   b.gail.rollouts = rollouts;
   b.gail.ppo.policy_learning_rate = 1e-4;  // docs/baselines.md
   b.bc = bc;
   b.seed = psd.seed;
-  b.seed_stream = seed_stream;
+  b.gail_stream = streams.train(Learner::kGail);
+  b.rail_stream = streams.train(Learner::kRail);
+  b.infogail_stream = streams.train(Learner::kInfoGail);
   b.checkpoint_dir = psd.checkpoint_dir;
   b.resume = psd.resume;
   b.jobs = psd.jobs;
@@ -40,7 +42,7 @@ namespace {
 algo::GailOptions adversarial_options(const BaselineSettings& settings, const std::string& file, std::uint64_t stream,
                                       double cvar_weight) {
   algo::GailOptions g = settings.gail;
-  g.seed = Rng::child(settings.seed, settings.seed_stream + stream).next_u64();
+  g.seed = Rng::child(settings.seed, stream).next_u64();
   g.cvar_weight = cvar_weight;
   g.checkpoint_path = settings.checkpoint_dir + "/" + file + ".json";
   g.resume_from = settings.resume && std::filesystem::exists(g.checkpoint_path) ? g.checkpoint_path : "";
@@ -52,7 +54,8 @@ algo::GailResult train_adversarial(const env::Environment& env, const std::vecto
                                    const algo::GaussianMlp& bc_policy, const BaselineSettings& settings, bool rail) {
   std::filesystem::create_directories(settings.checkpoint_dir);
   const algo::GailOptions g =
-      adversarial_options(settings, rail ? "rail" : "gail", rail ? 1 : 0, rail ? settings.rail_cvar_weight : 0.0);
+      adversarial_options(settings, rail ? "rail" : "gail", rail ? settings.rail_stream : settings.gail_stream,
+                          rail ? settings.rail_cvar_weight : 0.0);
   const std::string name = rail ? "RAIL" : "GAIL";
   return algo::train_gail(env, demos, bc_policy, g, [&](const algo::GailIterationLog& l) {
     if (settings.on_progress) settings.on_progress(name, l.iteration + 1, settings.gail.iterations, detail(l));
@@ -65,7 +68,7 @@ InfoGailRun train_infogail(const env::Environment& env, const std::vector<env::T
   std::mutex mutex;  // one progress call at a time
   algo::OracleInfoGailOptions info;
   info.bc = settings.bc;
-  info.gail = adversarial_options(settings, "", 2, 0.0);
+  info.gail = adversarial_options(settings, "", settings.infogail_stream, 0.0);
   info.gail.checkpoint_path.clear();
   info.gail.resume_from.clear();
   info.seed = info.gail.seed;

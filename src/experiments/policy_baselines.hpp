@@ -9,6 +9,7 @@
 #include "psd/algo/gail.hpp"
 #include "psd/algo/infogail_oracle.hpp"
 #include "policy_runs.hpp"
+#include "psd/experiments/policy_experiment.hpp"
 #include "psd/experiments/policy_row.hpp"
 #include "psd/plot/figure.hpp"
 
@@ -18,8 +19,8 @@ struct BaselineSettings {
   algo::GailOptions gail;           // shared by the runs; seed, checkpoints and the CVaR weight are set per run
   double rail_cvar_weight = 0.5;    // RAIL's weight of CVaR_alpha (alpha: gail.cvar_alpha)
   algo::BehaviorCloningOptions bc;  // InfoGAIL*'s per-mode initialisation
-  std::uint64_t seed = 0;           // GAIL, RAIL and InfoGAIL* train with Rng::child(seed, stream + 0, 1, 2)
-  std::uint64_t seed_stream = 40;
+  std::uint64_t seed = 0;           // GAIL, RAIL and InfoGAIL* train with Rng::child(seed, their stream)
+  std::uint64_t gail_stream = 40, rail_stream = 41, infogail_stream = 42;
   std::string checkpoint_dir;       // gail.json, rail.json, infogail_<mode>.json
   bool resume = false;
   int jobs = 0;
@@ -29,10 +30,10 @@ struct BaselineSettings {
 // Baseline settings sharing the PSD runs' seed, checkpoint folder, resume
 // flag, jobs and progress; `iterations` and `rollouts` per run.
 BaselineSettings baseline_settings(const PsdRunSettings& psd, const algo::BehaviorCloningOptions& bc, int iterations,
-                                   int rollouts, std::uint64_t seed_stream);
+                                   int rollouts, const SeedStreams& streams);
 
-// GAIL (rail = false) or RAIL from `bc_policy`, with stream seed_stream + 0
-// or + 1, checkpoints <checkpoint_dir>/gail.json or rail.json.
+// GAIL (rail = false) or RAIL from `bc_policy`, with gail_stream or
+// rail_stream, checkpoints <checkpoint_dir>/gail.json or rail.json.
 algo::GailResult train_adversarial(const env::Environment& env, const std::vector<env::Trajectory>& demos,
                                    const algo::GaussianMlp& bc_policy, const BaselineSettings& settings, bool rail);
 

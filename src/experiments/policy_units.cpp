@@ -37,16 +37,18 @@ std::vector<PsdRun> psd_runs(const PolicyExperiment& x, const PolicyExperimentOp
   const algo::AlphaUpdate ablation = update == algo::AlphaUpdate::kAscent ? algo::AlphaUpdate::kDescent : algo::AlphaUpdate::kAscent;
   const SeedStreams& st = x.streams;
   std::vector<PsdRun> runs{
-      {to_string(Learner::kPsd), "psd", demos, bc, false, o.iterations, st.psd, algo::AlphaUpdate::kAscent, std::nullopt, st.eval_psd},
-      {to_string(Learner::kPsdAlpha), "psd_alpha", demos, bc, true, o.alpha_iterations, st.psd + 1, update, std::nullopt, st.eval_psd_alpha}};
+      {to_string(Learner::kPsd), "psd", demos, bc, false, o.iterations, st.train(Learner::kPsd), algo::AlphaUpdate::kAscent,
+       std::nullopt, st.eval(Learner::kPsd)},
+      {to_string(Learner::kPsdAlpha), "psd_alpha", demos, bc, true, o.alpha_iterations, st.train(Learner::kPsdAlpha), update,
+       std::nullopt, st.eval(Learner::kPsdAlpha)}};
   if (o.extras)
-    runs.push_back({to_string(Learner::kPsdAlphaDescent), "psd_alpha_descent", demos, bc, true, o.alpha_iterations, st.psd_alpha_descent,
-                    ablation, std::nullopt, st.eval_psd_alpha_descent});
-  runs.push_back({to_string(Learner::kSubdominance), "subdominance", demos, bc, false, o.iterations, st.subdominance,
-                  algo::AlphaUpdate::kAscent, algo::PsdSignal::kAverageSubdominance, st.eval_subdominance});
+    runs.push_back({to_string(Learner::kPsdAlphaDescent), "psd_alpha_descent", demos, bc, true, o.alpha_iterations, st.train(Learner::kPsdAlphaDescent),
+                    ablation, std::nullopt, st.eval(Learner::kPsdAlphaDescent)});
+  runs.push_back({to_string(Learner::kSubdominance), "subdominance", demos, bc, false, o.iterations, st.train(Learner::kSubdominance),
+                  algo::AlphaUpdate::kAscent, algo::PsdSignal::kAverageSubdominance, st.eval(Learner::kSubdominance)});
   if (runs_noisy_set(x, o))
-    runs.push_back({to_string(Learner::kPsdNoisy), "psd_noisy", noisy, bc_noisy, false, o.iterations, st.psd + 2,
-                    algo::AlphaUpdate::kAscent, std::nullopt, st.eval_psd_noisy});
+    runs.push_back({to_string(Learner::kPsdNoisy), "psd_noisy", noisy, bc_noisy, false, o.iterations, st.train(Learner::kPsdNoisy),
+                    algo::AlphaUpdate::kAscent, std::nullopt, st.eval(Learner::kPsdNoisy)});
   return runs;
 }
 
@@ -136,11 +138,11 @@ LearnerResult learner_unit(const PolicyExperiment& x, const PolicyExperimentOpti
     return out;
   }
   const BaselineSettings base =
-      baseline_settings(settings, bc_options(x, o, plan.seed), o.gail_iterations, x.baseline_rollouts, s.baselines);
+      baseline_settings(settings, bc_options(x, o, plan.seed), o.gail_iterations, x.baseline_rollouts, s);
   if (learner == runs || learner == runs + 1) {  // GAIL, RAIL
     const bool rail = learner == runs + 1;
     const algo::GailResult r = train_adversarial(env, x.demos.trajectories, start.bc, base, rail);
-    out.rollouts.push_back(eval(r.policy, rail ? s.eval_rail : s.eval_gail));
+    out.rollouts.push_back(eval(r.policy, s.eval(rail ? Learner::kRail : Learner::kGail)));
     out.files = adversarial_files(env, r, rail);
     if (plan.figures) out.curves.push_back(gail_curve_panel(rail ? "RAIL" : "GAIL", r.log));
     return out;
@@ -148,15 +150,15 @@ LearnerResult learner_unit(const PolicyExperiment& x, const PolicyExperimentOpti
   if (learner == runs + 2) {  // InfoGAIL*
     const InfoGailRun r = train_infogail(env, x.demos.trajectories, x.demos.labels, base);
     out.rollouts.push_back(
-        mixture_evaluation_rollouts(env, r.result.mixture, o.eval_rollouts, Rng::child(plan.seed, s.eval_infogail).next_u64()));
+        mixture_evaluation_rollouts(env, r.result.mixture, o.eval_rollouts, Rng::child(plan.seed, s.eval(Learner::kInfoGail)).next_u64()));
     out.files = infogail_files(env, r);
     if (plan.figures)
       for (std::size_t m = 0; m < r.result.runs.size(); ++m) out.curves.push_back(gail_curve_panel(r.names[m], r.result.runs[m].log));
     return out;
   }
   PSD_ASSERT(learner == runs + 3, "learner_unit: learner index out of range");
-  out.rollouts.push_back(eval(start.bc, s.eval_bc));
-  if (start.bc_noisy) out.rollouts.push_back(eval(*start.bc_noisy, s.eval_bc_noisy));
+  out.rollouts.push_back(eval(start.bc, s.eval(Learner::kBehaviorCloning)));
+  if (start.bc_noisy) out.rollouts.push_back(eval(*start.bc_noisy, s.eval(Learner::kBehaviorCloningNoisy)));
   out.files = {{"bc.json", start.bc.to_json()}};
   return out;
 }
@@ -279,15 +281,16 @@ std::string unit_key(const PolicyExperiment& x, const PolicyExperimentOptions& o
   if (learner < runs + 3) {
     k["gail_iterations"] = o.gail_iterations;
     k["baseline_rollouts"] = x.baseline_rollouts;
-    k["baseline_stream"] = s.baselines;
-    k["eval_stream"] = learner == runs ? s.eval_gail : learner == runs + 1 ? s.eval_rail : s.eval_infogail;
+    const Learner baseline = learner == runs ? Learner::kGail : learner == runs + 1 ? Learner::kRail : Learner::kInfoGail;
+    k["baseline_stream"] = s.train(baseline);
+    k["eval_stream"] = s.eval(baseline);
     k["figures"] = plan.figures;
   } else {
-    k["eval_stream"] = s.eval_bc;
+    k["eval_stream"] = s.eval(Learner::kBehaviorCloning);
     k["noisy"] = runs_noisy_set(x, o);
     if (runs_noisy_set(x, o)) {
       k["noisy_demos"] = demonstrations_hash(*x.noisy);
-      k["eval_stream_noisy"] = s.eval_bc_noisy;
+      k["eval_stream_noisy"] = s.eval(Learner::kBehaviorCloningNoisy);
     }
   }
   return k.dump();

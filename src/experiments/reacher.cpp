@@ -99,18 +99,11 @@ PolicyExperimentReport run_reacher(const PolicyExperimentOptions& options) {
   x.signal = algo::PsdSignal::kWeightedBestMatch;  // Section 4.3 for Reacher
   x.checkpoint_every = 50;
   x.baseline_rollouts = options.rollouts;
-  x.streams.psd = 20;
-  x.streams.subdominance = 23;
-  x.streams.psd_alpha_descent = 24;
-  x.streams.baselines = 50;
-  x.streams.eval_bc = 2001;
-  x.streams.eval_psd = 2002;
-  x.streams.eval_psd_alpha = 2003;
-  x.streams.eval_subdominance = 2004;
-  x.streams.eval_gail = 2005;
-  x.streams.eval_rail = 2006;
-  x.streams.eval_infogail = 2007;
-  x.streams.eval_psd_alpha_descent = 2008;
+  // the Reacher's own streams (train, evaluation), apart from Point Bot's
+  x.streams.of = {{Learner::kPsd, {20, 2002}},          {Learner::kPsdAlpha, {21, 2003}},
+                  {Learner::kSubdominance, {23, 2004}}, {Learner::kPsdAlphaDescent, {24, 2008}},
+                  {Learner::kGail, {50, 2005}},         {Learner::kRail, {51, 2006}},
+                  {Learner::kInfoGail, {52, 2007}},     {Learner::kBehaviorCloning, {0, 2001}}};
   x.quick = QuickBudget{10, 5, 200, 100, 200};
   x.paper = kPaper;
   x.table_stem = "reacher";

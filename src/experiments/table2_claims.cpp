@@ -21,6 +21,7 @@ const char* to_string(Learner learner) {
     case Learner::kSubdominance: return "Subdominance minimisation";
     case Learner::kPsdAlphaDescent: return "PSD-alpha* (ablation: alpha descent)";
     case Learner::kPsdNoisy: return "PSD (noisy demos)";
+    case Learner::kBehaviorCloningNoisy: return "Behavior Cloning (noisy demos)";
   }
   return "?";
 }

@@ -11,11 +11,13 @@
 // and figures (seed 0's).
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "psd/algo/common/psd_signal.hpp"
+#include "psd/core/error.hpp"
 #include "psd/algo/psd_policy_gradient.hpp"
 #include "psd/experiments/demonstrations.hpp"
 #include "psd/experiments/policy_row.hpp"
@@ -73,15 +75,28 @@ struct PolicyExperimentReport {
 // Child streams of --seed, one per random choice of a run, by name. The
 // defaults are Point Bot's streams; the Reacher description sets its own
 // (20, 23, 24, 50, 2001...), kept from before so that old runs reproduce.
+// The child streams of a seed (Rng::child(seed, stream)) that each learner
+// draws from: `train` for its training (none for behaviour cloning, seeded by
+// the seed itself) and `eval` for its evaluation rollouts. Constants per
+// experiment, not derived from the names: a derivation would change every
+// number of the tables already shipped.
+struct LearnerStreams {
+  std::uint64_t train = 0, eval = 0;
+};
 struct SeedStreams {
-  std::uint64_t psd = 10;             // PSD, PSD-alpha*, PSD on the noisy set: psd + 0, 1, 2
-  std::uint64_t subdominance = 13;
-  std::uint64_t psd_alpha_descent = 14;
-  std::uint64_t baselines = 40;       // GAIL, RAIL, InfoGAIL*: baselines + 0, 1, 2
-  // the evaluation rollouts of each learner
-  std::uint64_t eval_bc = 1001, eval_psd = 1002, eval_psd_alpha = 1003, eval_subdominance = 1006, eval_gail = 1007,
-                eval_rail = 1008, eval_infogail = 1009, eval_bc_noisy = 1004, eval_psd_noisy = 1005,
-                eval_psd_alpha_descent = 1010;
+  std::map<Learner, LearnerStreams> of{
+      {Learner::kPsd, {10, 1002}},          {Learner::kPsdAlpha, {11, 1003}},
+      {Learner::kPsdNoisy, {12, 1005}},     {Learner::kSubdominance, {13, 1006}},
+      {Learner::kPsdAlphaDescent, {14, 1010}}, {Learner::kGail, {40, 1007}},
+      {Learner::kRail, {41, 1008}},         {Learner::kInfoGail, {42, 1009}},
+      {Learner::kBehaviorCloning, {0, 1001}}, {Learner::kBehaviorCloningNoisy, {0, 1004}}};
+  std::uint64_t train(Learner learner) const { return streams_of(learner).train; }
+  std::uint64_t eval(Learner learner) const { return streams_of(learner).eval; }
+  const LearnerStreams& streams_of(Learner learner) const {
+    const auto it = of.find(learner);
+    PSD_ASSERT(it != of.end(), std::string("no seed streams for ") + to_string(learner));
+    return it->second;
+  }
 };
 
 // The reduced budgets of --quick.

@@ -23,10 +23,12 @@ enum class Learner {
   kSubdominance,
   kPsdAlphaDescent,  // the ablation row (extras)
   kPsdNoisy,         // PSD on the noisy demonstrations (Point Bot's Figure 12)
+  kBehaviorCloningNoisy,  // BC on the noisy demonstrations (the same figure)
 };
 // The row's method name: "Demonstrations", "Behavior Cloning", "GAIL", "RAIL",
 // "InfoGAIL*", "PSD", "PSD-alpha*", "Subdominance minimisation",
-// "PSD-alpha* (ablation: alpha descent)", "PSD (noisy demos)".
+// "PSD-alpha* (ablation: alpha descent)", "PSD (noisy demos)",
+// "Behavior Cloning (noisy demos)".
 const char* to_string(Learner learner);
 
 // One paper row of Table 2 (Pareto min, avg, max; stochastic), typed in for comparison.
