@@ -42,7 +42,7 @@ struct InfoGailRun {
   std::vector<std::string> names;  // "InfoGAIL* (<mode>)"
 };
 
-// InfoGAIL*: per-mode behaviour cloning, then GAIL per mode (stream seed_stream + 2).
+// InfoGAIL*: per-mode behaviour cloning, then GAIL per mode (stream infogail_stream).
 InfoGailRun train_infogail(const env::Environment& env, const std::vector<env::Trajectory>& demos,
                            const std::vector<std::string>& labels, const BaselineSettings& settings);
 

@@ -192,7 +192,8 @@ SeedRun assemble_seed(const PolicyExperiment& x, const PolicyExperimentOptions& 
   if (runs_noisy_set(x, o)) {
     roll.psd_noisy = take(run_index("psd_noisy"));
     roll.bc_noisy = take(runs + 3, 1);
-    for (const auto& [name, t] : {std::pair{"Behavior Cloning (noisy demos)", &roll.bc_noisy}, {"PSD (noisy demos)", &roll.psd_noisy}})
+    for (const auto& [name, t] : {std::pair{to_string(Learner::kBehaviorCloningNoisy), &roll.bc_noisy},
+                                  {to_string(Learner::kPsdNoisy), &roll.psd_noisy}})
       out.noisy.push_back(evaluate_samples(name, env::feature_set(env, *t), withheld_set, thetas, x.share(*t), x.paper));
   }
   out.table = table2_rows(env, x.demos, x.withheld, roll, thetas, x.share, x.paper, o.readings.scoring);
