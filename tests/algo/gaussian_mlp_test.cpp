@@ -27,6 +27,19 @@ TEST(ModelFiles, AFormatThatIsNotAStringIsRefusedAsInvalidArgument) {
   }
 }
 
+// Found by the model fuzzer under UBSan: layer sizes whose parameter count
+// overflows int (7 x 676588064 + ...) were multiplied in int; and a file that
+// names a 10^8-unit layer with a few numbers had 400 MB allocated before its
+// arrays were compared with the sizes. Both are refused first now.
+TEST(ModelFiles, LayerSizesThatTheArraysDoNotHoldAreRefusedBeforeAnyAllocation) {
+  for (const std::string sizes : {"[7,676588064,1]", "[1,100000000,1]", "[2147483647,2]"}) {
+    const std::string text = R"({"format":"psd-mlp-1","layer_sizes":)" + sizes + R"(,"weights":[[0.1],[0.2]],"biases":[[0.1],[0.1]]})";
+    EXPECT_THROW(Mlp::from_json(text), InvalidArgument) << sizes;
+  }
+  Rng rng(1);
+  EXPECT_THROW(Mlp({65536, 65536, 1}, rng), InvalidArgument);  // 2^32 weights: more than an int counts
+}
+
 TEST(GaussianMlp, JsonRoundTripGivesIdenticalActions) {
   Rng rng(1);
   GaussianMlp p(4, 2, {64, 64, 64, 64}, rng);

@@ -3,6 +3,8 @@
 #include "model_json.hpp"
 
 #include <cmath>
+#include <cstdint>
+#include <limits>
 #include <nlohmann/json.hpp>
 
 #include "psd/core/error.hpp"
@@ -39,6 +41,11 @@ DenseLayers::DenseLayers(std::vector<int> sizes, Activation activation) : sizes_
   if (sizes_.size() < 2) throw InvalidArgument("DenseLayers: need an input and an output size");
   for (int s : sizes_)
     if (s < 1) throw InvalidArgument("DenseLayers: layer sizes must be >= 1");
+  // counted in 64 bits: a network's parameters are indexed by int
+  std::int64_t total = 0;
+  for (std::size_t l = 0; l + 1 < sizes_.size(); ++l) total += static_cast<std::int64_t>(sizes_[l]) * sizes_[l + 1] + sizes_[l + 1];
+  if (total > std::numeric_limits<int>::max())
+    throw InvalidArgument("DenseLayers: " + std::to_string(total) + " parameters, more than a network may have (2^31 - 1)");
   int offset = 0;
   for (std::size_t l = 0; l + 1 < sizes_.size(); ++l) {
     const int in = sizes_[l], out = sizes_[l + 1];
@@ -209,9 +216,18 @@ nlohmann::json layers_json(const std::string& format, const DenseLayers& layers,
 DenseLayers read_layers(const nlohmann::json& j, const std::string& what, VectorF& params) {
   try {
     DenseLayers layers(j.at("layer_sizes").get<std::vector<int>>(), parse_activation(j.value("activation", "tanh")));
+    // the file's own arrays first: their sizes are checked against the layers
+    // before the parameters are allocated, so a file cannot claim gigabytes
+    const auto weights = j.at("weights").get<std::vector<std::vector<float>>>();
+    const auto biases = j.at("biases").get<std::vector<std::vector<float>>>();
+    std::size_t given = 0;
+    for (const auto& w : weights) given += w.size();
+    for (const auto& b : biases) given += b.size();
+    if (given != static_cast<std::size_t>(layers.num_parameters()))
+      throw InvalidArgument("the weights and biases hold " + std::to_string(given) + " numbers, the layer sizes need " +
+                            std::to_string(layers.num_parameters()));
     params = VectorF::Zero(layers.num_parameters());
-    layers.assign(params.data(), j.at("weights").get<std::vector<std::vector<float>>>(),
-                  j.at("biases").get<std::vector<std::vector<float>>>());
+    layers.assign(params.data(), weights, biases);
     return layers;
   } catch (const nlohmann::json::exception& e) {
     throw InvalidArgument(what + ": " + e.what());
