@@ -4,8 +4,10 @@
 
 #include <chrono>
 #include <cmath>
+#include <limits>
 
 #include "common/checkpoint.hpp"
+#include "common/model_json.hpp"
 #include "common/softplus.hpp"
 #include "common/iteration_loop.hpp"
 #include "psd/core/file.hpp"
@@ -176,7 +178,7 @@ int read_checkpoint(const std::string& path, int total_iterations, GaussianMlp& 
     checkpoint::check_same_shape(p, policy, "policy");
     checkpoint::check_same_shape(v, ppo.value(), "value network");
     checkpoint::check_same_shape(d, disc.network(), "discriminator");
-    const int iteration = j.at("iteration").get<int>();
+    const int iteration = static_cast<int>(checked_integer(j.at("iteration"), "iteration", std::numeric_limits<int>::min(), std::numeric_limits<int>::max()));
     auto read_log = j.at("log").get<std::vector<GailIterationLog>>();
     checkpoint::check_iteration(iteration, read_log.size(), total_iterations);
     checkpoint::read_adam(j.at("policy_adam"), ppo.policy_adam());

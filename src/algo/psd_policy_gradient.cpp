@@ -4,10 +4,12 @@
 #include <fmt/format.h>
 
 #include <chrono>
+#include <limits>
 #include <sstream>
 #include <nlohmann/json.hpp>
 
 #include "common/checkpoint.hpp"
+#include "common/model_json.hpp"
 #include "common/iteration_loop.hpp"
 #include "psd/core/file.hpp"
 #include "psd/algo/common/batched_rollout.hpp"
@@ -117,7 +119,7 @@ void read_checkpoint(const std::string& path, int total_iterations, GaussianMlp&
     VectorF best_params = checkpoint::vector_f(j.at("best_params"));
     if (alpha.size() != k || best_alpha.size() != k) throw InvalidArgument("the checkpoint's alpha has another number of features");
     if (best_params.size() != policy.parameters().size()) throw InvalidArgument("the checkpoint's best policy has another shape");
-    const int iteration = j.at("iteration").get<int>();
+    const int iteration = static_cast<int>(checked_integer(j.at("iteration"), "iteration", std::numeric_limits<int>::min(), std::numeric_limits<int>::max()));
     auto log = j.at("log").get<std::vector<IterationLog>>();
     checkpoint::check_iteration(iteration, log.size(), total_iterations);
     for (const IterationLog& l : log)

@@ -13,6 +13,7 @@
 #include <atomic>
 #include <cmath>
 #include <exception>
+#include <limits>
 #include <numbers>
 #include <thread>
 #include <utility>
@@ -524,7 +525,9 @@ bool read_sac_checkpoint(const std::string& path, const SacOptions& o, SacState&
       if (!have.contains(key) || have.at(key) != value)
         throw InvalidArgument(fmt::format("written with {} {}, this run has {}", key, have.contains(key) ? have.at(key).dump() : "unset",
                                           value.dump()));
-    const int step = j.at("step").get<int>(), head = j.at("buffer").at("head").get<int>(), size = j.at("buffer").at("size").get<int>();
+    const int step = static_cast<int>(checked_integer(j.at("step"), "step", std::numeric_limits<int>::min(), std::numeric_limits<int>::max())),
+              head = static_cast<int>(checked_integer(j.at("buffer").at("head"), "the buffer head", std::numeric_limits<int>::min(), std::numeric_limits<int>::max())),
+              size = static_cast<int>(checked_integer(j.at("buffer").at("size"), "the buffer size", std::numeric_limits<int>::min(), std::numeric_limits<int>::max()));
     const int capacity = static_cast<int>(s.buffer.rew.size());
     const bool finished = j.at("finished").get<bool>();
     if (step < 0 || step > o.total_steps || (finished && step != o.total_steps))
@@ -554,14 +557,14 @@ bool read_sac_checkpoint(const std::string& path, const SacOptions& o, SacState&
     s.buffer.head = head;
     s.buffer.size = size;
     s.step = step;
-    s.episode = j.at("episode").get<std::uint64_t>();
+    s.episode = static_cast<std::uint64_t>(checked_integer(j.at("episode"), "episode", 0, std::numeric_limits<long long>::max()));
     s.last_return = j.at("last_return").get<double>();
     s.q_loss = j.at("q_loss").get<double>();
     s.episode_returns = j.at("episode_returns").get<std::vector<double>>();
     s.eval_returns = j.at("eval_returns").get<std::vector<double>>();
     if (o.eval_every > 0 && s.eval_returns.size() != static_cast<std::size_t>(step / o.eval_every))
       throw InvalidArgument("the number of evaluations does not fit the step");
-    s.best_step = j.at("best_step").get<int>();
+    s.best_step = static_cast<int>(checked_integer(j.at("best_step"), "best_step", 0, o.total_steps));
     read_same_size(j.at("best_actor"), s.best_params, "the best actor");
     return finished;
   } catch (const std::exception& e) {

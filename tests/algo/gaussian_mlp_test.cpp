@@ -38,6 +38,12 @@ TEST(ModelFiles, LayerSizesThatTheArraysDoNotHoldAreRefusedBeforeAnyAllocation) 
   }
   Rng rng(1);
   EXPECT_THROW(Mlp({65536, 65536, 1}, rng), InvalidArgument);  // 2^32 weights: more than an int counts
+  // found next under UBSan: a layer size written as a float beyond int (nlohmann's get<int> casts it,
+  // undefined behaviour); sizes must be JSON integers >= 1
+  for (const std::string sizes : {"[7.7777e47,1]", "[2.5,1]", "[0,1]", "[-3,1]", "[\"2\",1]"}) {
+    const std::string text = R"({"format":"psd-mlp-1","layer_sizes":)" + sizes + R"(,"weights":[[0.1]],"biases":[[0.1]]})";
+    EXPECT_THROW(Mlp::from_json(text), InvalidArgument) << sizes;
+  }
 }
 
 TEST(GaussianMlp, JsonRoundTripGivesIdenticalActions) {

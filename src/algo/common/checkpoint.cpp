@@ -3,6 +3,7 @@
 #include "model_json.hpp"
 
 #include <fstream>
+#include <limits>
 #include <sstream>
 #include <string>
 
@@ -15,7 +16,7 @@ void read_adam(const nlohmann::json& j, Adam& a) {
   if (m.size() != a.m.size() || v.size() != a.v.size()) throw InvalidArgument("optimiser state has another size");
   a.m = std::move(m);
   a.v = std::move(v);
-  a.t = j.at("t").get<long>();
+  a.t = static_cast<long>(checked_integer(j.at("t"), "the optimiser's step count", 0, std::numeric_limits<long>::max()));
 }
 
 void check_iteration(int iteration, std::size_t log_entries, int total) {

@@ -215,7 +215,10 @@ nlohmann::json layers_json(const std::string& format, const DenseLayers& layers,
 
 DenseLayers read_layers(const nlohmann::json& j, const std::string& what, VectorF& params) {
   try {
-    DenseLayers layers(j.at("layer_sizes").get<std::vector<int>>(), parse_activation(j.value("activation", "tanh")));
+    std::vector<int> sizes;
+    for (const auto& size : j.at("layer_sizes"))
+      sizes.push_back(static_cast<int>(checked_integer(size, "a layer size", 1, std::numeric_limits<int>::max())));
+    DenseLayers layers(std::move(sizes), parse_activation(j.value("activation", "tanh")));
     // the file's own arrays first: their sizes are checked against the layers
     // before the parameters are allocated, so a file cannot claim gigabytes
     const auto weights = j.at("weights").get<std::vector<std::vector<float>>>();
