@@ -179,6 +179,12 @@ int read_checkpoint(const std::string& path, int total_iterations, GaussianMlp& 
     checkpoint::check_same_shape(v, ppo.value(), "value network");
     checkpoint::check_same_shape(d, disc.network(), "discriminator");
     const int iteration = static_cast<int>(checked_integer(j.at("iteration"), "iteration", std::numeric_limits<int>::min(), std::numeric_limits<int>::max()));
+    // the log's integers checked first: the type macros' get<int> casts a float unchecked
+    constexpr long long kMin = std::numeric_limits<int>::min(), kMax = std::numeric_limits<int>::max();
+    for (const auto& entry : j.at("log")) {
+      checked_integer(entry.at("iteration"), "a log entry's iteration", kMin, kMax);
+      checked_integer(entry.at("ppo").at("policy_steps"), "a log entry's policy_steps", kMin, kMax);
+    }
     auto read_log = j.at("log").get<std::vector<GailIterationLog>>();
     checkpoint::check_iteration(iteration, read_log.size(), total_iterations);
     checkpoint::read_adam(j.at("policy_adam"), ppo.policy_adam());

@@ -120,6 +120,9 @@ void read_checkpoint(const std::string& path, int total_iterations, GaussianMlp&
     if (alpha.size() != k || best_alpha.size() != k) throw InvalidArgument("the checkpoint's alpha has another number of features");
     if (best_params.size() != policy.parameters().size()) throw InvalidArgument("the checkpoint's best policy has another shape");
     const int iteration = static_cast<int>(checked_integer(j.at("iteration"), "iteration", std::numeric_limits<int>::min(), std::numeric_limits<int>::max()));
+    // the log's integers checked first: the type macro's get<int> casts a float unchecked
+    for (const auto& entry : j.at("log"))
+      checked_integer(entry.at("iteration"), "a log entry's iteration", std::numeric_limits<int>::min(), std::numeric_limits<int>::max());
     auto log = j.at("log").get<std::vector<IterationLog>>();
     checkpoint::check_iteration(iteration, log.size(), total_iterations);
     for (const IterationLog& l : log)

@@ -292,6 +292,9 @@ TEST(PsdTrainer, ACheckpointThatDoesNotFitTheRunIsRefusedNamingTheFile) {
   j = good;
   j["policy"]["layer_sizes"][0] = 5;  // the same parameter count could hide another input size
   refused(j, 4, "policy");
+  j = good;
+  j["log"][0]["iteration"] = 1e300;  // a float where an integer belongs: an undefined cast before
+  refused(j, 4, "iteration must be an integer");
   // a format that is not a string, a file that is not an object: before, nlohmann's type_error escaped
   refused(nlohmann::json{{"format", 3}}, 4, "not a psd-trainer-checkpoint-3 checkpoint");
   refused(nlohmann::json::array({1, 2}), 4, "not a psd-trainer-checkpoint-3 checkpoint");
