@@ -1,11 +1,11 @@
 #pragma once
 // psd's one work queue: independent tasks 0..count-1 taken from a shared
-// counter by up to `jobs` worker threads (0: this process's share of the cores,
-// resolve_jobs), so a
-// long task never holds the others back as a wave would. Every task runs even
-// if another fails; then the exception of the lowest failing index is
-// rethrown in the caller's thread. Results are the caller's: a task writes
-// its own slot, so the outcome does not depend on the thread count.
+// counter by up to `jobs` worker threads (0: this process's share of the
+// cores, resolve_jobs), so a long task never holds the others back as a wave
+// would. Every task runs even if another fails; then the exception of the
+// lowest failing index is rethrown in the caller's thread. Results are the
+// caller's: a task writes its own slot, so the outcome does not depend on the
+// thread count.
 #include <cstddef>
 #include <functional>
 
