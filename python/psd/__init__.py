@@ -42,7 +42,6 @@ from ._psd import (
     InputError,
     MatchResult,
     SampleSet,
-    TransportResult,
     bound,
     certify,
     dominance_rate,
@@ -67,7 +66,6 @@ __all__ = [
     "InputError",
     "MatchResult",
     "SampleSet",
-    "TransportResult",
     "bound",
     "certify",
     "dominance_rate",
@@ -87,6 +85,6 @@ __all__ = [
 ]
 
 # the classes and the exception are documented as members of psd
-for _name in ("InputError", "MatchResult", "SampleSet", "TransportResult"):
+for _name in ("InputError", "MatchResult", "SampleSet"):
     globals()[_name].__module__ = "psd"
 del _name

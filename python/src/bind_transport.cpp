@@ -70,26 +70,6 @@ py::dict emd_log(EmdSolution& s, bool with_plan) {
 }  // namespace
 
 void bind_transport(py::module_& m) {
-  py::class_<ot::TransportResult>(m, "TransportResult", "An optimal-transport solution (rows: imitator / source, columns: demos / target).")
-      .def_readonly("value", &ot::TransportResult::value, "<gamma, C>: the transport cost of the plan")
-      .def_readonly("objective", &ot::TransportResult::objective, "value plus the regularisation term (== value for exact OT)")
-      .def_property_readonly(
-          "plan", [](ot::TransportResult& r) -> Matrix& { return r.plan; }, py::return_value_policy::reference_internal,
-          "N x M coupling gamma")
-      .def_property_readonly(
-          "row_dual", [](ot::TransportResult& r) -> Vector& { return r.row_dual; }, py::return_value_policy::reference_internal,
-          "dual potential f (exact: f_i + g_j <= C_ij, a.f + b.g = value)")
-      .def_property_readonly(
-          "col_dual", [](ot::TransportResult& r) -> Vector& { return r.col_dual; }, py::return_value_policy::reference_internal,
-          "dual potential g")
-      .def_readonly("marginal_error", &ot::TransportResult::marginal_error, "max |plan marginal - given marginal|")
-      .def_property_readonly("status", [](const ot::TransportResult& r) { return ot::to_string(r.status); },
-                             "'optimal', 'iteration_limit' or 'not_converged'")
-      .def_readonly("message", &ot::TransportResult::message)
-      .def_readonly("iterations", &ot::TransportResult::iterations, "pivots (exact), sweeps (sinkhorn), Newton steps (quadratic)")
-      .def_readonly("seconds", &ot::TransportResult::seconds)
-      .def("__repr__", [](const ot::TransportResult& r) { return "psd.TransportResult(" + r.brief() + ")"; });
-
   // psd.match's result: dominance::MatchResult with its plan as Python users want it
   struct MatchAnswer {
     dominance::MatchResult result;
