@@ -54,7 +54,7 @@ const env::PointBot& pointbot_environment(Episode episode) {
 
 std::string pointbot_data_subdir(Episode episode) { return episode == Episode::kGoal ? "" : "fixed_horizon"; }
 
-PolicyExperimentReport run_pointbot(const PolicyExperimentOptions& options) {
+PolicyExperiment pointbot_experiment(const PolicyExperimentOptions& options) {
   options.readings.validate(ReadingScope::kPointBot);
   const Episode episode = options.readings.episode;
   const bool calibrated = options.readings.pointbot_demos == PointBotDemos::kCalibrated;
@@ -85,12 +85,16 @@ PolicyExperimentReport run_pointbot(const PolicyExperimentOptions& options) {
   x.share_label = "obstacle-free rollouts";
   x.share_name = "obstacle-free share";
   x.share = obstacle_free;
-  x.figures = [&x, &bot](const std::string& out, const PolicyExperimentRollouts& r) {
-    return write_pointbot_figures(out, bot, x.demos, *x.noisy, r);
+  x.figures = [demos = x.demos, noisy = *x.noisy, &bot](const std::string& out, const PolicyExperimentRollouts& r) {
+    return write_pointbot_figures(out, bot, demos, noisy, r);
   };
   x.closing_note = "Our demonstrations are scripted (docs/pointbot.md), not the paper's human ones, so the numbers differ; the "
                    "paper's values are typed in from its Table 2 for comparison.";
-  return run_policy_experiment(x, options);
+  return x;
+}
+
+PolicyExperimentReport run_pointbot(const PolicyExperimentOptions& options) {
+  return run_policy_experiment(pointbot_experiment(options), options);
 }
 
 }  // namespace psd::experiments

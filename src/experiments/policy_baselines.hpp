@@ -46,13 +46,6 @@ struct InfoGailRun {
 InfoGailRun train_infogail(const env::Environment& env, const std::vector<env::Trajectory>& demos,
                            const std::vector<std::string>& labels, const BaselineSettings& settings);
 
-// A file of a learner, written by the caller into the run's folder (under
-// MPI the root writes every output, whichever rank trained the learner).
-struct TextFile {
-  std::string name;  // relative to the run's folder
-  std::string text;
-};
-
 // progress_<gail|rail>.csv and <gail|rail>.json
 std::vector<TextFile> adversarial_files(const env::Environment& env, const algo::GailResult& run, bool rail);
 // progress_infogail_<mode>.csv per mode and infogail.json (the mode mixture)

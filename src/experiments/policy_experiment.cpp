@@ -64,7 +64,8 @@ std::string claim_lines(const std::vector<Claim>& mean, const std::vector<std::v
 
 }  // namespace
 
-PolicyExperimentReport run_policy_experiment(const PolicyExperiment& x, const PolicyExperimentOptions& in) {
+PolicyExperimentReport compute_policy_experiment(const PolicyExperiment& x, const PolicyExperimentOptions& in,
+                                                 const SeedDone& on_seed) {
   PolicyExperimentOptions o = in;
   o.validate();
   if (!x.env || !x.share || x.demos.trajectories.empty() || x.withheld.trajectories.empty())
@@ -78,10 +79,6 @@ PolicyExperimentReport run_policy_experiment(const PolicyExperiment& x, const Po
   const auto start = std::chrono::steady_clock::now();
   const std::vector<std::string> features = x.env->feature_names();
   PolicyExperimentReport rep;
-  auto write = [&](const std::string& name, const std::string& text) {
-    write_file_atomic(o.out_dir + "/" + name, text);
-    rep.files.push_back(o.out_dir + "/" + name);
-  };
   // The seeds' work on psd's work queue, across MPI ranks when there are
   // several (policy_units.hpp): behaviour cloning per seed, then every seed x
   // learner; the root assembles each seed and alone writes the outputs.
@@ -122,55 +119,39 @@ PolicyExperimentReport run_policy_experiment(const PolicyExperiment& x, const Po
     starts.push_back(std::move(seed_start));
   }
   // phase 2: every seed x learner; a seed is assembled, written and reported as soon as its last learner is in
-  const auto learners = static_cast<std::size_t>(learners_per_seed(x, o));
-  // queue position q -> unit (seed, learner): each learner for every seed, the longest learners first
-  std::vector<std::size_t> unit_of;
-  for (int l : learners_longest_first(x, o))
-    for (std::size_t i = 0; i < seeds_n; ++i) unit_of.push_back(i * learners + static_cast<std::size_t>(l));
-  std::vector<std::vector<LearnerResult>> results(seeds_n, std::vector<LearnerResult>(learners));
+  const std::size_t learners = learners_of_seed(x, o).size();
+  // queue position q -> unit (seed i, learner l): each learner for every seed, the longest learners first
+  std::vector<std::pair<std::size_t, Learner>> unit_of;
+  for (Learner l : learners_longest_first(x, o))
+    for (std::size_t i = 0; i < seeds_n; ++i) unit_of.emplace_back(i, l);
+  std::vector<std::map<Learner, LearnerResult>> results(seeds_n);
   std::vector<std::size_t> missing(seeds_n, learners);
   std::vector<SeedRun> seeds(seeds_n);
+  std::vector<SeedOutputs> outputs(seeds_n);
   int units_done = 0;
   distributed::run_work_queue(
-      comm, seeds_n * learners, o.jobs,
+      comm, unit_of.size(), o.jobs,
       [&](std::size_t q) {
-        const std::size_t u = unit_of[q];
-        const SeedPlan& plan = plans[u / learners];
-        const int learner = static_cast<int>(u % learners);
-        return cached_unit(o.cache_dir, unit_key(x, o, plan, learner),
-                           [&] { return encode(learner_unit(x, o, plan, starts[u / learners], learner)); });
+        const auto [i, learner] = unit_of[q];
+        return cached_unit(o.cache_dir, unit_key(x, o, plans[i], learner),
+                           [&] { return encode(learner_unit(x, o, plans[i], starts[i], learner)); });
       },
       [&](std::size_t q, std::string&& bytes) {
-        const std::size_t u = unit_of[q], i = u / learners;
-        results[i][u % learners] = decode_learner_result(bytes);
+        const auto [i, learner] = unit_of[q];
+        results[i][learner] = decode_learner_result(bytes);
         if (o.on_progress && comm.size() > 1)
-          o.on_progress("learners done", ++units_done, static_cast<int>(seeds_n * learners), "");
+          o.on_progress("learners done", ++units_done, static_cast<int>(unit_of.size()), "");
         if (--missing[i] > 0) return;
         seeds[i] = assemble_seed(x, o, plans[i], std::move(results[i]));
-        std::filesystem::create_directories(plans[i].dir);
-        for (const TextFile& f : seeds[i].files) write_file_atomic(plans[i].dir + "/" + f.name, f.text);
-        if (o.seeds > 1)
-          write_file_atomic(fmt::format("{}/table2_{}_seed_{}.csv", o.out_dir, x.table_stem, plans[i].seed),
-                            table_csv(seeds[i].table, features, x.share_column, o.readings.label()));
+        outputs[i] = SeedOutputs{plans[i].seed, plans[i].dir, std::move(seeds[i].files), seeds[i].table};
+        if (on_seed) on_seed(outputs[i]);
       });
   if (!comm.is_root()) return rep;  // the other ranks only ran units
-  for (std::size_t i = 0; i < seeds_n; ++i) {
-    rep.per_seed.push_back(seeds[i].table);
-    for (const TextFile& f : seeds[i].files) rep.files.push_back(plans[i].dir + "/" + f.name);
-    if (o.seeds > 1) rep.files.push_back(fmt::format("{}/table2_{}_seed_{}.csv", o.out_dir, x.table_stem, plans[i].seed));
-  }
+  for (std::size_t i = 0; i < seeds_n; ++i) rep.per_seed.push_back(seeds[i].table);
+  rep.seed_outputs = std::move(outputs);
   rep.table = mean_over_seeds(rep.per_seed);
-
-  // outputs
-  write("table2_" + x.table_stem + ".csv", table_csv(rep.table, features, x.share_column, o.readings.label()));
-  write("table2_" + x.table_stem + ".md", table_markdown(rep.table, features, x.share_label));
-  if (x.figures)
-    for (auto& f : x.figures(o.out_dir, seeds.front().rollouts)) rep.files.push_back(std::move(f));
-  const std::vector<plot::Panel>& curves = seeds.front().curves;
-  const int columns = std::min<int>(3, static_cast<int>(curves.size()));
-  const int rows = (static_cast<int>(curves.size()) + columns - 1) / columns;
-  plot::save_figure(o.out_dir + "/training_curves", curves, columns, 600 * columns, 450 * rows);
-  for (const char* ext : {".png", ".svg"}) rep.files.push_back(o.out_dir + "/training_curves" + ext);
+  rep.figure_rollouts = std::move(seeds.front().rollouts);
+  rep.training_curves = std::move(seeds.front().curves);
 
   // summary: what holds, on the mean and per seed
   std::string sum = "# " + x.title + " (Section 4.3): what holds here\n\n" + training_summary(x, o);
@@ -197,7 +178,54 @@ PolicyExperimentReport run_policy_experiment(const PolicyExperiment& x, const Po
   rep.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   sum += fmt::format("\nRun time: {:.1f} s.\n", rep.seconds);
   rep.summary = sum;
-  write("summary.md", sum);
+  return rep;
+}
+
+std::vector<std::string> write_seed_outputs(const PolicyExperiment& x, const PolicyExperimentOptions& o, const SeedOutputs& seed) {
+  std::vector<std::string> files;
+  std::filesystem::create_directories(seed.dir);
+  for (const TextFile& f : seed.files) {
+    write_file_atomic(seed.dir + "/" + f.name, f.text);
+    files.push_back(seed.dir + "/" + f.name);
+  }
+  if (o.seeds > 1) {
+    const std::string path = fmt::format("{}/table2_{}_seed_{}.csv", o.out_dir, x.table_stem, seed.seed);
+    write_file_atomic(path, table_csv(seed.table, x.env->feature_names(), x.share_column, o.readings.label()));
+    files.push_back(path);
+  }
+  return files;
+}
+
+std::vector<std::string> write_policy_experiment(const PolicyExperiment& x, const PolicyExperimentOptions& o,
+                                                 const PolicyExperimentReport& rep) {
+  std::vector<std::string> files;
+  if (rep.table.empty()) return files;  // another rank's report
+  const std::vector<std::string> features = x.env->feature_names();
+  std::filesystem::create_directories(o.out_dir);
+  auto write = [&](const std::string& name, const std::string& text) {
+    write_file_atomic(o.out_dir + "/" + name, text);
+    files.push_back(o.out_dir + "/" + name);
+  };
+  write("table2_" + x.table_stem + ".csv", table_csv(rep.table, features, x.share_column, o.readings.label()));
+  write("table2_" + x.table_stem + ".md", table_markdown(rep.table, features, x.share_label));
+  if (x.figures)
+    for (auto& f : x.figures(o.out_dir, rep.figure_rollouts)) files.push_back(std::move(f));
+  const std::vector<plot::Panel>& curves = rep.training_curves;
+  const int columns = std::min<int>(3, static_cast<int>(curves.size()));
+  const int rows = (static_cast<int>(curves.size()) + columns - 1) / columns;
+  plot::save_figure(o.out_dir + "/training_curves", curves, columns, 600 * columns, 450 * rows);
+  for (const char* ext : {".png", ".svg"}) files.push_back(o.out_dir + "/training_curves" + ext);
+  write("summary.md", rep.summary);
+  return files;
+}
+
+PolicyExperimentReport run_policy_experiment(const PolicyExperiment& x, const PolicyExperimentOptions& o) {
+  std::map<std::uint64_t, std::vector<std::string>> written;  // by seed: seeds finish in any order
+  PolicyExperimentReport rep =
+      compute_policy_experiment(x, o, [&](const SeedOutputs& seed) { written[seed.seed] = write_seed_outputs(x, o, seed); });
+  if (rep.table.empty()) return rep;  // another rank's report
+  for (auto& [seed, files] : written) rep.files.insert(rep.files.end(), files.begin(), files.end());
+  for (auto& f : write_policy_experiment(x, o, rep)) rep.files.push_back(std::move(f));
   return rep;
 }
 

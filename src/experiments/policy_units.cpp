@@ -3,7 +3,8 @@
 #include "policy_units.hpp"
 
 #include <nlohmann/json.hpp>
-#include <numeric>
+#include <algorithm>
+#include <map>
 
 #include "policy_runs.hpp"
 #include "policy_tables.hpp"
@@ -28,29 +29,42 @@ algo::AlphaUpdate alpha_update(AlphaDirection d) {
   return d == AlphaDirection::kAscent ? algo::AlphaUpdate::kAscent : algo::AlphaUpdate::kDescent;
 }
 
-// The Algorithm 1 runs of a seed, in learner order: PSD, PSD-alpha*, its
-// descent ablation (extras), subdominance minimisation (and PSD on the noisy
-// set, extras). The pointers must outlive the runs.
-std::vector<PsdRun> psd_runs(const PolicyExperiment& x, const PolicyExperimentOptions& o, const SampleSet* demos,
-                             const SampleSet* noisy, const algo::GaussianMlp* bc, const algo::GaussianMlp* bc_noisy) {
+// Whether a learner is one Algorithm 1 run.
+bool is_psd_run(Learner learner) {
+  switch (learner) {
+    case Learner::kPsd:
+    case Learner::kPsdAlpha:
+    case Learner::kPsdAlphaDescent:
+    case Learner::kSubdominance:
+    case Learner::kPsdNoisy: return true;
+    default: return false;
+  }
+}
+
+// The Algorithm 1 run of `learner` (PSD, PSD-alpha*, its descent ablation,
+// subdominance minimisation, PSD on the noisy set); nullopt for the other
+// learners. The pointers must outlive the run.
+std::optional<PsdRun> psd_run(const PolicyExperiment& x, const PolicyExperimentOptions& o, Learner learner,
+                              const SampleSet* demos, const SampleSet* noisy, const algo::GaussianMlp* bc,
+                              const algo::GaussianMlp* bc_noisy) {
   const algo::AlphaUpdate update = alpha_update(o.readings.alpha_update);
   const algo::AlphaUpdate ablation = update == algo::AlphaUpdate::kAscent ? algo::AlphaUpdate::kDescent : algo::AlphaUpdate::kAscent;
   const SeedStreams& st = x.streams;
-  std::vector<PsdRun> runs{
-      {to_string(Learner::kPsd), "psd", demos, bc, false, o.iterations, st.train(Learner::kPsd), algo::AlphaUpdate::kAscent,
-       std::nullopt, st.eval(Learner::kPsd)},
-      {to_string(Learner::kPsdAlpha), "psd_alpha", demos, bc, true, o.alpha_iterations, st.train(Learner::kPsdAlpha), update,
-       std::nullopt, st.eval(Learner::kPsdAlpha)}};
-  if (o.extras)
-    runs.push_back({to_string(Learner::kPsdAlphaDescent), "psd_alpha_descent", demos, bc, true, o.alpha_iterations, st.train(Learner::kPsdAlphaDescent),
-                    ablation, std::nullopt, st.eval(Learner::kPsdAlphaDescent)});
-  runs.push_back({to_string(Learner::kSubdominance), "subdominance", demos, bc, false, o.iterations, st.train(Learner::kSubdominance),
-                  algo::AlphaUpdate::kAscent, algo::PsdSignal::kAverageSubdominance, st.eval(Learner::kSubdominance)});
-  if (runs_noisy_set(x, o))
-    runs.push_back({to_string(Learner::kPsdNoisy), "psd_noisy", noisy, bc_noisy, false, o.iterations, st.train(Learner::kPsdNoisy),
-                    algo::AlphaUpdate::kAscent, std::nullopt, st.eval(Learner::kPsdNoisy)});
-  return runs;
+  const auto run = [&](const char* file, const SampleSet* d, const algo::GaussianMlp* init, bool learn_alpha, int iterations,
+                       algo::AlphaUpdate a, std::optional<algo::PsdSignal> signal) {
+    return PsdRun{to_string(learner), file, d, init, learn_alpha, iterations, st.train(learner), a, signal, st.eval(learner)};
+  };
+  switch (learner) {
+    case Learner::kPsd: return run("psd", demos, bc, false, o.iterations, algo::AlphaUpdate::kAscent, std::nullopt);
+    case Learner::kPsdAlpha: return run("psd_alpha", demos, bc, true, o.alpha_iterations, update, std::nullopt);
+    case Learner::kPsdAlphaDescent: return run("psd_alpha_descent", demos, bc, true, o.alpha_iterations, ablation, std::nullopt);
+    case Learner::kSubdominance:
+      return run("subdominance", demos, bc, false, o.iterations, algo::AlphaUpdate::kAscent, algo::PsdSignal::kAverageSubdominance);
+    case Learner::kPsdNoisy: return run("psd_noisy", noisy, bc_noisy, false, o.iterations, algo::AlphaUpdate::kAscent, std::nullopt);
+    default: return std::nullopt;
+  }
 }
+
 
 // The experiment's signal under the eq10-baseline reading.
 algo::PsdSignal signal_of(const PolicyExperiment& x, const PolicyExperimentOptions& o) {
@@ -81,10 +95,6 @@ PsdRunSettings psd_settings(const PolicyExperiment& x, const PolicyExperimentOpt
   return settings;
 }
 
-int num_psd_runs(const PolicyExperiment& x, const PolicyExperimentOptions& o) {
-  return 3 + (o.extras ? 1 : 0) + (runs_noisy_set(x, o) ? 1 : 0);
-}
-
 }  // namespace
 
 std::string behavior_cloning_unit(const PolicyExperiment& x, const PolicyExperimentOptions& o, const SeedPlan& plan,
@@ -97,109 +107,121 @@ std::string behavior_cloning_unit(const PolicyExperiment& x, const PolicyExperim
 
 bool runs_noisy_set(const PolicyExperiment& x, const PolicyExperimentOptions& o) { return x.noisy && o.extras; }
 
-// learners of a seed: the Algorithm 1 runs, then GAIL, RAIL, InfoGAIL*, BC
-int learners_per_seed(const PolicyExperiment& x, const PolicyExperimentOptions& o) { return num_psd_runs(x, o) + 4; }
+std::vector<Learner> learners_of_seed(const PolicyExperiment& x, const PolicyExperimentOptions& o) {
+  std::vector<Learner> l{Learner::kPsd, Learner::kPsdAlpha};
+  if (o.extras) l.push_back(Learner::kPsdAlphaDescent);
+  l.push_back(Learner::kSubdominance);
+  if (runs_noisy_set(x, o)) l.push_back(Learner::kPsdNoisy);
+  l.insert(l.end(), {Learner::kGail, Learner::kRail, Learner::kInfoGail, Learner::kBehaviorCloning});
+  return l;
+}
 
-std::vector<int> learners_longest_first(const PolicyExperiment& x, const PolicyExperimentOptions& o) {
-  const int runs = num_psd_runs(x, o);
-  std::vector<int> order{runs + 2, runs, runs + 1};  // InfoGAIL*, GAIL, RAIL
+std::vector<Learner> learners_longest_first(const PolicyExperiment& x, const PolicyExperimentOptions& o) {
+  std::vector<Learner> order{Learner::kInfoGail, Learner::kGail, Learner::kRail};
   // the Algorithm 1 runs by their iteration budgets (PSD-alpha* and its ablation: alpha_iterations)
-  std::vector<int> psd(static_cast<std::size_t>(runs));
-  std::iota(psd.begin(), psd.end(), 0);
-  const auto budget = [&](int r) { return r == 1 || (r == 2 && o.extras) ? o.alpha_iterations : o.iterations; };
-  std::stable_sort(psd.begin(), psd.end(), [&](int p, int q) { return budget(p) > budget(q); });
+  std::vector<Learner> psd;
+  for (Learner l : learners_of_seed(x, o))
+    if (is_psd_run(l)) psd.push_back(l);
+  const auto budget = [&](Learner l) {
+    return l == Learner::kPsdAlpha || l == Learner::kPsdAlphaDescent ? o.alpha_iterations : o.iterations;
+  };
+  std::stable_sort(psd.begin(), psd.end(), [&](Learner p, Learner q) { return budget(p) > budget(q); });
   order.insert(order.end(), psd.begin(), psd.end());
-  order.push_back(runs + 3);  // BC: evaluation rollouts only
+  order.push_back(Learner::kBehaviorCloning);  // BC: evaluation rollouts only
   return order;
 }
 
+// Whether a learner's training-curve panel is drawn (figure seed only): PSD's and PSD-alpha*'s among the runs.
+bool draws_curve(const SeedPlan& plan, Learner learner) {
+  return plan.figures && (!is_psd_run(learner) || learner == Learner::kPsd || learner == Learner::kPsdAlpha);
+}
+
 LearnerResult learner_unit(const PolicyExperiment& x, const PolicyExperimentOptions& o, const SeedPlan& plan,
-                           const SeedStart& start, int learner) {
+                           const SeedStart& start, Learner learner) {
   const env::Environment& env = *x.env;
   const SeedStreams& s = x.streams;
-  const auto eval = [&](const algo::GaussianMlp& p, std::uint64_t stream) {
-    return evaluation_rollouts(env, p, o.eval_rollouts, Rng::child(plan.seed, stream).next_u64());
+  const auto eval = [&](const algo::GaussianMlp& p, Learner l) {
+    return evaluation_rollouts(env, p, o.eval_rollouts, Rng::child(plan.seed, s.eval(l)).next_u64());
   };
   const PsdRunSettings settings = psd_settings(x, o, plan);
-  const int runs = num_psd_runs(x, o);
   LearnerResult out;
-  if (learner < runs) {  // one Algorithm 1 run
+  if (is_psd_run(learner)) {  // one Algorithm 1 run
     const SampleSet demo_set = env::feature_set(env, x.demos.trajectories, x.demos.labels);
     const std::optional<SampleSet> noisy_set =
         x.noisy ? std::optional<SampleSet>(env::feature_set(env, x.noisy->trajectories, x.noisy->labels)) : std::nullopt;
-    const std::vector<PsdRun> all =
-        psd_runs(x, o, &demo_set, noisy_set ? &*noisy_set : nullptr, &start.bc, start.bc_noisy ? &*start.bc_noisy : nullptr);
-    const PsdRun& run = all[static_cast<std::size_t>(learner)];
+    const PsdRun run = *psd_run(x, o, learner, &demo_set, noisy_set ? &*noisy_set : nullptr, &start.bc,
+                                start.bc_noisy ? &*start.bc_noisy : nullptr);
+    PSD_ASSERT(run.demos && run.init, "learner_unit: the noisy set is missing");
     const algo::PsdTrainResult trained = std::move(train_psd_runs(env, {run}, settings).front());
-    out.rollouts.push_back(eval(trained.best_policy, run.eval_stream));
+    out.rollouts.push_back(eval(trained.best_policy, learner));
     out.files = {{"progress_" + run.file + ".csv", progress_csv(trained.log, env.feature_names())},
                  {run.file + ".json", trained.best_policy.to_json()}};
-    if (plan.figures && learner < 2) out.curves.push_back(training_curve_panel(run.name, trained.log));
+    if (draws_curve(plan, learner)) out.curves.push_back(training_curve_panel(run.name, trained.log));
     return out;
   }
   const BaselineSettings base =
       baseline_settings(settings, bc_options(x, o, plan.seed), o.gail_iterations, x.baseline_rollouts, s);
-  if (learner == runs || learner == runs + 1) {  // GAIL, RAIL
-    const bool rail = learner == runs + 1;
-    const algo::GailResult r = train_adversarial(env, x.demos.trajectories, start.bc, base, rail);
-    out.rollouts.push_back(eval(r.policy, s.eval(rail ? Learner::kRail : Learner::kGail)));
-    out.files = adversarial_files(env, r, rail);
-    if (plan.figures) out.curves.push_back(gail_curve_panel(rail ? "RAIL" : "GAIL", r.log));
-    return out;
+  switch (learner) {
+    case Learner::kGail:
+    case Learner::kRail: {
+      const bool rail = learner == Learner::kRail;
+      const algo::GailResult r = train_adversarial(env, x.demos.trajectories, start.bc, base, rail);
+      out.rollouts.push_back(eval(r.policy, learner));
+      out.files = adversarial_files(env, r, rail);
+      if (draws_curve(plan, learner)) out.curves.push_back(gail_curve_panel(rail ? "RAIL" : "GAIL", r.log));
+      return out;
+    }
+    case Learner::kInfoGail: {
+      const InfoGailRun r = train_infogail(env, x.demos.trajectories, x.demos.labels, base);
+      out.rollouts.push_back(
+          mixture_evaluation_rollouts(env, r.result.mixture, o.eval_rollouts, Rng::child(plan.seed, s.eval(learner)).next_u64()));
+      out.files = infogail_files(env, r);
+      if (draws_curve(plan, learner))
+        for (std::size_t m = 0; m < r.result.runs.size(); ++m) out.curves.push_back(gail_curve_panel(r.names[m], r.result.runs[m].log));
+      return out;
+    }
+    case Learner::kBehaviorCloning:  // its evaluation, and the noisy BC's with the noisy set
+      out.rollouts.push_back(eval(start.bc, Learner::kBehaviorCloning));
+      if (start.bc_noisy) out.rollouts.push_back(eval(*start.bc_noisy, Learner::kBehaviorCloningNoisy));
+      out.files = {{"bc.json", start.bc.to_json()}};
+      return out;
+    default: throw InvalidArgument(std::string("learner_unit: ") + to_string(learner) + " is not a unit of a seed");
   }
-  if (learner == runs + 2) {  // InfoGAIL*
-    const InfoGailRun r = train_infogail(env, x.demos.trajectories, x.demos.labels, base);
-    out.rollouts.push_back(
-        mixture_evaluation_rollouts(env, r.result.mixture, o.eval_rollouts, Rng::child(plan.seed, s.eval(Learner::kInfoGail)).next_u64()));
-    out.files = infogail_files(env, r);
-    if (plan.figures)
-      for (std::size_t m = 0; m < r.result.runs.size(); ++m) out.curves.push_back(gail_curve_panel(r.names[m], r.result.runs[m].log));
-    return out;
-  }
-  PSD_ASSERT(learner == runs + 3, "learner_unit: learner index out of range");
-  out.rollouts.push_back(eval(start.bc, s.eval(Learner::kBehaviorCloning)));
-  if (start.bc_noisy) out.rollouts.push_back(eval(*start.bc_noisy, s.eval(Learner::kBehaviorCloningNoisy)));
-  out.files = {{"bc.json", start.bc.to_json()}};
-  return out;
 }
 
 SeedRun assemble_seed(const PolicyExperiment& x, const PolicyExperimentOptions& o, const SeedPlan& plan,
-                      std::vector<LearnerResult>&& learners) {
+                      std::map<Learner, LearnerResult>&& learners) {
   const env::Environment& env = *x.env;
-  const int runs = num_psd_runs(x, o);
-  PSD_ASSERT(static_cast<int>(learners.size()) == learners_per_seed(x, o), "assemble_seed: a learner is missing");
-  const auto take = [&](int learner, std::size_t set = 0) { return std::move(learners[static_cast<std::size_t>(learner)].rollouts.at(set)); };
+  const std::vector<Learner> order = learners_of_seed(x, o);
+  for (Learner l : order) PSD_ASSERT(learners.count(l) == 1, std::string("assemble_seed: ") + to_string(l) + " is missing");
+  PSD_ASSERT(learners.size() == order.size(), "assemble_seed: a learner that is not a unit of this seed");
+  const auto take = [&](Learner l, std::size_t set = 0) { return std::move(learners.at(l).rollouts.at(set)); };
   SeedRun out;
   PolicyExperimentRollouts& roll = out.rollouts;
-  // the Algorithm 1 runs by name, in the order of psd_runs()
-  const std::vector<PsdRun> order = psd_runs(x, o, nullptr, nullptr, nullptr, nullptr);
-  const auto run_index = [&](const std::string& file) {
-    for (std::size_t r = 0; r < order.size(); ++r)
-      if (order[r].file == file) return static_cast<int>(r);
-    return -1;
-  };
-  roll.psd = take(run_index("psd"));
-  roll.psd_alpha = take(run_index("psd_alpha"));
-  if (o.extras) roll.psd_alpha_descent = take(run_index("psd_alpha_descent"));
-  roll.subdominance = take(run_index("subdominance"));
-  roll.gail = take(runs);
-  roll.rail = take(runs + 1);
-  roll.infogail = take(runs + 2);
-  roll.bc = take(runs + 3);
+  roll.psd = take(Learner::kPsd);
+  roll.psd_alpha = take(Learner::kPsdAlpha);
+  if (o.extras) roll.psd_alpha_descent = take(Learner::kPsdAlphaDescent);
+  roll.subdominance = take(Learner::kSubdominance);
+  roll.gail = take(Learner::kGail);
+  roll.rail = take(Learner::kRail);
+  roll.infogail = take(Learner::kInfoGail);
+  roll.bc = take(Learner::kBehaviorCloning);
   const SampleSet withheld_set = env::feature_set(env, x.withheld.trajectories, x.withheld.labels);
   Rng weight_rng(plan.seed);
   const Matrix thetas = dominance::random_simplex_weights(o.num_weights, withheld_set.num_features(), weight_rng);
   if (runs_noisy_set(x, o)) {
-    roll.psd_noisy = take(run_index("psd_noisy"));
-    roll.bc_noisy = take(runs + 3, 1);
+    roll.psd_noisy = take(Learner::kPsdNoisy);
+    roll.bc_noisy = take(Learner::kBehaviorCloning, 1);
     for (const auto& [name, t] : {std::pair{to_string(Learner::kBehaviorCloningNoisy), &roll.bc_noisy},
                                   {to_string(Learner::kPsdNoisy), &roll.psd_noisy}})
       out.noisy.push_back(evaluate_samples(name, env::feature_set(env, *t), withheld_set, thetas, x.share(*t), x.paper));
   }
   out.table = table2_rows(env, x.demos, x.withheld, roll, thetas, x.share, x.paper, o.readings.scoring);
-  for (auto& l : learners) {
-    for (auto& f : l.files) out.files.push_back(std::move(f));
-    for (auto& c : l.curves) out.curves.push_back(std::move(c));
+  // files and curve panels in unit order (the training-curve figure's panel order)
+  for (Learner l : order) {
+    LearnerResult& r = learners.at(l);
+    for (auto& f : r.files) out.files.push_back(std::move(f));
+    for (auto& c : r.curves) out.curves.push_back(std::move(c));
   }
   if (!plan.figures) out.rollouts = {};
   return out;
@@ -248,53 +270,55 @@ std::string bc_unit_key(const PolicyExperiment& x, const PolicyExperimentOptions
   return k.dump();
 }
 
-std::string unit_key(const PolicyExperiment& x, const PolicyExperimentOptions& o, const SeedPlan& plan, int learner) {
+std::string unit_key(const PolicyExperiment& x, const PolicyExperimentOptions& o, const SeedPlan& plan, Learner learner) {
   nlohmann::json k = common_key(x, o, plan);
   const SeedStreams& s = x.streams;
-  const int runs = num_psd_runs(x, o);
-  if (learner < runs) {
-    const PsdRun run = psd_runs(x, o, nullptr, nullptr, nullptr, nullptr)[static_cast<std::size_t>(learner)];
+  if (const std::optional<PsdRun> run = psd_run(x, o, learner, nullptr, nullptr, nullptr, nullptr)) {
     const PsdRunSettings settings = psd_settings(x, o, plan);
     const algo::PsdTrainerOptions& t = settings.trainer;
-    k["unit"] = run.file;
-    if (run.file == "psd_noisy") k["noisy_demos"] = demonstrations_hash(*x.noisy);
-    k["iterations"] = run.iterations;
-    k["stream"] = run.stream;
-    k["eval_stream"] = run.eval_stream;
-    k["learn_alpha"] = run.learn_alpha;
-    k["signal"] = algo::to_string(run.signal ? *run.signal : t.signal);
+    k["unit"] = run->file;
+    if (learner == Learner::kPsdNoisy) k["noisy_demos"] = demonstrations_hash(*x.noisy);
+    k["iterations"] = run->iterations;
+    k["stream"] = run->stream;
+    k["eval_stream"] = run->eval_stream;
+    k["learn_alpha"] = run->learn_alpha;
+    k["signal"] = algo::to_string(run->signal ? *run->signal : t.signal);
     k["rollouts"] = t.rollouts;
     k["learning_rate"] = t.learning_rate;
     k["margin"] = t.margin;
     if (k["signal"] != "average-subdominance") k["lambda"] = t.lambda;  // the independent coupling reads no lambda
     k["standardize_features"] = settings.standardize_features;
-    if (run.learn_alpha) {
-      k["alpha_update"] = run.alpha_update == algo::AlphaUpdate::kAscent ? "ascent" : "descent";
+    if (run->learn_alpha) {
+      k["alpha_update"] = run->alpha_update == algo::AlphaUpdate::kAscent ? "ascent" : "descent";
       k["alpha_learning_rate"] = t.alpha_learning_rate;
       k["alpha_floor"] = t.alpha_floor;
       k["selection"] = t.selection == algo::ModelSelection::kReferenceAlpha ? "uniform" : "current";
     }
-    k["figures"] = plan.figures && learner < 2;  // its curve panel is part of the unit
+    k["figures"] = draws_curve(plan, learner);  // its curve panel is part of the unit
     return k.dump();
   }
-  const char* names[] = {"gail", "rail", "infogail", "bc_eval"};
-  k["unit"] = names[learner - runs];
-  if (learner < runs + 3) {
-    k["gail_iterations"] = o.gail_iterations;
-    k["baseline_rollouts"] = x.baseline_rollouts;
-    const Learner baseline = learner == runs ? Learner::kGail : learner == runs + 1 ? Learner::kRail : Learner::kInfoGail;
-    k["baseline_stream"] = s.train(baseline);
-    k["eval_stream"] = s.eval(baseline);
-    k["figures"] = plan.figures;
-  } else {
-    k["eval_stream"] = s.eval(Learner::kBehaviorCloning);
-    k["noisy"] = runs_noisy_set(x, o);
-    if (runs_noisy_set(x, o)) {
-      k["noisy_demos"] = demonstrations_hash(*x.noisy);
-      k["eval_stream_noisy"] = s.eval(Learner::kBehaviorCloningNoisy);
-    }
+  switch (learner) {
+    case Learner::kGail:
+    case Learner::kRail:
+    case Learner::kInfoGail:
+      k["unit"] = learner == Learner::kGail ? "gail" : learner == Learner::kRail ? "rail" : "infogail";
+      k["gail_iterations"] = o.gail_iterations;
+      k["baseline_rollouts"] = x.baseline_rollouts;
+      k["baseline_stream"] = s.train(learner);
+      k["eval_stream"] = s.eval(learner);
+      k["figures"] = draws_curve(plan, learner);
+      return k.dump();
+    case Learner::kBehaviorCloning:
+      k["unit"] = "bc_eval";
+      k["eval_stream"] = s.eval(Learner::kBehaviorCloning);
+      k["noisy"] = runs_noisy_set(x, o);
+      if (runs_noisy_set(x, o)) {
+        k["noisy_demos"] = demonstrations_hash(*x.noisy);
+        k["eval_stream_noisy"] = s.eval(Learner::kBehaviorCloningNoisy);
+      }
+      return k.dump();
+    default: throw InvalidArgument(std::string("unit_key: ") + to_string(learner) + " is not a unit of a seed");
   }
-  return k.dump();
 }
 
 }  // namespace psd::experiments

@@ -8,9 +8,10 @@
 //     GAIL, RAIL or InfoGAIL*) or BC itself, then evaluated on its own
 //     fresh rollouts.
 //   On the root: the seed's Table 2 rows, files and curves from its units.
-// A unit's bytes depend on its index and the options only, never on the
+// A unit's bytes depend on its seed, its learner and the options only, never on the
 // thread or rank that ran it.
 #include <cstdint>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -41,21 +42,26 @@ struct SeedStart {
   std::optional<algo::GaussianMlp> bc_noisy;
 };
 
-// Phase 2: learners per seed (Algorithm 1 runs, GAIL, RAIL, InfoGAIL*, BC).
-int learners_per_seed(const PolicyExperiment& x, const PolicyExperimentOptions& o);
+// Phase 2: the learners of a seed, one unit each, in unit order: the
+// Algorithm 1 runs (PSD, PSD-alpha*, with extras its descent ablation,
+// subdominance minimisation, with the noisy set PSD on it), GAIL, RAIL,
+// InfoGAIL*, and behaviour cloning (its evaluation; with the noisy set also
+// the noisy BC's, whose rows have no unit of their own).
+std::vector<Learner> learners_of_seed(const PolicyExperiment& x, const PolicyExperimentOptions& o);
 // Whether the noisy training set is used: behaviour cloning and PSD on it (Point Bot with extras).
 bool runs_noisy_set(const PolicyExperiment& x, const PolicyExperimentOptions& o);
 // The key of a unit in PolicyExperimentOptions::cache_dir: a hash of every
 // input its bytes depend on (the experiment and its data variant, the
 // training demonstrations, the seed, the learner and the settings that learner
-// reads), so that readings a learner does not read share its unit. Learner
-// index as in learner_unit; bc_unit: a phase-1 unit (noisy or not).
-std::string unit_key(const PolicyExperiment& x, const PolicyExperimentOptions& o, const SeedPlan& plan, int learner);
+// reads), so that readings a learner does not read share its unit;
+// bc_unit_key: a phase-1 unit (noisy or not). InvalidArgument for a learner
+// that is not in learners_of_seed's list.
+std::string unit_key(const PolicyExperiment& x, const PolicyExperimentOptions& o, const SeedPlan& plan, Learner learner);
 std::string bc_unit_key(const PolicyExperiment& x, const PolicyExperimentOptions& o, const SeedPlan& plan, bool noisy);
 // The learners, the longest first (InfoGAIL*: one GAIL per mode; GAIL, RAIL;
 // PSD-alpha* with its alpha iterations; the other runs; BC's evaluation), so
 // that the queue does not start a long unit last.
-std::vector<int> learners_longest_first(const PolicyExperiment& x, const PolicyExperimentOptions& o);
+std::vector<Learner> learners_longest_first(const PolicyExperiment& x, const PolicyExperimentOptions& o);
 
 struct LearnerResult {
   std::vector<TextFile> files;                       // for the seed's folder
@@ -64,7 +70,7 @@ struct LearnerResult {
 };
 
 LearnerResult learner_unit(const PolicyExperiment& x, const PolicyExperimentOptions& o, const SeedPlan& plan,
-                           const SeedStart& start, int learner);
+                           const SeedStart& start, Learner learner);
 
 struct SeedRun {
   std::vector<PolicyRow> table, noisy;  // noisy: BC and PSD trained on the noisy set
@@ -74,9 +80,9 @@ struct SeedRun {
 };
 
 // On the root: a seed's rows, files and curves from its learners' results
-// (in learner order).
+// (one per learner of learners_of_seed).
 SeedRun assemble_seed(const PolicyExperiment& x, const PolicyExperimentOptions& o, const SeedPlan& plan,
-                      std::vector<LearnerResult>&& learners);
+                      std::map<Learner, LearnerResult>&& learners);
 
 // CBOR bytes, every double kept bit for bit.
 std::string encode(const LearnerResult& result);

@@ -82,7 +82,7 @@ plot::Panel path_panel(const env::Reacher& env, const std::string& title, const 
 
 }  // namespace
 
-PolicyExperimentReport run_reacher(const PolicyExperimentOptions& options) {
+PolicyExperiment reacher_experiment(const PolicyExperimentOptions& options) {
   if (options.data_dir.empty())
     throw InvalidArgument("reacher: the demonstrations folder (data_dir) is required (psd generate reacher)");
   options.readings.validate(ReadingScope::kReacher);
@@ -111,9 +111,9 @@ PolicyExperimentReport run_reacher(const PolicyExperimentOptions& options) {
   x.share_label = "red-target rollouts";
   x.share_name = "red-target share";
   x.share = [](const std::vector<env::Trajectory>& t) { return red_share(env, t); };
-  x.figures = [&x](const std::string& dir, const PolicyExperimentRollouts& r) {
+  x.figures = [demos = x.demos.trajectories](const std::string& dir, const PolicyExperimentRollouts& r) {
     plot::save_figure(dir + "/figure_reacher",
-                      {path_panel(env, "(a) demonstrations", x.demos.trajectories), path_panel(env, "(b) behaviour cloning", r.bc),
+                      {path_panel(env, "(a) demonstrations", demos), path_panel(env, "(b) behaviour cloning", r.bc),
                        path_panel(env, "(c) GAIL", r.gail), path_panel(env, "(d) InfoGAIL*", r.infogail),
                        path_panel(env, "(e) PSD", r.psd), path_panel(env, "(f) PSD-alpha*", r.psd_alpha),
                        path_panel(env, "(g) RAIL", r.rail), path_panel(env, "(h) subdominance min.", r.subdominance)},
@@ -122,7 +122,11 @@ PolicyExperimentReport run_reacher(const PolicyExperimentOptions& options) {
   };
   x.closing_note = "Our experts, targets and demonstrations are our own (docs/reacher.md); the paper's values are typed in from "
                    "its Table 2 for comparison.";
-  return run_policy_experiment(x, options);
+  return x;
+}
+
+PolicyExperimentReport run_reacher(const PolicyExperimentOptions& options) {
+  return run_policy_experiment(reacher_experiment(options), options);
 }
 
 }  // namespace psd::experiments

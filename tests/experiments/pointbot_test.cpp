@@ -65,6 +65,42 @@ TEST(Demonstrations, MalformedStepFilesAreInputErrorsNamingTheFile) {
   }
 }
 
+TEST(PointBotExperiment, ComputeWritesOnlyCheckpointsAndReportsEachSeedOnce) {
+  const auto dir = (std::filesystem::temp_directory_path() / "psd_pointbot_compute").string();
+  std::filesystem::remove_all(dir);
+  PolicyExperimentOptions o = pointbot_options();
+  o.out_dir = dir;
+  o.data_dir = kShipped;
+  o.quick = true;
+  o.extras = false;
+  o.seeds = 1;
+  const PolicyExperiment x = pointbot_experiment(o);
+  std::vector<std::uint64_t> seeds_done;
+  const PolicyExperimentReport rep = compute_policy_experiment(x, o, [&](const SeedOutputs& s) {
+    seeds_done.push_back(s.seed);
+    EXPECT_EQ(s.dir, dir);
+    bool has_psd = false;
+    for (const TextFile& f : s.files) has_psd = has_psd || f.name == "psd.json";
+    EXPECT_TRUE(has_psd);
+  });
+  EXPECT_EQ(seeds_done, std::vector<std::uint64_t>{0});
+  // the learners' checkpoints are the only files
+  for (const auto& entry : std::filesystem::recursive_directory_iterator(dir)) {
+    if (!entry.is_regular_file()) continue;
+    EXPECT_EQ(entry.path().parent_path().filename(), "checkpoints") << entry.path();
+  }
+  EXPECT_TRUE(rep.files.empty());
+  ASSERT_EQ(rep.seed_outputs.size(), 1u);
+  EXPECT_FALSE(rep.training_curves.empty());
+  EXPECT_EQ(rep.figure_rollouts.psd.size(), static_cast<std::size_t>(x.quick.eval_rollouts));
+  const std::vector<std::string> written = write_policy_experiment(x, o, rep);
+  EXPECT_TRUE(std::filesystem::file_size(dir + "/table2_pointbot.csv") > 0);
+  EXPECT_EQ(test::read_text(dir + "/summary.md"), rep.summary);
+  EXPECT_FALSE(std::filesystem::exists(dir + "/psd.json"));  // a seed's files are write_seed_outputs'
+  EXPECT_EQ(write_seed_outputs(x, o, rep.seed_outputs.front()).size(), rep.seed_outputs.front().files.size());
+  EXPECT_TRUE(std::filesystem::file_size(dir + "/psd.json") > 0);
+}
+
 TEST(PointBotExperiment, QuickRunWritesTheOutputs) {
   const auto dir = (std::filesystem::temp_directory_path() / "psd_pointbot_quick").string();
   std::filesystem::remove_all(dir);

@@ -279,8 +279,7 @@ TEST(UnitCache, KeysFollowTheInputsEachLearnerReads) {
   o.extras = false;
   SeedPlan plan;
   plan.seed = 3;
-  // learners without extras: PSD, PSD-alpha*, subdominance, then GAIL, RAIL, InfoGAIL*, BC
-  const int psd = 0, alpha = 1, gail = 3, bc = 6;
+  const Learner psd = Learner::kPsd, alpha = Learner::kPsdAlpha, gail = Learner::kGail, bc = Learner::kBehaviorCloning;
   const auto keys = [&](const PolicyExperimentOptions& opt) {
     return std::vector<std::string>{unit_key(x, opt, plan, psd), unit_key(x, opt, plan, alpha), unit_key(x, opt, plan, gail),
                                     unit_key(x, opt, plan, bc)};

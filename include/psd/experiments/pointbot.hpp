@@ -23,6 +23,9 @@ std::string pointbot_data_subdir(Episode episode);
 // demos_withheld pairs (episode=fixed-horizon: those of
 // data_dir/fixed_horizon); empty: the scripted demonstrations are generated
 // in memory (seeds 7 and 8).
+// pointbot_experiment: the experiment's description under options.readings,
+// its demonstrations read (for compute_policy_experiment); run_pointbot runs it.
+PolicyExperiment pointbot_experiment(const PolicyExperimentOptions& options);
 PolicyExperimentReport run_pointbot(const PolicyExperimentOptions& options);
 
 }  // namespace psd::experiments

@@ -22,6 +22,7 @@
 #include "psd/experiments/demonstrations.hpp"
 #include "psd/experiments/policy_row.hpp"
 #include "psd/experiments/readings.hpp"
+#include "psd/plot/figure.hpp"
 
 namespace psd::experiments {
 
@@ -58,18 +59,42 @@ struct PolicyExperimentOptions {
   void validate() const;         // InvalidArgument naming the field and the constraint
 };
 
+// A file of a learner (a policy, a training log), for its seed's folder.
+// Under MPI the root writes every output, whichever rank trained the learner.
+struct TextFile {
+  std::string name;  // relative to the seed's folder
+  std::string text;
+};
+
+// One seed's outputs.
+struct SeedOutputs {
+  std::uint64_t seed = 0;
+  std::string dir;               // its folder: out_dir for the first seed, out_dir/seed_<seed> for the others
+  std::vector<TextFile> files;   // every learner's policy and training log
+  std::vector<PolicyRow> table;  // its Table 2 rows (the order of PolicyExperimentReport::table)
+};
+
+// The evaluation rollouts, for the figures.
+struct PolicyExperimentRollouts {
+  std::vector<env::Trajectory> bc, gail, rail, infogail, psd, psd_alpha, subdominance, psd_alpha_descent;
+  std::vector<env::Trajectory> bc_noisy, psd_noisy;  // when the experiment has a noisy set
+};
+
 struct PolicyExperimentReport {
   // Demonstrations, BC, GAIL, RAIL, InfoGAIL*, PSD, PSD-alpha*, subdominance
   // minimisation, then (with extras) PSD-alpha* with the other alpha
   // direction: means over seeds, PolicyRow::sd the spread
   std::vector<PolicyRow> table;
   std::vector<std::vector<PolicyRow>> per_seed;
+  std::vector<SeedOutputs> seed_outputs;  // per seed, in seed order
   // table2_claims() on the mean table and on each seed's table
   std::vector<Claim> claims;
   std::vector<std::vector<Claim>> claims_per_seed;
-  std::vector<std::string> files;
+  PolicyExperimentRollouts figure_rollouts;  // the first seed's evaluation rollouts (the figures')
+  std::vector<plot::Panel> training_curves;  // the first seed's training-curve panels
+  std::vector<std::string> files;  // the paths written (run_policy_experiment's)
   std::string summary;
-  double seconds = 0;
+  double seconds = 0;  // compute_policy_experiment's wall clock
 };
 
 // Child streams of --seed, one per random choice of a run, by name. The
@@ -104,12 +129,6 @@ struct QuickBudget {
   int iterations = 20, gail_iterations = 5, bc_iterations = 200, eval_rollouts = 100, num_weights = 200;
 };
 
-// The evaluation rollouts, for the figures.
-struct PolicyExperimentRollouts {
-  std::vector<env::Trajectory> bc, gail, rail, infogail, psd, psd_alpha, subdominance, psd_alpha_descent;
-  std::vector<env::Trajectory> bc_noisy, psd_noisy;  // when the experiment has a noisy set
-};
-
 struct PolicyExperiment {
   std::string title;                  // "Point Bot": the summary's title
   // the environment and data variant under the readings ("goal", "fixed-horizon", "schedule", "shared"):
@@ -134,6 +153,29 @@ struct PolicyExperiment {
   std::string closing_note;           // the summary's last paragraph
 };
 
+// Called on the root as each seed's last learner finishes.
+using SeedDone = std::function<void(const SeedOutputs& seed)>;
+
+// The experiment's numbers, policies and logs; writes no output (the
+// learners' checkpoints aside, into each seed's folder). Under MPI every rank
+// trains its share of the units and only the root's report is filled (the
+// others' are empty).
+PolicyExperimentReport compute_policy_experiment(const PolicyExperiment& experiment, const PolicyExperimentOptions& options,
+                                                 const SeedDone& on_seed = {});
+
+// Writes a seed's files into its folder and, with several seeds,
+// table2_<stem>_seed_<seed>.csv into options.out_dir; returns the paths.
+std::vector<std::string> write_seed_outputs(const PolicyExperiment& experiment, const PolicyExperimentOptions& options,
+                                            const SeedOutputs& seed);
+
+// Writes the mean table (table2_<stem>.csv and .md), the experiment's
+// figures, training_curves.png/.svg and summary.md into options.out_dir;
+// returns the paths. An empty report (another rank's) writes nothing.
+std::vector<std::string> write_policy_experiment(const PolicyExperiment& experiment, const PolicyExperimentOptions& options,
+                                                 const PolicyExperimentReport& report);
+
+// compute_policy_experiment, writing each seed's outputs as soon as it is
+// done, then write_policy_experiment; report.files lists every path.
 PolicyExperimentReport run_policy_experiment(const PolicyExperiment& experiment, const PolicyExperimentOptions& options);
 
 }  // namespace psd::experiments

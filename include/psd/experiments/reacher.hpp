@@ -19,6 +19,9 @@ inline constexpr const char* kReacherSharedPDir = "shared_p";
 
 // data_dir (required): folder with demos.csv, demos_withheld.csv and their
 // _steps.csv (psd generate reacher); expert-p=shared reads data_dir/shared_p.
+// reacher_experiment: the experiment's description under options.readings,
+// its demonstrations read (for compute_policy_experiment); run_reacher runs it.
+PolicyExperiment reacher_experiment(const PolicyExperimentOptions& options);
 PolicyExperimentReport run_reacher(const PolicyExperimentOptions& options);
 
 }  // namespace psd::experiments
