@@ -186,7 +186,7 @@ std::string summary_text(const LavaWorldReport& rep, const LavaWorldOptions& o) 
 
 }  // namespace
 
-LavaWorldReport run_lava_world(const LavaWorldOptions& options_in) {
+LavaWorldReport compute_lava_world(const LavaWorldOptions& options_in) {
   LavaWorldOptions o = options_in;
   o.validate();
   if (o.quick) {
@@ -218,7 +218,7 @@ LavaWorldReport run_lava_world(const LavaWorldOptions& options_in) {
                   algo::BroilOptions{o.broil_lambda, o.broil_alpha}};
 
   // splits from the work queue (across MPI ranks when there are several);
-  // each result lands in its own slot, on the root, which alone writes
+  // each result lands in its own slot, on the root
   const auto comm = distributed::Communicator::world();
   std::vector<SplitResult> results(o.splits);
   int done = 0;
@@ -266,13 +266,42 @@ LavaWorldReport run_lava_world(const LavaWorldOptions& options_in) {
       rep.rate_stderr[m][s] = o.splits > 1 ? std::sqrt(sq / (ns - 1) / ns) : 0.0;
     }
   }
+  for (int s = 0; s < o.splits; ++s)
+    for (std::size_t m = 0; m < nm; ++m) {
+      const SplitResult& r = results[s];
+      rep.splits.push_back({s, kMethods[m], r.pareto[m].min, r.pareto[m].avg, r.pareto[m].max, r.rate[m].back(), r.weak_rate[m],
+                            r.matched[m]});
+    }
 
-  // tidy outputs
-  std::filesystem::create_directories(o.out_dir);
+  // what the figures draw: split 0
+  {
+    const std::vector<int> order = split_order(o.seed, 0, c.data.demos.size());
+    LavaWorldFigureData f{c.world, c.data.demos.subset({order.begin(), order.begin() + kTrainHalf}),
+                          c.data.demos.subset({order.begin() + kTrainHalf, order.end()}),
+                          algo::FullyRealizableResult{c.data.candidates, {}, {}, 0, 0, false}, Matrix(), {}, {}};
+    const auto imitators = fit_all(c, f.train, fit_seed(o.seed, 0, kTrainHalf), &f.psd);
+    f.test_plan = dominance::matched_subdominance(f.psd.imitator, f.test, Vector::Ones(2), 0.0, Sense::kCost).match.plan;
+    f.curves = {f.test, imitators[method_index("PSD")], imitators[method_index("MaxEnt IRL")], imitators[method_index("BROIL")]};
+    f.curve_names = {"demos (test)", "PSD", "MaxEnt IRL", "BROIL (Regret)"};
+    rep.figure_data = std::move(f);
+  }
+  rep.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const std::string workers = comm.size() > 1 ? fmt::format("{} MPI ranks of {} worker threads each", comm.size(), resolve_jobs(o.jobs))
+                                              : fmt::format("{} worker threads", std::min(resolve_jobs(o.jobs), o.splits));
+  rep.summary = summary_text(rep, o) + fmt::format("\nRun time: {:.1f} s with {}.\n", rep.seconds, workers);
+  return rep;
+}
+
+std::vector<std::string> write_lava_world(const LavaWorldReport& rep, const std::string& out_dir) {
+  std::vector<std::string> files;
+  if (rep.table.empty()) return files;  // another rank's report
+  PSD_ASSERT(rep.figure_data.has_value(), "write_lava_world: the report has no figure data");
+  std::filesystem::create_directories(out_dir);
   auto write = [&](const std::string& name, const std::string& text) {
-    write_file_atomic(o.out_dir + "/" + name, text);
-    rep.files.push_back(o.out_dir + "/" + name);
+    write_file_atomic(out_dir + "/" + name, text);
+    files.push_back(out_dir + "/" + name);
   };
+  const int splits = rep.splits.empty() ? 0 : rep.splits.back().split + 1;
   std::ostringstream t1, f6, sp;
   t1 << "method,pareto_min,pareto_avg,pareto_max,strict_rate,weak_rate,matched_subdominance,certified_fraction,"
         "paper_pareto_min,paper_pareto_avg,paper_pareto_max\n";
@@ -281,41 +310,31 @@ LavaWorldReport run_lava_world(const LavaWorldOptions& options_in) {
                       r.pareto_avg, r.pareto_max, r.strict_rate, r.weak_rate, r.matched_subdominance, r.certified_fraction,
                       r.paper_min, r.paper_avg, r.paper_max);
   f6 << "method,n_train,strict_rate_mean,strict_rate_stderr,splits\n";
-  for (std::size_t m = 0; m < nm; ++m)
-    for (int s = 0; s < nsizes; ++s)
-      f6 << fmt::format("{},{},{:.6f},{:.6f},{}\n", kMethods[m], rep.train_sizes[s], rep.rate_mean[m][s],
-                        rep.rate_stderr[m][s], o.splits);
+  for (std::size_t m = 0; m < rep.table.size(); ++m)
+    for (std::size_t s = 0; s < rep.train_sizes.size(); ++s)
+      f6 << fmt::format("{},{},{:.6f},{:.6f},{}\n", rep.table[m].method, rep.train_sizes[s], rep.rate_mean[m][s],
+                        rep.rate_stderr[m][s], splits);
   sp << "split,method,pareto_min,pareto_avg,pareto_max,strict_rate,weak_rate,matched_subdominance\n";
-  for (int s = 0; s < o.splits; ++s)
-    for (std::size_t m = 0; m < nm; ++m)
-      sp << fmt::format("{},{},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f}\n", s, kMethods[m], results[s].pareto[m].min,
-                        results[s].pareto[m].avg, results[s].pareto[m].max, results[s].rate[m].back(), results[s].weak_rate[m],
-                        results[s].matched[m]);
+  for (const SplitRow& r : rep.splits)
+    sp << fmt::format("{},{},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f}\n", r.split, r.method, r.pareto_min, r.pareto_avg,
+                      r.pareto_max, r.strict_rate, r.weak_rate, r.matched_subdominance);
   write("table1.csv", t1.str());
   write("table1.md", table_markdown(rep.table));
   write("figure6.csv", f6.str());
   write("splits.csv", sp.str());
-
-  // figures from split 0
-  {
-    const std::vector<int> order = split_order(o.seed, 0, c.data.demos.size());
-    const SampleSet train = c.data.demos.subset({order.begin(), order.begin() + kTrainHalf});
-    const SampleSet test = c.data.demos.subset({order.begin() + kTrainHalf, order.end()});
-    algo::FullyRealizableResult psd_fit{c.data.candidates, {}, {}, 0, 0, false};
-    const auto imitators = fit_all(c, train, fit_seed(o.seed, 0, kTrainHalf), &psd_fit);
-    const auto test_match = dominance::matched_subdominance(psd_fit.imitator, test, Vector::Ones(2), 0.0, Sense::kCost);
-    for (const auto& f : write_lava_world_figures(o.out_dir, c.world, train, test, psd_fit, test_match.match.plan,
-                                                  {test, imitators[method_index("PSD")], imitators[method_index("MaxEnt IRL")],
-                                                   imitators[method_index("BROIL")]},
-                                                  {"demos (test)", "PSD", "MaxEnt IRL", "BROIL (Regret)"},
-                                                  kMethods, rep.train_sizes, rep.rate_mean, rep.rate_stderr))
-      rep.files.push_back(f);
-  }
-  rep.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  const std::string workers = comm.size() > 1 ? fmt::format("{} MPI ranks of {} worker threads each", comm.size(), resolve_jobs(o.jobs))
-                                              : fmt::format("{} worker threads", std::min(resolve_jobs(o.jobs), o.splits));
-  rep.summary = summary_text(rep, o) + fmt::format("\nRun time: {:.1f} s with {}.\n", rep.seconds, workers);
+  const LavaWorldFigureData& f = *rep.figure_data;
+  std::vector<std::string> methods;
+  for (const MethodRow& r : rep.table) methods.push_back(r.method);
+  for (auto& path : write_lava_world_figures(out_dir, f.world, f.train, f.test, f.psd, f.test_plan, f.curves, f.curve_names,
+                                             methods, rep.train_sizes, rep.rate_mean, rep.rate_stderr))
+    files.push_back(std::move(path));
   write("summary.md", rep.summary);
+  return files;
+}
+
+LavaWorldReport run_lava_world(const LavaWorldOptions& options) {
+  LavaWorldReport rep = compute_lava_world(options);
+  rep.files = write_lava_world(rep, options.out_dir);
   return rep;
 }
 

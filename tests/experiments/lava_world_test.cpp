@@ -64,4 +64,29 @@ TEST(LavaWorldExperiment, QuickRunWritesEveryOutputWithItsColumns) {
   for (std::size_t m = 0; m < 5; ++m) EXPECT_EQ(one.table[m].pareto_avg, rep.table[m].pareto_avg);
 }
 
+TEST(LavaWorldExperiment, ComputeWritesNothingAndWritingItsReportGivesTheRunsFiles) {
+  const auto dir = (std::filesystem::temp_directory_path() / "psd_lava_compute").string();
+  std::filesystem::remove_all(dir);
+  LavaWorldOptions o;
+  o.out_dir = dir + "/run";
+  o.data_dir = kShipped;
+  o.quick = true;
+  const LavaWorldReport computed = compute_lava_world(o);
+  EXPECT_FALSE(std::filesystem::exists(dir)) << "compute_lava_world wrote into the output folder";
+  EXPECT_TRUE(computed.files.empty());
+  ASSERT_EQ(computed.splits.size(), 3u * 5u);  // --quick: 3 splits x 5 methods
+  EXPECT_EQ(computed.splits.back().split, 2);
+  EXPECT_EQ(computed.splits.back().method, "PSD");
+  ASSERT_TRUE(computed.figure_data.has_value());
+  EXPECT_EQ(computed.figure_data->train.size() + computed.figure_data->test.size(), 24);
+  const std::vector<std::string> written = write_lava_world(computed, dir + "/written");
+  EXPECT_EQ(written.size(), 11u);
+  run_lava_world(o);
+  for (const char* f : {"table1.csv", "table1.md", "figure6.csv", "splits.csv"})
+    EXPECT_EQ(test::read_text(dir + "/written/" + f), test::read_text(dir + "/run/" + f)) << f;
+  // an empty report (another MPI rank's) writes nothing
+  EXPECT_TRUE(write_lava_world(LavaWorldReport{}, dir + "/empty").empty());
+  EXPECT_FALSE(std::filesystem::exists(dir + "/empty"));
+}
+
 }  // namespace psd::experiments

@@ -2,8 +2,12 @@
 // `psd reproduce lava-world`: Table 1 and Figures 4, 5 and 6 of Section 4.2.
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
+
+#include "psd/algo/fully_realizable_psd.hpp"
+#include "psd/env/grid_world.hpp"
 
 namespace psd::experiments {
 
@@ -31,15 +35,49 @@ struct MethodRow {
   double paper_min = 0, paper_avg = 0, paper_max = 0;  // Table 1 of the paper
 };
 
-struct LavaWorldReport {
-  std::vector<MethodRow> table;  // Demonstrations, MaxEnt IRL, LPAL, BROIL, PSD
-  std::vector<int> train_sizes;  // 2..12
-  std::vector<std::vector<double>> rate_mean, rate_stderr;  // [method][size], Figure 6
-  std::vector<std::string> files;  // written outputs
-  std::string summary;             // summary.md text
-  double seconds = 0;
+// One split's scores of one method against its withheld half, the method
+// fitted on the full training half (splits.csv).
+struct SplitRow {
+  int split = 0;
+  std::string method;
+  double pareto_min = 0, pareto_avg = 0, pareto_max = 0;
+  double strict_rate = 0, weak_rate = 0;
+  double matched_subdominance = 0;  // eq. (8) value
 };
 
+// What Figures 4 and 5 draw: split 0, its learners fitted on the full
+// training half.
+struct LavaWorldFigureData {
+  env::GridWorld world;
+  SampleSet train, test;
+  algo::FullyRealizableResult psd;  // eq. (9) on train
+  Matrix test_plan;                 // eq. (8)'s plan of PSD's imitator against test
+  std::vector<SampleSet> curves;    // Figure 5's cost distributions: test, PSD, MaxEnt IRL, BROIL
+  std::vector<std::string> curve_names;
+};
+
+struct LavaWorldReport {
+  std::vector<MethodRow> table;  // Demonstrations, MaxEnt IRL, LPAL, BROIL, PSD
+  std::vector<SplitRow> splits;  // per split, in split then method order
+  std::vector<int> train_sizes;  // 2..12
+  std::vector<std::vector<double>> rate_mean, rate_stderr;  // [method][size], Figure 6
+  std::optional<LavaWorldFigureData> figure_data;
+  std::vector<std::string> files;  // written outputs (write_lava_world's)
+  std::string summary;             // summary.md text
+  double seconds = 0;              // compute_lava_world's wall clock
+};
+
+// The experiment's numbers; writes nothing. Under MPI every rank computes its
+// share of the splits and only the root's report is filled (the others' are
+// empty).
+LavaWorldReport compute_lava_world(const LavaWorldOptions& options);
+
+// Writes table1.csv/.md, figure6.csv, splits.csv, Figures 4-6 (PNG and SVG)
+// and summary.md into out_dir (created if missing); returns the paths
+// written. An empty report (another rank's) writes nothing.
+std::vector<std::string> write_lava_world(const LavaWorldReport& report, const std::string& out_dir);
+
+// compute_lava_world, then write_lava_world into options.out_dir.
 LavaWorldReport run_lava_world(const LavaWorldOptions& options);
 
 }  // namespace psd::experiments
