@@ -84,7 +84,7 @@ def compare_sinkhorn(args):
         cost, a = subdominance_instance(n)
         with warnings.catch_warnings():
             warnings.simplefilter("ignore")
-            best, median, plans = alternate([("psd", lambda: psd.sinkhorn(a, a, cost, reg, stop_threshold=1e-9)),
+            best, median, plans = alternate([("psd", lambda: psd.sinkhorn(a, a, cost, reg, stopThr=1e-9)),
                                              ("pot", lambda: ot.sinkhorn(a, a, cost, reg, stopThr=1e-9))], args.repeats)
         errors = {k: marginal_error(plan, a) for k, plan in plans.items()}
         print(f"| {n} | {best['psd']:.3f} / {median['psd']:.3f} | {errors['psd']:.1e} | "

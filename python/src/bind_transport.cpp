@@ -1,6 +1,8 @@
 // Optimal transport: psd.match (eq. 8) and POT-compatible psd.emd, psd.emd2,
 // psd.sinkhorn on a user's own cost matrix.
 #include <fmt/format.h>
+
+#include <cmath>
 #include <pybind11/eigen.h>
 #include <pybind11/stl.h>
 
@@ -203,14 +205,18 @@ return_matrix). A 2-D b (M x nb) gives a list with one result per column.)doc");
 
   m.def(
       "sinkhorn",
-      [](const py::object& a_arg, const py::object& b_arg, const MatrixRef& cost, double reg, double stop_threshold,
-         long max_iterations, bool log) -> py::object {
+      [](const py::object& a_arg, const py::object& b_arg, const MatrixRef& cost, double reg, const py::object& num_iter_max,
+         const py::object& stop_thr, bool log, const py::object& max_iterations, const py::object& stop_threshold) -> py::object {
         const Vector a = histogram_or_uniform(a_arg, cost.rows(), "a");
         const Vector b = histogram_or_uniform(b_arg, cost.cols(), "b");
-        ot::SinkhornOptions o;
+        ot::SinkhornOptions o;  // its defaults are the library's, as for psd match
         o.epsilon = reg;
-        o.tolerance = stop_threshold;
-        o.max_iterations = max_iterations;
+        o.tolerance = renamed_keyword(stop_thr, stop_threshold, "stopThr", "stop_threshold", o.tolerance);
+        const double limit = renamed_keyword(num_iter_max, max_iterations, "numItermax", "max_iterations",
+                                             static_cast<double>(o.max_iterations));
+        if (!(limit >= 1) || limit != std::floor(limit) || limit > 1e15)
+          throw InvalidArgument(fmt::format("numItermax must be an integer >= 1, got {}", limit));
+        o.max_iterations = static_cast<long>(limit);
         ot::TransportResult r;
         {
           py::gil_scoped_release release;
@@ -229,15 +235,19 @@ return_matrix). A 2-D b (M x nb) gives a list with one result per column.)doc");
         d["status"] = ot::to_string(r.status);
         return py::make_tuple(to_numpy(std::move(r.plan)), d);
       },
-      py::arg("a"), py::arg("b"), py::arg("M"), py::arg("reg"), py::arg("stop_threshold") = 1e-9,
-      py::arg("max_iterations") = 100000, py::arg("log") = false,
-      R"doc(Entropic optimal transport (Cuturi 2013) in the log domain:
+      py::arg("a"), py::arg("b"), py::arg("M"), py::arg("reg"), py::arg("numItermax") = py::none(),
+      py::arg("stopThr") = py::none(), py::arg("log") = false, py::kw_only(), py::arg("max_iterations") = py::none(),
+      py::arg("stop_threshold") = py::none(),
+      R"doc(Entropic optimal transport (Cuturi 2013) with POT's keywords, as ot.sinkhorn(a, b, M, reg):
 min <G, M> + reg * sum G (log G - 1) with marginals a, b.
 
 Returns the plan G (N x M); with log=True, (G, log) with 'value' (<G, M>),
 'objective', duals 'f' and 'g' (G_ij = exp((f_i + g_j - M_ij) / reg)),
-'marginal_error', 'iterations' and 'status'. Stops when the row marginal
-error is <= stop_threshold; a warning when max_iterations is reached first.)doc");
+'marginal_error', 'iterations' and 'status'. Stops when the marginal error
+is <= stopThr (default 1e-9); numItermax (default 10000, the library's and
+psd match's) bounds the sweeps and Newton steps over all epsilon stages, with
+a warning when it is reached first. max_iterations and stop_threshold are
+deprecated spellings of numItermax and stopThr.)doc");
 }
 
 }  // namespace psd::python

@@ -97,7 +97,21 @@ def test_sinkhorn_agrees_with_pot_at_moderate_regularisation():
 def test_sinkhorn_not_converged_warns():
     M = subdominance_cost(30, 30, seed=6)
     with pytest.warns(UserWarning, match="did not converge"):
-        psd.sinkhorn([], [], M, 1e-3, max_iterations=2)
+        psd.sinkhorn([], [], M, 1e-3, numItermax=2)
+
+
+def test_sinkhorn_takes_pots_keywords_and_the_old_ones_with_a_warning():
+    M = subdominance_cost(20, 15, seed=7)
+    G, log = psd.sinkhorn([], [], M, 0.1, numItermax=50, stopThr=1e-6, log=True)
+    assert log["iterations"] <= 50
+    with pytest.warns(DeprecationWarning, match="max_iterations is deprecated; use numItermax"):
+        G_old, log_old = psd.sinkhorn([], [], M, 0.1, max_iterations=50, stop_threshold=1e-6, log=True)
+    np.testing.assert_array_equal(G, G_old)
+    assert log_old["iterations"] == log["iterations"]
+    with pytest.raises(ValueError, match="numItermax and max_iterations are the same keyword"):
+        psd.sinkhorn([], [], M, 0.1, numItermax=5, max_iterations=5)
+    with pytest.raises(ValueError, match="numItermax must be an integer >= 1"):
+        psd.sinkhorn([], [], M, 0.1, numItermax=2.5)
 
 
 def read_plan(path, n, m):
