@@ -88,7 +88,9 @@ SampleSet SampleSet::reordered(const std::vector<std::string>& names) const {
     if (src == names_.size()) throw InvalidArgument("feature names differ: '" + names[c] + "' is missing");
     f.col(static_cast<Eigen::Index>(c)) = features_.col(static_cast<Eigen::Index>(src));
   }
-  return SampleSet(std::move(f), weights_, names, labels_, ids_);
+  SampleSet out(std::move(f), weights_, names, labels_, ids_);
+  out.weights_ = weights_;  // bit for bit: normalising normalised weights again moves them by rounding
+  return out;
 }
 
 void require_same_features(const SampleSet& a, const SampleSet& b) {

@@ -49,4 +49,17 @@ TEST(SampleSet, ReorderedFollowsNamesAndSubsetRenormalises) {
   EXPECT_EQ(sub.labels()[0], "l1");
 }
 
+TEST(SampleSet, ReorderedKeepsTheWeightsBitForBit) {
+  // 10 000 uniform weights of 1/10 000 do not sum to exactly 1, so normalising
+  // them again would move every weight by rounding (and the exact transport
+  // of a reordered imitator would no longer see masses equal to the demos')
+  const int n = 10000;
+  const SampleSet s(Matrix::Ones(n, 2), {}, {"x", "y"});
+  ASSERT_NE(s.weights().sum(), 1.0);
+  for (const auto& names : {std::vector<std::string>{"y", "x"}, std::vector<std::string>{"x", "y"}}) {
+    const SampleSet r = s.reordered(names);
+    for (int i = 0; i < n; ++i) ASSERT_EQ(r.weights()[i], s.weights()[i]) << i;
+  }
+}
+
 }  // namespace psd

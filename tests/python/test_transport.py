@@ -134,6 +134,21 @@ def test_match_is_bit_identical_to_the_cli(tmp_path, cli, two_modes, solver):
     assert r.status == "optimal" and r.iterations >= 0 and r.marginal_error < 1e-8
 
 
+def test_exact_match_of_arrays_is_the_clis_plan_of_their_files(tmp_path, cli):
+    # 300 uniform samples: 1/300 does not sum to 1, so masses that the CLI's
+    # column alignment renormalised differed from Python's by rounding, and
+    # the two network simplex runs pivoted differently (same value, other plan)
+    rng = np.random.default_rng(0)
+    imitator, demos = rng.random((300, 3)), rng.random((300, 3))
+    for name, x in (("i", imitator), ("d", demos)):
+        np.savetxt(tmp_path / f"{name}.csv", x, delimiter=",", header="f1,f2,f3", comments="", fmt="%.17g")
+    run = cli("match", "--demos", tmp_path / "d.csv", "--imitator", tmp_path / "i.csv", "--out", tmp_path / "plan.csv")
+    r = psd.match(imitator, demos)
+    assert f"iterations: {r.iterations}" in run.stdout
+    np.testing.assert_array_equal(read_plan(tmp_path / "plan.csv", 300, 300), r.plan.toarray())
+    assert r.plan.nnz == 300  # uniform masses on both sides: a permutation
+
+
 def test_match_value_is_eq8_by_hand():
     # imitator (2, 4), (4, 2) against demos (1, 3), (3, 1), alpha 1, margin 0:
     # each imitator sample is one unit worse in both features than one demo

@@ -33,8 +33,9 @@ class SampleSet {
   SampleSet with_weights(Vector weights) const;
   // The rows of `rows`, in that order, with their weights renormalised.
   SampleSet subset(const std::vector<int>& rows) const;
-  // A copy whose feature columns follow `names` (a permutation of names()).
-  // Throws InvalidArgument if the name sets differ.
+  // A copy whose feature columns follow `names` (a permutation of names()),
+  // with the same weights bit for bit. Throws InvalidArgument if the name
+  // sets differ.
   SampleSet reordered(const std::vector<std::string>& names) const;
 
  private:
