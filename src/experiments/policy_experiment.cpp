@@ -81,7 +81,7 @@ PolicyExperimentReport compute_policy_experiment(const PolicyExperiment& x, cons
   PolicyExperimentReport rep;
   // The seeds' work on psd's work queue, across MPI ranks when there are
   // several (policy_units.hpp): behaviour cloning per seed, then every seed x
-  // learner; the root assembles each seed and alone writes the outputs.
+  // learner; the root assembles each seed and hands it to on_seed.
   const auto comm = distributed::Communicator::world();
   const auto seeds_n = static_cast<std::size_t>(o.seeds);
   std::vector<SeedPlan> plans(seeds_n);
@@ -118,7 +118,7 @@ PolicyExperimentReport compute_policy_experiment(const PolicyExperiment& x, cons
     if (per_seed_bc == 2) seed_start.bc_noisy = algo::GaussianMlp::from_json(bc_json[i * per_seed_bc + 1]);
     starts.push_back(std::move(seed_start));
   }
-  // phase 2: every seed x learner; a seed is assembled, written and reported as soon as its last learner is in
+  // phase 2: every seed x learner; a seed is assembled and handed to on_seed as soon as its last learner is in
   const std::size_t learners = learners_of_seed(x, o).size();
   // queue position q -> unit (seed i, learner l): each learner for every seed, the longest learners first
   std::vector<std::pair<std::size_t, Learner>> unit_of;
