@@ -7,16 +7,17 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <sstream>
 
 #include "commands.hpp"
 #include "progress.hpp"
-#include "psd/algo/behavior_cloning.hpp"
 #include "psd/algo/psd_policy_gradient.hpp"
 #include "psd/core/distributed.hpp"
 #include "psd/core/error.hpp"
 #include "psd/core/file.hpp"
 #include "psd/experiments/demonstrations.hpp"
+#include "psd/experiments/train.hpp"
 
 namespace psd::cli {
 
@@ -100,35 +101,27 @@ Runner add_train(CLI::App& app) {
     if (path.extension() != ".csv") throw UsageError("--demos " + demos + ": expected <stem>.csv");
     const experiments::Demonstrations d =
         experiments::read_demonstrations(*env, path.parent_path().string(), path.stem().string());
-    const SampleSet demo_set = env::feature_set(*env, d.trajectories, d.labels);
-    algo::GaussianMlp initial = [&] {
-      if (!args->init.empty()) {
-        try {
-          return algo::GaussianMlp::from_json(read_text(args->init));
-        } catch (const InvalidArgument& e) {
-          throw InputError(args->init, 0, 0, e.what());
-        }
+    std::optional<algo::GaussianMlp> init;
+    if (!args->init.empty()) {
+      try {
+        init = algo::GaussianMlp::from_json(read_text(args->init));
+      } catch (const InvalidArgument& e) {
+        throw InputError(args->init, 0, 0, e.what());
       }
-      // behaviour cloning once, on rank 0; the other ranks get its policy
-      std::string json;
-      if (comm.is_root()) {
-        algo::BehaviorCloningOptions bc;
-        bc.iterations = args->bc_iterations;
-        bc.seed = o.seed;
-        json = algo::behavior_cloning(d.trajectories, env->observation_size(), env->action_size(), bc).policy.to_json();
-      }
-      comm.broadcast(json);
-      return algo::GaussianMlp::from_json(json);
-    }();
+    }
+    experiments::TrainOptions train;
+    train.trainer = o;
+    train.bc_iterations = args->bc_iterations;
     const bool root = comm.is_root();
     if (root)
       std::cerr << fmt::format("train: {} on {}, {} demonstrations from {}, {} rollouts per iteration on {} rank{}\n",
-                               o.learn_alpha ? "PSD-alpha*" : "PSD", env->name(), demo_set.size(), demos, o.rollouts,
+                               o.learn_alpha ? "PSD-alpha*" : "PSD", env->name(), d.trajectories.size(), demos, o.rollouts,
                                comm.size(), comm.size() > 1 ? "s" : "");
     ProgressLine progress("train");
-    const algo::PsdTrainResult r = algo::train_psd(*env, demo_set, initial, o, [&](const algo::IterationLog& l) {
+    const algo::PsdTrainResult r = experiments::train_on_demonstrations(*env, d, init, train, [&](const algo::IterationLog& l) {
       progress.update(l.iteration + 1, o.iterations,
                       fmt::format("objective {:.4f}  best {:.4f}  Pareto min {:.2f}", l.objective, l.best_objective, l.pareto_min));
+      return algo::IterationControl::kContinue;
     });
     progress.finish();
     if (!root) return 0;  // the root writes the outputs

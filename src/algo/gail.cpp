@@ -280,8 +280,12 @@ GailResult train_gail(const env::Environment& env, const std::vector<env::Trajec
   const auto save = [&](int done, const std::vector<GailIterationLog>& log) {
     write_checkpoint(options.checkpoint_path, done, policy, ppo, disc, log);
   };
+  const auto report = [&](const GailIterationLog& l) {
+    if (on_iteration) on_iteration(l);
+    return true;
+  };
   run_iterations(first, options.iterations, result.log, CheckpointCadence{options.checkpoint_every, options.checkpoint_path},
-                 step, on_iteration, save);
+                 step, report, save);
   result.policy = policy;
   result.discriminator = disc.network();
   return result;

@@ -49,13 +49,29 @@ Vector step_alpha(const Vector& alpha, const Vector& gradient, AlphaUpdate updat
   return project_alpha(a.cast<double>(), floor);
 }
 
+std::vector<std::string> progress_columns(const std::vector<std::string>& names) {
+  std::vector<std::string> c{"iteration",         "train/objective", "train/matched",   "train/selection_objective",
+                             "train/best_objective", "train/pareto_min", "train/pareto_avg", "ot/marginal_error"};
+  for (const auto& n : names) c.push_back("train/mean_" + n);
+  for (const auto& n : names) c.push_back("train/alpha_" + n);
+  for (const char* t : {"time/rollout", "time/matching", "time/update", "time/communication"}) c.emplace_back(t);
+  return c;
+}
+
+std::vector<double> progress_values(const IterationLog& l) {
+  std::vector<double> v{static_cast<double>(l.iteration), l.objective, l.matched, l.selection_objective, l.best_objective,
+                        l.pareto_min, l.pareto_avg, l.marginal_error};
+  v.insert(v.end(), l.mean_features.data(), l.mean_features.data() + l.mean_features.size());
+  v.insert(v.end(), l.alpha.data(), l.alpha.data() + l.alpha.size());
+  v.insert(v.end(), {l.rollout_seconds, l.matching_seconds, l.update_seconds, l.communication_seconds});
+  return v;
+}
+
 std::string progress_csv(const std::vector<algo::IterationLog>& log, const std::vector<std::string>& names) {
   std::ostringstream s;
-  s << "iteration,train/objective,train/matched,train/selection_objective,train/best_objective,train/pareto_min,"
-       "train/pareto_avg,ot/marginal_error";
-  for (const auto& n : names) s << ",train/mean_" << n;
-  for (const auto& n : names) s << ",train/alpha_" << n;
-  s << ",time/rollout,time/matching,time/update,time/communication\n";
+  const std::vector<std::string> columns = progress_columns(names);
+  for (std::size_t c = 0; c < columns.size(); ++c) s << (c ? "," : "") << columns[c];
+  s << "\n";
   for (const auto& l : log) {
     s << fmt::format("{},{:.8g},{:.8g},{:.8g},{:.8g},{:.4f},{:.4f},{:.3g}", l.iteration, l.objective, l.matched,
                      l.selection_objective, l.best_objective, l.pareto_min, l.pareto_avg, l.marginal_error);
@@ -273,8 +289,19 @@ PsdTrainResult train_psd(const env::Environment& env, const SampleSet& demos, co
     saved.iteration = done;  // the next iteration to run
     write_checkpoint(options.checkpoint_path, policy, saved);
   };
+  // the root reports each iteration; its answer (go on or stop) reaches every rank
+  const auto report = [&](const IterationLog& l) {
+    bool go_on = true;
+    if (comm.is_root() && on_iteration) go_on = on_iteration(l) != IterationControl::kStop;
+    if (comm.size() > 1) {
+      std::vector<double> flag{go_on ? 1.0 : 0.0};
+      comm.broadcast(flag);
+      go_on = flag[0] != 0;
+    }
+    return go_on;
+  };
   run_iterations(st.iteration, options.iterations, st.log, CheckpointCadence{options.checkpoint_every, options.checkpoint_path},
-                 step, comm.is_root() ? on_iteration : IterationCallback{}, save);
+                 step, report, save);
   result.log = std::move(st.log);
   result.final_policy = policy;
   result.best_policy = policy;

@@ -32,6 +32,7 @@ std::vector<algo::PsdTrainResult> train_psd_runs(const env::Environment& env, co
       if (settings.on_progress)
         settings.on_progress(runs[r].name, l.iteration + 1, runs[r].iterations,
                              fmt::format("objective {:.4f}  best {:.4f}  Pareto min {:.2f}", l.objective, l.best_objective, l.pareto_min));
+      return algo::IterationControl::kContinue;
     });
   });
   std::vector<algo::PsdTrainResult> out;

@@ -236,9 +236,10 @@ TEST(PsdTrainer, ACheckpointWriteThatFailsHalfWayLeavesThePreviousCheckpoint) {
   std::string good;
   std::unique_ptr<test::FileSizeLimit> full;
   const auto fill_disk = [&](const IterationLog& l) {
-    if (l.iteration != 2) return;  // iteration 2 is the third; the checkpoint after two iterations exists
+    if (l.iteration != 2) return IterationControl::kContinue;  // iteration 2 is the third; the checkpoint after two exists
     good = test::read_text(ckpt);
     full = std::make_unique<test::FileSizeLimit>(good.size() / 2);
+    return IterationControl::kContinue;
   };
   EXPECT_THROW(train_psd(fx.bot, fx.demo_set, fx.init, faulty, fill_disk), InputError);
   full.reset();
@@ -250,6 +251,35 @@ TEST(PsdTrainer, ACheckpointWriteThatFailsHalfWayLeavesThePreviousCheckpoint) {
   const PsdTrainResult resumed = train_psd(fx.bot, fx.demo_set, fx.init, resume);
   EXPECT_EQ(resumed.final_policy.parameters(), straight.final_policy.parameters());
   EXPECT_EQ(resumed.best_objective, straight.best_objective);
+  std::filesystem::remove(ckpt);
+}
+
+TEST(PsdTrainer, ACallbackStopsTheRunWhereItAsksAndTheRunResumesFromThere) {
+  const Fixture fx = make_fixture();
+  const auto ckpt = (std::filesystem::temp_directory_path() / ("psd_trainer_stop_" + std::to_string(::getpid()) + ".json")).string();
+  std::filesystem::remove(ckpt);
+  PsdTrainerOptions o;
+  o.iterations = 6;
+  o.learning_rate = 1e-3;
+  o.seed = 9;
+  o.checkpoint_every = 100;  // no periodic checkpoint: the stop writes the only one
+  const PsdTrainResult straight = train_psd(fx.bot, fx.demo_set, fx.init, o);
+  PsdTrainerOptions stopped = o;
+  stopped.checkpoint_path = ckpt;
+  int calls = 0;
+  const PsdTrainResult part = train_psd(fx.bot, fx.demo_set, fx.init, stopped, [&](const IterationLog& l) {
+    ++calls;
+    return l.iteration == 2 ? IterationControl::kStop : IterationControl::kContinue;
+  });
+  EXPECT_EQ(calls, 3);
+  ASSERT_EQ(part.log.size(), 3u);
+  EXPECT_EQ(part.log.back().objective, straight.log[2].objective);
+  ASSERT_TRUE(std::filesystem::exists(ckpt)) << "a stopped run with a checkpoint path writes a checkpoint";
+  PsdTrainerOptions resume = o;
+  resume.resume_from = ckpt;
+  const PsdTrainResult rest = train_psd(fx.bot, fx.demo_set, fx.init, resume);
+  EXPECT_EQ(rest.log.size(), 6u);
+  EXPECT_EQ(rest.final_policy.parameters(), straight.final_policy.parameters());
   std::filesystem::remove(ckpt);
 }
 

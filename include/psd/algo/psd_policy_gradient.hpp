@@ -96,13 +96,18 @@ struct PsdTrainResult {
   std::vector<IterationLog> log;  // every iteration, those before a resume restored from the checkpoint
 };
 
-using IterationCallback = std::function<void(const IterationLog&)>;
+// What an iteration callback asks for: go on, or stop after this iteration
+// (the result is then that of the iterations done; with a checkpoint path the
+// run is checkpointed there, so that resume_from continues it).
+enum class IterationControl { kContinue, kStop };
+using IterationCallback = std::function<IterationControl(const IterationLog&)>;
 
 // demos: the demonstration features (cost sense, the env's feature names).
 // With several ranks, the result of the root is the run's; the other ranks
 // return their copy of the final policy (equal to the root's) and a log of
 // their own timings (the matching's fields, computed on the root, stay zero
-// there), and on_iteration is called on the root only.
+// there), and on_iteration is called on the root only (its answer is
+// broadcast, so that every rank stops at the same iteration).
 PsdTrainResult train_psd(const env::Environment& env, const SampleSet& demos, const GaussianMlp& initial,
                          const PsdTrainerOptions& options, const IterationCallback& on_iteration = {});
 
@@ -111,6 +116,10 @@ PsdTrainResult train_psd(const env::Environment& env, const SampleSet& demos, co
 // under the environment's feature names, then the four time/ columns (s):
 // rollout, matching, update, communication.
 std::string progress_csv(const std::vector<IterationLog>& log, const std::vector<std::string>& feature_names);
+// Its columns, and one log's values in that order (the iteration as a
+// number): what psd.train's log rows hold, unrounded.
+std::vector<std::string> progress_columns(const std::vector<std::string>& feature_names);
+std::vector<double> progress_values(const IterationLog& log);
 
 // scale_k = K / sigma_k with sigma_k the demonstrations' standard deviation
 // of feature k (their mean absolute value, at least 1, if it is zero).

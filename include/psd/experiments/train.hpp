@@ -1,0 +1,37 @@
+#pragma once
+// One run of policy-model PSD (Algorithm 1) on demonstrations of a built-in
+// environment, from behaviour cloning or a given policy: what `psd train` and
+// `psd.train` both call, so that the same seed gives the same policy from
+// either.
+#include <optional>
+
+#include "psd/algo/behavior_cloning.hpp"
+#include "psd/algo/psd_policy_gradient.hpp"
+#include "psd/experiments/demonstrations.hpp"
+
+namespace psd::experiments {
+
+struct TrainOptions {
+  // iterations, rollouts, learning rates, lambda, margin, signal, alpha,
+  // seed, checkpoints and the communicator of Algorithm 1
+  algo::PsdTrainerOptions trainer;
+  // behaviour cloning's Adam steps when no initial policy is given; it is
+  // seeded with trainer.seed and runs on the root (every rank gets its policy)
+  int bc_iterations = algo::BehaviorCloningOptions{}.iterations;
+  void validate() const;  // InvalidArgument naming the field
+};
+
+// The initial policy: `initial` when given, else behaviour cloning on the
+// demonstrations' steps (BehaviorCloningOptions with bc_iterations and seed
+// trainer.seed, on the root, broadcast to the other ranks).
+algo::GaussianMlp initial_policy(const env::Environment& env, const Demonstrations& demos,
+                                 const std::optional<algo::GaussianMlp>& initial, const TrainOptions& options);
+
+// Algorithm 1 from initial_policy() against the demonstrations' features
+// (env::feature_set with their labels). on_iteration: as for algo::train_psd
+// (the root's answer stops every rank).
+algo::PsdTrainResult train_on_demonstrations(const env::Environment& env, const Demonstrations& demos,
+                                             const std::optional<algo::GaussianMlp>& initial, const TrainOptions& options,
+                                             const algo::IterationCallback& on_iteration = {});
+
+}  // namespace psd::experiments

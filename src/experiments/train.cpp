@@ -1,0 +1,46 @@
+// One Algorithm 1 run from behaviour cloning or a given policy (psd train, psd.train).
+#include "psd/experiments/train.hpp"
+
+#include "psd/core/error.hpp"
+
+namespace psd::experiments {
+
+void TrainOptions::validate() const {
+  trainer.validate();
+  if (bc_iterations < 1) throw InvalidArgument("TrainOptions.bc_iterations must be >= 1, got " + std::to_string(bc_iterations));
+}
+
+algo::GaussianMlp initial_policy(const env::Environment& env, const Demonstrations& demos,
+                                 const std::optional<algo::GaussianMlp>& initial, const TrainOptions& options) {
+  options.validate();
+  if (initial) {
+    if (initial->observation_size() != env.observation_size() || initial->action_size() != env.action_size())
+      throw InvalidArgument("initial policy: it maps " + std::to_string(initial->observation_size()) + " observations to " +
+                            std::to_string(initial->action_size()) + " actions; " + env.name() + " has " +
+                            std::to_string(env.observation_size()) + " and " + std::to_string(env.action_size()));
+    return *initial;
+  }
+  // behaviour cloning once, on the root; the other ranks get its policy
+  const distributed::Communicator& comm = options.trainer.communicator;
+  std::string json;
+  if (comm.is_root()) {
+    algo::BehaviorCloningOptions bc;
+    bc.iterations = options.bc_iterations;
+    bc.seed = options.trainer.seed;
+    json = algo::behavior_cloning(demos.trajectories, env.observation_size(), env.action_size(), bc).policy.to_json();
+  }
+  comm.broadcast(json);
+  return algo::GaussianMlp::from_json(json);
+}
+
+algo::PsdTrainResult train_on_demonstrations(const env::Environment& env, const Demonstrations& demos,
+                                             const std::optional<algo::GaussianMlp>& initial, const TrainOptions& options,
+                                             const algo::IterationCallback& on_iteration) {
+  options.validate();
+  if (demos.trajectories.empty()) throw InvalidArgument("train: no demonstrations");
+  const SampleSet demo_set = env::feature_set(env, demos.trajectories, demos.labels);
+  const algo::GaussianMlp start = initial_policy(env, demos, initial, options);
+  return algo::train_psd(env, demo_set, start, options.trainer, on_iteration);
+}
+
+}  // namespace psd::experiments
