@@ -9,10 +9,17 @@ pybind11_add_module(psd_python MODULE
   src/bind_sample_set.cpp
   src/bind_transport.cpp
   src/bind_dominance.cpp
-  src/bind_learning.cpp)
-target_link_libraries(psd_python PRIVATE psd_io psd_algo psd_warnings)
+  src/bind_learning.cpp
+  src/bind_policy.cpp)
+target_link_libraries(psd_python PRIVATE psd_io psd_algo psd_experiments psd_warnings)
+if(TARGET psd_mujoco)
+  target_link_libraries(psd_python PRIVATE psd_mujoco)
+  target_compile_definitions(psd_python PRIVATE PSD_WITH_MUJOCO)
+endif()
 set_target_properties(psd_python PROPERTIES OUTPUT_NAME _psd LIBRARY_OUTPUT_DIRECTORY ${PSD_PYTHON_PACKAGE_DIR})
-configure_file(psd/__init__.py ${PSD_PYTHON_PACKAGE_DIR}/__init__.py COPYONLY)
+foreach(py_file __init__.py demonstrations.py envs.py policy.py)
+  configure_file(psd/${py_file} ${PSD_PYTHON_PACKAGE_DIR}/${py_file} COPYONLY)
+endforeach()
 
 # Install: the package into the site directory of the interpreter, relative to
 # CMAKE_INSTALL_PREFIX (Debian: lib/python3.X/dist-packages, which with the
@@ -28,4 +35,4 @@ if(NOT DEFINED PSD_PYTHON_INSTALL_DIR)
   set(PSD_PYTHON_INSTALL_DIR ${psd_python_site} CACHE STRING "Install directory of the psd Python package, relative to the prefix")
 endif()
 install(TARGETS psd_python LIBRARY DESTINATION ${PSD_PYTHON_INSTALL_DIR}/psd)
-install(FILES psd/__init__.py DESTINATION ${PSD_PYTHON_INSTALL_DIR}/psd)
+install(FILES psd/__init__.py psd/demonstrations.py psd/envs.py psd/policy.py DESTINATION ${PSD_PYTHON_INSTALL_DIR}/psd)

@@ -24,8 +24,16 @@ Evaluating an imitator
 
 Learning
     fit(candidates, demos)               the fully realizable imitator, eq. (9)
+    train(env, demos, ...)               Algorithm 1 on a built-in env (psd train)
     signal(rollout_f, demo_f)            Algorithm 1's per-rollout signal
-                                         (eq. 10 / 11) for a REINFORCE step
+                                         (eq. 10 / 11) for your own REINFORCE step
+    GaussianMlpPolicy                    the CLI's policies: load/save, mean, act,
+                                         log_prob; to_torch / from_torch
+    envs.PointBot(), envs.Reacher()      the paper's environments, Gymnasium's
+                                         reset/step, batched rollout in C++,
+                                         read_steps_csv / write_steps_csv
+    SampleSet.from_trajectories(...)     features of imitation / Minari / dict
+                                         trajectories as a sample set
 
 Optimal transport with POT's interface
     emd(a, b, M), emd2(a, b, M)          exact (network simplex)
@@ -39,6 +47,7 @@ released while psd computes.
 """
 
 from ._psd import (
+    GaussianMlpPolicy,
     InputError,
     MatchResult,
     SampleSet,
@@ -57,12 +66,17 @@ from ._psd import (
     signal,
     sinkhorn,
     subdominance_matrix,
+    Trajectory,
     write_csv,
 )
+from . import envs
+from .demonstrations import from_trajectories
+from .policy import TrainResult, from_torch, to_torch, train
 
 __version__ = "0.1.0"
 
 __all__ = [
+    "GaussianMlpPolicy",
     "InputError",
     "MatchResult",
     "SampleSet",
@@ -81,10 +95,22 @@ __all__ = [
     "signal",
     "sinkhorn",
     "subdominance_matrix",
+    "Trajectory",
+    "TrainResult",
+    "envs",
+    "from_torch",
+    "from_trajectories",
+    "to_torch",
+    "train",
     "write_csv",
 ]
 
 # the classes and the exception are documented as members of psd
-for _name in ("InputError", "MatchResult", "SampleSet"):
+for _name in ("GaussianMlpPolicy", "InputError", "MatchResult", "SampleSet", "Trajectory"):
     globals()[_name].__module__ = "psd"
 del _name
+
+# conversions to and from PyTorch as methods too
+GaussianMlpPolicy.to_torch = to_torch  # type: ignore[attr-defined]
+GaussianMlpPolicy.from_torch = staticmethod(from_torch)  # type: ignore[attr-defined]
+SampleSet.from_trajectories = staticmethod(from_trajectories)  # type: ignore[attr-defined]

@@ -9,5 +9,6 @@ void bind_transport(pybind11::module_& m);   // TransportResult, match, emd, emd
 void bind_dominance(pybind11::module_& m);   // evaluate, subdominance_matrix, pareto_dominance, dominance_rate,
                                              // risk_profile, pss, bound
 void bind_learning(pybind11::module_& m);    // fit (eq. 9), signal (Algorithm 1)
+void bind_policy(pybind11::module_& m);      // GaussianMlpPolicy, Trajectory, the environments' core, training
 
 }  // namespace psd::python

@@ -1,0 +1,132 @@
+"""The paper's environments with Gymnasium's interface (duck-typed: Gymnasium is not needed).
+
+    env = psd.envs.PointBot()
+    obs, info = env.reset(seed=0)
+    obs, reward, terminated, truncated, info = env.step(env.action_space.sample())
+
+The dynamics are the C++ environments' (the same numbers as `psd train`,
+`psd rollout` and `psd reproduce`). The paper's reward features are costs:
+each step adds to the episode's feature vector f(xi) (feature_names), the
+reward of a step is minus the sum of what it added, and info["features"] /
+info["episode_features"] hold the step's part and the total so far.
+rollout(policy, n, seed) runs n episodes of a psd.GaussianMlpPolicy in C++
+with the GIL released, the episodes of `psd train` and `psd rollout`.
+"""
+
+from __future__ import annotations
+
+from typing import Any, Dict, List, Optional, Sequence, Tuple
+
+import numpy as np
+
+from ._psd import GaussianMlpPolicy, Trajectory, _EnvCore
+
+__all__ = ["Box", "PointBot", "Reacher", "Environment"]
+
+
+class Box:
+    """A box of float32 vectors, as gymnasium.spaces.Box: shape, low, high, dtype, sample(), contains()."""
+
+    def __init__(self, low: np.ndarray, high: np.ndarray, seed: Optional[int] = None) -> None:
+        self.low = np.asarray(low, dtype=np.float32)
+        self.high = np.asarray(high, dtype=np.float32)
+        self.shape: Tuple[int, ...] = self.low.shape
+        self.dtype = np.dtype(np.float32)
+        self._rng = np.random.default_rng(seed)
+
+    def seed(self, seed: Optional[int] = None) -> None:
+        self._rng = np.random.default_rng(seed)
+
+    def sample(self) -> np.ndarray:
+        low = np.where(np.isfinite(self.low), self.low, -1.0)
+        high = np.where(np.isfinite(self.high), self.high, 1.0)
+        return self._rng.uniform(low, high).astype(np.float32)
+
+    def contains(self, x: Any) -> bool:
+        a = np.asarray(x, dtype=np.float32)
+        return a.shape == self.shape and bool(np.all(a >= self.low) and np.all(a <= self.high))
+
+    def __repr__(self) -> str:
+        return f"Box({self.low.min()}, {self.high.max()}, {self.shape}, float32)"
+
+
+class Environment:
+    """A built-in psd environment with Gymnasium's reset/step interface."""
+
+    def __init__(self, name: str, action_bound: float, **spec: Any) -> None:
+        self._core = _EnvCore(name, **spec)
+        self.name: str = self._core.name
+        self.feature_names: List[str] = list(self._core.feature_names)
+        n_obs, n_act = self._core.observation_size, self._core.action_size
+        self.observation_space = Box(np.full(n_obs, -np.inf), np.full(n_obs, np.inf))
+        self.action_space = Box(np.full(n_act, -action_bound), np.full(n_act, action_bound))
+        self.max_episode_steps: int = self._core.max_steps
+        self._seeds = np.random.default_rng(0)
+
+    def reset(self, seed: Optional[int] = None, options: Optional[Dict[str, Any]] = None) -> Tuple[np.ndarray, Dict[str, Any]]:
+        """Starts an episode. seed: the episode's own seed (the C++ reset seed, so that
+        reset(seed=t.seed) replays rollout t); None: the next of a stream that the last
+        seeded reset started (0 before any)."""
+        if seed is not None:
+            if seed < 0:
+                raise ValueError(f"seed must be >= 0, got {seed}")
+            self._seeds = np.random.default_rng(seed)
+            episode_seed = int(seed)
+        else:
+            episode_seed = int(self._seeds.integers(0, 2**63))
+        obs = self._core.reset(episode_seed)
+        return obs, {"seed": episode_seed, "episode_features": self._core.episode_features}
+
+    def step(self, action: Any) -> Tuple[np.ndarray, float, bool, bool, Dict[str, Any]]:
+        obs, terminated, truncated, features = self._core.step(np.asarray(action, dtype=np.float64).ravel())
+        info = {"features": features, "episode_features": self._core.episode_features}
+        return obs, -float(np.sum(features)), bool(terminated), bool(truncated), info
+
+    def features(self, trajectory: Any) -> np.ndarray:
+        """The paper's reward features f(xi) of a trajectory of this environment: a
+        psd.Trajectory (rollout, read_steps_csv) or anything with a .features array."""
+        features = getattr(trajectory, "features", None)
+        if features is None and isinstance(trajectory, dict):
+            features = trajectory.get("features")
+        if features is None:
+            raise ValueError("features: a psd.Trajectory (or an object with .features) is needed; "
+                             "episodes stepped by hand carry them in the last step's info['episode_features']")
+        return np.asarray(features, dtype=np.float64)
+
+    def rollout(self, policy: GaussianMlpPolicy, n: int, seed: int = 0, deterministic: bool = False) -> List[Trajectory]:
+        """n episodes of `policy` (psd train's and psd rollout's batched rollouts), in C++."""
+        return list(self._core.rollout(policy, n, seed, deterministic))
+
+    def read_steps_csv(self, path: Any) -> List[Trajectory]:
+        """Demonstrations from <stem>.csv beside its <stem>_steps.csv (psd generate's files)."""
+        return list(self._core.read_steps_csv(path))
+
+    def write_steps_csv(self, trajectories: Sequence[Trajectory], path: Any, labels: Optional[Sequence[str]] = None) -> None:
+        """Writes <stem>.csv and <stem>_steps.csv, the files psd train --demos reads."""
+        if labels is None:
+            labels = [getattr(t, "label", None) or "demo" for t in trajectories]
+        self._core.write_steps_csv(list(trajectories), list(labels), path)
+
+    def close(self) -> None:
+        pass
+
+    def __repr__(self) -> str:
+        return f"psd.envs.{type(self).__name__}()"
+
+
+class PointBot(Environment):
+    """Point Bot (Section 4.3): a 2-D point mass from the start to the goal around two
+    gray obstacles; features gray_steps, white_steps, goal_distance (costs); actions:
+    forces in [-1, 1]^2. Options: end_at_goal (True), horizon (100), noise (0.05)."""
+
+    def __init__(self, **spec: Any) -> None:
+        super().__init__("pointbot", 1.0, **spec)
+
+
+class Reacher(Environment):
+    """The two-target MuJoCo Reacher (Section 4.3): torques in [-1, 1]^2; features the
+    distances to the red and the yellow target summed over the episode (costs).
+    Needs a psd built with MuJoCo."""
+
+    def __init__(self) -> None:
+        super().__init__("reacher", 1.0)

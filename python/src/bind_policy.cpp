@@ -1,0 +1,415 @@
+// Policies, the built-in environments, rollouts, demonstration files and
+// Algorithm 1 training: the C++ objects behind psd.GaussianMlpPolicy,
+// psd.envs, psd.read_steps_csv / write_steps_csv and psd.train.
+#include <fmt/format.h>
+#include <pybind11/eigen.h>
+#include <pybind11/functional.h>
+#include <pybind11/stl.h>
+
+#include <exception>
+#include <filesystem>
+#include <memory>
+#include <optional>
+
+#include "bindings.hpp"
+#include "convert.hpp"
+#include "psd/algo/common/batched_rollout.hpp"
+#include "psd/algo/common/gaussian_mlp.hpp"
+#include "psd/algo/common/psd_signal.hpp"
+#include "psd/core/error.hpp"
+#include "psd/core/file.hpp"
+#include "psd/core/rng.hpp"
+#include "psd/env/point_bot.hpp"
+#include "psd/experiments/demonstrations.hpp"
+#include "psd/experiments/train.hpp"
+#ifdef PSD_WITH_MUJOCO
+#include "psd/env/reacher.hpp"
+#endif
+
+namespace py = pybind11;
+
+namespace psd::python {
+
+namespace {
+
+using algo::MatrixF;
+using algo::VectorF;
+
+// A policy with its own stream for act(seed=None).
+struct Policy {
+  algo::GaussianMlp net;
+  Rng rng{0};
+};
+
+// observations as a B x n float32 matrix (a 1-D array is one row)
+MatrixF rows_of(const py::handle& object, int n, const char* argument, bool* was_vector = nullptr) {
+  Matrix m;
+  const py::array array = py::array::ensure(object);
+  if (array && array.ndim() == 1) {
+    const Vector v = to_vector(object, argument);
+    m = v.transpose();
+    if (was_vector) *was_vector = true;
+  } else {
+    m = to_matrix(object, argument);
+    if (was_vector) *was_vector = false;
+  }
+  if (m.cols() != n) throw InvalidArgument(fmt::format("{}: expected {} columns, got {}", argument, n, m.cols()));
+  return m.cast<float>();
+}
+
+py::array_t<float> float_array(const MatrixF& m, bool as_vector) {
+  if (as_vector) return py::array_t<float>(m.cols(), m.data());
+  py::array_t<float> out({m.rows(), m.cols()});
+  for (Eigen::Index i = 0; i < m.rows(); ++i)
+    for (Eigen::Index j = 0; j < m.cols(); ++j) out.mutable_at(i, j) = m(i, j);
+  return out;
+}
+
+py::array_t<float> steps_array(const std::vector<float>& values, int steps, int width) {
+  py::array_t<float> out({steps, width});
+  std::copy(values.begin(), values.end(), out.mutable_data());
+  return out;
+}
+
+// A built-in environment and one episode's state: what psd.envs wraps.
+struct EnvCore {
+  std::shared_ptr<const env::Environment> env;
+  std::unique_ptr<env::EnvState> state;
+  std::vector<float> observation;
+  Vector episode_features;
+  bool done = true;
+
+  explicit EnvCore(std::shared_ptr<const env::Environment> e) : env(std::move(e)) {}
+
+  py::array_t<float> reset(std::uint64_t seed) {
+    state = env->new_state();
+    observation.assign(static_cast<std::size_t>(env->observation_size()), 0.0f);
+    env->reset(*state, seed, observation.data());
+    episode_features = Vector::Zero(static_cast<Eigen::Index>(env->feature_names().size()));
+    done = false;
+    return py::array_t<float>(static_cast<py::ssize_t>(observation.size()), observation.data());
+  }
+
+  py::tuple step(const py::handle& action_object) {
+    if (!state) throw InvalidArgument("step: call reset() first");
+    if (done) throw InvalidArgument("step: the episode has ended; call reset()");
+    const Vector a = to_vector(action_object, "action");
+    if (a.size() != env->action_size())
+      throw InvalidArgument(fmt::format("action: expected {} values, got {}", env->action_size(), a.size()));
+    const VectorF action = a.cast<float>();
+    Vector step_features = Vector::Zero(episode_features.size());
+    const env::StepOutcome outcome = env->step(*state, action.data(), observation.data(), step_features.data());
+    episode_features += step_features;
+    done = outcome.terminated || outcome.truncated;
+    return py::make_tuple(py::array_t<float>(static_cast<py::ssize_t>(observation.size()), observation.data()),
+                          outcome.terminated, outcome.truncated, step_features);
+  }
+};
+
+std::shared_ptr<const env::Environment> make_env(const std::string& name, const py::kwargs& spec) {
+  if (name == "pointbot") {
+    env::PointBotSpec s;
+    for (const auto& [key, value] : spec) {
+      const std::string k = py::str(key);
+      if (k == "end_at_goal") s.end_at_goal = value.cast<bool>();
+      else if (k == "horizon") s.horizon = value.cast<int>();
+      else if (k == "noise") s.noise = value.cast<double>();
+      else throw InvalidArgument("PointBot: unknown option " + k + " (end_at_goal, horizon, noise)");
+    }
+    if (s.horizon < 1) throw InvalidArgument("PointBot: horizon must be >= 1");
+    if (!(s.noise >= 0)) throw InvalidArgument("PointBot: noise must be >= 0");
+    return std::make_shared<env::PointBot>(s);
+  }
+#ifdef PSD_WITH_MUJOCO
+  if (name == "reacher") {
+    if (!spec.empty()) throw InvalidArgument("Reacher: takes no options");
+    return std::make_shared<env::Reacher>();
+  }
+#endif
+  throw InvalidArgument("no built-in environment " + name +
+#ifdef PSD_WITH_MUJOCO
+                        " (pointbot, reacher)"
+#else
+                        " (pointbot; reacher needs a psd built with MuJoCo)"
+#endif
+  );
+}
+
+experiments::Demonstrations demonstrations_at(const env::Environment& env, const std::string& path) {
+  const std::filesystem::path p(path);
+  if (p.extension() != ".csv") throw InvalidArgument("demos " + path + ": expected <stem>.csv beside its <stem>_steps.csv");
+  return experiments::read_demonstrations(env, p.parent_path().string(), p.stem().string());
+}
+
+py::dict log_row(const algo::IterationLog& l, const std::vector<std::string>& columns) {
+  const std::vector<double> values = algo::progress_values(l);
+  py::dict row;
+  for (std::size_t c = 0; c < columns.size(); ++c) {
+    if (c == 0) row[py::str(columns[c])] = l.iteration;
+    else row[py::str(columns[c])] = values[c];
+  }
+  return row;
+}
+
+}  // namespace
+
+void bind_policy(py::module_& m) {
+  py::class_<env::Trajectory>(m, "Trajectory", py::dynamic_attr(), R"doc(One episode of a built-in environment.
+
+observations (T x obs) float32: the observation each action saw (no final
+observation); actions (T x act) float32, as the policy produced them (the
+environment clips them); features (K,): the paper's f(xi) under the
+environment's feature names; terminated: reached the goal; positions
+((T + 1) x 2, or empty). Rollouts also set .seed (the episode's reset seed)
+and demonstrations read from files .label.)doc")
+      .def_property_readonly("steps", [](const env::Trajectory& t) { return t.steps; })
+      .def_property_readonly("observations",
+                             [](const env::Trajectory& t) {
+                               const int w = t.steps ? static_cast<int>(t.observations.size()) / t.steps : 0;
+                               return steps_array(t.observations, t.steps, w);
+                             })
+      .def_property_readonly("actions",
+                             [](const env::Trajectory& t) {
+                               const int w = t.steps ? static_cast<int>(t.actions.size()) / t.steps : 0;
+                               return steps_array(t.actions, t.steps, w);
+                             })
+      .def_property_readonly("features", [](const env::Trajectory& t) { return t.features; })
+      .def_property_readonly("terminated", [](const env::Trajectory& t) { return t.terminated; })
+      .def_property_readonly("positions",
+                             [](const env::Trajectory& t) {
+                               py::array_t<double> out({static_cast<py::ssize_t>(t.positions.size() / 2), py::ssize_t{2}});
+                               std::copy(t.positions.begin(), t.positions.end(), out.mutable_data());
+                               return out;
+                             })
+      .def("__len__", [](const env::Trajectory& t) { return t.steps; });
+
+  py::class_<Policy>(m, "GaussianMlpPolicy", R"doc(The Gaussian MLP policy of psd train and psd reproduce.
+
+tanh hidden layers, a linear mean head and a state-independent log standard
+deviation per action (float32). Files are the CLI's psd-gaussian-mlp-1 JSON:
+GaussianMlpPolicy.load(path) reads what `psd train --out` writes, and
+save(path) writes what `psd rollout --policy` reads.)doc")
+      .def(py::init([](int observation_size, int action_size, std::vector<int> hidden, std::uint64_t seed, float initial_std) {
+             if (observation_size < 1 || action_size < 1)
+               throw InvalidArgument("GaussianMlpPolicy: observation_size and action_size must be >= 1");
+             for (int h : hidden)
+               if (h < 1) throw InvalidArgument("GaussianMlpPolicy: hidden sizes must be >= 1");
+             if (!(initial_std > 0)) throw InvalidArgument("GaussianMlpPolicy: initial_std must be > 0");
+             Rng rng(seed);
+             return Policy{algo::GaussianMlp(observation_size, action_size, std::move(hidden), rng, initial_std), Rng(seed)};
+           }),
+           py::arg("observation_size"), py::arg("action_size"), py::arg("hidden") = std::vector<int>{64, 64, 64, 64},
+           py::arg("seed") = 0, py::arg("initial_std") = 0.5f,
+           "A freshly initialised policy (PyTorch's nn.Linear initialisation, log std = log(initial_std)).")
+      .def_static(
+          "load",
+          [](const py::object& path_object) {
+            const std::string path = path_string(path_object);
+            const std::string text = read_file(path);
+            try {
+              return Policy{algo::GaussianMlp::from_json(text), Rng(0)};
+            } catch (const InvalidArgument& e) {
+              throw InputError(path, 0, 0, e.what());
+            }
+          },
+          py::arg("path"), "Reads a psd-gaussian-mlp-1 JSON file (psd.InputError naming it when malformed).")
+      .def(
+          "save", [](const Policy& p, const py::object& path) { write_file_atomic(path_string(path), p.net.to_json()); },
+          py::arg("path"), "Writes the policy as psd-gaussian-mlp-1 JSON (whole or not at all).")
+      .def_static(
+          "from_json", [](const std::string& text) { return Policy{algo::GaussianMlp::from_json(text), Rng(0)}; },
+          py::arg("text"))
+      .def("to_json", [](const Policy& p) { return p.net.to_json(); })
+      .def_property_readonly("observation_size", [](const Policy& p) { return p.net.observation_size(); })
+      .def_property_readonly("action_size", [](const Policy& p) { return p.net.action_size(); })
+      .def_property_readonly("layer_sizes", [](const Policy& p) { return p.net.layer_sizes(); })
+      .def_property_readonly("log_std", [](const Policy& p) { return VectorF(p.net.log_std()); })
+      .def_property(
+          "parameters", [](const Policy& p) { return p.net.parameters(); },
+          [](Policy& p, const VectorF& values) {
+            if (values.size() != p.net.parameters().size())
+              throw InvalidArgument(fmt::format("parameters: expected {} values, got {}", p.net.parameters().size(), values.size()));
+            p.net.parameters() = values;
+          },
+          "All parameters, flat (float32): per layer W (row-major, out x in) then b; log std last.")
+      .def(
+          "mean",
+          [](const Policy& p, const py::object& obs) {
+            bool vector = false;
+            const MatrixF o = rows_of(obs, p.net.observation_size(), "observations", &vector);
+            return float_array(p.net.mean(o), vector);
+          },
+          py::arg("observations"), "Mean actions for a batch of observations (B x obs -> B x act; one row -> one action).")
+      .def(
+          "act",
+          [](Policy& p, const py::object& obs, bool deterministic, const std::optional<std::uint64_t>& seed) {
+            bool vector = false;
+            const MatrixF o = rows_of(obs, p.net.observation_size(), "observations", &vector);
+            MatrixF a = p.net.mean(o);
+            if (!deterministic) {
+              Rng local(seed.value_or(0));
+              Rng& rng = seed ? local : p.rng;
+              const VectorF ls = p.net.log_std();
+              for (Eigen::Index i = 0; i < a.rows(); ++i)
+                for (Eigen::Index k = 0; k < a.cols(); ++k) a(i, k) += std::exp(ls[k]) * static_cast<float>(rng.normal());
+            }
+            return float_array(a, vector);
+          },
+          py::arg("observations"), py::arg("deterministic") = false, py::arg("seed") = py::none(),
+          "Actions: the mean plus exp(log_std) * N(0, 1) noise (seed: that stream; None: the policy's own stream, "
+          "seeded 0 at load).")
+      .def(
+          "log_prob",
+          [](const Policy& p, const py::object& obs, const py::object& actions) {
+            const MatrixF o = rows_of(obs, p.net.observation_size(), "observations");
+            const MatrixF a = rows_of(actions, p.net.action_size(), "actions");
+            if (o.rows() != a.rows())
+              throw InvalidArgument(fmt::format("log_prob: {} observations for {} actions", o.rows(), a.rows()));
+            VectorF out;
+            p.net.log_probs(o, a, out);
+            return Vector(out.cast<double>());
+          },
+          py::arg("observations"), py::arg("actions"), "log pi(action | observation) per row.");
+
+  py::class_<EnvCore>(m, "_EnvCore")
+      .def(py::init([](const std::string& name, const py::kwargs& spec) { return EnvCore(make_env(name, spec)); }),
+           py::arg("name"))
+      .def_property_readonly("name", [](const EnvCore& e) { return e.env->name(); })
+      .def_property_readonly("observation_size", [](const EnvCore& e) { return e.env->observation_size(); })
+      .def_property_readonly("action_size", [](const EnvCore& e) { return e.env->action_size(); })
+      .def_property_readonly("max_steps", [](const EnvCore& e) { return e.env->max_steps(); })
+      .def_property_readonly("feature_names", [](const EnvCore& e) { return e.env->feature_names(); })
+      .def_property_readonly("episode_features", [](const EnvCore& e) { return e.episode_features; })
+      .def("reset", &EnvCore::reset, py::arg("seed"))
+      .def("step", &EnvCore::step, py::arg("action"))
+      .def(
+          "rollout",
+          [](const EnvCore& e, const Policy& policy, int n, std::uint64_t seed, bool deterministic) {
+            if (n < 1) throw InvalidArgument("rollout: n must be >= 1");
+            if (policy.net.observation_size() != e.env->observation_size() || policy.net.action_size() != e.env->action_size())
+              throw InvalidArgument("rollout: the policy does not fit " + e.env->name());
+            algo::RolloutBatchOptions o;
+            o.count = n;
+            o.seed = seed;
+            o.deterministic = deterministic;
+            std::vector<env::Trajectory> t;
+            {
+              py::gil_scoped_release release;
+              t = algo::collect_rollouts(*e.env, policy.net, o);
+            }
+            py::list out;
+            for (std::size_t i = 0; i < t.size(); ++i) {
+              py::object traj = py::cast(std::move(t[i]));
+              // the episode's reset seed, as collect_rollouts derives it
+              traj.attr("seed") = Rng::child(seed, 2 * static_cast<std::uint64_t>(i)).next_u64();
+              out.append(traj);
+            }
+            return out;
+          },
+          py::arg("policy"), py::arg("n"), py::arg("seed"), py::arg("deterministic") = false)
+      .def(
+          "read_steps_csv",
+          [](const EnvCore& e, const py::object& path) {
+            const experiments::Demonstrations d = demonstrations_at(*e.env, path_string(path));
+            py::list out;
+            for (std::size_t i = 0; i < d.trajectories.size(); ++i) {
+              py::object traj = py::cast(d.trajectories[i]);
+              traj.attr("label") = i < d.labels.size() ? py::cast(d.labels[i]) : py::none();
+              traj.attr("id") = i < d.ids.size() ? py::cast(d.ids[i]) : py::none();
+              out.append(traj);
+            }
+            return out;
+          },
+          py::arg("path"))
+      .def(
+          "write_steps_csv",
+          [](const EnvCore& e, const std::vector<env::Trajectory>& trajectories, const std::vector<std::string>& labels,
+             const py::object& path_object) {
+            const std::string path = path_string(path_object);
+            const std::filesystem::path p(path);
+            if (p.extension() != ".csv") throw InvalidArgument("write_steps_csv " + path + ": expected <stem>.csv");
+            if (!labels.empty() && labels.size() != trajectories.size())
+              throw InvalidArgument(fmt::format("write_steps_csv: {} labels for {} trajectories", labels.size(), trajectories.size()));
+            experiments::Demonstrations d{trajectories, {}, labels};
+            experiments::write_demonstrations(d, *e.env, p.parent_path().empty() ? "." : p.parent_path().string(),
+                                              p.stem().string());
+          },
+          py::arg("trajectories"), py::arg("labels"), py::arg("path"))
+      .def(
+          "train",
+          [](const EnvCore& e, const py::object& demos_object, const std::optional<Policy>& policy, int bc_iterations,
+             int iterations, int rollouts, const std::string& signal, bool learn_alpha, const std::string& alpha_update,
+             double learning_rate, double alpha_learning_rate, double reg, double margin, std::uint64_t seed,
+             const std::optional<std::string>& checkpoint, int checkpoint_every, bool resume, const py::object& callback) {
+            experiments::TrainOptions o;
+            o.bc_iterations = bc_iterations;
+            algo::PsdTrainerOptions& t = o.trainer;
+            t.iterations = iterations;
+            t.rollouts = rollouts;
+            t.signal = algo::parse_psd_signal(signal);
+            t.learn_alpha = learn_alpha;
+            if (alpha_update != "ascent" && alpha_update != "descent")
+              throw InvalidArgument("alpha_update: expected ascent or descent, got " + alpha_update);
+            t.alpha_update = alpha_update == "ascent" ? algo::AlphaUpdate::kAscent : algo::AlphaUpdate::kDescent;
+            t.learning_rate = learning_rate;
+            t.alpha_learning_rate = alpha_learning_rate;
+            t.lambda = reg;
+            t.margin = margin;
+            t.seed = seed;
+            t.checkpoint_every = checkpoint_every;
+            if (resume && !checkpoint) throw InvalidArgument("resume=True needs checkpoint=PATH");
+            if (checkpoint) {
+              t.checkpoint_path = *checkpoint;
+              if (resume && std::filesystem::exists(*checkpoint)) t.resume_from = *checkpoint;
+            }
+            o.validate();  // every option before the demonstrations are read or anything trains
+            experiments::Demonstrations d;
+            if (is_path(demos_object)) {
+              d = demonstrations_at(*e.env, path_string(demos_object));
+            } else {
+              for (const py::handle item : demos_object) {
+                d.trajectories.push_back(item.cast<env::Trajectory>());
+                d.labels.push_back(py::hasattr(item, "label") && !item.attr("label").is_none() ? py::str(item.attr("label"))
+                                                                                            : py::str("demo"));
+              }
+            }
+            std::optional<algo::GaussianMlp> init;
+            if (policy) init = policy->net;
+            const std::vector<std::string> columns = algo::progress_columns(e.env->feature_names());
+            std::exception_ptr callback_error;
+            std::optional<algo::PsdTrainResult> trained;
+            {
+              py::gil_scoped_release release;
+              trained = experiments::train_on_demonstrations(*e.env, d, init, o, [&](const algo::IterationLog& l) {
+                if (callback.is_none()) return algo::IterationControl::kContinue;
+                py::gil_scoped_acquire acquire;
+                try {
+                  const py::object answer = callback(l.iteration, log_row(l, columns));
+                  const bool stop = !answer.is_none() && !answer.cast<bool>();
+                  return stop ? algo::IterationControl::kStop : algo::IterationControl::kContinue;
+                } catch (...) {
+                  callback_error = std::current_exception();
+                  return algo::IterationControl::kStop;
+                }
+              });
+            }
+            if (callback_error) std::rethrow_exception(callback_error);
+            const algo::PsdTrainResult& r = *trained;
+            py::list log;
+            for (const algo::IterationLog& l : r.log) log.append(log_row(l, columns));
+            py::dict out;
+            out["policy"] = Policy{r.best_policy, Rng(0)};
+            out["final_policy"] = Policy{r.final_policy, Rng(0)};
+            out["best_iteration"] = r.best_iteration;
+            out["best_objective"] = r.best_objective;
+            out["best_alpha"] = r.best_alpha;
+            out["log"] = log;
+            return out;
+          },
+          py::arg("demos"), py::arg("policy"), py::arg("bc_iterations"), py::arg("iterations"), py::arg("rollouts"),
+          py::arg("signal"), py::arg("learn_alpha"), py::arg("alpha_update"), py::arg("learning_rate"),
+          py::arg("alpha_learning_rate"), py::arg("reg"), py::arg("margin"), py::arg("seed"), py::arg("checkpoint"),
+          py::arg("checkpoint_every"), py::arg("resume"), py::arg("callback"));
+}
+
+}  // namespace psd::python

@@ -1,0 +1,228 @@
+"""Training from Python: psd.envs, psd.GaussianMlpPolicy, psd.train, the demonstration files."""
+import csv
+import json
+
+import numpy as np
+import pytest
+
+import psd
+from conftest import SOURCE
+
+POINTBOT_DEMOS = SOURCE / "data" / "pointbot" / "demos.csv"
+
+
+def read_log(path):
+    with open(path) as f:
+        return list(csv.DictReader(f))
+
+
+def test_stepping_the_env_replays_a_cpp_rollout_exactly():
+    env = psd.envs.PointBot()
+    policy = psd.GaussianMlpPolicy(4, 2, seed=1)
+    for t in env.rollout(policy, 3, seed=5):  # sampled actions: the replay takes them as given
+        obs, info = env.reset(seed=t.seed)
+        assert info["seed"] == t.seed
+        done = False
+        for k in range(t.steps):
+            np.testing.assert_array_equal(obs, t.observations[k])
+            obs, reward, terminated, truncated, info = env.step(t.actions[k])
+            assert reward == -info["features"].sum()
+            done = terminated or truncated
+        assert done and terminated == t.terminated
+        np.testing.assert_array_equal(info["episode_features"], t.features)
+        np.testing.assert_array_equal(env.features(t), t.features)
+
+
+def test_the_env_has_gymnasiums_interface_and_refuses_misuse():
+    env = psd.envs.PointBot(horizon=7)
+    assert env.observation_space.shape == (4,) and env.action_space.shape == (2,)
+    assert env.action_space.contains(env.action_space.sample())
+    with pytest.raises(ValueError, match="call reset"):
+        env.step([0.0, 0.0])
+    env.reset(seed=1)
+    with pytest.raises(ValueError, match="action: expected 2 values, got 3"):
+        env.step([0.0, 0.0, 0.0])
+    steps = 0
+    while True:
+        _, _, terminated, truncated, _ = env.step([0.0, 0.0])
+        steps += 1
+        if terminated or truncated:
+            break
+    assert steps == 7 and truncated
+    with pytest.raises(ValueError, match="the episode has ended"):
+        env.step([0.0, 0.0])
+    with pytest.raises(ValueError, match="unknown option colour"):
+        psd.envs.PointBot(colour="red")
+    # unseeded resets continue the stream of the last seeded one
+    a = [env.reset()[1]["seed"] for _ in range(2)]
+    env.reset(seed=4)
+    b = [env.reset()[1]["seed"] for _ in range(2)]
+    env.reset(seed=4)
+    assert [env.reset()[1]["seed"] for _ in range(2)] == b and a != b
+
+
+def test_psd_rollout_on_the_cli_gives_the_same_episodes(tmp_path, cli):
+    policy = psd.GaussianMlpPolicy(4, 2, seed=2)
+    policy.save(tmp_path / "policy.json")
+    cli("rollout", "--policy", tmp_path / "policy.json", "-n", 4, "--seed", 9, "--out", tmp_path / "f.csv")
+    features = np.loadtxt(tmp_path / "f.csv", delimiter=",", skiprows=1, usecols=(0, 1, 2))
+    trajectories = psd.envs.PointBot().rollout(psd.GaussianMlpPolicy.load(tmp_path / "policy.json"), 4, seed=9)
+    np.testing.assert_array_equal(np.array([t.features for t in trajectories]), features)
+
+
+def test_train_gives_the_policy_and_log_of_psd_train(tmp_path, cli):
+    args = dict(iterations=6, bc_iterations=60, rollouts=12, seed=3, learning_rate=1e-3)
+    cli("train", "--demos", POINTBOT_DEMOS, "--iterations", 6, "--bc-iterations", 60, "--rollouts", 12, "--seed", 3,
+        "--learning-rate", 1e-3, "--out", tmp_path / "cli.json", "--log", tmp_path / "cli.csv")
+    r = psd.train(psd.envs.PointBot(), POINTBOT_DEMOS, **args)
+    assert r.policy.to_json() == (tmp_path / "cli.json").read_text()
+    rows = read_log(tmp_path / "cli.csv")
+    assert len(r.log) == len(rows) == 6
+    for mine, theirs in zip(r.log, rows):
+        assert list(mine) == list(theirs)  # the same columns in the same order
+        assert mine["iteration"] == int(theirs["iteration"])
+        for key in ("train/objective", "train/matched", "train/best_objective"):
+            assert f"{mine[key]:.8g}" == theirs[key], key
+    assert r.best_iteration == min(range(6), key=lambda i: r.log[i]["train/selection_objective"])
+    # a policy trained in Python is a file the CLI reads
+    r.policy.save(tmp_path / "py.json")
+    out = cli("rollout", "--policy", tmp_path / "py.json", "-n", 2, "--out", tmp_path / "f.csv")
+    assert out.returncode == 0
+    # and demonstrations given as trajectories train the same policy as their files
+    demos = psd.envs.PointBot().read_steps_csv(POINTBOT_DEMOS)
+    assert psd.train(psd.envs.PointBot(), demos, **args).policy.to_json() == r.policy.to_json()
+
+
+def test_a_callback_sees_each_row_and_can_stop_the_run(tmp_path):
+    seen = []
+
+    def callback(iteration, row):
+        seen.append((iteration, row["train/objective"]))
+        return iteration < 1  # stop after the second iteration
+
+    ckpt = tmp_path / "ckpt.json"
+    env = psd.envs.PointBot()
+    r = psd.train(env, POINTBOT_DEMOS, iterations=5, bc_iterations=40, rollouts=8, seed=1, checkpoint=ckpt,
+                  callback=callback)
+    assert [i for i, _ in seen] == [0, 1] and len(r.log) == 2
+    assert [row["train/objective"] for row in r.log] == [o for _, o in seen]
+    # resumed from where it stopped, it ends where an unstopped run ends
+    rest = psd.train(env, POINTBOT_DEMOS, iterations=5, bc_iterations=40, rollouts=8, seed=1, checkpoint=ckpt, resume=True)
+    whole = psd.train(env, POINTBOT_DEMOS, iterations=5, bc_iterations=40, rollouts=8, seed=1)
+    assert rest.final_policy.to_json() == whole.final_policy.to_json() and len(rest.log) == 5
+
+    def broken(iteration, row):
+        raise RuntimeError("from the callback")
+
+    with pytest.raises(RuntimeError, match="from the callback"):
+        psd.train(env, POINTBOT_DEMOS, iterations=3, bc_iterations=20, rollouts=4, callback=broken)
+
+
+def test_train_refuses_bad_options_before_training():
+    env = psd.envs.PointBot()
+    with pytest.raises(ValueError, match="rollouts >= 1"):
+        psd.train(env, POINTBOT_DEMOS, rollouts=0)
+    with pytest.raises(ValueError, match="bc_iterations must be >= 1"):
+        psd.train(env, POINTBOT_DEMOS, bc_iterations=0)
+    with pytest.raises(ValueError, match="alpha: expected 'fixed' or 'learned'"):
+        psd.train(env, POINTBOT_DEMOS, alpha="sometimes")
+    with pytest.raises(ValueError, match="signal"):
+        psd.train(env, POINTBOT_DEMOS, signal="louder", iterations=1)
+    with pytest.raises(ValueError, match="resume=True needs checkpoint"):
+        psd.train(env, POINTBOT_DEMOS, resume=True)
+    with pytest.raises(psd.InputError, match="missing.csv"):
+        psd.train(env, POINTBOT_DEMOS.parent / "missing.csv", iterations=1)
+    with pytest.raises(NotImplementedError, match="psd.signal"):
+        psd.train(object(), POINTBOT_DEMOS)
+
+
+def test_policy_files_torch_modules_and_log_probs_agree():
+    torch = pytest.importorskip("torch")
+    policy = psd.GaussianMlpPolicy(4, 2, hidden=[16, 8], seed=4, initial_std=0.3)
+    obs = np.random.default_rng(0).normal(size=(9, 4)).astype(np.float32)
+    module = policy.to_torch()
+    mean, log_std = module(torch.from_numpy(obs))
+    np.testing.assert_allclose(mean.detach().numpy(), policy.mean(obs), rtol=1e-5, atol=1e-6)
+    np.testing.assert_array_equal(log_std.detach().numpy(), policy.log_std)
+    np.testing.assert_array_equal(policy.mean(obs[0]), policy.mean(obs[:1])[0])
+    # back from torch: the same file
+    assert psd.GaussianMlpPolicy.from_torch(module).to_json() == policy.to_json()
+    assert psd.from_torch(module, log_std=torch.zeros(2)).log_std.tolist() == [0.0, 0.0]
+    # log-likelihoods as torch.distributions computes them
+    actions = policy.act(obs, seed=3)
+    expected = torch.distributions.Normal(mean, log_std.exp()).log_prob(torch.from_numpy(actions)).sum(-1)
+    np.testing.assert_allclose(policy.log_prob(obs, actions), expected.detach().numpy(), rtol=1e-5, atol=1e-5)
+    # seeded actions repeat, the policy's own stream moves on, deterministic is the mean
+    np.testing.assert_array_equal(policy.act(obs, seed=3), actions)
+    assert not np.array_equal(policy.act(obs), policy.act(obs))
+    np.testing.assert_array_equal(policy.act(obs, deterministic=True), policy.mean(obs))
+    with pytest.raises(ValueError, match="observations: expected 4 columns, got 3"):
+        policy.mean(np.zeros((2, 3)))
+
+
+def test_policy_files_round_trip_and_bad_files_name_themselves(tmp_path):
+    policy = psd.GaussianMlpPolicy(4, 2, seed=6)
+    policy.save(tmp_path / "p.json")
+    assert psd.GaussianMlpPolicy.load(tmp_path / "p.json").to_json() == policy.to_json()
+    spec = json.loads(policy.to_json())
+    spec["log_std"] = [0.0]
+    (tmp_path / "bad.json").write_text(json.dumps(spec))
+    with pytest.raises(psd.InputError, match="bad.json"):
+        psd.GaussianMlpPolicy.load(tmp_path / "bad.json")
+
+
+def test_steps_csv_round_trip(tmp_path):
+    env = psd.envs.PointBot()
+    demos = env.read_steps_csv(POINTBOT_DEMOS)
+    assert len(demos) > 0 and all(t.label for t in demos)
+    env.write_steps_csv(demos, tmp_path / "copy.csv")
+    assert (tmp_path / "copy_steps.csv").read_text() == (POINTBOT_DEMOS.parent / "demos_steps.csv").read_text()
+    again = env.read_steps_csv(tmp_path / "copy.csv")
+    for a, b in zip(demos, again):
+        np.testing.assert_array_equal(a.actions, b.actions)
+        np.testing.assert_array_equal(a.features, b.features)
+        assert a.label == b.label
+
+
+def test_the_reacher_steps_as_its_cpp_rollouts():
+    try:
+        env = psd.envs.Reacher()
+    except ValueError as e:
+        pytest.skip(str(e))  # a psd built without MuJoCo
+    assert env.observation_space.shape == (10,) and env.feature_names == ["red_distance", "yellow_distance"]
+    t = env.rollout(psd.GaussianMlpPolicy(10, 2, seed=3), 1, seed=2)[0]
+    obs, _ = env.reset(seed=t.seed)
+    for k in range(t.steps):
+        np.testing.assert_array_equal(obs, t.observations[k])
+        obs, _, terminated, truncated, info = env.step(t.actions[k])
+    assert truncated and t.steps == 50
+    np.testing.assert_array_equal(info["episode_features"], t.features)
+
+
+class ImitationTrajectory:  # imitation's Trajectory: one more observation than actions
+    def __init__(self, obs, acts):
+        self.obs, self.acts = obs, acts
+
+
+def test_sample_sets_from_trajectories_of_every_shape():
+    rng = np.random.default_rng(1)
+    imitation = [ImitationTrajectory(rng.random((4, 2)), rng.random((3, 1))) for _ in range(3)]
+    minari = [{"observations": t.obs, "actions": t.acts} for t in imitation]
+    total = lambda t: [np.sum(t.obs if hasattr(t, "obs") else t["observations"]), 1.0]  # noqa: E731
+    a = psd.SampleSet.from_trajectories(imitation, total, labels=["x", "y", "x"], names=["sum", "one"])
+    b = psd.from_trajectories(minari, total, weights=[1, 1, 2])
+    np.testing.assert_array_equal(a.features, b.features)
+    assert a.names == ["sum", "one"] and a.labels == ["x", "y", "x"] and b.names == ["f0", "f1"]
+    np.testing.assert_allclose(b.weights, [0.25, 0.25, 0.5])
+    # psd's own trajectories carry the built-in features
+    env = psd.envs.PointBot()
+    rollouts = env.rollout(psd.GaussianMlpPolicy(4, 2), 2, seed=0)
+    s = psd.SampleSet.from_trajectories(rollouts, "pointbot")
+    assert s.names == env.feature_names
+    np.testing.assert_array_equal(s.features, np.array([t.features for t in rollouts]))
+    with pytest.raises(ValueError, match="needs .obs/.acts"):
+        psd.from_trajectories([object()], total)
+    with pytest.raises(ValueError, match="carry them|psd.Trajectory"):
+        psd.from_trajectories(imitation, "pointbot")
+    with pytest.raises(ValueError, match="not a built-in environment"):
+        psd.from_trajectories(imitation, "lava")
