@@ -70,6 +70,7 @@ from ._psd import (
     write_csv,
 )
 from . import envs
+from .envs import read_steps_csv, write_steps_csv
 from .demonstrations import from_trajectories
 from .policy import TrainResult, from_torch, to_torch, train
 
@@ -91,6 +92,7 @@ __all__ = [
     "pareto_dominance",
     "pss",
     "read_csv",
+    "read_steps_csv",
     "risk_profile",
     "signal",
     "sinkhorn",
@@ -103,6 +105,7 @@ __all__ = [
     "to_torch",
     "train",
     "write_csv",
+    "write_steps_csv",
 ]
 
 # the classes and the exception are documented as members of psd

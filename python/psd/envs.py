@@ -21,7 +21,7 @@ import numpy as np
 
 from ._psd import GaussianMlpPolicy, Trajectory, _EnvCore
 
-__all__ = ["Box", "PointBot", "Reacher", "Environment"]
+__all__ = ["Box", "PointBot", "Reacher", "Environment", "read_steps_csv", "write_steps_csv"]
 
 
 class Box:
@@ -130,3 +130,15 @@ class Reacher(Environment):
 
     def __init__(self) -> None:
         super().__init__("reacher", 1.0)
+
+
+def read_steps_csv(path: Any, env: Environment) -> List[Trajectory]:
+    """Demonstrations of `env` from <stem>.csv beside its <stem>_steps.csv (the
+    demo,t,o...,a... files the experiments ship and psd generate writes)."""
+    return env.read_steps_csv(path)
+
+
+def write_steps_csv(path: Any, trajectories: Sequence[Trajectory], env: Environment,
+                    labels: Optional[Sequence[str]] = None) -> None:
+    """Writes <stem>.csv (features, labels) and <stem>_steps.csv, what psd train --demos reads."""
+    env.write_steps_csv(trajectories, path, labels)

@@ -29,3 +29,12 @@ def test_training_example_keeps_both_modes_and_beats_behaviour_cloning(tmp_path)
     assert r["psd"]["pareto_avg"] > r["bc"]["pareto_avg"], r   # above behaviour cloning
     assert r["psd"]["pareto_min"] > 0, r["psd"]
     assert 0 <= r["best_iteration"] < 60
+
+
+def test_pointbot_example_keeps_both_modes_and_dominates_more_than_the_demonstrations(tmp_path):
+    result_path = tmp_path / "result.json"
+    run("train_pointbot.py", "--eval-rollouts", 300, "--json", result_path)  # the paper's 2000 iterations: ~10 s
+    r = json.loads(result_path.read_text())
+    assert r["psd"]["avoid"] >= 0.15 and r["psd"]["cross"] >= 0.15, r["psd"]  # both modes kept
+    assert r["psd"]["avg"] > r["demonstrations"]["avg"], r
+    assert r["psd"]["min"] > 0, r["psd"]

@@ -175,9 +175,9 @@ def test_steps_csv_round_trip(tmp_path):
     env = psd.envs.PointBot()
     demos = env.read_steps_csv(POINTBOT_DEMOS)
     assert len(demos) > 0 and all(t.label for t in demos)
-    env.write_steps_csv(demos, tmp_path / "copy.csv")
+    psd.write_steps_csv(tmp_path / "copy.csv", demos, env)
     assert (tmp_path / "copy_steps.csv").read_text() == (POINTBOT_DEMOS.parent / "demos_steps.csv").read_text()
-    again = env.read_steps_csv(tmp_path / "copy.csv")
+    again = psd.read_steps_csv(tmp_path / "copy.csv", env)
     for a, b in zip(demos, again):
         np.testing.assert_array_equal(a.actions, b.actions)
         np.testing.assert_array_equal(a.features, b.features)
