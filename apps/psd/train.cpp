@@ -35,8 +35,8 @@ std::string read_text(const std::string& path) {
 
 Runner add_train(CLI::App& app) {
   struct Args {
-    std::string env = "pointbot", demos, init, out = "psd_policy.json", log, checkpoint, signal = "demo-normalization",
-                alpha_update = "ascent";
+    std::string env = "pointbot", demos, init, out = "psd_policy.json", log, log_format = "csv", checkpoint,
+                signal = "demo-normalization", alpha_update = "ascent";
     algo::PsdTrainerOptions trainer;
     int bc_iterations = algo::BehaviorCloningOptions{}.iterations;
     bool resume = false;
@@ -77,7 +77,13 @@ Runner add_train(CLI::App& app) {
       ->capture_default_str();
   app.add_option("--seed", t.seed, "Seed of the rollouts (and of behaviour cloning)")->capture_default_str();
   app.add_option("--out", args->out, "The kept policy (lowest selection objective), psd-gaussian-mlp-1 JSON")->capture_default_str();
-  app.add_option("--log", args->log, "Per-iteration CSV (objective, Pareto dominance, mean features, alpha, times)");
+  app.add_option("--log", args->log,
+                 "Per-iteration log (objective, Pareto dominance, mean features, alpha, times), a row appended and "
+                 "flushed per iteration, rewritten whole at the end (resumed runs: with the checkpoint's iterations)");
+  app.add_option("--log-format", args->log_format,
+                 "csv (the experiments' progress_*.csv columns) or jsonl (one JSON object per line, the same keys, unrounded)")
+      ->check(CLI::IsMember({"csv", "jsonl"}))
+      ->capture_default_str();
   app.add_option("--checkpoint", args->checkpoint, "Checkpoint file (JSON), written every --checkpoint-every iterations");
   app.add_option("--checkpoint-every", t.checkpoint_every, "Iterations between checkpoints")->check(kPositive)->capture_default_str();
   app.add_flag("--resume", args->resume, "Continue from --checkpoint when it exists");
@@ -117,16 +123,32 @@ Runner add_train(CLI::App& app) {
       std::cerr << fmt::format("train: {} on {}, {} demonstrations from {}, {} rollouts per iteration on {} rank{}\n",
                                o.learn_alpha ? "PSD-alpha*" : "PSD", env->name(), d.trajectories.size(), demos, o.rollouts,
                                comm.size(), comm.size() > 1 ? "s" : "");
+    const std::vector<std::string> names = env->feature_names();
+    const bool jsonl = args->log_format == "jsonl";
+    const auto row = [&](const algo::IterationLog& l) { return jsonl ? algo::progress_jsonl_row(l, names) : algo::progress_csv_row(l); };
+    // the log as it grows, one flushed row per iteration (on the root)
+    std::ofstream live;
+    if (root && !args->log.empty()) {
+      live.open(args->log, std::ios::trunc);
+      if (!live) throw InputError(args->log, 0, 0, "cannot write the log");
+      if (!jsonl) live << algo::progress_csv_header(names) << std::flush;
+    }
     ProgressLine progress("train");
     const algo::PsdTrainResult r = experiments::train_on_demonstrations(*env, d, init, train, [&](const algo::IterationLog& l) {
       progress.update(l.iteration + 1, o.iterations,
                       fmt::format("objective {:.4f}  best {:.4f}  Pareto min {:.2f}", l.objective, l.best_objective, l.pareto_min));
+      if (live.is_open()) live << row(l) << std::flush;
       return algo::IterationControl::kContinue;
     });
     progress.finish();
     if (!root) return 0;  // the root writes the outputs
     write_file_atomic(args->out, r.best_policy.to_json());
-    if (!args->log.empty()) write_file_atomic(args->log, algo::progress_csv(r.log, env->feature_names()));
+    if (!args->log.empty()) {
+      live.close();
+      std::string whole = jsonl ? "" : algo::progress_csv_header(names);
+      for (const algo::IterationLog& l : r.log) whole += row(l);
+      write_file_atomic(args->log, whole);  // every iteration, those restored from a checkpoint included
+    }
     std::cout << fmt::format("best iteration {} of {} (selection objective {:.6g}); wrote {}{}\n", r.best_iteration,
                              o.iterations, r.best_objective, args->out, args->log.empty() ? "" : " and " + args->log);
     return 0;

@@ -67,20 +67,35 @@ std::vector<double> progress_values(const IterationLog& l) {
   return v;
 }
 
-std::string progress_csv(const std::vector<algo::IterationLog>& log, const std::vector<std::string>& names) {
-  std::ostringstream s;
+std::string progress_csv_header(const std::vector<std::string>& names) {
+  std::string s;
   const std::vector<std::string> columns = progress_columns(names);
-  for (std::size_t c = 0; c < columns.size(); ++c) s << (c ? "," : "") << columns[c];
-  s << "\n";
-  for (const auto& l : log) {
-    s << fmt::format("{},{:.8g},{:.8g},{:.8g},{:.8g},{:.4f},{:.4f},{:.3g}", l.iteration, l.objective, l.matched,
-                     l.selection_objective, l.best_objective, l.pareto_min, l.pareto_avg, l.marginal_error);
-    for (Eigen::Index k = 0; k < l.mean_features.size(); ++k) s << fmt::format(",{:.6g}", l.mean_features[k]);
-    for (Eigen::Index k = 0; k < l.alpha.size(); ++k) s << fmt::format(",{:.4f}", l.alpha[k]);
-    s << fmt::format(",{:.6f},{:.6f},{:.6f},{:.6f}\n", l.rollout_seconds, l.matching_seconds, l.update_seconds,
-                     l.communication_seconds);
-  }
-  return s.str();
+  for (std::size_t c = 0; c < columns.size(); ++c) s += (c ? "," : "") + columns[c];
+  return s + "\n";
+}
+
+std::string progress_csv_row(const IterationLog& l) {
+  std::string s = fmt::format("{},{:.8g},{:.8g},{:.8g},{:.8g},{:.4f},{:.4f},{:.3g}", l.iteration, l.objective, l.matched,
+                              l.selection_objective, l.best_objective, l.pareto_min, l.pareto_avg, l.marginal_error);
+  for (Eigen::Index k = 0; k < l.mean_features.size(); ++k) s += fmt::format(",{:.6g}", l.mean_features[k]);
+  for (Eigen::Index k = 0; k < l.alpha.size(); ++k) s += fmt::format(",{:.4f}", l.alpha[k]);
+  return s + fmt::format(",{:.6f},{:.6f},{:.6f},{:.6f}\n", l.rollout_seconds, l.matching_seconds, l.update_seconds,
+                         l.communication_seconds);
+}
+
+std::string progress_jsonl_row(const IterationLog& l, const std::vector<std::string>& names) {
+  const std::vector<std::string> columns = progress_columns(names);
+  const std::vector<double> values = progress_values(l);
+  nlohmann::ordered_json j;
+  j[columns[0]] = l.iteration;
+  for (std::size_t c = 1; c < columns.size(); ++c) j[columns[c]] = values[c];
+  return j.dump() + "\n";
+}
+
+std::string progress_csv(const std::vector<algo::IterationLog>& log, const std::vector<std::string>& names) {
+  std::string s = progress_csv_header(names);
+  for (const auto& l : log) s += progress_csv_row(l);
+  return s;
 }
 
 namespace {

@@ -226,3 +226,17 @@ def test_sample_sets_from_trajectories_of_every_shape():
         psd.from_trajectories(imitation, "pointbot")
     with pytest.raises(ValueError, match="not a built-in environment"):
         psd.from_trajectories(imitation, "lava")
+
+
+def test_psd_train_jsonl_log_rows_are_psd_trains_rows(tmp_path, cli):
+    cli("train", "--demos", POINTBOT_DEMOS, "--iterations", 4, "--bc-iterations", 30, "--rollouts", 6, "--seed", 2,
+        "--log", tmp_path / "log.jsonl", "--log-format", "jsonl", "--out", tmp_path / "p.json")
+    rows = [json.loads(line) for line in (tmp_path / "log.jsonl").read_text().splitlines()]
+    r = psd.train(psd.envs.PointBot(), POINTBOT_DEMOS, iterations=4, bc_iterations=30, rollouts=6, seed=2)
+    assert len(rows) == 4
+    for theirs, mine in zip(rows, r.log):
+        assert list(theirs) == list(mine)
+        assert {k: v for k, v in theirs.items() if not k.startswith("time/")} == \
+               {k: v for k, v in mine.items() if not k.startswith("time/")}
+    bad = cli("train", "--log-format", "yaml", "--log", tmp_path / "x", check=False)
+    assert bad.returncode == 2 and "--log-format" in bad.stderr and not (tmp_path / "x").exists()

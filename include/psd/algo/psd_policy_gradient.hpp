@@ -120,6 +120,12 @@ std::string progress_csv(const std::vector<IterationLog>& log, const std::vector
 // number): what psd.train's log rows hold, unrounded.
 std::vector<std::string> progress_columns(const std::vector<std::string>& feature_names);
 std::vector<double> progress_values(const IterationLog& log);
+// progress_csv's header line and one row of it (each with its newline), and
+// the same row as one JSON object on one line, keyed by progress_columns
+// (values unrounded): for logs appended while a run trains.
+std::string progress_csv_header(const std::vector<std::string>& feature_names);
+std::string progress_csv_row(const IterationLog& log);
+std::string progress_jsonl_row(const IterationLog& log, const std::vector<std::string>& feature_names);
 
 // scale_k = K / sigma_k with sigma_k the demonstrations' standard deviation
 // of feature k (their mean absolute value, at least 1, if it is zero).
