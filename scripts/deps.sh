@@ -20,6 +20,8 @@ packages=(
   libmujoco-dev            # MuJoCo 2.2: the two-target Reacher
   python3 python3-dev pybind11-dev python3-numpy  # the psd Python module
   python3-pytest           # its tests
+  python3-setuptools python3-wheel python3-venv python3-pip  # pip install --no-build-isolation . into a venv (pyproject.toml)
+  python3-mypy             # stubgen for the module's .pyi stubs and mypy --strict on the examples
   python3-torch            # the PyTorch training example (examples/python)
   python3-pot python3-scipy  # POT: psd.emd checked and timed against ot.emd
   clang-14 libfuzzer-14-dev  # make fuzz: libFuzzer over the CSV reader and evaluate

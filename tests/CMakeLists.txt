@@ -74,6 +74,15 @@ if(PSD_BUILD_PYTHON)
            COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${PSD_PYTHON_PATH} PSD_CLI=$<TARGET_FILE:psd>
                    PSD_SOURCE_DIR=${PROJECT_SOURCE_DIR}
                    ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/tests/python)
+  # pip install --no-build-isolation . into a fresh venv (pyproject.toml, setup.py), then train from it
+  add_test(NAME python_package_test
+           COMMAND bash ${PROJECT_SOURCE_DIR}/tests/python_package/pip_install_test.sh ${PROJECT_SOURCE_DIR}
+                   ${PROJECT_BINARY_DIR} ${Python3_EXECUTABLE})
+  # the examples type-check against the module's stubs (python/psd/_psd.pyi)
+  add_test(NAME python_types_test
+           COMMAND ${CMAKE_COMMAND} -E env MYPYPATH=${PSD_PYTHON_PATH}
+                   ${Python3_EXECUTABLE} -m mypy --strict --cache-dir ${PROJECT_BINARY_DIR}/mypy_cache
+                   ${PROJECT_SOURCE_DIR}/examples/python)
 endif()
 
 # MPI: mpirun -np 2 against one process; docs/scaling.md.

@@ -18,18 +18,22 @@ import json
 import math
 import sys
 import time
+from typing import Any, Dict, List, Tuple
 
 import numpy as np
+import numpy.typing as npt
 import torch
 
 import psd
 from two_goal_nav import FEATURE_NAMES, TwoGoalNav, demonstrations, nearer_goal
 
+Array = npt.NDArray[Any]
+
 
 class GaussianPolicy(torch.nn.Module):
     """pi(a | s) = N(mean(s), diag(std^2)) with a state-independent std."""
 
-    def __init__(self, hidden=32, std=0.5):
+    def __init__(self, hidden: int = 32, std: float = 0.5) -> None:
         super().__init__()
         self.mean = torch.nn.Sequential(
             torch.nn.Linear(TwoGoalNav.observation_size, hidden), torch.nn.Tanh(),
@@ -37,17 +41,19 @@ class GaussianPolicy(torch.nn.Module):
             torch.nn.Linear(hidden, TwoGoalNav.action_size))
         self.log_std = torch.nn.Parameter(torch.full((TwoGoalNav.action_size,), math.log(std)))
 
-    def distribution(self, obs):
-        return torch.distributions.Normal(self.mean(obs), self.log_std.exp())
+    def distribution(self, obs: torch.Tensor) -> torch.distributions.Normal:
+        return torch.distributions.Normal(self.mean(obs), self.log_std.exp())  # type: ignore[no-untyped-call]
 
 
-def collect(policy, count, seed):
+def collect(policy: GaussianPolicy, count: int, seed: int) -> Tuple[Array, Array, Array]:
     """count rollouts stepped in lockstep (one batched forward pass per step).
     Returns observations (count, T, 3), actions (count, T, 2) and features (count, 2)."""
     generator = torch.Generator().manual_seed(seed)
     envs = [TwoGoalNav() for _ in range(count)]
     obs = np.stack([env.reset(seed=seed * 1000 + i)[0] for i, env in enumerate(envs)])
-    observations, actions, step_features = [], [], []
+    observations: List[Array] = []
+    actions: List[Array] = []
+    step_features: List[Array] = []
     for _ in range(TwoGoalNav.horizon):
         with torch.no_grad():
             d = policy.distribution(torch.as_tensor(obs))
@@ -60,25 +66,27 @@ def collect(policy, count, seed):
     return (np.stack(observations, axis=1), np.stack(actions, axis=1), np.mean(step_features, axis=0))
 
 
-def log_prob_per_rollout(policy, observations, actions):
+def log_prob_per_rollout(policy: GaussianPolicy, observations: Array, actions: Array) -> torch.Tensor:
     d = policy.distribution(torch.as_tensor(observations))
-    return d.log_prob(torch.as_tensor(actions)).sum(dim=(-1, -2))
+    log_prob: torch.Tensor = d.log_prob(torch.as_tensor(actions)).sum(dim=(-1, -2))  # type: ignore[no-untyped-call]
+    return log_prob
 
 
-def behaviour_cloning(demo_obs, demo_actions, steps, seed):
+def behaviour_cloning(demo_obs: Array, demo_actions: Array, steps: int, seed: int) -> GaussianPolicy:
     torch.manual_seed(seed)
     policy = GaussianPolicy()
     optimizer = torch.optim.Adam(policy.parameters(), lr=3e-3)
     obs, act = torch.as_tensor(demo_obs), torch.as_tensor(demo_actions)
     for _ in range(steps):
-        loss = -policy.distribution(obs).log_prob(act).sum(-1).mean()
+        loss = -policy.distribution(obs).log_prob(act).sum(-1).mean()  # type: ignore[no-untyped-call]
         optimizer.zero_grad()
         loss.backward()
         optimizer.step()
     return policy
 
 
-def train_psd(initial, demo_features, iterations, rollouts, learning_rate, seed, log_every):
+def train_psd(initial: GaussianPolicy, demo_features: Array, iterations: int, rollouts: int, learning_rate: float,
+              seed: int, log_every: int) -> Tuple[GaussianPolicy, int, float]:
     policy = copy.deepcopy(initial)
     optimizer = torch.optim.Adam(policy.parameters(), lr=learning_rate)
     best, best_objective, best_iteration = copy.deepcopy(policy), math.inf, -1
@@ -91,7 +99,7 @@ def train_psd(initial, demo_features, iterations, rollouts, learning_rate, seed,
         loss = (torch.as_tensor(out["advantages"], dtype=torch.float32) *
                 log_prob_per_rollout(policy, observations, actions)).sum()
         optimizer.zero_grad()
-        loss.backward()
+        loss.backward()  # type: ignore[no-untyped-call]
         optimizer.step()
         if log_every and (it % log_every == 0 or it == iterations - 1):
             elapsed = time.time() - start
@@ -101,7 +109,7 @@ def train_psd(initial, demo_features, iterations, rollouts, learning_rate, seed,
     return best, best_iteration, best_objective
 
 
-def score(policy, withheld, count, seed):
+def score(policy: GaussianPolicy, withheld: psd.SampleSet, count: int, seed: int) -> Dict[str, Any]:
     _, _, features = collect(policy, count, seed)
     pareto = psd.pareto_dominance(features, withheld)
     share_a = float(np.mean(nearer_goal(features) == 0))
@@ -109,7 +117,7 @@ def score(policy, withheld, count, seed):
             "share_goal_a": share_a, "mean_features": features.mean(axis=0).tolist()}
 
 
-def main():
+def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--iterations", type=int, default=300, help="Algorithm 1 iterations")
     parser.add_argument("--rollouts", type=int, default=30, help="rollouts per iteration")
@@ -133,7 +141,7 @@ def main():
                                                      log_every=max(1, args.iterations // 10))
     seconds = time.time() - start
 
-    result = {
+    result: Dict[str, Any] = {
         "demonstrations": {"pareto_avg_vs_withheld": psd.pareto_dominance(demo_features, withheld)["avg"],
                            "share_goal_a": float(np.mean(nearer_goal(demo_features) == 0))},
         "bc": score(bc, withheld, args.eval_rollouts, seed=99),

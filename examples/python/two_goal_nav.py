@@ -13,8 +13,12 @@ terminated, truncated, info); info["features"] is the step's feature vector and
 trajectory_features() averages them.
 """
 
-import numpy as np
+from typing import Any, Callable, Dict, List, Optional, Tuple
 
+import numpy as np
+import numpy.typing as npt
+
+Array = npt.NDArray[Any]
 GOALS = np.array([[1.0, 0.6], [1.0, -0.6]])
 FEATURE_NAMES = ["distance_to_a", "distance_to_b"]
 
@@ -25,33 +29,35 @@ class TwoGoalNav:
     observation_size = 3  # x, y, t / horizon
     action_size = 2
 
-    def __init__(self):
+    def __init__(self) -> None:
         self._rng = np.random.default_rng()
         self._position = np.zeros(2)
         self._t = 0
 
-    def _observation(self):
+    def _observation(self) -> Array:
         return np.array([self._position[0], self._position[1], self._t / self.horizon], dtype=np.float32)
 
-    def reset(self, seed=None, options=None):
+    def reset(self, seed: Optional[int] = None, options: Optional[Dict[str, Any]] = None) -> Tuple[Array, Dict[str, Any]]:
         if seed is not None:
             self._rng = np.random.default_rng(seed)
         self._position = self._rng.normal(0.0, 0.02, size=2)
         self._t = 0
         return self._observation(), {}
 
-    def step(self, action):
+    def step(self, action: Any) -> Tuple[Array, float, bool, bool, Dict[str, Any]]:
         self._position = self._position + self.step_size * np.clip(np.asarray(action, dtype=float), -1.0, 1.0)
         self._t += 1
         distances = np.linalg.norm(GOALS - self._position, axis=1)
-        truncated = self._t >= self.horizon
+        truncated = bool(self._t >= self.horizon)
         return self._observation(), -float(distances.min()), False, truncated, {"features": distances}
 
 
-def rollout(env, act, seed):
+def rollout(env: TwoGoalNav, act: Callable[[Array], Any], seed: int) -> Tuple[Array, Array, Array]:
     """One episode: act(obs) -> action. Returns (observations, actions, features)."""
     obs, _ = env.reset(seed=seed)
-    observations, actions, step_features = [], [], []
+    observations: List[Array] = []
+    actions: List[Array] = []
+    step_features: List[Array] = []
     done = False
     while not done:
         action = act(obs)
@@ -63,21 +69,26 @@ def rollout(env, act, seed):
     return np.array(observations), np.array(actions), np.mean(step_features, axis=0)
 
 
-def demonstrator(goal, rng, noise=0.5):
+def demonstrator(goal: int, rng: np.random.Generator, noise: float = 0.5) -> Callable[[Array], Array]:
     """A noisy scripted demonstrator heading for GOALS[goal] at full speed."""
 
-    def act(obs):
+    def act(obs: Array) -> Array:
         direction = GOALS[goal] - obs[:2]
-        return np.clip(direction / max(np.linalg.norm(direction), 1e-9) + rng.normal(0.0, noise, 2), -1.0, 1.0)
+        length = max(float(np.linalg.norm(direction)), 1e-9)
+        action: Array = np.clip(direction / length + rng.normal(0.0, noise, 2), -1.0, 1.0)
+        return action
 
     return act
 
 
-def demonstrations(per_goal, seed):
+def demonstrations(per_goal: int, seed: int) -> Tuple[Array, List[str], Array, Array]:
     """per_goal demonstrations for each goal: (features N x 2, labels, observations, actions)."""
     rng = np.random.default_rng(seed)
     env = TwoGoalNav()
-    features, labels, observations, actions = [], [], [], []
+    features: List[Array] = []
+    labels: List[str] = []
+    observations: List[Array] = []
+    actions: List[Array] = []
     for goal, name in enumerate("AB"):
         for _ in range(per_goal):
             o, a, f = rollout(env, demonstrator(goal, rng), int(rng.integers(2**31)))
@@ -88,6 +99,6 @@ def demonstrations(per_goal, seed):
     return np.array(features), labels, np.concatenate(observations), np.concatenate(actions)
 
 
-def nearer_goal(features):
+def nearer_goal(features: Array) -> Array:
     """0 where a trajectory's mean distance to A is the smaller, else 1."""
     return (features[:, 0] > features[:, 1]).astype(int)

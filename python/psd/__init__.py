@@ -114,6 +114,6 @@ for _name in ("GaussianMlpPolicy", "InputError", "MatchResult", "SampleSet", "Tr
 del _name
 
 # conversions to and from PyTorch as methods too
-GaussianMlpPolicy.to_torch = to_torch  # type: ignore[attr-defined]
-GaussianMlpPolicy.from_torch = staticmethod(from_torch)  # type: ignore[attr-defined]
-SampleSet.from_trajectories = staticmethod(from_trajectories)  # type: ignore[attr-defined]
+setattr(GaussianMlpPolicy, "to_torch", to_torch)
+setattr(GaussianMlpPolicy, "from_torch", staticmethod(from_torch))
+setattr(SampleSet, "from_trajectories", staticmethod(from_trajectories))

@@ -18,6 +18,7 @@ from __future__ import annotations
 from typing import Any, Dict, List, Optional, Sequence, Tuple
 
 import numpy as np
+import numpy.typing as npt
 
 from ._psd import GaussianMlpPolicy, Trajectory, _EnvCore
 
@@ -27,7 +28,7 @@ __all__ = ["Box", "PointBot", "Reacher", "Environment", "read_steps_csv", "write
 class Box:
     """A box of float32 vectors, as gymnasium.spaces.Box: shape, low, high, dtype, sample(), contains()."""
 
-    def __init__(self, low: np.ndarray, high: np.ndarray, seed: Optional[int] = None) -> None:
+    def __init__(self, low: npt.NDArray[Any], high: npt.NDArray[Any], seed: Optional[int] = None) -> None:
         self.low = np.asarray(low, dtype=np.float32)
         self.high = np.asarray(high, dtype=np.float32)
         self.shape: Tuple[int, ...] = self.low.shape
@@ -37,7 +38,7 @@ class Box:
     def seed(self, seed: Optional[int] = None) -> None:
         self._rng = np.random.default_rng(seed)
 
-    def sample(self) -> np.ndarray:
+    def sample(self) -> npt.NDArray[Any]:
         low = np.where(np.isfinite(self.low), self.low, -1.0)
         high = np.where(np.isfinite(self.high), self.high, 1.0)
         return self._rng.uniform(low, high).astype(np.float32)
@@ -63,7 +64,7 @@ class Environment:
         self.max_episode_steps: int = self._core.max_steps
         self._seeds = np.random.default_rng(0)
 
-    def reset(self, seed: Optional[int] = None, options: Optional[Dict[str, Any]] = None) -> Tuple[np.ndarray, Dict[str, Any]]:
+    def reset(self, seed: Optional[int] = None, options: Optional[Dict[str, Any]] = None) -> Tuple[npt.NDArray[Any], Dict[str, Any]]:
         """Starts an episode. seed: the episode's own seed (the C++ reset seed, so that
         reset(seed=t.seed) replays rollout t); None: the next of a stream that the last
         seeded reset started (0 before any)."""
@@ -77,12 +78,12 @@ class Environment:
         obs = self._core.reset(episode_seed)
         return obs, {"seed": episode_seed, "episode_features": self._core.episode_features}
 
-    def step(self, action: Any) -> Tuple[np.ndarray, float, bool, bool, Dict[str, Any]]:
+    def step(self, action: Any) -> Tuple[npt.NDArray[Any], float, bool, bool, Dict[str, Any]]:
         obs, terminated, truncated, features = self._core.step(np.asarray(action, dtype=np.float64).ravel())
         info = {"features": features, "episode_features": self._core.episode_features}
         return obs, -float(np.sum(features)), bool(terminated), bool(truncated), info
 
-    def features(self, trajectory: Any) -> np.ndarray:
+    def features(self, trajectory: Any) -> npt.NDArray[Any]:
         """The paper's reward features f(xi) of a trajectory of this environment: a
         psd.Trajectory (rollout, read_steps_csv) or anything with a .features array."""
         features = getattr(trajectory, "features", None)

@@ -14,6 +14,7 @@ import os
 from typing import Any, Callable, Dict, List, Optional, Sequence, Union
 
 import numpy as np
+import numpy.typing as npt
 
 from ._psd import GaussianMlpPolicy
 
@@ -89,7 +90,7 @@ class TrainResult:
         self.final_policy: GaussianMlpPolicy = raw["final_policy"]
         self.best_iteration: int = raw["best_iteration"]
         self.best_objective: float = raw["best_objective"]
-        self.best_alpha: np.ndarray = raw["best_alpha"]
+        self.best_alpha: npt.NDArray[Any] = raw["best_alpha"]
         self.log: List[Dict[str, float]] = raw["log"]
 
     def __repr__(self) -> str:
