@@ -11,12 +11,12 @@ from __future__ import annotations
 
 import json
 import os
-from typing import Any, Callable, Dict, List, Optional, Sequence, Union
+from typing import Any, Callable, Dict, List, Optional, Sequence, Tuple, Union
 
 import numpy as np
 import numpy.typing as npt
 
-from ._psd import GaussianMlpPolicy
+from ._psd import GaussianMlpPolicy, Trajectory, _episode_seed, _EpisodeActor, _train_external, _TrainArgs
 
 __all__ = ["to_torch", "from_torch", "train", "TrainResult"]
 
@@ -98,18 +98,110 @@ class TrainResult:
                 f"iterations={len(self.log)})")
 
 
+def _steps_of(trajectory: Any) -> Tuple[npt.NDArray[Any], npt.NDArray[Any]]:
+    """(observations the actions saw, actions) of a demonstration of any shape."""
+    for o, a in (("obs", "acts"), ("observations", "actions")):
+        if isinstance(trajectory, dict) and o in trajectory and a in trajectory:
+            obs, acts = trajectory[o], trajectory[a]
+            break
+        if hasattr(trajectory, o) and hasattr(trajectory, a):
+            obs, acts = getattr(trajectory, o), getattr(trajectory, a)
+            break
+    else:
+        raise ValueError("train: a demonstration needs .obs/.acts, .observations/.actions or a dict with those keys")
+    obs = np.asarray(obs, dtype=np.float64)
+    acts = np.asarray(acts, dtype=np.float64)
+    obs = obs.reshape(len(obs), -1)
+    acts = acts.reshape(len(acts), -1)
+    if len(obs) == len(acts) + 1:  # imitation and Minari keep the final observation
+        obs = obs[:-1]
+    if len(obs) != len(acts):
+        raise ValueError(f"train: a demonstration has {len(obs)} observations for {len(acts)} actions")
+    return obs, acts
+
+
+def _train_on_python_env(env: Any, demos: Sequence[Any], features: Callable[[Any], Any],
+                         feature_names: Optional[Sequence[str]], max_episode_steps: Optional[int],
+                         policy: Optional[GaussianMlpPolicy], args: _TrainArgs,
+                         callback: Optional[Callable[[int, Dict[str, float]], Optional[bool]]]) -> Dict[str, Any]:
+    n_obs = int(np.prod(env.observation_space.shape))
+    n_act = int(np.prod(env.action_space.shape))
+    spec = getattr(env, "spec", None)
+    max_steps = int(max_episode_steps or getattr(spec, "max_episode_steps", None) or
+                    getattr(env, "max_episode_steps", None) or 1000)
+    demo_trajectories, labels = [], []
+    for d in demos:
+        obs, acts = _steps_of(d)
+        demo_trajectories.append(Trajectory(obs, acts, np.asarray(features(d), dtype=np.float64).reshape(-1)))
+        label = d.get("label") if isinstance(d, dict) else getattr(d, "label", None)
+        labels.append(str(label) if label is not None else "demo")
+    if not demo_trajectories:
+        raise ValueError("train: no demonstrations")
+    k = len(demo_trajectories[0].features)
+    names = list(feature_names or getattr(env, "feature_names", None) or [f"f{i}" for i in range(k)])
+
+    def collect(current: GaussianMlpPolicy, seed: int, episodes: Sequence[int]) -> List[Trajectory]:
+        out: List[Trajectory] = []
+        for i in episodes:
+            actor = _EpisodeActor(current, seed, i)
+            obs, _ = env.reset(seed=_episode_seed(seed, i))
+            observations: List[npt.NDArray[Any]] = [np.asarray(obs, dtype=np.float64).ravel()]
+            actions: List[npt.NDArray[Any]] = []
+            infos: List[Any] = []
+            rewards: List[float] = []
+            terminated = truncated = False
+            for _ in range(max_steps):
+                action = actor.act(observations[-1])
+                obs, reward, terminated, truncated, info = env.step(action)
+                actions.append(np.asarray(action, dtype=np.float64))
+                observations.append(np.asarray(obs, dtype=np.float64).ravel())
+                infos.append(info)
+                rewards.append(reward)
+                if terminated or truncated:
+                    break
+            else:
+                raise RuntimeError(f"train: an episode did not end within {max_steps} steps "
+                                   "(set max_episode_steps, or let the environment truncate)")
+            obs_array, act_array = np.array(observations), np.array(actions)
+            episode: Dict[str, Any] = {"obs": obs_array, "acts": act_array, "infos": infos, "rewards": np.array(rewards),
+                                       "terminated": bool(terminated), "truncated": bool(truncated)}
+            f = np.asarray(features(episode), dtype=np.float64).reshape(-1)
+            out.append(Trajectory(obs_array[:-1], act_array, f, bool(terminated)))
+        return out
+
+    raw: Dict[str, Any] = _train_external(n_obs, n_act, names, max_steps, demo_trajectories, labels, policy, args, callback,
+                                          collect)
+    return raw
+
+
 def train(env: Any, demos: Union[str, "os.PathLike[str]", Sequence[Any]], *,
           policy: Optional[GaussianMlpPolicy] = None, bc_iterations: int = 3000, iterations: int = 2000,
           rollouts: int = 30, signal: str = "demo-normalization", alpha: str = "fixed", alpha_update: str = "ascent",
           learning_rate: float = 3e-5, alpha_learning_rate: float = 5e-4, reg: float = 1e-3, margin: float = 1e-3,
           seed: int = 0, checkpoint: Optional[Union[str, "os.PathLike[str]"]] = None, checkpoint_every: int = 100,
           resume: bool = False,
-          callback: Optional[Callable[[int, Dict[str, float]], Optional[bool]]] = None) -> TrainResult:
+          callback: Optional[Callable[[int, Dict[str, float]], Optional[bool]]] = None,
+          features: Optional[Callable[[Any], Any]] = None, feature_names: Optional[Sequence[str]] = None,
+          max_episode_steps: Optional[int] = None) -> TrainResult:
     """Policy-model PSD, Algorithm 1, on a built-in environment: `psd train` from Python.
 
-    env: psd.envs.PointBot() or psd.envs.Reacher(). demos: a <stem>.csv path
-    beside its <stem>_steps.csv (as psd train --demos takes) or trajectories
-    (env.read_steps_csv, env.rollout). policy=None starts from behaviour
+    env: psd.envs.PointBot() or psd.envs.Reacher(), or any object with
+    Gymnasium's reset(seed=...) / step(action) and observation_space /
+    action_space shapes. demos: a <stem>.csv path beside its <stem>_steps.csv
+    (as psd train --demos takes; built-in environments) or trajectories
+    (psd's, imitation's .obs/.acts, Minari's .observations/.actions, dicts).
+
+    For your own environment the episodes are stepped in Python, everything
+    else runs in C++ as for the built-in ones (behaviour cloning, the
+    matching, the signal, alpha, Adam, model selection, checkpoints), with
+    the same episode seeds and action noise. features(trajectory) gives the
+    cost features of a demonstration (as given) and of each episode, passed
+    as a dict with "obs" (T + 1 rows), "acts", "infos", "rewards",
+    "terminated", "truncated" (default: env.features); feature_names
+    default to env.feature_names; episodes longer than max_episode_steps
+    (default env.spec.max_episode_steps, else 1000) are an error.
+
+    policy=None starts from behaviour
     cloning (bc_iterations Adam steps, seeded by seed), as the CLI does.
     signal: demo-normalization (eq. 10), weighted-best-match (eq. 11) or
     average-subdominance; alpha: "fixed" or "learned" (PSD-alpha*). The
@@ -118,15 +210,23 @@ def train(env: Any, demos: Union[str, "os.PathLike[str]", Sequence[Any]], *,
     return False to stop after that iteration (with a checkpoint path, the
     run is checkpointed there and resume=True continues it).
     """
-    core = getattr(env, "_core", None)
-    if core is None:
-        raise NotImplementedError(
-            "psd.train runs on psd.envs.PointBot and psd.envs.Reacher; for your own environment, collect rollouts "
-            "yourself and use psd.signal for Algorithm 1's per-rollout weights (examples/python/train_psd_torch.py)")
     if alpha not in ("fixed", "learned"):
         raise ValueError(f"alpha: expected 'fixed' or 'learned', got {alpha!r}")
-    demos_arg: Any = os.fspath(demos) if isinstance(demos, (str, os.PathLike)) else list(demos)
-    raw = core.train(demos_arg, policy, bc_iterations, iterations, rollouts, signal, alpha == "learned", alpha_update,
-                     learning_rate, alpha_learning_rate, reg, margin, seed,
-                     None if checkpoint is None else os.fspath(checkpoint), checkpoint_every, resume, callback)
-    return TrainResult(raw)
+    args = _TrainArgs(bc_iterations, iterations, rollouts, signal, alpha == "learned", alpha_update, learning_rate,
+                      alpha_learning_rate, reg, margin, seed, None if checkpoint is None else os.fspath(checkpoint),
+                      checkpoint_every, resume)
+    core = getattr(env, "_core", None)
+    if core is not None:
+        demos_arg: Any = os.fspath(demos) if isinstance(demos, (str, os.PathLike)) else list(demos)
+        return TrainResult(core.train(demos_arg, policy, args, callback))
+    if not (hasattr(env, "reset") and hasattr(env, "step") and hasattr(env, "observation_space")
+            and hasattr(env, "action_space")):
+        raise ValueError("train: env needs Gymnasium's reset, step, observation_space and action_space")
+    features_fn = features or getattr(env, "features", None)
+    if not callable(features_fn):
+        raise ValueError("train: give features=callable(trajectory) (or an env with a features method)")
+    if isinstance(demos, (str, os.PathLike)):
+        raise ValueError("train: demonstration files need a built-in environment; give your env's demonstrations "
+                         "as trajectories")
+    return TrainResult(_train_on_python_env(env, list(demos), features_fn, feature_names, max_episode_steps, policy,
+                                            args, callback))

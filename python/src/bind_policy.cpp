@@ -97,9 +97,11 @@ struct EnvCore {
     if (a.size() != env->action_size())
       throw InvalidArgument(fmt::format("action: expected {} values, got {}", env->action_size(), a.size()));
     const VectorF action = a.cast<float>();
-    Vector step_features = Vector::Zero(episode_features.size());
-    const env::StepOutcome outcome = env->step(*state, action.data(), observation.data(), step_features.data());
-    episode_features += step_features;
+    // the environment adds into the episode's features in place, as in a C++ rollout (the same
+    // rounding); the step's part is the difference
+    const Vector before = episode_features;
+    const env::StepOutcome outcome = env->step(*state, action.data(), observation.data(), episode_features.data());
+    const Vector step_features = episode_features - before;
     done = outcome.terminated || outcome.truncated;
     return py::make_tuple(py::array_t<float>(static_cast<py::ssize_t>(observation.size()), observation.data()),
                           outcome.terminated, outcome.truncated, step_features);
@@ -151,6 +153,116 @@ py::dict log_row(const algo::IterationLog& l, const std::vector<std::string>& co
   return row;
 }
 
+
+// What psd.train passes: the options of psd train, by the CLI's names.
+struct TrainArgs {
+  int bc_iterations, iterations, rollouts;
+  std::string signal;
+  bool learn_alpha;
+  std::string alpha_update;
+  double learning_rate, alpha_learning_rate, reg, margin;
+  std::uint64_t seed;
+  std::optional<std::string> checkpoint;
+  int checkpoint_every;
+  bool resume;
+};
+
+experiments::TrainOptions train_options(const TrainArgs& a) {
+  experiments::TrainOptions o;
+  o.bc_iterations = a.bc_iterations;
+  algo::PsdTrainerOptions& t = o.trainer;
+  t.iterations = a.iterations;
+  t.rollouts = a.rollouts;
+  t.signal = algo::parse_psd_signal(a.signal);
+  t.learn_alpha = a.learn_alpha;
+  if (a.alpha_update != "ascent" && a.alpha_update != "descent")
+    throw InvalidArgument("alpha_update: expected ascent or descent, got " + a.alpha_update);
+  t.alpha_update = a.alpha_update == "ascent" ? algo::AlphaUpdate::kAscent : algo::AlphaUpdate::kDescent;
+  t.learning_rate = a.learning_rate;
+  t.alpha_learning_rate = a.alpha_learning_rate;
+  t.lambda = a.reg;
+  t.margin = a.margin;
+  t.seed = a.seed;
+  t.checkpoint_every = a.checkpoint_every;
+  if (a.resume && !a.checkpoint) throw InvalidArgument("resume=True needs checkpoint=PATH");
+  if (a.checkpoint) {
+    t.checkpoint_path = *a.checkpoint;
+    if (a.resume && std::filesystem::exists(*a.checkpoint)) t.resume_from = *a.checkpoint;
+  }
+  o.validate();  // every option before the demonstrations are read or anything trains
+  return o;
+}
+
+// experiments::train_on_demonstrations with the GIL released, a Python
+// callback (its exception comes back once training has stopped) and the
+// result as a dict for psd.TrainResult.
+py::dict train_from_python(const env::Environment& env, const experiments::Demonstrations& d,
+                           const std::optional<Policy>& policy, const experiments::TrainOptions& o,
+                           const py::object& callback, const algo::RolloutFunction& rollouts_of) {
+  std::optional<algo::GaussianMlp> init;
+  if (policy) init = policy->net;
+  const std::vector<std::string> columns = algo::progress_columns(env.feature_names());
+  std::exception_ptr callback_error;
+  std::optional<algo::PsdTrainResult> trained;
+  {
+    py::gil_scoped_release release;
+    trained = experiments::train_on_demonstrations(
+        env, d, init, o,
+        [&](const algo::IterationLog& l) {
+          if (callback.is_none()) return algo::IterationControl::kContinue;
+          py::gil_scoped_acquire acquire;
+          try {
+            const py::object answer = callback(l.iteration, log_row(l, columns));
+            const bool stop = !answer.is_none() && !answer.cast<bool>();
+            return stop ? algo::IterationControl::kStop : algo::IterationControl::kContinue;
+          } catch (...) {
+            callback_error = std::current_exception();
+            return algo::IterationControl::kStop;
+          }
+        },
+        rollouts_of);
+  }
+  if (callback_error) std::rethrow_exception(callback_error);
+  const algo::PsdTrainResult& r = *trained;
+  py::list log;
+  for (const algo::IterationLog& l : r.log) log.append(log_row(l, columns));
+  py::dict out;
+  out["policy"] = Policy{r.best_policy, Rng(0)};
+  out["final_policy"] = Policy{r.final_policy, Rng(0)};
+  out["best_iteration"] = r.best_iteration;
+  out["best_objective"] = r.best_objective;
+  out["best_alpha"] = r.best_alpha;
+  out["log"] = log;
+  return out;
+}
+
+// The sizes and feature names of an environment stepped in Python: what
+// Algorithm 1 reads from it (the steps themselves come from psd.train's
+// rollout loop).
+class PythonEnvironment : public env::Environment {
+ public:
+  PythonEnvironment(int observation_size, int action_size, std::vector<std::string> feature_names, int max_steps)
+      : observation_size_(observation_size), action_size_(action_size), names_(std::move(feature_names)), max_steps_(max_steps) {
+    if (observation_size < 1 || action_size < 1) throw InvalidArgument("train: observation and action sizes must be >= 1");
+    if (names_.empty()) throw InvalidArgument("train: the features function gave no features");
+  }
+  std::string name() const override { return "python"; }
+  int observation_size() const override { return observation_size_; }
+  int action_size() const override { return action_size_; }
+  int max_steps() const override { return max_steps_; }
+  std::vector<std::string> feature_names() const override { return names_; }
+  std::unique_ptr<env::EnvState> new_state() const override { throw InvalidArgument("a Python environment steps in Python"); }
+  void reset(env::EnvState&, std::uint64_t, float*) const override { throw InvalidArgument("a Python environment steps in Python"); }
+  env::StepOutcome step(env::EnvState&, const float*, float*, double*) const override {
+    throw InvalidArgument("a Python environment steps in Python");
+  }
+
+ private:
+  int observation_size_, action_size_;
+  std::vector<std::string> names_;
+  int max_steps_;
+};
+
 }  // namespace
 
 void bind_policy(py::module_& m) {
@@ -162,6 +274,22 @@ environment clips them); features (K,): the paper's f(xi) under the
 environment's feature names; terminated: reached the goal; positions
 ((T + 1) x 2, or empty). Rollouts also set .seed (the episode's reset seed)
 and demonstrations read from files .label.)doc")
+      .def(py::init([](const py::object& observations, const py::object& actions, const Vector& features, bool terminated) {
+             const Matrix o = to_matrix(observations, "observations"), a = to_matrix(actions, "actions");
+             if (o.rows() != a.rows())
+               throw InvalidArgument(fmt::format("Trajectory: {} observations for {} actions (the observation each action saw)",
+                                                 o.rows(), a.rows()));
+             if (o.rows() < 1) throw InvalidArgument("Trajectory: needs at least one step");
+             env::Trajectory t;
+             t.steps = static_cast<int>(o.rows());
+             const MatrixF of = o.cast<float>(), af = a.cast<float>();
+             t.observations.assign(of.data(), of.data() + of.size());
+             t.actions.assign(af.data(), af.data() + af.size());
+             t.features = features;
+             t.terminated = terminated;
+             return t;
+           }),
+           py::arg("observations"), py::arg("actions"), py::arg("features"), py::arg("terminated") = false)
       .def_property_readonly("steps", [](const env::Trajectory& t) { return t.steps; })
       .def_property_readonly("observations",
                              [](const env::Trajectory& t) {
@@ -337,32 +465,9 @@ save(path) writes what `psd rollout --policy` reads.)doc")
           py::arg("trajectories"), py::arg("labels"), py::arg("path"))
       .def(
           "train",
-          [](const EnvCore& e, const py::object& demos_object, const std::optional<Policy>& policy, int bc_iterations,
-             int iterations, int rollouts, const std::string& signal, bool learn_alpha, const std::string& alpha_update,
-             double learning_rate, double alpha_learning_rate, double reg, double margin, std::uint64_t seed,
-             const std::optional<std::string>& checkpoint, int checkpoint_every, bool resume, const py::object& callback) {
-            experiments::TrainOptions o;
-            o.bc_iterations = bc_iterations;
-            algo::PsdTrainerOptions& t = o.trainer;
-            t.iterations = iterations;
-            t.rollouts = rollouts;
-            t.signal = algo::parse_psd_signal(signal);
-            t.learn_alpha = learn_alpha;
-            if (alpha_update != "ascent" && alpha_update != "descent")
-              throw InvalidArgument("alpha_update: expected ascent or descent, got " + alpha_update);
-            t.alpha_update = alpha_update == "ascent" ? algo::AlphaUpdate::kAscent : algo::AlphaUpdate::kDescent;
-            t.learning_rate = learning_rate;
-            t.alpha_learning_rate = alpha_learning_rate;
-            t.lambda = reg;
-            t.margin = margin;
-            t.seed = seed;
-            t.checkpoint_every = checkpoint_every;
-            if (resume && !checkpoint) throw InvalidArgument("resume=True needs checkpoint=PATH");
-            if (checkpoint) {
-              t.checkpoint_path = *checkpoint;
-              if (resume && std::filesystem::exists(*checkpoint)) t.resume_from = *checkpoint;
-            }
-            o.validate();  // every option before the demonstrations are read or anything trains
+          [](const EnvCore& e, const py::object& demos_object, const std::optional<Policy>& policy, const TrainArgs& args,
+             const py::object& callback) {
+            const experiments::TrainOptions o = train_options(args);
             experiments::Demonstrations d;
             if (is_path(demos_object)) {
               d = demonstrations_at(*e.env, path_string(demos_object));
@@ -373,43 +478,61 @@ save(path) writes what `psd rollout --policy` reads.)doc")
                                                                                             : py::str("demo"));
               }
             }
-            std::optional<algo::GaussianMlp> init;
-            if (policy) init = policy->net;
-            const std::vector<std::string> columns = algo::progress_columns(e.env->feature_names());
-            std::exception_ptr callback_error;
-            std::optional<algo::PsdTrainResult> trained;
-            {
-              py::gil_scoped_release release;
-              trained = experiments::train_on_demonstrations(*e.env, d, init, o, [&](const algo::IterationLog& l) {
-                if (callback.is_none()) return algo::IterationControl::kContinue;
-                py::gil_scoped_acquire acquire;
-                try {
-                  const py::object answer = callback(l.iteration, log_row(l, columns));
-                  const bool stop = !answer.is_none() && !answer.cast<bool>();
-                  return stop ? algo::IterationControl::kStop : algo::IterationControl::kContinue;
-                } catch (...) {
-                  callback_error = std::current_exception();
-                  return algo::IterationControl::kStop;
-                }
-              });
-            }
-            if (callback_error) std::rethrow_exception(callback_error);
-            const algo::PsdTrainResult& r = *trained;
-            py::list log;
-            for (const algo::IterationLog& l : r.log) log.append(log_row(l, columns));
-            py::dict out;
-            out["policy"] = Policy{r.best_policy, Rng(0)};
-            out["final_policy"] = Policy{r.final_policy, Rng(0)};
-            out["best_iteration"] = r.best_iteration;
-            out["best_objective"] = r.best_objective;
-            out["best_alpha"] = r.best_alpha;
-            out["log"] = log;
+            return train_from_python(*e.env, d, policy, o, callback, {});
+          },
+          py::arg("demos"), py::arg("policy"), py::arg("args"), py::arg("callback"));
+
+  py::class_<TrainArgs>(m, "_TrainArgs")
+      .def(py::init([](int bc_iterations, int iterations, int rollouts, std::string signal, bool learn_alpha,
+                       std::string alpha_update, double learning_rate, double alpha_learning_rate, double reg, double margin,
+                       std::uint64_t seed, std::optional<std::string> checkpoint, int checkpoint_every, bool resume) {
+             return TrainArgs{bc_iterations, iterations, rollouts, std::move(signal), learn_alpha, std::move(alpha_update),
+                              learning_rate, alpha_learning_rate, reg, margin, seed, std::move(checkpoint), checkpoint_every,
+                              resume};
+           }),
+           py::arg("bc_iterations"), py::arg("iterations"), py::arg("rollouts"), py::arg("signal"), py::arg("learn_alpha"),
+           py::arg("alpha_update"), py::arg("learning_rate"), py::arg("alpha_learning_rate"), py::arg("reg"),
+           py::arg("margin"), py::arg("seed"), py::arg("checkpoint"), py::arg("checkpoint_every"), py::arg("resume"));
+
+  py::class_<algo::EpisodeActor>(m, "_EpisodeActor")
+      .def(py::init([](const Policy& policy, std::uint64_t seed, std::uint64_t episode, bool deterministic) {
+             return algo::EpisodeActor(policy.net, seed, episode, deterministic);
+           }),
+           py::arg("policy"), py::arg("seed"), py::arg("episode"), py::arg("deterministic") = false)
+      .def(
+          "act",
+          [](algo::EpisodeActor& actor, const py::handle& obs_object) {
+            const Vector o = to_vector(obs_object, "observation");
+            if (o.size() != actor.observation_size())
+              throw InvalidArgument(fmt::format("observation: expected {} values, got {}", actor.observation_size(), o.size()));
+            const VectorF of = o.cast<float>();
+            py::array_t<float> out(actor.action_size());
+            actor.act(of.data(), out.mutable_data());
             return out;
           },
-          py::arg("demos"), py::arg("policy"), py::arg("bc_iterations"), py::arg("iterations"), py::arg("rollouts"),
-          py::arg("signal"), py::arg("learn_alpha"), py::arg("alpha_update"), py::arg("learning_rate"),
-          py::arg("alpha_learning_rate"), py::arg("reg"), py::arg("margin"), py::arg("seed"), py::arg("checkpoint"),
-          py::arg("checkpoint_every"), py::arg("resume"), py::arg("callback"));
+          py::arg("observation"));
+  m.def(
+      "_episode_seed", [](std::uint64_t seed, std::uint64_t episode) { return Rng::child(seed, 2 * episode).next_u64(); },
+      py::arg("seed"), py::arg("episode"), "The reset seed of episode `episode` of a rollout batch seeded `seed`.");
+
+  m.def(
+      "_train_external",
+      [](int observation_size, int action_size, std::vector<std::string> feature_names, int max_steps,
+         const std::vector<env::Trajectory>& demos, const std::vector<std::string>& labels, const std::optional<Policy>& policy,
+         const TrainArgs& args, const py::object& callback, const py::object& collect) {
+        const experiments::TrainOptions o = train_options(args);
+        const PythonEnvironment env(observation_size, action_size, std::move(feature_names), max_steps);
+        const experiments::Demonstrations d{demos, {}, labels};
+        // the rollouts: psd.train's Python loop over the caller's environment, under the GIL
+        const algo::RolloutFunction rollouts_of = [&](const algo::GaussianMlp& p, const algo::RolloutBatchOptions& ro) {
+          py::gil_scoped_acquire acquire;
+          const py::object out = collect(Policy{p, Rng(0)}, ro.seed, ro.episodes);
+          return out.cast<std::vector<env::Trajectory>>();
+        };
+        return train_from_python(env, d, policy, o, callback, rollouts_of);
+      },
+      py::arg("observation_size"), py::arg("action_size"), py::arg("feature_names"), py::arg("max_steps"), py::arg("demos"),
+      py::arg("labels"), py::arg("policy"), py::arg("args"), py::arg("callback"), py::arg("collect"));
 }
 
 }  // namespace psd::python

@@ -176,7 +176,8 @@ void read_checkpoint(const std::string& path, int total_iterations, GaussianMlp&
 }  // namespace
 
 PsdTrainResult train_psd(const env::Environment& env, const SampleSet& demos, const GaussianMlp& initial,
-                         const PsdTrainerOptions& options, const IterationCallback& on_iteration) {
+                         const PsdTrainerOptions& options, const IterationCallback& on_iteration,
+                         const RolloutFunction& rollouts_of) {
   options.validate();
   const auto k = static_cast<int>(env.feature_names().size());
   if (demos.num_features() != k) throw InvalidArgument("train_psd: the demonstrations have another number of features");
@@ -218,7 +219,15 @@ PsdTrainResult train_psd(const env::Environment& env, const SampleSet& demos, co
     ro.record_positions = false;
     for (int i = first; i < last; ++i) ro.episodes.push_back(static_cast<std::uint64_t>(i));
     const std::vector<env::Trajectory> rollouts =
-        ro.episodes.empty() ? std::vector<env::Trajectory>{} : collect_rollouts(env, policy, ro);
+        ro.episodes.empty() ? std::vector<env::Trajectory>{} : rollouts_of ? rollouts_of(policy, ro) : collect_rollouts(env, policy, ro);
+    if (rollouts.size() != ro.episodes.size())
+      throw InvalidArgument(fmt::format("train_psd: the rollout function returned {} episodes for {}", rollouts.size(),
+                                        ro.episodes.size()));
+    for (const env::Trajectory& t : rollouts)
+      if (t.features.size() != k || t.steps < 1 || t.observations.size() != static_cast<std::size_t>(t.steps * no) ||
+          t.actions.size() != static_cast<std::size_t>(t.steps * na))
+        throw InvalidArgument("train_psd: a rollout needs at least one step, observation_size and action_size floats per "
+                              "step and one value per feature");
     features.setZero();
     for (int i = first; i < last; ++i) features.row(i) = rollouts[static_cast<std::size_t>(i - first)].features.transpose();
     // the collectives' time (none with one process)

@@ -35,12 +35,13 @@ algo::GaussianMlp initial_policy(const env::Environment& env, const Demonstratio
 
 algo::PsdTrainResult train_on_demonstrations(const env::Environment& env, const Demonstrations& demos,
                                              const std::optional<algo::GaussianMlp>& initial, const TrainOptions& options,
-                                             const algo::IterationCallback& on_iteration) {
+                                             const algo::IterationCallback& on_iteration,
+                                             const algo::RolloutFunction& rollouts_of) {
   options.validate();
   if (demos.trajectories.empty()) throw InvalidArgument("train: no demonstrations");
   const SampleSet demo_set = env::feature_set(env, demos.trajectories, demos.labels);
   const algo::GaussianMlp start = initial_policy(env, demos, initial, options);
-  return algo::train_psd(env, demo_set, start, options.trainer, on_iteration);
+  return algo::train_psd(env, demo_set, start, options.trainer, on_iteration, rollouts_of);
 }
 
 }  // namespace psd::experiments

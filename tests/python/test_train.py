@@ -132,8 +132,10 @@ def test_train_refuses_bad_options_before_training():
         psd.train(env, POINTBOT_DEMOS, resume=True)
     with pytest.raises(psd.InputError, match="missing.csv"):
         psd.train(env, POINTBOT_DEMOS.parent / "missing.csv", iterations=1)
-    with pytest.raises(NotImplementedError, match="psd.signal"):
+    with pytest.raises(ValueError, match="reset, step, observation_space and action_space"):
         psd.train(object(), POINTBOT_DEMOS)
+    with pytest.raises(ValueError, match="features=callable"):
+        psd.train(HiddenPointBot(), [])
 
 
 def test_policy_files_torch_modules_and_log_probs_agree():
@@ -240,3 +242,48 @@ def test_psd_train_jsonl_log_rows_are_psd_trains_rows(tmp_path, cli):
                {k: v for k, v in mine.items() if not k.startswith("time/")}
     bad = cli("train", "--log-format", "yaml", "--log", tmp_path / "x", check=False)
     assert bad.returncode == 2 and "--log-format" in bad.stderr and not (tmp_path / "x").exists()
+
+
+class HiddenPointBot:
+    """psd.envs.PointBot seen as any Gymnasium environment: psd.train cannot tell it is built in."""
+
+    def __init__(self):
+        self._env = psd.envs.PointBot()
+        self.observation_space, self.action_space = self._env.observation_space, self._env.action_space
+        self.max_episode_steps = 100
+        self.feature_names = self._env.feature_names
+
+    def reset(self, seed=None, options=None):
+        return self._env.reset(seed=seed)
+
+    def step(self, action):
+        return self._env.step(action)
+
+
+def pointbot_features(trajectory):
+    if isinstance(trajectory, dict):  # an episode psd.train stepped
+        return trajectory["infos"][-1]["episode_features"]
+    return trajectory.features        # a demonstration read from the shipped files
+
+
+def test_train_on_your_own_environment_steps_it_in_python_and_gives_the_built_in_result():
+    demos = psd.envs.PointBot().read_steps_csv(POINTBOT_DEMOS)
+    args = dict(iterations=4, bc_iterations=50, rollouts=6, seed=5, learning_rate=1e-3)
+    built_in = psd.train(psd.envs.PointBot(), demos, **args)
+    rows = []
+    mine = psd.train(HiddenPointBot(), demos, features=pointbot_features,
+                     callback=lambda i, row: rows.append(row["train/objective"]), **args)
+    # the same episodes (seeds, noise), matching, signal and Adam steps: the same policy, bit for bit
+    assert mine.policy.to_json() == built_in.policy.to_json()
+    assert [r["train/objective"] for r in mine.log] == [r["train/objective"] for r in built_in.log] == rows
+    assert list(mine.log[0]) == list(built_in.log[0])  # the feature names came from the env
+
+    class Endless(HiddenPointBot):  # never terminates nor truncates
+        def reset(self, seed=None, options=None):
+            return np.zeros(4, dtype=np.float32), {}
+
+        def step(self, action):
+            return np.zeros(4, dtype=np.float32), 0.0, False, False, {}
+
+    with pytest.raises(RuntimeError, match="did not end within 100 steps"):
+        psd.train(Endless(), demos, features=pointbot_features, **args)

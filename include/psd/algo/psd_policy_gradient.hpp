@@ -22,6 +22,7 @@
 #include <string>
 #include <vector>
 
+#include "psd/algo/common/batched_rollout.hpp"
 #include "psd/algo/common/gaussian_mlp.hpp"
 #include "psd/algo/common/psd_signal.hpp"
 #include "psd/core/distributed.hpp"
@@ -108,8 +109,16 @@ using IterationCallback = std::function<IterationControl(const IterationLog&)>;
 // their own timings (the matching's fields, computed on the root, stay zero
 // there), and on_iteration is called on the root only (its answer is
 // broadcast, so that every rank stops at the same iteration).
+//
+// rollouts_of: where the rollouts come from; empty: collect_rollouts(env, ...)
+// (batched, in C++). A caller that steps its own environment (psd.train on a
+// Python environment) gives the episodes of `options.episodes`, each from
+// Rng::child(options.seed, 2 i) for the environment and 2 i + 1 for the
+// action noise by convention; env then only names the features and sizes.
+using RolloutFunction = std::function<std::vector<env::Trajectory>(const GaussianMlp& policy, const RolloutBatchOptions& options)>;
 PsdTrainResult train_psd(const env::Environment& env, const SampleSet& demos, const GaussianMlp& initial,
-                         const PsdTrainerOptions& options, const IterationCallback& on_iteration = {});
+                         const PsdTrainerOptions& options, const IterationCallback& on_iteration = {},
+                         const RolloutFunction& rollouts_of = {});
 
 // The log as CSV, one row per iteration (the progress_<learner>.csv files):
 // objectives, Pareto dominance, marginal error, mean features and alpha

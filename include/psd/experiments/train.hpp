@@ -29,9 +29,11 @@ algo::GaussianMlp initial_policy(const env::Environment& env, const Demonstratio
 
 // Algorithm 1 from initial_policy() against the demonstrations' features
 // (env::feature_set with their labels). on_iteration: as for algo::train_psd
-// (the root's answer stops every rank).
+// (the root's answer stops every rank); rollouts_of: as for algo::train_psd
+// (empty: the environment's own batched rollouts).
 algo::PsdTrainResult train_on_demonstrations(const env::Environment& env, const Demonstrations& demos,
                                              const std::optional<algo::GaussianMlp>& initial, const TrainOptions& options,
-                                             const algo::IterationCallback& on_iteration = {});
+                                             const algo::IterationCallback& on_iteration = {},
+                                             const algo::RolloutFunction& rollouts_of = {});
 
 }  // namespace psd::experiments

@@ -6,6 +6,11 @@
 
 namespace psd::algo {
 
+void noisy_action(const float* mean, const VectorF& sigma, Rng& noise, bool deterministic, float* action) {
+  for (Eigen::Index k = 0; k < sigma.size(); ++k)
+    action[k] = mean[k] + (deterministic ? 0.0f : sigma[k] * static_cast<float>(noise.normal()));
+}
+
 namespace {
 
 // Episodes [first, first + n) of the batch in lockstep: one environment state
@@ -51,9 +56,7 @@ void run_block(const env::Environment& env, const GaussianMlp& policy, const Rol
     for (std::size_t r = 0; r < live.size(); ++r) {
       const int i = live[r];
       env::Trajectory& tr = out[static_cast<std::size_t>(first + i)];
-      for (int k = 0; k < na; ++k)
-        action[k] = mu(static_cast<Eigen::Index>(r), k) +
-                    (options.deterministic ? 0.0f : sigma[k] * static_cast<float>(noise[i].normal()));
+      noisy_action(&mu(static_cast<Eigen::Index>(r), 0), sigma, noise[i], options.deterministic, action.data());
       tr.observations.insert(tr.observations.end(), obs.row(i).data(), obs.row(i).data() + no);
       tr.actions.insert(tr.actions.end(), action.begin(), action.end());
       const env::StepOutcome o = env.step(*states[i], action.data(), obs.row(i).data(), tr.features.data());
@@ -68,6 +71,16 @@ void run_block(const env::Environment& env, const GaussianMlp& policy, const Rol
 }
 
 }  // namespace
+
+EpisodeActor::EpisodeActor(const GaussianMlp& policy, std::uint64_t seed, std::uint64_t episode, bool deterministic)
+    : policy_(policy), noise_(Rng::child(seed, 2 * episode + 1)), deterministic_(deterministic),
+      sigma_(policy.log_std().array().exp()), observation_(1, policy.observation_size()) {}
+
+void EpisodeActor::act(const float* observation, float* action) {
+  observation_ = Eigen::Map<const MatrixF>(observation, 1, policy_.observation_size());
+  policy_.mean_into(observation_, mean_, workspace_);
+  noisy_action(mean_.data(), sigma_, noise_, deterministic_, action);
+}
 
 std::vector<env::Trajectory> collect_rollouts(const env::Environment& env, const GaussianMlp& policy,
                                          const RolloutBatchOptions& options) {

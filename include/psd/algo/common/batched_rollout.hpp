@@ -30,6 +30,31 @@ struct RolloutBatchOptions {
 std::vector<env::Trajectory> collect_rollouts(const env::Environment& env, const GaussianMlp& policy,
                                          const RolloutBatchOptions& options);
 
+// An action of a rollout: mean + sigma * N(0, 1) from `noise` per action
+// dimension (the mean itself when deterministic); sigma = exp(log_std).
+void noisy_action(const float* mean, const VectorF& sigma, Rng& noise, bool deterministic, float* action);
+
+// The actions of episode `episode` of a rollout batch seeded `seed`, one
+// observation at a time, bit for bit those collect_rollouts takes (the mean
+// of the observation alone, its noise stream Rng::child(seed, 2 episode + 1)):
+// for an environment stepped elsewhere, such as psd.train's Python loop.
+class EpisodeActor {
+ public:
+  EpisodeActor(const GaussianMlp& policy, std::uint64_t seed, std::uint64_t episode, bool deterministic = false);
+  int observation_size() const { return policy_.observation_size(); }
+  int action_size() const { return policy_.action_size(); }
+  // observation_size() floats in, action_size() floats out
+  void act(const float* observation, float* action);
+
+ private:
+  GaussianMlp policy_;
+  Rng noise_;
+  bool deterministic_;
+  VectorF sigma_;
+  MatrixF observation_, mean_;
+  MlpWorkspace workspace_;
+};
+
 // Stacks the observations and actions of trajectories into matrices, with a
 // per-step weight equal to step_weight[i] for trajectory i.
 void stack_steps(const std::vector<env::Trajectory>& trajectories, const std::vector<double>& step_weight, int obs_size,
