@@ -38,3 +38,12 @@ def test_pointbot_example_keeps_both_modes_and_dominates_more_than_the_demonstra
     assert r["psd"]["avoid"] >= 0.15 and r["psd"]["cross"] >= 0.15, r["psd"]  # both modes kept
     assert r["psd"]["avg"] > r["demonstrations"]["avg"], r
     assert r["psd"]["min"] > 0, r["psd"]
+
+
+def test_own_environment_example_trains_through_psd_train_and_beats_behaviour_cloning(tmp_path):
+    result_path = tmp_path / "result.json"
+    run("train_own_env.py", "--eval-rollouts", 200, "--json", result_path)  # 300 iterations: ~6 s
+    r = json.loads(result_path.read_text())
+    assert 0.2 <= r["psd"]["share_goal_a"] <= 0.8, r["psd"]  # both goals kept
+    assert r["psd"]["pareto_avg"] > r["bc"]["pareto_avg"], r
+    assert r["psd"]["pareto_min"] > 0, r["psd"]
