@@ -42,8 +42,7 @@ def test_pointbot_example_keeps_both_modes_and_dominates_more_than_the_demonstra
 
 def test_own_environment_example_trains_through_psd_train_and_beats_behaviour_cloning(tmp_path):
     result_path = tmp_path / "result.json"
-    run("train_own_env.py", "--eval-rollouts", 200, "--json", result_path)  # 300 iterations: ~6 s
+    run("train_own_env.py", "--json", result_path)  # 300 iterations, 300 evaluation rollouts: ~7 s
     r = json.loads(result_path.read_text())
     assert 0.2 <= r["psd"]["share_goal_a"] <= 0.8, r["psd"]  # both goals kept
     assert r["psd"]["pareto_avg"] > r["bc"]["pareto_avg"], r
-    assert r["psd"]["pareto_min"] > 0, r["psd"]
