@@ -4,12 +4,14 @@
 #include <fmt/ranges.h>
 
 #include <filesystem>
+#include <memory>
 #include <mutex>
 #include <sstream>
 
 #include "psd/core/file.hpp"
 #include "psd/core/error.hpp"
 #include "psd/io/csv.hpp"
+#include "live_log.hpp"
 #include "policy_tables.hpp"
 
 namespace psd::experiments {
@@ -32,6 +34,7 @@ BaselineSettings baseline_settings(const PsdRunSettings& psd, const algo::Behavi
   b.rail_stream = streams.train(Learner::kRail);
   b.infogail_stream = streams.train(Learner::kInfoGail);
   b.checkpoint_dir = psd.checkpoint_dir;
+  b.live_log_dir = psd.live_log_dir;
   b.resume = psd.resume;
   b.jobs = psd.jobs;
   b.on_progress = psd.on_progress;
@@ -57,7 +60,10 @@ algo::GailResult train_adversarial(const env::Environment& env, const std::vecto
       adversarial_options(settings, rail ? "rail" : "gail", rail ? settings.rail_stream : settings.gail_stream,
                           rail ? settings.rail_cvar_weight : 0.0);
   const std::string name = rail ? "RAIL" : "GAIL";
+  LiveLog live(settings.live_log_dir.empty() ? "" : settings.live_log_dir + "/progress_" + (rail ? "rail" : "gail") + ".csv",
+               gail_progress_header(env.feature_names()));
   return algo::train_gail(env, demos, bc_policy, g, [&](const algo::GailIterationLog& l) {
+    live.append(gail_progress_row(l));
     if (settings.on_progress) settings.on_progress(name, l.iteration + 1, settings.gail.iterations, detail(l));
   });
 }
@@ -76,29 +82,42 @@ InfoGailRun train_infogail(const env::Environment& env, const std::vector<env::T
   info.checkpoint_dir = settings.checkpoint_dir;
   info.resume = settings.resume;
   InfoGailRun out;
-  for (const auto& m : algo::split_by_mode(demos, labels).modes) out.names.push_back("InfoGAIL* (" + m + ")");
+  std::vector<std::unique_ptr<LiveLog>> live;  // per mode, as infogail_files names them
+  for (const auto& m : algo::split_by_mode(demos, labels).modes) {
+    out.names.push_back("InfoGAIL* (" + m + ")");
+    live.push_back(std::make_unique<LiveLog>(
+        settings.live_log_dir.empty() ? "" : settings.live_log_dir + "/progress_infogail_" + safe_file_stem(m) + ".csv",
+        gail_progress_header(env.feature_names())));
+  }
   out.result = algo::train_infogail_oracle(env, demos, labels, info, [&](int mode, const algo::GailIterationLog& l) {
     std::lock_guard<std::mutex> lock(mutex);
+    live[static_cast<std::size_t>(mode)]->append(gail_progress_row(l));
     if (settings.on_progress)
       settings.on_progress(out.names[static_cast<std::size_t>(mode)], l.iteration + 1, settings.gail.iterations, detail(l));
   });
   return out;
 }
 
+std::string gail_progress_header(const std::vector<std::string>& feature_names) {
+  std::string t = "iteration,discriminator_loss,policy_accuracy,expert_accuracy,mean_cost,cvar_cost,pareto_min,pareto_avg,"
+                  "mean_return,approx_kl,policy_steps,clip_fraction,value_loss";
+  for (const auto& f : feature_names) t += ",mean_" + f;
+  return t + ",seconds\n";
+}
+
+std::string gail_progress_row(const algo::GailIterationLog& l) {
+  std::string t = fmt::format("{},{:.6f},{:.4f},{:.4f},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{},{:.4f},{:.6f}", l.iteration,
+                              l.discriminator_loss, l.policy_accuracy, l.expert_accuracy, l.mean_cost, l.cvar_cost,
+                              l.pareto_min, l.pareto_avg, l.ppo.mean_return, l.ppo.approx_kl, l.ppo.policy_steps,
+                              l.ppo.clip_fraction, l.ppo.value_loss);
+  for (Eigen::Index k = 0; k < l.mean_features.size(); ++k) t += fmt::format(",{:.6f}", l.mean_features[k]);
+  return t + fmt::format(",{:.4f}\n", l.seconds);
+}
+
 std::string gail_progress_csv(const std::vector<algo::GailIterationLog>& log, const std::vector<std::string>& feature_names) {
-  std::ostringstream t;
-  t << "iteration,discriminator_loss,policy_accuracy,expert_accuracy,mean_cost,cvar_cost,pareto_min,pareto_avg,mean_return,"
-       "approx_kl,policy_steps,clip_fraction,value_loss";
-  for (const auto& f : feature_names) t << ",mean_" << f;
-  t << ",seconds\n";
-  for (const auto& l : log) {
-    t << fmt::format("{},{:.6f},{:.4f},{:.4f},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{},{:.4f},{:.6f}", l.iteration,
-                     l.discriminator_loss, l.policy_accuracy, l.expert_accuracy, l.mean_cost, l.cvar_cost, l.pareto_min,
-                     l.pareto_avg, l.ppo.mean_return, l.ppo.approx_kl, l.ppo.policy_steps, l.ppo.clip_fraction, l.ppo.value_loss);
-    for (Eigen::Index k = 0; k < l.mean_features.size(); ++k) t << fmt::format(",{:.6f}", l.mean_features[k]);
-    t << fmt::format(",{:.4f}\n", l.seconds);
-  }
-  return t.str();
+  std::string t = gail_progress_header(feature_names);
+  for (const auto& l : log) t += gail_progress_row(l);
+  return t;
 }
 
 std::vector<TextFile> adversarial_files(const env::Environment& env, const algo::GailResult& run, bool rail) {

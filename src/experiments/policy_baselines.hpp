@@ -22,6 +22,7 @@ struct BaselineSettings {
   std::uint64_t seed = 0;           // GAIL, RAIL and InfoGAIL* train with Rng::child(seed, their stream)
   std::uint64_t gail_stream = 40, rail_stream = 41, infogail_stream = 42;
   std::string checkpoint_dir;       // gail.json, rail.json, infogail_<mode>.json
+  std::string live_log_dir;         // progress_<run>.csv grows there while a run trains (empty: none)
   bool resume = false;
   int jobs = 0;
   RunProgress on_progress;
@@ -63,6 +64,9 @@ std::vector<Claim> baseline_claims(const std::vector<PolicyRow>& table, const st
 
 // progress_<learner>.csv of an adversarial run: one row per iteration.
 std::string gail_progress_csv(const std::vector<algo::GailIterationLog>& log, const std::vector<std::string>& feature_names);
+// its header line and one row (each with its newline)
+std::string gail_progress_header(const std::vector<std::string>& feature_names);
+std::string gail_progress_row(const algo::GailIterationLog& log);
 
 // The rollouts' average and minimum Pareto dominance of the demonstrations per iteration.
 plot::Panel gail_curve_panel(const std::string& name, const std::vector<algo::GailIterationLog>& log);

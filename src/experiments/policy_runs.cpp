@@ -1,5 +1,6 @@
 #include "policy_runs.hpp"
 
+#include "live_log.hpp"
 #include "psd/algo/common/batched_rollout.hpp"
 #include "psd/core/parallel.hpp"
 
@@ -27,7 +28,10 @@ std::vector<algo::PsdTrainResult> train_psd_runs(const env::Environment& env, co
     t.seed = Rng::child(settings.seed, runs[r].stream).next_u64();
     t.checkpoint_path = settings.checkpoint_dir + "/" + runs[r].file + ".json";
     if (settings.resume && std::filesystem::exists(t.checkpoint_path)) t.resume_from = t.checkpoint_path;
+    LiveLog live(settings.live_log_dir.empty() ? "" : settings.live_log_dir + "/progress_" + runs[r].file + ".csv",
+                 algo::progress_csv_header(env.feature_names()));
     trained[r] = algo::train_psd(env, *runs[r].demos, *runs[r].init, t, [&](const algo::IterationLog& l) {
+      live.append(algo::progress_csv_row(l));
       std::lock_guard<std::mutex> lock(mutex);
       if (settings.on_progress)
         settings.on_progress(runs[r].name, l.iteration + 1, runs[r].iterations,

@@ -32,6 +32,7 @@ struct PsdRunSettings {
   std::uint64_t seed = 0;           // run r trains with Rng::child(seed, runs[r].stream)
   bool standardize_features = false;  // each run's feature scale: standardized_feature_scale(*runs[r].demos)
   std::string checkpoint_dir;
+  std::string live_log_dir;  // progress_<file>.csv grows there while run r trains (empty: none)
   bool resume = false;
   int jobs = 0;  // runs trained at once (0: hardware concurrency)
   RunProgress on_progress;

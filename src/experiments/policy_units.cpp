@@ -86,6 +86,7 @@ PsdRunSettings psd_settings(const PolicyExperiment& x, const PolicyExperimentOpt
   settings.trainer.checkpoint_every = x.checkpoint_every;
   settings.seed = plan.seed;
   settings.checkpoint_dir = plan.dir + "/checkpoints";
+  settings.live_log_dir = plan.dir;  // the learners' progress_*.csv as they train
   settings.resume = o.resume;
   settings.jobs = o.jobs;
   if (o.on_progress)

@@ -65,7 +65,7 @@ TEST(Demonstrations, MalformedStepFilesAreInputErrorsNamingTheFile) {
   }
 }
 
-TEST(PointBotExperiment, ComputeWritesOnlyCheckpointsAndReportsEachSeedOnce) {
+TEST(PointBotExperiment, ComputeWritesOnlyCheckpointsAndLiveLogsAndReportsEachSeedOnce) {
   const auto dir = (std::filesystem::temp_directory_path() / "psd_pointbot_compute").string();
   std::filesystem::remove_all(dir);
   PolicyExperimentOptions o = pointbot_options();
@@ -84,11 +84,19 @@ TEST(PointBotExperiment, ComputeWritesOnlyCheckpointsAndReportsEachSeedOnce) {
     EXPECT_TRUE(has_psd);
   });
   EXPECT_EQ(seeds_done, std::vector<std::uint64_t>{0});
-  // the learners' checkpoints are the only files
+  // the learners' checkpoints and live training logs are the only files
+  int live_logs = 0;
   for (const auto& entry : std::filesystem::recursive_directory_iterator(dir)) {
     if (!entry.is_regular_file()) continue;
-    EXPECT_EQ(entry.path().parent_path().filename(), "checkpoints") << entry.path();
+    const std::string name = entry.path().filename().string();
+    if (entry.path().parent_path().filename() == "checkpoints") continue;
+    EXPECT_EQ(name.rfind("progress_", 0), 0u) << entry.path();
+    ++live_logs;
   }
+  EXPECT_EQ(live_logs, 7);  // PSD, PSD-alpha*, subdominance, GAIL, RAIL, InfoGAIL*'s two modes
+  // a live log holds every iteration (the quick budget's 20)
+  const std::string live_psd = test::read_text(dir + "/progress_psd.csv");
+  EXPECT_EQ(std::count(live_psd.begin(), live_psd.end(), '\n'), 1 + x.quick.iterations);
   EXPECT_TRUE(rep.files.empty());
   ASSERT_EQ(rep.seed_outputs.size(), 1u);
   EXPECT_FALSE(rep.training_curves.empty());
@@ -99,6 +107,8 @@ TEST(PointBotExperiment, ComputeWritesOnlyCheckpointsAndReportsEachSeedOnce) {
   EXPECT_FALSE(std::filesystem::exists(dir + "/psd.json"));  // a seed's files are write_seed_outputs'
   EXPECT_EQ(write_seed_outputs(x, o, rep.seed_outputs.front()).size(), rep.seed_outputs.front().files.size());
   EXPECT_TRUE(std::filesystem::file_size(dir + "/psd.json") > 0);
+  // the finished log replaced the live one: for a run never stopped, the same bytes
+  EXPECT_EQ(test::read_text(dir + "/progress_psd.csv"), live_psd);
 }
 
 TEST(PointBotExperiment, QuickRunWritesTheOutputs) {

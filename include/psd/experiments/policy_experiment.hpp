@@ -156,8 +156,10 @@ struct PolicyExperiment {
 // Called on the root as each seed's last learner finishes.
 using SeedDone = std::function<void(const SeedOutputs& seed)>;
 
-// The experiment's numbers, policies and logs; writes no output (the
-// learners' checkpoints aside, into each seed's folder). Under MPI every rank
+// The experiment's numbers, policies and logs; writes no output but what a
+// long run needs while it trains, in each seed's folder: the learners'
+// checkpoints (checkpoints/) and their progress_*.csv, a row appended per
+// iteration (write_seed_outputs replaces them with the finished logs). Under MPI every rank
 // trains its share of the units and only the root's report is filled (the
 // others' are empty).
 PolicyExperimentReport compute_policy_experiment(const PolicyExperiment& experiment, const PolicyExperimentOptions& options,
