@@ -3,7 +3,7 @@
 
 Checking only (never a runtime dependency). Needs Debian's Python with POT:
   scripts/deps.sh
-Usage: /usr/bin/python3 scripts/compare_pot.py build/bin/psd [N]
+Usage: /usr/bin/python3 scripts/compare_pot.py build/bin/psd [N] [--solver sinkhorn --reg 0.01] [--out csv|npy]
 
 Writes two N-row feature files (K = 3, uniform in [0,1), seed 0). Then times,
 the same way (a fresh process, wall clock, best of 3), the two commands a user
@@ -15,7 +15,14 @@ writing the non-zero plan entries as CSV rows i,j,mass:
     (numItermax 1e7 so that it finishes), numpy.savetxt of the entries.
 It also prints the time of ot.emd alone (inside the script) and compares the
 two optimal values.
+
+With --solver sinkhorn the two commands solve the entropic transport with
+epsilon = --reg to marginals within 1e-9 (POT: ot.sinkhorn with stopThr 1e-9
+and numItermax 1e6) and write the plan: psd to plan.csv (entries above
+1e-12 of the mass) or, with --out npy, the dense plan.npy; the POT script
+np.save()s its dense plan. Both plans are then compared entry by entry.
 """
+import argparse
 import csv
 import subprocess
 import sys
@@ -28,17 +35,23 @@ POT_SCRIPT = r"""
 import sys, time
 import numpy as np
 import ot
-d = sys.argv[1]
+d, solver, reg = sys.argv[1], sys.argv[2], float(sys.argv[3])
 x = np.loadtxt(d + "/imit.csv", delimiter=",", skiprows=1)
 y = np.loadtxt(d + "/demo.csv", delimiter=",", skiprows=1)
 cost = np.maximum(x[:, None, :] - y[None, :, :], 0).sum(axis=2)
 a = np.full(len(x), 1.0 / len(x))
 b = np.full(len(y), 1.0 / len(y))
 t0 = time.perf_counter()
-plan = ot.emd(a, b, cost, numItermax=10_000_000)
+if solver == "exact":
+    plan = ot.emd(a, b, cost, numItermax=10_000_000)
+else:
+    plan = ot.sinkhorn(a, b, cost, reg, stopThr=1e-9, numItermax=1_000_000)
 solve = time.perf_counter() - t0
-i, j = np.nonzero(plan)
-np.savetxt(d + "/pot_plan.csv", np.column_stack([i, j, plan[i, j]]), fmt=["%d", "%d", "%.17g"], delimiter=",")
+if solver == "exact":
+    i, j = np.nonzero(plan)
+    np.savetxt(d + "/pot_plan.csv", np.column_stack([i, j, plan[i, j]]), fmt=["%d", "%d", "%.17g"], delimiter=",")
+else:
+    np.save(d + "/pot_plan.npy", plan)
 print(f"{float((plan * cost).sum())!r} {solve!r} {ot.__version__}")
 """
 
@@ -52,8 +65,23 @@ def best_of(command, runs=3):
     return best, out
 
 
-psd = sys.argv[1]
-n = int(sys.argv[2]) if len(sys.argv) > 2 else 1000
+def read_plan(path, n, m):
+    if path.endswith(".npy"):
+        return np.load(path)
+    plan = np.zeros((n, m))
+    rows = np.loadtxt(path, delimiter=",", skiprows=1, ndmin=2)
+    plan[rows[:, 0].astype(int), rows[:, 1].astype(int)] = rows[:, 2]
+    return plan
+
+
+parser = argparse.ArgumentParser(description="psd match against numpy + POT, end to end")
+parser.add_argument("psd")
+parser.add_argument("n", type=int, nargs="?", default=1000)
+parser.add_argument("--solver", choices=["exact", "sinkhorn"], default="exact")
+parser.add_argument("--reg", type=float, default=0.01)
+parser.add_argument("--out", choices=["csv", "npy"], default="csv", help="psd's plan file (sinkhorn)")
+args = parser.parse_args()
+n = args.n
 rng = np.random.default_rng(0)
 x, y = rng.random((n, 3)), rng.random((n, 3))
 
@@ -65,13 +93,22 @@ with tempfile.TemporaryDirectory() as d:
             w.writerows([[repr(v) for v in row] for row in f])
     with open(f"{d}/pot_match.py", "w") as fh:
         fh.write(POT_SCRIPT)
-    psd_time, out = best_of([psd, "match", "--demos", f"{d}/demo.csv", "--imitator", f"{d}/imit.csv", "--out", f"{d}/plan.csv"])
+    command = [args.psd, "match", "--demos", f"{d}/demo.csv", "--imitator", f"{d}/imit.csv"]
+    plan_file = f"{d}/plan.{args.out}"
+    if args.solver == "sinkhorn":
+        command += ["--solver", "sinkhorn", "--reg", str(args.reg)] + (["--dense"] if args.out == "npy" else [])
+    psd_time, out = best_of(command + ["--out", plan_file])
     psd_value = float(out.split(":")[1].split()[0])
-    pot_time, out = best_of([sys.executable, f"{d}/pot_match.py", d])
+    pot_time, out = best_of([sys.executable, f"{d}/pot_match.py", d, args.solver, str(args.reg)])
     pot_value, pot_solve, version = out.split()
     pot_value, pot_solve = float(pot_value), float(pot_solve)
+    plan_difference = None
+    if args.solver == "sinkhorn":
+        plan_difference = float(np.abs(read_plan(plan_file, n, n) - np.load(f"{d}/pot_plan.npy")).max())
 
-print(f"N = {n}: psd value {psd_value:.12g}, POT value {pot_value:.12g}, difference {abs(psd_value - pot_value):.2e}")
-print(f"end to end (CSV in, plan out, best of 3): psd match {psd_time * 1000:.0f} ms, "
-      f"numpy + POT {version} {pot_time * 1000:.0f} ms (ratio psd / POT {psd_time / pot_time:.2f}); "
-      f"ot.emd alone {pot_solve * 1000:.1f} ms")
+what = "ot.emd" if args.solver == "exact" else f"ot.sinkhorn (reg {args.reg})"
+print(f"N = {n}, {args.solver}: psd value {psd_value:.12g}, POT value {pot_value:.12g}, difference {abs(psd_value - pot_value):.2e}"
+      + ("" if plan_difference is None else f", largest plan difference {plan_difference:.2e}"))
+print(f"end to end (CSV in, plan out as {args.out if args.solver == 'sinkhorn' else 'csv'}, best of 3): psd match "
+      f"{psd_time * 1000:.0f} ms, numpy + POT {version} {pot_time * 1000:.0f} ms (ratio psd / POT {psd_time / pot_time:.2f}); "
+      f"{what} alone {pot_solve * 1000:.1f} ms")

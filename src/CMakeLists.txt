@@ -51,7 +51,7 @@ target_link_libraries(psd_dominance PUBLIC psd_ot PRIVATE $<BUILD_INTERFACE:psd_
 target_compile_options(psd_dominance PRIVATE -fopenmp-simd)
 
 # psd::io: CSV and JSON files.
-add_library(psd_io io/csv.cpp io/json.cpp)
+add_library(psd_io io/csv.cpp io/json.cpp io/plan.cpp)
 target_link_libraries(psd_io PUBLIC psd_dominance nlohmann_json::nlohmann_json PRIVATE $<BUILD_INTERFACE:psd_warnings>)
 
 # psd::clp: COIN-OR Clp wrappers (LP / convex QP): LPAL's and BROIL's programs, and the solvers' cross-checks.

@@ -13,7 +13,7 @@ psd_test(ot_test ot/exact_test.cpp ot/regularized_test.cpp ot/sorted_1d_test.cpp
 psd_test(dominance_test dominance/subdominance_test.cpp dominance/pareto_test.cpp dominance/stochastic_test.cpp
          dominance/risk_test.cpp dominance/pss_test.cpp dominance/bound_test.cpp dominance/properties_test.cpp
          dominance/certificate_test.cpp)
-psd_test(io_test io/csv_test.cpp)
+psd_test(io_test io/csv_test.cpp io/plan_test.cpp)
 psd_test(plot_test plot/figure_test.cpp)
 target_link_libraries(plot_test PRIVATE psd_plot)
 

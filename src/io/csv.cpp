@@ -1,15 +1,20 @@
 #include "psd/io/csv.hpp"
 
+#include <fcntl.h>
+#include <sys/mman.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <deque>
 #include <fstream>
 #include <iterator>
 #include <map>
 #include <sstream>
+#include <string_view>
 
 #include "psd/core/file.hpp"
 #include "psd/core/error.hpp"
@@ -19,27 +24,47 @@ namespace psd::io {
 namespace {
 
 struct Field {
-  std::string text;
-  long column;  // 1-based character column where the field starts
+  std::string_view text;  // into the file's content, or into Table::unescaped for a quoted field with "" escapes
+  long column;            // 1-based character column where the field starts
 };
 
 bool is_blank(char c) { return c == ' ' || c == '\t'; }
 
-// Splits one CSV line; quoted fields may contain commas and "" escapes.
-// Spaces and tabs around a field are dropped, on both sides alike.
-std::vector<Field> split_line(const std::string& line, const std::string& path, long line_no) {
-  std::vector<Field> fields;
+struct Table {
+  std::vector<Field> header;
+  std::vector<Field> fields;            // every data row's fields, one row after another
+  std::vector<std::size_t> row_begin;   // row r is fields[row_begin[r], row_begin[r + 1])
+  std::vector<long> line_numbers;       // file line of each row
+  std::deque<std::string> unescaped;    // quoted fields with "" escapes, unescaped (stable addresses)
+  std::size_t rows() const { return line_numbers.size(); }
+  std::size_t row_size(std::size_t r) const { return row_begin[r + 1] - row_begin[r]; }
+  const Field& at(std::size_t r, std::size_t c) const { return fields[row_begin[r] + c]; }
+};
+
+std::string_view trim_right(std::string_view s) {
+  while (!s.empty() && is_blank(s.back())) s.remove_suffix(1);
+  return s;
+}
+
+// Splits one CSV line into `out`; quoted fields may contain commas and ""
+// escapes. Spaces and tabs around a field are dropped, on both sides alike.
+void split_line(std::string_view line, const std::string& path, long line_no, std::vector<Field>& out,
+                std::deque<std::string>& unescaped) {
   std::size_t pos = 0;
   while (true) {
-    Field f{"", static_cast<long>(pos) + 1};
+    Field f{{}, static_cast<long>(pos) + 1};
     while (pos < line.size() && is_blank(line[pos])) ++pos;
     if (pos < line.size() && line[pos] == '"') {
       ++pos;
-      bool closed = false;
+      const std::size_t start = pos;
+      bool closed = false, escaped = false;
+      std::string text;
       while (pos < line.size()) {
         if (line[pos] == '"') {
           if (pos + 1 < line.size() && line[pos + 1] == '"') {
-            f.text += '"';
+            if (!escaped) text.assign(line.substr(start, pos - start));
+            escaped = true;
+            text += '"';
             pos += 2;
             continue;
           }
@@ -47,68 +72,111 @@ std::vector<Field> split_line(const std::string& line, const std::string& path, 
           ++pos;
           break;
         }
-        f.text += line[pos++];
+        if (escaped) text += line[pos];
+        ++pos;
       }
       if (!closed) throw InputError(path, line_no, f.column, "unterminated quoted field");
+      if (escaped) {
+        unescaped.push_back(std::move(text));
+        f.text = unescaped.back();
+      } else {
+        f.text = line.substr(start, pos - 1 - start);
+      }
       while (pos < line.size() && is_blank(line[pos])) ++pos;
       if (pos < line.size() && line[pos] != ',')
         throw InputError(path, line_no, static_cast<long>(pos) + 1, "unexpected text after a quoted field");
     } else {
       const std::size_t end = line.find(',', pos);
-      f.text = line.substr(pos, end == std::string::npos ? std::string::npos : end - pos);
-      while (!f.text.empty() && is_blank(f.text.back())) f.text.pop_back();
-      pos = end == std::string::npos ? line.size() : end;
+      f.text = trim_right(line.substr(pos, end == std::string_view::npos ? std::string_view::npos : end - pos));
+      pos = end == std::string_view::npos ? line.size() : end;
     }
-    fields.push_back(std::move(f));
+    out.push_back(f);
     if (pos >= line.size()) break;
     ++pos;  // the comma
     if (pos == line.size()) {
-      fields.push_back({"", static_cast<long>(pos) + 1});
+      out.push_back({{}, static_cast<long>(pos) + 1});
       break;
     }
   }
-  return fields;
 }
 
-struct Table {
-  std::vector<Field> header;
-  std::vector<std::vector<Field>> rows;
-  std::vector<long> line_numbers;  // file line of each row
+// A file's bytes: mapped into memory when it is a regular file (no copy, no
+// zero-fill), read whole otherwise (a pipe, /dev/stdin).
+class FileContent {
+ public:
+  explicit FileContent(const std::string& path) {
+    const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+    if (fd < 0) throw InputError(path, 0, 0, "cannot open file");
+    struct stat st {};
+    if (::fstat(fd, &st) == 0 && S_ISREG(st.st_mode) && st.st_size > 0) {
+      void* map = ::mmap(nullptr, static_cast<std::size_t>(st.st_size), PROT_READ, MAP_PRIVATE | MAP_POPULATE, fd, 0);
+      if (map != MAP_FAILED) {
+        map_ = static_cast<const char*>(map);
+        size_ = static_cast<std::size_t>(st.st_size);
+        ::close(fd);
+        return;
+      }
+    }
+    char buf[1 << 16];
+    while (true) {
+      const ssize_t got = ::read(fd, buf, sizeof buf);
+      if (got < 0) {
+        ::close(fd);
+        throw InputError(path, 0, 0, "read error");
+      }
+      if (got == 0) break;
+      copy_.append(buf, static_cast<std::size_t>(got));
+    }
+    ::close(fd);
+  }
+  ~FileContent() {
+    if (map_) ::munmap(const_cast<char*>(map_), size_);
+  }
+  FileContent(const FileContent&) = delete;
+  FileContent& operator=(const FileContent&) = delete;
+  std::string_view view() const { return map_ ? std::string_view(map_, size_) : std::string_view(copy_); }
+
+ private:
+  const char* map_ = nullptr;
+  std::size_t size_ = 0;
+  std::string copy_;
 };
 
-std::string read_content(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, 0, 0, "cannot open file");
-  std::string content((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (in.bad()) throw InputError(path, 0, 0, "read error");
-  return content;
-}
-
 // Lines end with \n, \r\n or a lone \r; a UTF-8 byte order mark before the
-// header is dropped. `path` names the text in error messages.
-Table parse_table(const std::string& content, const std::string& path) {
-  std::size_t pos = content.compare(0, 3, "\xEF\xBB\xBF") == 0 ? 3 : 0;
+// header is dropped. `path` names the text in error messages. The fields
+// point into `content`, which must outlive the table.
+Table parse_table(std::string_view content, const std::string& path) {
+  std::size_t pos = content.substr(0, 3) == "\xEF\xBB\xBF" ? 3 : 0;
+  const std::string_view all = content;
   Table t;
-  std::string line;
+  // room for every row's fields at once: lines x the first line's fields
+  const auto lines = static_cast<std::size_t>(std::count(content.begin(), content.end(), '\n')) + 1;
+  const std::size_t first_end = content.find('\n');
+  const std::string_view first = content.substr(0, first_end);
+  t.fields.reserve(lines * static_cast<std::size_t>(std::count(first.begin(), first.end(), ',') + 1));
+  t.line_numbers.reserve(lines);
+  t.row_begin.reserve(lines + 1);
   long line_no = 0;
   bool have_header = false;
+  t.row_begin.push_back(0);
   while (pos < content.size()) {
-    const std::size_t end = content.find_first_of("\r\n", pos);
-    line.assign(content, pos, end == std::string::npos ? std::string::npos : end - pos);
-    pos = end == std::string::npos ? content.size() : end + (content.compare(end, 2, "\r\n") == 0 ? 2 : 1);
+    std::size_t end = pos;
+    while (end < content.size() && content[end] != '\n' && content[end] != '\r') ++end;
+    const std::string_view line = all.substr(pos, end - pos);
+    pos = end == content.size() ? end : end + (content[end] == '\r' && end + 1 < content.size() && content[end + 1] == '\n' ? 2 : 1);
     ++line_no;
-    if (line.find_first_not_of(" \t") == std::string::npos) continue;  // blank line
-    auto fields = split_line(line, path, line_no);
+    if (line.find_first_not_of(" \t") == std::string_view::npos) continue;  // blank line
     if (!have_header) {
-      t.header = std::move(fields);
+      split_line(line, path, line_no, t.header, t.unescaped);
       have_header = true;
       continue;
     }
-    t.rows.push_back(std::move(fields));
+    split_line(line, path, line_no, t.fields, t.unescaped);
+    t.row_begin.push_back(t.fields.size());
     t.line_numbers.push_back(line_no);
   }
   if (!have_header) throw InputError(path, 0, 0, "file is empty (expected a header row)");
-  if (t.rows.empty()) throw InputError(path, 1, 0, "header only: no data rows");
+  if (t.line_numbers.empty()) throw InputError(path, 1, 0, "header only: no data rows");
   return t;
 }
 
@@ -119,17 +187,28 @@ double parse_number(const Field& f, const std::string& path, long line_no, const
   if (!f.text.empty() && *begin == '+') ++begin;
   const auto [ptr, ec] = std::from_chars(begin, end, value);
   if (f.text.empty() || ec != std::errc() || ptr != end)
-    throw InputError(path, line_no, f.column, "column '" + column_name + "': '" + f.text + "' is not a number");
+    throw InputError(path, line_no, f.column, "column '" + column_name + "': '" + std::string(f.text) + "' is not a number");
   if (!std::isfinite(value))
-    throw InputError(path, line_no, f.column, "column '" + column_name + "': '" + f.text + "' is not finite");
+    throw InputError(path, line_no, f.column, "column '" + column_name + "': '" + std::string(f.text) + "' is not finite");
   return value;
 }
 
 }  // namespace
 
-SampleSet read_sample_set_csv(const std::string& path) { return parse_sample_set_csv(read_content(path), path); }
+namespace {
+SampleSet sample_set_of(std::string_view content, const std::string& path);
+}  // namespace
 
-SampleSet parse_sample_set_csv(const std::string& content, const std::string& path) {
+SampleSet read_sample_set_csv(const std::string& path) {
+  const FileContent content(path);
+  return sample_set_of(content.view(), path);
+}
+
+SampleSet parse_sample_set_csv(const std::string& content, const std::string& path) { return sample_set_of(content, path); }
+
+namespace {
+
+SampleSet sample_set_of(std::string_view content, const std::string& path) {
   const Table t = parse_table(content, path);
   int weight_col = -1, id_col = -1, label_col = -1;
   std::vector<int> feature_cols;
@@ -138,38 +217,39 @@ SampleSet parse_sample_set_csv(const std::string& content, const std::string& pa
   for (std::size_t c = 0; c < t.header.size(); ++c) {
     const auto& h = t.header[c];
     if (h.text.empty()) throw InputError(path, 1, h.column, "empty column name in the header");
-    if (!seen.emplace(h.text, static_cast<int>(c)).second)
-      throw InputError(path, 1, h.column, "duplicate column name '" + h.text + "'");
+    if (!seen.emplace(std::string(h.text), static_cast<int>(c)).second)
+      throw InputError(path, 1, h.column, "duplicate column name '" + std::string(h.text) + "'");
     if (h.text == "weight") weight_col = static_cast<int>(c);
     else if (h.text == "id") id_col = static_cast<int>(c);
     else if (h.text == "label") label_col = static_cast<int>(c);
     else {
       feature_cols.push_back(static_cast<int>(c));
-      names.push_back(h.text);
+      names.emplace_back(h.text);
     }
   }
   if (feature_cols.empty()) throw InputError(path, 1, 1, "no feature columns (K = 0): every column is weight, id or label");
 
-  const auto n = static_cast<Eigen::Index>(t.rows.size());
+  const auto n = static_cast<Eigen::Index>(t.rows());
   Matrix features(n, static_cast<Eigen::Index>(feature_cols.size()));
   Vector weights = weight_col >= 0 ? Vector(n) : Vector();
   std::vector<std::string> ids, labels;
   for (Eigen::Index r = 0; r < n; ++r) {
-    const auto& row = t.rows[r];
-    const long line_no = t.line_numbers[r];
-    if (row.size() != t.header.size())
-      throw InputError(path, line_no, row.size() > t.header.size() ? row[t.header.size()].column : 0,
-                       "ragged row: expected " + std::to_string(t.header.size()) + " fields, got " +
-                           std::to_string(row.size()));
+    const auto row = static_cast<std::size_t>(r);
+    const long line_no = t.line_numbers[row];
+    const std::size_t size = t.row_size(row);
+    if (size != t.header.size())
+      throw InputError(path, line_no, size > t.header.size() ? t.at(row, t.header.size()).column : 0,
+                       "ragged row: expected " + std::to_string(t.header.size()) + " fields, got " + std::to_string(size));
     for (std::size_t c = 0; c < feature_cols.size(); ++c)
-      features(r, static_cast<Eigen::Index>(c)) = parse_number(row[feature_cols[c]], path, line_no, names[c]);
+      features(r, static_cast<Eigen::Index>(c)) = parse_number(t.at(row, feature_cols[c]), path, line_no, names[c]);
     if (weight_col >= 0) {
-      const double w = parse_number(row[weight_col], path, line_no, "weight");
-      if (w < 0) throw InputError(path, line_no, row[weight_col].column, "negative weight " + row[weight_col].text);
+      const Field& f = t.at(row, weight_col);
+      const double w = parse_number(f, path, line_no, "weight");
+      if (w < 0) throw InputError(path, line_no, f.column, "negative weight " + std::string(f.text));
       weights[r] = w;
     }
-    if (id_col >= 0) ids.push_back(row[id_col].text);
-    if (label_col >= 0) labels.push_back(row[label_col].text);
+    if (id_col >= 0) ids.emplace_back(t.at(row, id_col).text);
+    if (label_col >= 0) labels.emplace_back(t.at(row, label_col).text);
   }
   if (weight_col >= 0 && !(weights.sum() > 0))
     throw InputError(path, 1, t.header[weight_col].column, "all weights are zero");
@@ -177,6 +257,8 @@ SampleSet parse_sample_set_csv(const std::string& content, const std::string& pa
     throw InputError(path, 1, t.header[weight_col].column, "the weights sum to more than the largest double; scale them down");
   return SampleSet(std::move(features), std::move(weights), std::move(names), std::move(labels), std::move(ids));
 }
+
+}  // namespace
 
 std::string feature_mismatch(const SampleSet& imitator, const SampleSet& demos, const std::string& demos_source) {
   auto sorted = [](std::vector<std::string> v) {
@@ -200,34 +282,35 @@ SamplePair read_sample_pair(const std::string& demos_path, const std::string& im
 }
 
 Matrix read_weights_csv(const std::string& path, const std::vector<std::string>& names) {
-  const Table t = parse_table(read_content(path), path);
+  const FileContent content(path);
+  const Table t = parse_table(content.view(), path);  // its fields point into content
   std::vector<int> col_of(names.size(), -1);
   std::map<std::string, int> seen;
   for (std::size_t c = 0; c < t.header.size(); ++c) {
     const auto& h = t.header[c];
-    if (!seen.emplace(h.text, static_cast<int>(c)).second)
-      throw InputError(path, 1, h.column, "duplicate column name '" + h.text + "'");
+    if (!seen.emplace(std::string(h.text), static_cast<int>(c)).second)
+      throw InputError(path, 1, h.column, "duplicate column name '" + std::string(h.text) + "'");
     bool found = false;
     for (std::size_t k = 0; k < names.size(); ++k)
       if (names[k] == h.text) {
         col_of[k] = static_cast<int>(c);
         found = true;
       }
-    if (!found) throw InputError(path, 1, h.column, "column '" + h.text + "' is not a feature of the sample files");
+    if (!found) throw InputError(path, 1, h.column, "column '" + std::string(h.text) + "' is not a feature of the sample files");
   }
   for (std::size_t k = 0; k < names.size(); ++k)
     if (col_of[k] < 0) throw InputError(path, 1, 0, "missing feature column '" + names[k] + "'");
-  Matrix thetas(static_cast<Eigen::Index>(t.rows.size()), static_cast<Eigen::Index>(names.size()));
-  for (std::size_t r = 0; r < t.rows.size(); ++r) {
-    const auto& row = t.rows[r];
-    if (row.size() != t.header.size())
+  Matrix thetas(static_cast<Eigen::Index>(t.rows()), static_cast<Eigen::Index>(names.size()));
+  for (std::size_t r = 0; r < t.rows(); ++r) {
+    if (t.row_size(r) != t.header.size())
       throw InputError(path, t.line_numbers[r], 0,
                        "ragged row: expected " + std::to_string(t.header.size()) + " fields, got " +
-                           std::to_string(row.size()));
+                           std::to_string(t.row_size(r)));
     for (std::size_t k = 0; k < names.size(); ++k) {
-      const Field& f = row[col_of[k]];
+      const Field& f = t.at(r, col_of[k]);
       const double v = parse_number(f, path, t.line_numbers[r], names[k]);
-      if (v < 0) throw InputError(path, t.line_numbers[r], f.column, "weight " + f.text + " is negative (theta must be >= 0)");
+      if (v < 0)
+        throw InputError(path, t.line_numbers[r], f.column, "weight " + std::string(f.text) + " is negative (theta must be >= 0)");
       thetas(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(k)) = v;
     }
   }

@@ -78,6 +78,30 @@ assert abs(sum(float(r['mass']) for r in rows)-1)<1e-12 and len(rows)==6"
 check "match quadratic" expect_exit 0 "$PSD" match --demos "$ex/demos.csv" --imitator "$ex/imitator.csv" --solver quadratic --reg 0.01 --out "$tmp/q.csv"
 check "match bad solver" expect_exit 2 "$PSD" match --demos "$ex/demos.csv" --imitator "$ex/imitator.csv" --solver magic --out "$tmp/m.csv"
 check "no plan on failure" test ! -e "$tmp/m.csv"
+# plans as numpy files, and the regularised plan's threshold
+check "match npy" expect_exit 0 "$PSD" match --demos "$ex/demos.csv" --imitator "$ex/imitator.csv" --out "$tmp/plan.npy"
+check "match csv of the same" expect_exit 0 "$PSD" match --demos "$ex/demos.csv" --imitator "$ex/imitator.csv" --out "$tmp/same.csv"
+check "npy triplets equal the csv" $PY -c "
+import numpy as np
+p = np.load('$tmp/plan.npy'); c = np.loadtxt('$tmp/same.csv', delimiter=',', skiprows=1, ndmin=2)
+assert p.dtype == np.float64 and p.shape == c.shape and p.shape[1] == 3 and np.array_equal(p, c), (p, c)
+"
+check "match sinkhorn dense npy" expect_exit 0 "$PSD" match --demos "$ex/demos.csv" --imitator "$ex/imitator.csv" --solver sinkhorn --reg 0.05 --dense --out "$tmp/dense.npy"
+check "match sinkhorn thresholded csv" expect_exit 0 "$PSD" match --demos "$ex/demos.csv" --imitator "$ex/imitator.csv" --solver sinkhorn --reg 0.05 --threshold 0.01 --out "$tmp/thr.csv"
+check "threshold drops mass and says so" $PY -c "
+import numpy as np, csv, re
+dense = np.load('$tmp/dense.npy')
+rows = list(csv.DictReader(open('$tmp/thr.csv')))
+kept = {(int(r['i']), int(r['j'])): float(r['mass']) for r in rows}
+assert all(m >= 0.01 * dense.sum() for m in kept.values()) and all(dense[k] == m for k, m in kept.items())
+dropped = float(re.search(r'not written: (\\S+)', open('$tmp/out').read()).group(1))
+assert abs(dropped - (dense.sum() - sum(kept.values()))) <= 1e-3 * max(dropped, 1e-300) + 1e-15, dropped
+"
+check "threshold refused for the exact plan" expect_exit 2 "$PSD" match --demos "$ex/demos.csv" --imitator "$ex/imitator.csv" --threshold 1e-9 --out "$tmp/e.csv"
+check "threshold message" one_line_error "threshold"
+check "dense needs npy" expect_exit 2 "$PSD" match --demos "$ex/demos.csv" --imitator "$ex/imitator.csv" --solver sinkhorn --dense --out "$tmp/d.csv"
+check "plan extension" expect_exit 2 "$PSD" match --demos "$ex/demos.csv" --imitator "$ex/imitator.csv" --out "$tmp/plan.txt"
+check "no plan for refused options" test ! -e "$tmp/e.csv" -a ! -e "$tmp/d.csv" -a ! -e "$tmp/plan.txt"
 
 # fit: the eq. (9) imitator over the shipped Lava World candidates, read back by evaluate
 lava="$EXAMPLES/../data/lava_world"

@@ -1,6 +1,7 @@
 #pragma once
 // Whole-file writes that readers never see half done, and whole-file reads.
 #include <string>
+#include <string_view>
 
 namespace psd {
 
@@ -8,7 +9,7 @@ namespace psd {
 // readers never see a half-written file and a kill or a failed write at any
 // point leaves the previous file intact. On failure the temporary file is
 // removed and InputError "PATH:0:0: write failed: <reason>" is thrown.
-void write_file_atomic(const std::string& path, const std::string& content);
+void write_file_atomic(const std::string& path, std::string_view content);
 
 // The last step of such a write for a file that another library wrote to
 // `tmp` (PLplot's figures): fsyncs tmp and renames it onto path; on failure
