@@ -80,6 +80,7 @@ parser.add_argument("n", type=int, nargs="?", default=1000)
 parser.add_argument("--solver", choices=["exact", "sinkhorn"], default="exact")
 parser.add_argument("--reg", type=float, default=0.01)
 parser.add_argument("--out", choices=["csv", "npy"], default="csv", help="psd's plan file (sinkhorn)")
+parser.add_argument("--repeats", type=int, default=3, help="runs of each command; the best is reported")
 args = parser.parse_args()
 n = args.n
 rng = np.random.default_rng(0)
@@ -97,9 +98,9 @@ with tempfile.TemporaryDirectory() as d:
     plan_file = f"{d}/plan.{args.out}"
     if args.solver == "sinkhorn":
         command += ["--solver", "sinkhorn", "--reg", str(args.reg)] + (["--dense"] if args.out == "npy" else [])
-    psd_time, out = best_of(command + ["--out", plan_file])
+    psd_time, out = best_of(command + ["--out", plan_file], args.repeats)
     psd_value = float(out.split(":")[1].split()[0])
-    pot_time, out = best_of([sys.executable, f"{d}/pot_match.py", d, args.solver, str(args.reg)])
+    pot_time, out = best_of([sys.executable, f"{d}/pot_match.py", d, args.solver, str(args.reg)], args.repeats)
     pot_value, pot_solve, version = out.split()
     pot_value, pot_solve = float(pot_value), float(pot_solve)
     plan_difference = None
@@ -109,6 +110,6 @@ with tempfile.TemporaryDirectory() as d:
 what = "ot.emd" if args.solver == "exact" else f"ot.sinkhorn (reg {args.reg})"
 print(f"N = {n}, {args.solver}: psd value {psd_value:.12g}, POT value {pot_value:.12g}, difference {abs(psd_value - pot_value):.2e}"
       + ("" if plan_difference is None else f", largest plan difference {plan_difference:.2e}"))
-print(f"end to end (CSV in, plan out as {args.out if args.solver == 'sinkhorn' else 'csv'}, best of 3): psd match "
+print(f"end to end (CSV in, plan out as {args.out if args.solver == 'sinkhorn' else 'csv'}, best of {args.repeats}): psd match "
       f"{psd_time * 1000:.0f} ms, numpy + POT {version} {pot_time * 1000:.0f} ms (ratio psd / POT {psd_time / pot_time:.2f}); "
       f"{what} alone {pot_solve * 1000:.1f} ms")

@@ -67,13 +67,13 @@ Runner add_train(CLI::App& app) {
   app.add_option("--signal", args->signal,
                  "Per-rollout signal: demo-normalization (eq. 10), weighted-best-match (eq. 11) or average-subdominance "
                  "(subdominance minimisation)")
-      ->check(CLI::IsMember({"demo-normalization", "weighted-best-match", "average-subdominance"}))
+      ->check(library_check("SIGNAL", [](const std::string& text) { algo::parse_psd_signal(text); }))
       ->capture_default_str();
   app.add_flag("--learn-alpha", t.learn_alpha, "PSD-alpha*: learn alpha jointly (Section 3.3)");
   app.add_option("--alpha-learning-rate", t.alpha_learning_rate, "Adam learning rate of alpha (C.2: 5e-4)")
       ->check(kPositive)->capture_default_str();
   app.add_option("--alpha-update", args->alpha_update, "PSD-alpha*'s step on alpha: ascent (adversarial) or descent")
-      ->check(CLI::IsMember({"ascent", "descent"}))
+      ->check(library_check("DIRECTION", [](const std::string& text) { algo::parse_alpha_update(text); }))
       ->capture_default_str();
   app.add_option("--seed", t.seed, "Seed of the rollouts (and of behaviour cloning)")->capture_default_str();
   app.add_option("--out", args->out, "The kept policy (lowest selection objective), psd-gaussian-mlp-1 JSON")->capture_default_str();
@@ -91,7 +91,7 @@ Runner add_train(CLI::App& app) {
     const auto comm = distributed::Communicator::world();
     algo::PsdTrainerOptions o = args->trainer;
     o.signal = algo::parse_psd_signal(args->signal);
-    o.alpha_update = args->alpha_update == "ascent" ? algo::AlphaUpdate::kAscent : algo::AlphaUpdate::kDescent;
+    o.alpha_update = algo::parse_alpha_update(args->alpha_update);
     o.communicator = comm;
     if (args->resume && args->checkpoint.empty()) throw UsageError("--resume needs --checkpoint");
     o.checkpoint_path = args->checkpoint;

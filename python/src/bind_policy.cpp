@@ -175,9 +175,7 @@ experiments::TrainOptions train_options(const TrainArgs& a) {
   t.rollouts = a.rollouts;
   t.signal = algo::parse_psd_signal(a.signal);
   t.learn_alpha = a.learn_alpha;
-  if (a.alpha_update != "ascent" && a.alpha_update != "descent")
-    throw InvalidArgument("alpha_update: expected ascent or descent, got " + a.alpha_update);
-  t.alpha_update = a.alpha_update == "ascent" ? algo::AlphaUpdate::kAscent : algo::AlphaUpdate::kDescent;
+  t.alpha_update = algo::parse_alpha_update(a.alpha_update);
   t.learning_rate = a.learning_rate;
   t.alpha_learning_rate = a.alpha_learning_rate;
   t.lambda = a.reg;

@@ -20,6 +20,12 @@
 
 namespace psd::algo {
 
+AlphaUpdate parse_alpha_update(std::string_view text) {
+  if (text == "ascent") return AlphaUpdate::kAscent;
+  if (text == "descent") return AlphaUpdate::kDescent;
+  throw InvalidArgument("alpha_update: expected ascent or descent, got " + std::string(text));
+}
+
 void PsdTrainerOptions::validate() const {
   if (iterations < 0 || rollouts < 1) throw InvalidArgument("PsdTrainerOptions: need iterations >= 0 and rollouts >= 1");
   if (!(learning_rate > 0) || !(alpha_learning_rate > 0)) throw InvalidArgument("PsdTrainerOptions: learning rates must be > 0");

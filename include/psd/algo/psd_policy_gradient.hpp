@@ -20,6 +20,7 @@
 #include <cstdint>
 #include <functional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "psd/algo/common/batched_rollout.hpp"
@@ -36,6 +37,8 @@ namespace psd::algo {
 // ablation) the subgradient of the matched cost, then the projection onto
 // {sum alpha = 1, alpha >= floor}.
 enum class AlphaUpdate { kAscent, kDescent };
+// "ascent" or "descent"; InvalidArgument naming alpha_update otherwise.
+AlphaUpdate parse_alpha_update(std::string_view text);
 
 // Which objective picks the kept policy of a run with learned alpha: each
 // iteration's regularised objective at the reference (uniform) alpha, so that
