@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "psd/core/rng.hpp"
+#include "psd/dominance/match.hpp"
 #include "psd/dominance/pss.hpp"
 #include "psd/dominance/stochastic.hpp"
 #include "psd/dominance/subdominance.hpp"
@@ -21,6 +22,30 @@ psd::SampleSet uniform_features(psd::Rng& rng, int n, int k) {
     for (int c = 0; c < k; ++c) f(i, c) = rng.uniform();
   return psd::SampleSet(f);
 }
+
+// Algorithm 1's matching: psd.match(..., solver="quadratic", reg=0.001) on
+// N rollouts x M demonstrations, uniform K = 3 features, beta = 0.001
+void BM_QuadraticMatch(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0)), m = static_cast<int>(state.range(1));
+  psd::Rng rng(2);
+  const auto imit = uniform_features(rng, n, 3), demos = uniform_features(rng, m, 3);
+  psd::dominance::MatchOptions o;
+  o.solver = psd::dominance::MatchSolver::kQuadratic;
+  o.reg = 1e-3;
+  o.margin = 1e-3;
+  double error = 0;
+  long iterations = 0;
+  for (auto _ : state) {
+    const auto r = psd::dominance::match(imit, demos, o);
+    error = r.marginal_error;
+    iterations = r.iterations;
+    benchmark::DoNotOptimize(r.value);
+  }
+  state.counters["marginal_error"] = error;
+  state.counters["iterations"] = static_cast<double>(iterations);
+}
+BENCHMARK(BM_QuadraticMatch)->Args({30, 10})->Args({240, 30})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_QuadraticMatch)->Args({1000, 100})->Iterations(1)->Unit(benchmark::kMillisecond);
 
 void BM_ExactOT(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0)), m = static_cast<int>(state.range(1));
