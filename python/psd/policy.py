@@ -1,4 +1,5 @@
-"""psd.GaussianMlpPolicy to and from PyTorch, and psd.train.
+"""psd.GaussianMlpPolicy to and from PyTorch, and psd.train (Algorithm 1 on a
+built-in environment, or on yours stepped in Python).
 
 to_torch(policy) gives a torch.nn.Module whose forward(obs) returns (mean,
 log_std), the same function as policy.mean to float rounding;
