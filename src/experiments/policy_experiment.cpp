@@ -132,7 +132,9 @@ PolicyExperimentReport compute_policy_experiment(const PolicyExperiment& x, cons
   distributed::run_work_queue(
       comm, unit_of.size(), o.jobs,
       [&](std::size_t q) {
-        const auto [i, learner] = unit_of[q];
+        // (not a structured binding: clang 14, the fuzz build's compiler, cannot capture one)
+        const std::size_t i = unit_of[q].first;
+        const Learner learner = unit_of[q].second;
         return cached_unit(o.cache_dir, unit_key(x, o, plans[i], learner),
                            [&] { return encode(learner_unit(x, o, plans[i], starts[i], learner)); });
       },

@@ -1,18 +1,20 @@
 #include "psd/io/csv.hpp"
 
 #include <fcntl.h>
-#include <sys/mman.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <deque>
 #include <fstream>
 #include <iterator>
 #include <map>
+#include <memory>
 #include <sstream>
 #include <string_view>
 
@@ -100,46 +102,42 @@ void split_line(std::string_view line, const std::string& path, long line_no, st
   }
 }
 
-// A file's bytes: mapped into memory when it is a regular file (no copy, no
-// zero-fill), read whole otherwise (a pipe, /dev/stdin).
+// A file's bytes, read whole into a buffer that is not zero-filled first
+// (a regular file: its size at the start; a pipe or /dev/stdin: in pieces).
+// Read, not mapped, so that a file truncated while it is read gives fewer
+// bytes, never a fault.
 class FileContent {
  public:
   explicit FileContent(const std::string& path) {
     const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
     if (fd < 0) throw InputError(path, 0, 0, "cannot open file");
     struct stat st {};
-    if (::fstat(fd, &st) == 0 && S_ISREG(st.st_mode) && st.st_size > 0) {
-      void* map = ::mmap(nullptr, static_cast<std::size_t>(st.st_size), PROT_READ, MAP_PRIVATE | MAP_POPULATE, fd, 0);
-      if (map != MAP_FAILED) {
-        map_ = static_cast<const char*>(map);
-        size_ = static_cast<std::size_t>(st.st_size);
-        ::close(fd);
-        return;
-      }
-    }
-    char buf[1 << 16];
+    std::size_t capacity = 1 << 16;
+    if (::fstat(fd, &st) == 0 && S_ISREG(st.st_mode) && st.st_size > 0) capacity = static_cast<std::size_t>(st.st_size);
+    data_.reset(new char[capacity]);
     while (true) {
-      const ssize_t got = ::read(fd, buf, sizeof buf);
+      if (size_ == capacity) {  // a pipe, or a file that grew: double the buffer
+        std::unique_ptr<char[]> bigger(new char[2 * capacity]);
+        std::memcpy(bigger.get(), data_.get(), size_);
+        data_ = std::move(bigger);
+        capacity *= 2;
+      }
+      const ssize_t got = ::read(fd, data_.get() + size_, capacity - size_);
+      if (got < 0 && errno == EINTR) continue;
       if (got < 0) {
         ::close(fd);
         throw InputError(path, 0, 0, "read error");
       }
       if (got == 0) break;
-      copy_.append(buf, static_cast<std::size_t>(got));
+      size_ += static_cast<std::size_t>(got);
     }
     ::close(fd);
   }
-  ~FileContent() {
-    if (map_) ::munmap(const_cast<char*>(map_), size_);
-  }
-  FileContent(const FileContent&) = delete;
-  FileContent& operator=(const FileContent&) = delete;
-  std::string_view view() const { return map_ ? std::string_view(map_, size_) : std::string_view(copy_); }
+  std::string_view view() const { return {data_.get(), size_}; }
 
  private:
-  const char* map_ = nullptr;
+  std::unique_ptr<char[]> data_;
   std::size_t size_ = 0;
-  std::string copy_;
 };
 
 // Lines end with \n, \r\n or a lone \r; a UTF-8 byte order mark before the
