@@ -1,6 +1,7 @@
 #include "psd/io/csv.hpp"
 
 #include <fcntl.h>
+#include <sys/mman.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -15,6 +16,7 @@
 #include <iterator>
 #include <map>
 #include <memory>
+#include <new>
 #include <sstream>
 #include <string_view>
 
@@ -113,16 +115,12 @@ class FileContent {
     if (fd < 0) throw InputError(path, 0, 0, "cannot open file");
     struct stat st {};
     std::size_t capacity = 1 << 16;
-    if (::fstat(fd, &st) == 0 && S_ISREG(st.st_mode) && st.st_size > 0) capacity = static_cast<std::size_t>(st.st_size);
-    data_.reset(new char[capacity]);
+    // one byte more than the file, so that the read that finds its end needs no larger buffer
+    if (::fstat(fd, &st) == 0 && S_ISREG(st.st_mode) && st.st_size > 0) capacity = static_cast<std::size_t>(st.st_size) + 1;
+    allocate(capacity);
     while (true) {
-      if (size_ == capacity) {  // a pipe, or a file that grew: double the buffer
-        std::unique_ptr<char[]> bigger(new char[2 * capacity]);
-        std::memcpy(bigger.get(), data_.get(), size_);
-        data_ = std::move(bigger);
-        capacity *= 2;
-      }
-      const ssize_t got = ::read(fd, data_.get() + size_, capacity - size_);
+      if (size_ == capacity_) grow();  // a pipe, or a file that grew
+      const ssize_t got = ::read(fd, data_ + size_, capacity_ - size_);
       if (got < 0 && errno == EINTR) continue;
       if (got < 0) {
         ::close(fd);
@@ -133,11 +131,32 @@ class FileContent {
     }
     ::close(fd);
   }
-  std::string_view view() const { return {data_.get(), size_}; }
+  ~FileContent() { release(); }
+  FileContent(const FileContent&) = delete;
+  FileContent& operator=(const FileContent&) = delete;
+  std::string_view view() const { return {data_, size_}; }
 
  private:
-  std::unique_ptr<char[]> data_;
-  std::size_t size_ = 0;
+  // anonymous memory with its pages made at once (MAP_POPULATE): the read
+  // then copies into pages that exist instead of faulting one page at a time
+  void allocate(std::size_t capacity) {
+    void* p = ::mmap(nullptr, capacity, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS | MAP_POPULATE, -1, 0);
+    if (p == MAP_FAILED) throw std::bad_alloc();
+    data_ = static_cast<char*>(p);
+    capacity_ = capacity;
+  }
+  void grow() {
+    char* old = data_;
+    const std::size_t old_capacity = capacity_;
+    allocate(2 * old_capacity);
+    std::memcpy(data_, old, size_);
+    ::munmap(old, old_capacity);
+  }
+  void release() {
+    if (data_) ::munmap(data_, capacity_);
+  }
+  char* data_ = nullptr;
+  std::size_t capacity_ = 0, size_ = 0;
 };
 
 // Lines end with \n, \r\n or a lone \r; a UTF-8 byte order mark before the
