@@ -233,6 +233,10 @@ namespace {
 // Bumped whenever a change to the learners or their evaluation changes a
 // unit's bytes for the same inputs, so that old cached units are not read.
 constexpr int kUnitFormat = 1;
+// Bumped whenever the quadratic matching's iterates change (its plans differ
+// within the solver's tolerance, and Algorithm 1's runs then differ): only the
+// units that solve a matching are retrained. 2: Newton from the exact duals.
+constexpr int kMatchingFormat = 2;
 
 std::string bytes_of(const void* data, std::size_t size) { return {static_cast<const char*>(data), size}; }
 
@@ -287,7 +291,10 @@ std::string unit_key(const PolicyExperiment& x, const PolicyExperimentOptions& o
     k["rollouts"] = t.rollouts;
     k["learning_rate"] = t.learning_rate;
     k["margin"] = t.margin;
-    if (k["signal"] != "average-subdominance") k["lambda"] = t.lambda;  // the independent coupling reads no lambda
+    if (k["signal"] != "average-subdominance") {  // the independent coupling reads no lambda and solves no matching
+      k["lambda"] = t.lambda;
+      k["matching"] = kMatchingFormat;
+    }
     k["standardize_features"] = settings.standardize_features;
     if (run->learn_alpha) {
       k["alpha_update"] = run->alpha_update == algo::AlphaUpdate::kAscent ? "ascent" : "descent";

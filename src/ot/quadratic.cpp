@@ -1,14 +1,30 @@
 // Quadratically regularised OT by semismooth Newton on its smooth dual
 // (the dual of Blondel, Seguy & Rolet 2018, "Smooth and Sparse Optimal
-// Transport"): concave, piecewise quadratic, with generalised Hessian given by
-// the active set {f_i + g_j > C_ij}.
+// Transport"; the Newton method of Lorenz, Manns & Meyer 2021): concave,
+// piecewise quadratic, with generalised Hessian given by the active set
+// {f_i + g_j > C_ij}.
+//
+// Two things make it fast on Algorithm 1's matchings, where lambda is small
+// against the costs and the plan has about N + M non-zeros:
+// - the start is the exact transport's duals (the network simplex, a few
+//   milliseconds at 1000 x 100) shifted so that the exact plan's arcs are
+//   active: the active set is then nearly the final one, and Newton needs a
+//   handful of steps instead of walking in from a dense start;
+// - the Newton system is reduced to the smaller side by its Schur
+//   complement, O(sum_i r_i^2 + M^3) for r_i active entries in row i, instead
+//   of factoring the full (N + M) x (N + M) matrix.
 #include "psd/ot/quadratic.hpp"
+
+#include <fmt/format.h>
 
 #include <Eigen/Cholesky>
 #include <chrono>
 #include <cmath>
+#include <limits>
+#include <vector>
 
 #include "psd/core/error.hpp"
+#include "psd/ot/exact.hpp"
 
 namespace psd::ot {
 
@@ -20,25 +36,170 @@ void QuadraticOptions::validate() const {
 
 namespace {
 
+// The dual D(f, g) = a.f + b.g - sum_ij [f_i + g_j - C_ij]_+^2 / (4 lambda) at
+// one point, with its gradient (the marginal residuals of the plan
+// gamma = [f + g - C]_+ / (2 lambda)).
 struct DualPoint {
-  double value;   // a.f + b.g - sum [f+g-C]_+^2 / (4 lambda)
+  Vector f, g;
+  double value = 0;
   Vector grad_f;  // a - gamma 1
   Vector grad_g;  // b - gamma^T 1
+  double marginal_error() const { return std::max(grad_f.cwiseAbs().maxCoeff(), grad_g.cwiseAbs().maxCoeff()); }
 };
 
-DualPoint evaluate_dual(const Vector& a, const Vector& b, const Matrix& cost, double lambda, const Vector& f,
-                        const Vector& g) {
-  DualPoint p{a.dot(f) + b.dot(g), a, b};
-  for (Eigen::Index i = 0; i < cost.rows(); ++i)
-    for (Eigen::Index j = 0; j < cost.cols(); ++j) {
-      const double s = f[i] + g[j] - cost(i, j);
+// O(N M): one pass over the cost, row by row (row-major storage).
+DualPoint evaluate_dual(const Vector& a, const Vector& b, const Matrix& cost, double lambda, Vector f, Vector g) {
+  DualPoint p{std::move(f), std::move(g), 0, a, b};
+  p.value = a.dot(p.f) + b.dot(p.g);
+  const Eigen::Index m = cost.cols();
+  for (Eigen::Index i = 0; i < cost.rows(); ++i) {
+    const double* c = cost.row(i).data();
+    double row_mass = 0, row_square = 0;
+    for (Eigen::Index j = 0; j < m; ++j) {
+      const double s = p.f[i] + p.g[j] - c[j];
       if (s <= 0) continue;
-      p.value -= s * s / (4 * lambda);
-      const double gamma = s / (2 * lambda);
-      p.grad_f[i] -= gamma;
-      p.grad_g[j] -= gamma;
+      row_square += s * s;
+      row_mass += s;
+      p.grad_g[j] -= s / (2 * lambda);
     }
+    p.value -= row_square / (4 * lambda);
+    p.grad_f[i] -= row_mass / (2 * lambda);
+  }
   return p;
+}
+
+// The ascent direction of one semismooth Newton step at p: the solution of
+// [D_r A; A^T D_c] (s_f, s_g) = 2 lambda (grad_f, grad_g) (A the 0/1 active
+// pattern, D_r and D_c its row and column counts, plus a tiny ridge for the
+// constant direction (1, -1)), with f eliminated by the Schur complement. A
+// row or column without active entries is decoupled from the others; its
+// entry of the gradient is its whole marginal, and its step is the rise that
+// activates its cheapest entry with that marginal.
+void newton_direction(const Vector& a, const Vector& b, const Matrix& cost, double lambda, const DualPoint& p,
+                      Vector& s_f, Vector& s_g) {
+  const Eigen::Index n = cost.rows(), m = cost.cols();
+  std::vector<std::vector<int>> active(static_cast<std::size_t>(n));
+  Vector col_count = Vector::Zero(m);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const double* c = cost.row(i).data();
+    auto& row = active[static_cast<std::size_t>(i)];
+    for (Eigen::Index j = 0; j < m; ++j)
+      if (p.f[i] + p.g[j] - c[j] > 0) {
+        row.push_back(static_cast<int>(j));
+        col_count[j] += 1;
+      }
+  }
+  const double ridge = 1e-10 * std::max(1.0, static_cast<double>(std::max(n, m)));
+  const Vector rhs_f = 2 * lambda * p.grad_f, rhs_g = 2 * lambda * p.grad_g;
+  // Schur complement S = D_c - A^T D_r^-1 A on the columns that have active entries
+  Matrix schur = Matrix::Zero(m, m);
+  Vector rhs = rhs_g;
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const auto& row = active[static_cast<std::size_t>(i)];
+    if (row.empty()) continue;
+    const double w = 1.0 / (static_cast<double>(row.size()) + ridge);
+    for (int j : row) {
+      rhs[j] -= w * rhs_f[i];
+      for (int k : row) schur(j, k) -= w;
+    }
+  }
+  for (Eigen::Index j = 0; j < m; ++j) schur(j, j) += col_count[j] + ridge;
+  s_g.setZero(m);
+  std::vector<int> coupled;
+  for (Eigen::Index j = 0; j < m; ++j)
+    if (col_count[j] > 0) coupled.push_back(static_cast<int>(j));
+  if (!coupled.empty()) {
+    const auto k = static_cast<Eigen::Index>(coupled.size());
+    Matrix s(k, k);
+    Vector r(k);
+    for (Eigen::Index x = 0; x < k; ++x) {
+      r[x] = rhs[coupled[static_cast<std::size_t>(x)]];
+      for (Eigen::Index y = 0; y < k; ++y) s(x, y) = schur(coupled[static_cast<std::size_t>(x)], coupled[static_cast<std::size_t>(y)]);
+    }
+    const Vector sol = s.ldlt().solve(r);
+    for (Eigen::Index x = 0; x < k; ++x) s_g[coupled[static_cast<std::size_t>(x)]] = sol[x];
+  }
+  // inactive columns: rise until the cheapest entry carries the column's marginal
+  for (Eigen::Index j = 0; j < m; ++j) {
+    if (col_count[j] > 0 || !(b[j] > 0)) continue;
+    double gap = std::numeric_limits<double>::infinity();
+    for (Eigen::Index i = 0; i < n; ++i) gap = std::min(gap, cost(i, j) - p.f[i] - p.g[j]);
+    s_g[j] = gap + 2 * lambda * b[j];
+  }
+  s_f.setZero(n);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const auto& row = active[static_cast<std::size_t>(i)];
+    if (!row.empty()) {
+      double coupling = 0;
+      for (int j : row) coupling += s_g[j];
+      s_f[i] = (rhs_f[i] - coupling) / (static_cast<double>(row.size()) + ridge);
+    } else if (a[i] > 0) {
+      const double* c = cost.row(i).data();
+      double gap = std::numeric_limits<double>::infinity();
+      for (Eigen::Index j = 0; j < m; ++j) gap = std::min(gap, c[j] - p.f[i] - p.g[j] - s_g[j]);
+      s_f[i] = gap + 2 * lambda * a[i];
+    }
+  }
+}
+
+TransportResult solve_on_reduced_cost(const Vector& a, const Vector& b, const Matrix& cost, const QuadraticOptions& options) {
+  const Eigen::Index n = a.size(), m = b.size();
+  const double lambda = options.lambda;
+  // Two starts; Newton begins at the one with the larger dual value:
+  // - every entry active: f_i + g_j - C_ij >= 2 lambda a_i > 0 (good when
+  //   lambda is large against the costs and the plan is dense);
+  // - the exact transport's duals, raised by lambda a_i and lambda b_j so
+  //   that the arcs with zero reduced cost, the exact plan's among them, are
+  //   active (good when lambda is small and the plan sparse).
+  Vector f_dense(n);
+  for (Eigen::Index i = 0; i < n; ++i) f_dense[i] = cost.row(i).maxCoeff() + 2 * lambda * a[i];
+  DualPoint point = evaluate_dual(a, b, cost, lambda, std::move(f_dense), Vector::Zero(m));
+  {
+    const TransportResult exact = solve_exact(a, b, cost);
+    if (exact.status == Status::kOptimal) {
+      DualPoint sparse = evaluate_dual(a, b, cost, lambda, exact.row_dual + lambda * a, exact.col_dual + lambda * b);
+      if (sparse.value > point.value) point = std::move(sparse);
+    }
+  }
+  TransportResult result;
+  result.status = Status::kNotConverged;
+  const double scale = 1.0 + std::max(a.maxCoeff(), b.maxCoeff());
+  Vector s_f(n), s_g(m);
+  for (long it = 0; it < options.max_iterations; ++it) {
+    if (point.marginal_error() <= options.tolerance * scale) {
+      result.status = Status::kOptimal;
+      break;
+    }
+    result.iterations = it + 1;
+    newton_direction(a, b, cost, lambda, point, s_f, s_g);
+    // backtracking on the concave dual (Armijo); near the solution the dual's
+    // changes fall below its rounding, so a step that shrinks the gradient is
+    // accepted too
+    const double slope = point.grad_f.dot(s_f) + point.grad_g.dot(s_g);
+    const double grad_norm = std::sqrt(point.grad_f.squaredNorm() + point.grad_g.squaredNorm());
+    double t = 1.0;
+    bool moved = false;
+    for (int ls = 0; ls < 60 && !moved; ++ls, t *= 0.5) {
+      DualPoint trial = evaluate_dual(a, b, cost, lambda, point.f + t * s_f, point.g + t * s_g);
+      const double trial_norm = std::sqrt(trial.grad_f.squaredNorm() + trial.grad_g.squaredNorm());
+      if (trial.value >= point.value + 1e-4 * t * slope || trial_norm <= (1 - 1e-4 * t) * grad_norm) {
+        point = std::move(trial);
+        moved = true;
+      }
+    }
+    // no step of 2^-59 or longer improves: the marginal error is at the
+    // rounding of f_i + g_j - C_ij divided by 2 lambda
+    if (!moved) {
+      result.message = "stalled";
+      break;
+    }
+  }
+  result.plan.resize(n, m);
+  for (Eigen::Index i = 0; i < n; ++i)
+    for (Eigen::Index j = 0; j < m; ++j) result.plan(i, j) = std::max(point.f[i] + point.g[j] - cost(i, j), 0.0) / (2 * lambda);
+  result.row_dual = std::move(point.f);
+  result.col_dual = std::move(point.g);
+  return result;
 }
 
 }  // namespace
@@ -47,72 +208,62 @@ TransportResult solve_quadratic(const Vector& a, const Vector& b, const MatrixRe
   const auto start = std::chrono::steady_clock::now();
   options.validate();
   validate_transport_inputs(a, b, original_cost, "solve_quadratic");
+  // rows and columns of zero weight carry no mass: solve on the others
+  std::vector<Eigen::Index> rows, cols;
+  for (Eigen::Index i = 0; i < a.size(); ++i)
+    if (a[i] > 0) rows.push_back(i);
+  for (Eigen::Index j = 0; j < b.size(); ++j)
+    if (b[j] > 0) cols.push_back(j);
+  const auto n = static_cast<Eigen::Index>(rows.size()), m = static_cast<Eigen::Index>(cols.size());
+  Matrix cost(n, m);
+  Vector a_pos(n), b_pos(m);
+  for (Eigen::Index r = 0; r < n; ++r) {
+    a_pos[r] = a[rows[static_cast<std::size_t>(r)]];
+    for (Eigen::Index c = 0; c < m; ++c) cost(r, c) = original_cost(rows[static_cast<std::size_t>(r)], cols[static_cast<std::size_t>(c)]);
+  }
+  for (Eigen::Index c = 0; c < m; ++c) b_pos[c] = b[cols[static_cast<std::size_t>(c)]];
   // with both marginals fixed, C_ij - u_i - v_j has the same optimal plan;
   // subtracting row then column minima keeps the dual variables small, so
   // f_i + g_j - C_ij loses no precision when lambda is small
-  Matrix cost = original_cost;
   const Vector row_min = cost.rowwise().minCoeff();
   cost.colwise() -= row_min;
   const Eigen::RowVectorXd col_min = cost.colwise().minCoeff();
   cost.rowwise() -= col_min;
-  const Eigen::Index n = a.size(), m = b.size();
-  const double lambda = options.lambda;
-  // start with every entry active: f_i + g_j - C_ij >= 2 lambda a_i > 0
-  Vector f(n), g = Vector::Zero(m);
-  for (Eigen::Index i = 0; i < n; ++i) f[i] = cost.row(i).maxCoeff() + 2 * lambda * a[i];
-  const double scale = 1.0 + std::max(a.maxCoeff(), b.maxCoeff());
-  TransportResult result;
-  result.status = Status::kNotConverged;
-  DualPoint point = evaluate_dual(a, b, cost, lambda, f, g);
-  Matrix hessian(n + m, n + m);
-  Vector grad(n + m), step(n + m);
-  for (long it = 0; it < options.max_iterations; ++it) {
-    const double err = std::max(point.grad_f.cwiseAbs().maxCoeff(), point.grad_g.cwiseAbs().maxCoeff());
-    if (err <= options.tolerance * scale) {
-      result.status = Status::kOptimal;
-      break;
-    }
-    result.iterations = it + 1;
-    // generalised Hessian of the (negated) dual: [diag(r) A; A^T diag(c)] / (2 lambda)
-    hessian.setZero();
-    for (Eigen::Index i = 0; i < n; ++i)
-      for (Eigen::Index j = 0; j < m; ++j)
-        if (f[i] + g[j] - cost(i, j) > 0) {
-          hessian(i, i) += 1;
-          hessian(n + j, n + j) += 1;
-          hessian(i, n + j) = hessian(n + j, i) = 1;
-        }
-    hessian /= 2 * lambda;
-    // ridge: the Hessian is singular along (1, -1) and for inactive rows
-    const double ridge = 1e-12 * std::max(hessian.diagonal().maxCoeff(), 1.0 / (2 * lambda));
-    hessian.diagonal().array() += ridge;
-    grad << point.grad_f, point.grad_g;
-    step = hessian.ldlt().solve(grad);
-    // backtracking on the concave dual (Armijo); near the solution the dual's
-    // changes fall below its rounding, so a step that shrinks the gradient is
-    // accepted too
-    double t = 1.0;
-    const double slope = grad.dot(step);
-    const double grad_norm = grad.norm();
-    for (int ls = 0; ls < 60; ++ls) {
-      const Vector f_new = f + t * step.head(n);
-      const Vector g_new = g + t * step.tail(m);
-      DualPoint trial = evaluate_dual(a, b, cost, lambda, f_new, g_new);
-      const double trial_norm = std::sqrt(trial.grad_f.squaredNorm() + trial.grad_g.squaredNorm());
-      if (trial.value >= point.value + 1e-4 * t * slope || trial_norm <= (1 - 1e-4 * t) * grad_norm || ls == 59) {
-        f = f_new;
-        g = g_new;
-        point = std::move(trial);
-        break;
-      }
-      t *= 0.5;
-    }
+  // the Newton system is reduced to the smaller side: solve with rows >= columns
+  TransportResult solved;
+  if (n < m) {
+    const Matrix cost_t = cost.transpose();
+    solved = solve_on_reduced_cost(b_pos, a_pos, cost_t, options);
+    solved.plan.transposeInPlace();
+    std::swap(solved.row_dual, solved.col_dual);
+  } else {
+    solved = solve_on_reduced_cost(a_pos, b_pos, cost, options);
   }
-  result.plan = ((f.replicate(1, m) + g.transpose().replicate(n, 1) - cost).array().max(0.0) / (2 * lambda)).matrix();
-  // duals for the original cost
-  f += row_min;
-  g += col_min.transpose();
-  finish_regularized(result, "quadratic", a, b, original_cost, f, g, lambda * result.plan.squaredNorm(), start);
+  TransportResult result;
+  result.status = solved.status;
+  result.iterations = solved.iterations;
+  result.plan = Matrix::Zero(a.size(), b.size());
+  for (Eigen::Index r = 0; r < n; ++r)
+    for (Eigen::Index c = 0; c < m; ++c) result.plan(rows[static_cast<std::size_t>(r)], cols[static_cast<std::size_t>(c)]) = solved.plan(r, c);
+  // duals for the original cost; a dropped row or column gets the largest
+  // dual that keeps all its entries inactive
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  Vector f = Vector::Constant(a.size(), kInf), g = Vector::Constant(b.size(), kInf);
+  for (Eigen::Index r = 0; r < n; ++r) f[rows[static_cast<std::size_t>(r)]] = solved.row_dual[r] + row_min[r];
+  for (Eigen::Index c = 0; c < m; ++c) g[cols[static_cast<std::size_t>(c)]] = solved.col_dual[c] + col_min[c];
+  for (Eigen::Index i = 0; i < a.size(); ++i)
+    if (!(a[i] > 0))
+      for (Eigen::Index c = 0; c < m; ++c) f[i] = std::min(f[i], original_cost(i, cols[static_cast<std::size_t>(c)]) - g[cols[static_cast<std::size_t>(c)]]);
+  for (Eigen::Index j = 0; j < b.size(); ++j)
+    if (!(b[j] > 0))
+      for (Eigen::Index i = 0; i < a.size(); ++i)
+        if (std::isfinite(f[i])) g[j] = std::min(g[j], original_cost(i, j) - f[i]);
+  const double regularization = options.lambda * result.plan.squaredNorm();
+  const bool stalled = solved.message == "stalled";
+  finish_regularized(result, "quadratic", a, b, original_cost, std::move(f), std::move(g), regularization, start);
+  if (stalled)
+    result.message = fmt::format("quadratic: stalled at marginal error {:.3g}, the rounding limit of lambda = {} against costs up to {:.3g}",
+                                 result.marginal_error, options.lambda, original_cost.cwiseAbs().maxCoeff());
   return result;
 }
 

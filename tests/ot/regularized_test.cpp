@@ -54,6 +54,87 @@ TEST(QuadraticOT, ApproachesExactOTAsLambdaShrinks) {
   EXPECT_GE(r.value, exact - slack - 1e-12) << "marginal error " << r.marginal_error;
 }
 
+TEST(QuadraticOT, MatchesClpWithZeroWeightsAndTiedCosts) {
+  // zero marginals (rows and columns that carry no mass) and integer costs
+  // with many ties, on both sides of the Schur reduction (N > M and N < M)
+  Rng rng(25);
+  for (int trial = 0; trial < 24; ++trial) {
+    const int n = 2 + static_cast<int>(rng.uniform_int(8)), m = 2 + static_cast<int>(rng.uniform_int(8));
+    const double lambda = trial % 2 == 0 ? 1e-3 : 0.05;
+    Matrix c(n, m);
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j < m; ++j) c(i, j) = std::floor(3 * rng.uniform());
+    Vector a = test::random_weights(rng, n), b = test::random_weights(rng, m);
+    a[0] = 0;
+    a /= a.sum();
+    b[m - 1] = 0;
+    b /= b.sum();
+    const TransportResult r = solve_quadratic(a, b, c, {.lambda = lambda});
+    ASSERT_EQ(r.status, Status::kOptimal) << r.message;
+    EXPECT_LE(r.marginal_error, 1e-10 * 2);
+    EXPECT_EQ(r.plan.row(0).cwiseAbs().maxCoeff(), 0.0);
+    EXPECT_EQ(r.plan.col(m - 1).cwiseAbs().maxCoeff(), 0.0);
+    const auto qp = test::clp_transport(a, b, c, lambda);
+    ASSERT_TRUE(qp.optimal) << qp.status;
+    EXPECT_NEAR(r.objective, qp.objective, test::kSolver) << "trial " << trial;
+  }
+}
+
+// Algorithm 1's matchings (uniform weights, K = 3 subdominance costs,
+// lambda = beta = 0.001) at the sizes of Point Bot, of 240 rollouts and of
+// 1000 x 100: the plan is gamma = [f + g - C]_+ / (2 lambda) of the returned
+// duals, its marginals hold to 1e-10, primal and dual objectives agree, and
+// the objective lies between the exact transport value and that value plus
+// the exact plan's regularisation (the exact plan is feasible).
+TEST(QuadraticOT, CertifiedOnAlgorithm1Sizes) {
+  Rng rng(26);
+  const double lambda = 1e-3;
+  for (const auto& [n, m] : {std::pair{30, 10}, {240, 30}, {1000, 100}, {10, 30}}) {
+    Matrix x(n, 3), y(m, 3);
+    for (int i = 0; i < n; ++i)
+      for (int k = 0; k < 3; ++k) x(i, k) = rng.uniform();
+    for (int j = 0; j < m; ++j)
+      for (int k = 0; k < 3; ++k) y(j, k) = rng.uniform();
+    Matrix c(n, m);
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j < m; ++j) {
+        c(i, j) = 0;
+        for (int k = 0; k < 3; ++k) c(i, j) += std::max(x(i, k) - y(j, k) + 1e-3, 0.0);
+      }
+    const Vector a = Vector::Constant(n, 1.0 / n), b = Vector::Constant(m, 1.0 / m);
+    const TransportResult r = solve_quadratic(a, b, c, {.lambda = lambda});
+    ASSERT_EQ(r.status, Status::kOptimal) << n << "x" << m << ": " << r.message;
+    EXPECT_LE(r.marginal_error, 1e-10);
+    EXPECT_LT(r.iterations, 30) << n << "x" << m;
+    double dual = a.dot(r.row_dual) + b.dot(r.col_dual);
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j < m; ++j) {
+        const double s = r.row_dual[i] + r.col_dual[j] - c(i, j);
+        EXPECT_NEAR(r.plan(i, j), std::max(s, 0.0) / (2 * lambda), 1e-9) << n << "x" << m << " entry " << i << "," << j;
+        if (s > 0) dual -= s * s / (4 * lambda);
+      }
+    EXPECT_NEAR(r.objective, quadratic_objective(r.plan, c, lambda), 1e-12);
+    EXPECT_NEAR(r.objective, dual, 1e-9) << n << "x" << m;
+    const TransportResult exact = solve_exact(a, b, c);
+    EXPECT_GE(r.objective, exact.value - 1e-9);
+    EXPECT_LE(r.objective, exact.value + lambda * exact.plan.squaredNorm() + 1e-9);
+  }
+}
+
+TEST(QuadraticOT, TransposedProblemHasTheTransposedPlan) {
+  Rng rng(27);
+  const Matrix c = random_cost(rng, 7, 19);
+  const Vector a = test::random_weights(rng, 7), b = test::random_weights(rng, 19);
+  for (const double lambda : {1e-3, 1.0}) {
+    const TransportResult r = solve_quadratic(a, b, c, {.lambda = lambda});
+    const TransportResult t = solve_quadratic(b, a, c.transpose(), {.lambda = lambda});
+    ASSERT_EQ(r.status, Status::kOptimal);
+    ASSERT_EQ(t.status, Status::kOptimal);
+    EXPECT_LE((r.plan - t.plan.transpose()).cwiseAbs().maxCoeff(), 1e-8) << "lambda " << lambda;
+    EXPECT_NEAR(r.objective, t.objective, 1e-10);
+  }
+}
+
 TEST(SinkhornOT, AnIterationLimitBeforeTheTargetEpsilonIsNotConvergence) {
   // a loose tolerance is met in the first epsilon stage, and the limit ends
   // the solve there: the plan is of a larger epsilon than asked for
