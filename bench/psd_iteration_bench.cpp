@@ -1,6 +1,8 @@
 // One Algorithm 1 iteration on Point Bot, by phase: 30 rollouts of 100 steps
 // through the 4 x 64 tanh policy, the regularised matching against the 10
-// demonstrations, and the REINFORCE update (the per-iteration time in docs/performance.md).
+// demonstrations (also with 240 rollouts, the data-parallel runs of
+// docs/scaling.md), and the REINFORCE update (the per-iteration time in
+// docs/performance.md).
 #include <benchmark/benchmark.h>
 
 #include "psd/algo/behavior_cloning.hpp"
@@ -33,9 +35,9 @@ const Setup& setup() {
   return s;
 }
 
-psd::algo::RolloutBatchOptions batch(std::uint64_t seed) {
+psd::algo::RolloutBatchOptions batch(std::uint64_t seed, int count = 30) {
   psd::algo::RolloutBatchOptions o;
-  o.count = 30;
+  o.count = count;
   o.seed = seed;
   o.record_positions = false;
   return o;
@@ -55,22 +57,26 @@ void BM_PsdRollouts(benchmark::State& state) {
 }
 BENCHMARK(BM_PsdRollouts)->Unit(benchmark::kMillisecond);
 
+// range(0): 0 quadratic (lambda = 0.001, Algorithm 1's), 1 exact; range(1): rollouts
 void BM_PsdMatching(benchmark::State& state) {
   const Setup& s = setup();
-  const auto r = psd::algo::collect_rollouts(s.bot, s.policy, batch(1));
+  const auto r = psd::algo::collect_rollouts(s.bot, s.policy, batch(1, static_cast<int>(state.range(1))));
   const psd::SampleSet samples = psd::env::feature_set(s.bot, r);
   const psd::Vector alpha = psd::algo::standardized_feature_scale(s.demos) / 3.0;
   const bool exact = state.range(0) == 1;
+  long iterations = 0;
   for (auto _ : state) {
     const psd::Matrix cost = psd::dominance::subdominance_matrix(samples, s.demos, alpha, 1e-3, psd::Sense::kCost);
     const auto m = exact ? psd::ot::solve_exact(samples.weights(), s.demos.weights(), cost)
                          : psd::ot::solve_quadratic(samples.weights(), s.demos.weights(), cost, {.lambda = 1e-3});
     const psd::Vector a = psd::algo::psd_signal(m.plan, cost, psd::algo::PsdSignal::kDemoNormalization);
+    iterations = m.iterations;
     benchmark::ClobberMemory();
   }
+  state.counters["iterations"] = static_cast<double>(iterations);
   state.SetLabel(exact ? "exact" : "quadratic lambda=1e-3");
 }
-BENCHMARK(BM_PsdMatching)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PsdMatching)->Args({0, 30})->Args({1, 30})->Args({0, 240})->Args({1, 240})->Unit(benchmark::kMillisecond);
 
 void BM_PsdUpdate(benchmark::State& state) {
   const Setup& s = setup();

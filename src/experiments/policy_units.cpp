@@ -235,8 +235,9 @@ namespace {
 constexpr int kUnitFormat = 1;
 // Bumped whenever the quadratic matching's iterates change (its plans differ
 // within the solver's tolerance, and Algorithm 1's runs then differ): only the
-// units that solve a matching are retrained. 2: Newton from the exact duals.
-constexpr int kMatchingFormat = 2;
+// units that solve a matching are retrained. 3: Newton from the exact duals,
+// finished by the Newton step on the plan.
+constexpr int kMatchingFormat = 3;
 
 std::string bytes_of(const void* data, std::size_t size) { return {static_cast<const char*>(data), size}; }
 

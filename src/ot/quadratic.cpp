@@ -68,6 +68,14 @@ DualPoint evaluate_dual(const Vector& a, const Vector& b, const Matrix& cost, do
   return p;
 }
 
+// The active set {(i, j): f_i + g_j > C_ij} of a dual point, row by row
+// (compressed rows: row i's columns are columns[row_start[i] .. row_start[i + 1])).
+struct ActiveSet {
+  std::vector<int> row_start, columns;
+  Vector col_count;
+  bool covers_support = true;  // every row and column of positive weight has an active entry
+};
+
 // The ascent direction of one semismooth Newton step at p: the solution of
 // [D_r A; A^T D_c] (s_f, s_g) = 2 lambda (grad_f, grad_g) (A the 0/1 active
 // pattern, D_r and D_c its row and column counts, plus a tiny ridge for the
@@ -75,71 +83,107 @@ DualPoint evaluate_dual(const Vector& a, const Vector& b, const Matrix& cost, do
 // row or column without active entries is decoupled from the others; its
 // entry of the gradient is its whole marginal, and its step is the rise that
 // activates its cheapest entry with that marginal.
-void newton_direction(const Vector& a, const Vector& b, const Matrix& cost, double lambda, const DualPoint& p,
-                      Vector& s_f, Vector& s_g) {
+ActiveSet newton_direction(const Vector& a, const Vector& b, const Matrix& cost, double lambda, const DualPoint& p,
+                           Vector& s_f, Vector& s_g) {
   const Eigen::Index n = cost.rows(), m = cost.cols();
-  std::vector<std::vector<int>> active(static_cast<std::size_t>(n));
-  Vector col_count = Vector::Zero(m);
+  ActiveSet act;
+  act.row_start.reserve(static_cast<std::size_t>(n) + 1);
+  act.row_start.push_back(0);
+  act.col_count = Vector::Zero(m);
   for (Eigen::Index i = 0; i < n; ++i) {
     const double* c = cost.row(i).data();
-    auto& row = active[static_cast<std::size_t>(i)];
     for (Eigen::Index j = 0; j < m; ++j)
       if (p.f[i] + p.g[j] - c[j] > 0) {
-        row.push_back(static_cast<int>(j));
-        col_count[j] += 1;
+        act.columns.push_back(static_cast<int>(j));
+        act.col_count[j] += 1;
       }
+    act.row_start.push_back(static_cast<int>(act.columns.size()));
   }
+  const auto row = [&](Eigen::Index i) {
+    return std::pair{act.columns.begin() + act.row_start[static_cast<std::size_t>(i)],
+                     act.columns.begin() + act.row_start[static_cast<std::size_t>(i) + 1]};
+  };
   const double ridge = 1e-10 * std::max(1.0, static_cast<double>(std::max(n, m)));
   const Vector rhs_f = 2 * lambda * p.grad_f, rhs_g = 2 * lambda * p.grad_g;
   // Schur complement S = D_c - A^T D_r^-1 A on the columns that have active entries
-  Matrix schur = Matrix::Zero(m, m);
-  Vector rhs = rhs_g;
+  std::vector<int> coupled, position(static_cast<std::size_t>(m), -1);
+  for (Eigen::Index j = 0; j < m; ++j)
+    if (act.col_count[j] > 0) {
+      position[static_cast<std::size_t>(j)] = static_cast<int>(coupled.size());
+      coupled.push_back(static_cast<int>(j));
+    }
+  const auto k = static_cast<Eigen::Index>(coupled.size());
+  Matrix schur = Matrix::Zero(k, k);
+  Vector rhs(k);
+  for (Eigen::Index x = 0; x < k; ++x) rhs[x] = rhs_g[coupled[static_cast<std::size_t>(x)]];
   for (Eigen::Index i = 0; i < n; ++i) {
-    const auto& row = active[static_cast<std::size_t>(i)];
-    if (row.empty()) continue;
-    const double w = 1.0 / (static_cast<double>(row.size()) + ridge);
-    for (int j : row) {
-      rhs[j] -= w * rhs_f[i];
-      for (int k : row) schur(j, k) -= w;
+    const auto [first, last] = row(i);
+    if (first == last) continue;
+    const double w = 1.0 / (static_cast<double>(last - first) + ridge);
+    for (auto j = first; j != last; ++j) {
+      const int x = position[static_cast<std::size_t>(*j)];
+      rhs[x] -= w * rhs_f[i];
+      for (auto l = first; l != last; ++l) schur(x, position[static_cast<std::size_t>(*l)]) -= w;
     }
   }
-  for (Eigen::Index j = 0; j < m; ++j) schur(j, j) += col_count[j] + ridge;
+  for (Eigen::Index x = 0; x < k; ++x) schur(x, x) += act.col_count[coupled[static_cast<std::size_t>(x)]] + ridge;
   s_g.setZero(m);
-  std::vector<int> coupled;
-  for (Eigen::Index j = 0; j < m; ++j)
-    if (col_count[j] > 0) coupled.push_back(static_cast<int>(j));
-  if (!coupled.empty()) {
-    const auto k = static_cast<Eigen::Index>(coupled.size());
-    Matrix s(k, k);
-    Vector r(k);
-    for (Eigen::Index x = 0; x < k; ++x) {
-      r[x] = rhs[coupled[static_cast<std::size_t>(x)]];
-      for (Eigen::Index y = 0; y < k; ++y) s(x, y) = schur(coupled[static_cast<std::size_t>(x)], coupled[static_cast<std::size_t>(y)]);
-    }
-    const Vector sol = s.ldlt().solve(r);
+  if (k > 0) {
+    const Vector sol = schur.ldlt().solve(rhs);
     for (Eigen::Index x = 0; x < k; ++x) s_g[coupled[static_cast<std::size_t>(x)]] = sol[x];
   }
   // inactive columns: rise until the cheapest entry carries the column's marginal
   for (Eigen::Index j = 0; j < m; ++j) {
-    if (col_count[j] > 0 || !(b[j] > 0)) continue;
+    if (act.col_count[j] > 0 || !(b[j] > 0)) continue;
+    act.covers_support = false;
     double gap = std::numeric_limits<double>::infinity();
     for (Eigen::Index i = 0; i < n; ++i) gap = std::min(gap, cost(i, j) - p.f[i] - p.g[j]);
     s_g[j] = gap + 2 * lambda * b[j];
   }
   s_f.setZero(n);
   for (Eigen::Index i = 0; i < n; ++i) {
-    const auto& row = active[static_cast<std::size_t>(i)];
-    if (!row.empty()) {
+    const auto [first, last] = row(i);
+    if (first != last) {
       double coupling = 0;
-      for (int j : row) coupling += s_g[j];
-      s_f[i] = (rhs_f[i] - coupling) / (static_cast<double>(row.size()) + ridge);
+      for (auto j = first; j != last; ++j) coupling += s_g[*j];
+      s_f[i] = (rhs_f[i] - coupling) / (static_cast<double>(last - first) + ridge);
     } else if (a[i] > 0) {
+      act.covers_support = false;
       const double* c = cost.row(i).data();
       double gap = std::numeric_limits<double>::infinity();
       for (Eigen::Index j = 0; j < m; ++j) gap = std::min(gap, c[j] - p.f[i] - p.g[j] - s_g[j]);
       s_f[i] = gap + 2 * lambda * a[i];
     }
   }
+  return act;
+}
+
+// The full Newton step taken on the plan instead of the duals: gamma_ij +=
+// (s_f_i + s_g_j) / (2 lambda) on the active set. In exact arithmetic this is
+// the plan of the stepped duals; in floating point it keeps the plan's own
+// precision (entries of about 1/N), where recomputing [f + g - C]_+ / (2 lambda)
+// from duals of the costs' magnitude loses ulp(C) / (2 lambda) per entry. This
+// floor (about 1e-9 for Point Bot's costs at 240 rollouts) is what stops the
+// dual iteration short of the tolerance. Entries outside the active set get
+// the stepped duals' plan. Returns false when an active entry falls below
+// -slack (the active set is then not yet the optimal one); entries in
+// [-slack, 0) are set to zero.
+bool polished_plan(const Matrix& cost, double lambda, const DualPoint& p, const ActiveSet& act, const Vector& s_f,
+                   const Vector& s_g, double slack, Matrix& plan) {
+  const Eigen::Index n = cost.rows(), m = cost.cols();
+  plan.resize(n, m);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const double* c = cost.row(i).data();
+    const double f = p.f[i] + s_f[i];
+    for (Eigen::Index j = 0; j < m; ++j) plan(i, j) = std::max(f + p.g[j] + s_g[j] - c[j], 0.0) / (2 * lambda);
+    for (int e = act.row_start[static_cast<std::size_t>(i)]; e < act.row_start[static_cast<std::size_t>(i) + 1]; ++e) {
+      const int j = act.columns[static_cast<std::size_t>(e)];
+      const double entry = (p.f[i] + p.g[j] - c[j] + s_f[i] + s_g[j]) / (2 * lambda);
+      if (entry < -slack) return false;
+      plan(i, j) = std::max(entry, 0.0);
+    }
+  }
+  return true;
 }
 
 TransportResult solve_on_reduced_cost(const Vector& a, const Vector& b, const Matrix& cost, const QuadraticOptions& options) {
@@ -165,13 +209,29 @@ TransportResult solve_on_reduced_cost(const Vector& a, const Vector& b, const Ma
   result.status = Status::kNotConverged;
   const double scale = 1.0 + std::max(a.maxCoeff(), b.maxCoeff());
   Vector s_f(n), s_g(m);
+  Matrix polished;
+  // Each step first tries the Newton step on the plan (polished_plan): when
+  // its entries stay >= 0 and its marginals hold, that plan, usually exact to
+  // rounding, is the result. Otherwise the duals take the damped step.
   for (long it = 0; it < options.max_iterations; ++it) {
-    if (point.marginal_error() <= options.tolerance * scale) {
+    const double error = point.marginal_error();
+    const ActiveSet act = newton_direction(a, b, cost, lambda, point, s_f, s_g);
+    if (act.covers_support && polished_plan(cost, lambda, point, act, s_f, s_g, 1e-3 * options.tolerance * scale, polished)) {
+      const double polished_error = marginal_error(polished, a, b);
+      if (polished_error <= options.tolerance * scale && polished_error <= error) {
+        result.status = Status::kOptimal;
+        result.iterations = it + 1;
+        result.plan = std::move(polished);
+        result.row_dual = point.f + s_f;
+        result.col_dual = point.g + s_g;
+        return result;
+      }
+    }
+    if (error <= options.tolerance * scale) {
       result.status = Status::kOptimal;
       break;
     }
     result.iterations = it + 1;
-    newton_direction(a, b, cost, lambda, point, s_f, s_g);
     // backtracking on the concave dual (Armijo); near the solution the dual's
     // changes fall below its rounding, so a step that shrinks the gradient is
     // accepted too
