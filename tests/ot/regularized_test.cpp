@@ -21,6 +21,20 @@ Matrix random_cost(Rng& rng, int n, int m) {
 double quadratic_objective(const Matrix& plan, const Matrix& c, double lambda) {
   return (plan.array() * c.array()).sum() + lambda * plan.squaredNorm();
 }
+// eq. (7)'s cost on uniform features in [0, 1)^3 (alpha = 1, margin beta):
+// C_ij = sum_k [x_ik - y_jk + beta]_+, the instance family of the Sinkhorn
+// and quadratic-matching benchmarks (bench/core_bench.cpp)
+Matrix subdominance_cost(Rng& rng, int n, int m, double beta = 0) {
+  Matrix x(n, 3), y(m, 3);
+  for (int i = 0; i < n; ++i)
+    for (int k = 0; k < 3; ++k) x(i, k) = rng.uniform();
+  for (int j = 0; j < m; ++j)
+    for (int k = 0; k < 3; ++k) y(j, k) = rng.uniform();
+  Matrix c(n, m);
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < m; ++j) c(i, j) = ((x.row(i) - y.row(j)).array() + beta).cwiseMax(0.0).sum();
+  return c;
+}
 }  // namespace
 
 TEST(QuadraticOT, MatchesClpQuadraticProgram) {
@@ -90,17 +104,7 @@ TEST(QuadraticOT, CertifiedOnAlgorithm1Sizes) {
   Rng rng(26);
   const double lambda = 1e-3;
   for (const auto& [n, m] : {std::pair{30, 10}, {240, 30}, {1000, 100}, {10, 30}}) {
-    Matrix x(n, 3), y(m, 3);
-    for (int i = 0; i < n; ++i)
-      for (int k = 0; k < 3; ++k) x(i, k) = rng.uniform();
-    for (int j = 0; j < m; ++j)
-      for (int k = 0; k < 3; ++k) y(j, k) = rng.uniform();
-    Matrix c(n, m);
-    for (int i = 0; i < n; ++i)
-      for (int j = 0; j < m; ++j) {
-        c(i, j) = 0;
-        for (int k = 0; k < 3; ++k) c(i, j) += std::max(x(i, k) - y(j, k) + 1e-3, 0.0);
-      }
+    const Matrix c = subdominance_cost(rng, n, m, 1e-3);
     const Vector a = Vector::Constant(n, 1.0 / n), b = Vector::Constant(m, 1.0 / m);
     const TransportResult r = solve_quadratic(a, b, c, {.lambda = lambda});
     ASSERT_EQ(r.status, Status::kOptimal) << n << "x" << m << ": " << r.message;
@@ -160,20 +164,6 @@ TEST(SinkhornOT, SatisfiesMarginalsAndApproachesExactOT) {
   }
   EXPECT_LT(fine.value - exact, coarse.value - exact);
   EXPECT_NEAR(fine.value, exact, 1e-3 * std::log(70.0) + 1e-6);
-}
-
-// eq. (7)'s cost on uniform features in [0, 1)^3 (alpha = 1, beta = 0):
-// C_ij = sum_k [x_ik - y_jk]_+, the instance family of the Sinkhorn benchmark (bench/core_bench.cpp)
-Matrix subdominance_cost(Rng& rng, int n, int m) {
-  Matrix x(n, 3), y(m, 3);
-  for (int i = 0; i < n; ++i)
-    for (int k = 0; k < 3; ++k) x(i, k) = rng.uniform();
-  for (int j = 0; j < m; ++j)
-    for (int k = 0; k < 3; ++k) y(j, k) = rng.uniform();
-  Matrix c(n, m);
-  for (int i = 0; i < n; ++i)
-    for (int j = 0; j < m; ++j) c(i, j) = (x.row(i) - y.row(j)).cwiseMax(0.0).sum();
-  return c;
 }
 
 // At eps = 1e-3 (a thousandth of the cost's range) Sinkhorn's rate is too
