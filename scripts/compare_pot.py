@@ -6,7 +6,8 @@ Checking only (never a runtime dependency). Needs Debian's Python with POT:
 Usage: /usr/bin/python3 scripts/compare_pot.py build/bin/psd [N] [--m M] [--solver exact|sinkhorn|quadratic]
            [--reg R] [--margin BETA] [--out csv|npy] [--repeats 3]
 
-Writes two N-row feature files (K = 3, uniform in [0,1), seed 0). Then times,
+Writes an N-row and an M-row feature file (K = 3, uniform in [0,1), seed 0;
+M = N unless --m). Then times,
 the same way (a fresh process, wall clock, best of 3), the two commands a user
 would run on them, each reading both CSV files, solving the matched
 subdominance transport of eq. (8) (cost sense, alpha = 1, margin 0) and
@@ -92,7 +93,7 @@ parser.add_argument("--m", type=int, help="demonstrations (default N)")
 parser.add_argument("--solver", choices=["exact", "sinkhorn", "quadratic"], default="exact")
 parser.add_argument("--reg", type=float, help="sinkhorn's epsilon (default 0.01) or quadratic's lambda (default 0.001)")
 parser.add_argument("--margin", type=float, default=0.0, help="beta of eq. (7)")
-parser.add_argument("--out", choices=["csv", "npy"], default="csv", help="psd's plan file (sinkhorn)")
+parser.add_argument("--out", choices=["csv", "npy"], default="csv", help="psd's plan file (sinkhorn and quadratic; exact writes csv)")
 parser.add_argument("--repeats", type=int, default=3, help="runs of each command; the best is reported")
 args = parser.parse_args()
 n = args.n

@@ -6,7 +6,9 @@
 // columns are defined one way for every caller: the largest value keeping
 // f_i + g_j <= C_ij (rows first, against the kept columns; then columns,
 // against every row). Used by solve_exact (dense costs) and by
-// dominance::matched_subdominance_sparse (eq. 7 priced from the features).
+// dominance::matched_subdominance_sparse (eq. 7 priced from the features);
+// solve_quadratic uses positive_support's rows and columns and
+// complete_dropped_duals.
 #include <algorithm>
 #include <limits>
 #include <vector>
@@ -35,6 +37,28 @@ inline PositiveSupport positive_support(const Vector& a, const Vector& b) {
   for (Eigen::Index q = 0; q < m; ++q) s.b[q] = b[s.cols[static_cast<std::size_t>(q)]];
   s.b *= s.a.sum() / s.b.sum();
   return s;
+}
+
+// The duals of the rows and columns of zero mass, by the rule above: the
+// largest value keeping f_i + g_j <= C_ij, rows first (against the kept
+// columns `cols`), then columns (against every row). row_dual and col_dual
+// hold the kept rows' and columns' duals in the original indices; full_cost(i, j)
+// is C_ij there. Also used by solve_quadratic, whose dropped entries stay inactive.
+template <class FullCost>
+void complete_dropped_duals(const Vector& a, const Vector& b, const std::vector<int>& cols, const FullCost& full_cost,
+                            Vector& row_dual, Vector& col_dual) {
+  for (int i = 0; i < a.size(); ++i) {
+    if (a[i] > 0) continue;
+    double f = std::numeric_limits<double>::infinity();
+    for (int col : cols) f = std::min(f, full_cost(i, col) - col_dual[col]);
+    row_dual[i] = f;
+  }
+  for (int j = 0; j < b.size(); ++j) {
+    if (b[j] > 0) continue;
+    double g = std::numeric_limits<double>::infinity();
+    for (int i = 0; i < a.size(); ++i) g = std::min(g, full_cost(i, j) - row_dual[i]);
+    col_dual[j] = g;
+  }
 }
 
 // An exact solution in the original indices.
@@ -73,18 +97,7 @@ BasicSolution solve_on_support(const PositiveSupport& support, const Vector& a, 
   s.col_dual = Vector::Zero(b.size());
   for (int r = 0; r < n; ++r) s.row_dual[support.rows[static_cast<std::size_t>(r)]] = simplex.row_potential(r);
   for (int q = 0; q < m; ++q) s.col_dual[support.cols[static_cast<std::size_t>(q)]] = simplex.col_potential(q);
-  for (int i = 0; i < a.size(); ++i) {
-    if (a[i] > 0) continue;
-    double f = std::numeric_limits<double>::infinity();
-    for (int col : support.cols) f = std::min(f, full_cost(i, col) - s.col_dual[col]);
-    s.row_dual[i] = f;
-  }
-  for (int j = 0; j < b.size(); ++j) {
-    if (b[j] > 0) continue;
-    double g = std::numeric_limits<double>::infinity();
-    for (int i = 0; i < a.size(); ++i) g = std::min(g, full_cost(i, j) - s.row_dual[i]);
-    s.col_dual[j] = g;
-  }
+  complete_dropped_duals(a, b, support.cols, full_cost, s.row_dual, s.col_dual);
   s.marginal_error = std::max((row_mass - a).cwiseAbs().maxCoeff(), (col_mass - b).cwiseAbs().maxCoeff());
   return s;
 }

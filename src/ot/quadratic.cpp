@@ -6,9 +6,8 @@
 //
 // Two things make it fast on Algorithm 1's matchings, where lambda is small
 // against the costs and the plan has about N + M non-zeros:
-// - the start is the exact transport's duals (the network simplex, a few
-//   milliseconds at 1000 x 100) shifted so that the exact plan's arcs are
-//   active: the active set is then nearly the final one, and Newton needs a
+// - the start is the exact transport's duals (one network simplex solve),
+//   shifted so that the exact plan's arcs are active: the active set is then nearly the final one, and Newton needs a
 //   handful of steps instead of walking in from a dense start;
 // - the Newton system is reduced to the smaller side by its Schur
 //   complement, O(sum_i r_i^2 + M^3) for r_i active entries in row i, instead
@@ -23,6 +22,7 @@
 #include <limits>
 #include <vector>
 
+#include "exact_glue.hpp"
 #include "psd/core/error.hpp"
 #include "psd/ot/exact.hpp"
 
@@ -186,7 +186,17 @@ bool polished_plan(const Matrix& cost, double lambda, const DualPoint& p, const 
   return true;
 }
 
-TransportResult solve_on_reduced_cost(const Vector& a, const Vector& b, const Matrix& cost, const QuadraticOptions& options) {
+// A solve on the positive support (rows >= columns), before the duals are
+// shifted back to the original cost.
+struct ReducedSolution {
+  Matrix plan;
+  Vector f, g;
+  Status status = Status::kNotConverged;
+  long iterations = 0;
+  bool stalled = false;  // no step improved: the marginal error is at the duals' rounding
+};
+
+ReducedSolution solve_on_reduced_cost(const Vector& a, const Vector& b, const Matrix& cost, const QuadraticOptions& options) {
   const Eigen::Index n = a.size(), m = b.size();
   const double lambda = options.lambda;
   // Two starts; Newton begins at the one with the larger dual value:
@@ -205,8 +215,7 @@ TransportResult solve_on_reduced_cost(const Vector& a, const Vector& b, const Ma
       if (sparse.value > point.value) point = std::move(sparse);
     }
   }
-  TransportResult result;
-  result.status = Status::kNotConverged;
+  ReducedSolution result;
   const double scale = 1.0 + std::max(a.maxCoeff(), b.maxCoeff());
   Vector s_f(n), s_g(m);
   Matrix polished;
@@ -222,8 +231,8 @@ TransportResult solve_on_reduced_cost(const Vector& a, const Vector& b, const Ma
         result.status = Status::kOptimal;
         result.iterations = it + 1;
         result.plan = std::move(polished);
-        result.row_dual = point.f + s_f;
-        result.col_dual = point.g + s_g;
+        result.f = point.f + s_f;
+        result.g = point.g + s_g;
         return result;
       }
     }
@@ -250,15 +259,15 @@ TransportResult solve_on_reduced_cost(const Vector& a, const Vector& b, const Ma
     // no step of 2^-59 or longer improves: the marginal error is at the
     // rounding of f_i + g_j - C_ij divided by 2 lambda
     if (!moved) {
-      result.message = "stalled";
+      result.stalled = true;
       break;
     }
   }
   result.plan.resize(n, m);
   for (Eigen::Index i = 0; i < n; ++i)
     for (Eigen::Index j = 0; j < m; ++j) result.plan(i, j) = std::max(point.f[i] + point.g[j] - cost(i, j), 0.0) / (2 * lambda);
-  result.row_dual = std::move(point.f);
-  result.col_dual = std::move(point.g);
+  result.f = std::move(point.f);
+  result.g = std::move(point.g);
   return result;
 }
 
@@ -268,19 +277,17 @@ TransportResult solve_quadratic(const Vector& a, const Vector& b, const MatrixRe
   const auto start = std::chrono::steady_clock::now();
   options.validate();
   validate_transport_inputs(a, b, original_cost, "solve_quadratic");
-  // rows and columns of zero weight carry no mass: solve on the others
-  std::vector<Eigen::Index> rows, cols;
-  for (Eigen::Index i = 0; i < a.size(); ++i)
-    if (a[i] > 0) rows.push_back(i);
-  for (Eigen::Index j = 0; j < b.size(); ++j)
-    if (b[j] > 0) cols.push_back(j);
+  // rows and columns of zero weight carry no mass: solve on the others (with
+  // b as given: the totals are equal to 1e-9, and no rescaling is needed here)
+  const detail::PositiveSupport support = detail::positive_support(a, b);
+  const std::vector<int>& rows = support.rows;
+  const std::vector<int>& cols = support.cols;
   const auto n = static_cast<Eigen::Index>(rows.size()), m = static_cast<Eigen::Index>(cols.size());
   Matrix cost(n, m);
-  Vector a_pos(n), b_pos(m);
-  for (Eigen::Index r = 0; r < n; ++r) {
-    a_pos[r] = a[rows[static_cast<std::size_t>(r)]];
+  const Vector& a_pos = support.a;
+  Vector b_pos(m);
+  for (Eigen::Index r = 0; r < n; ++r)
     for (Eigen::Index c = 0; c < m; ++c) cost(r, c) = original_cost(rows[static_cast<std::size_t>(r)], cols[static_cast<std::size_t>(c)]);
-  }
   for (Eigen::Index c = 0; c < m; ++c) b_pos[c] = b[cols[static_cast<std::size_t>(c)]];
   // with both marginals fixed, C_ij - u_i - v_j has the same optimal plan;
   // subtracting row then column minima keeps the dual variables small, so
@@ -290,12 +297,12 @@ TransportResult solve_quadratic(const Vector& a, const Vector& b, const MatrixRe
   const Eigen::RowVectorXd col_min = cost.colwise().minCoeff();
   cost.rowwise() -= col_min;
   // the Newton system is reduced to the smaller side: solve with rows >= columns
-  TransportResult solved;
+  ReducedSolution solved;
   if (n < m) {
     const Matrix cost_t = cost.transpose();
     solved = solve_on_reduced_cost(b_pos, a_pos, cost_t, options);
     solved.plan.transposeInPlace();
-    std::swap(solved.row_dual, solved.col_dual);
+    std::swap(solved.f, solved.g);
   } else {
     solved = solve_on_reduced_cost(a_pos, b_pos, cost, options);
   }
@@ -307,21 +314,13 @@ TransportResult solve_quadratic(const Vector& a, const Vector& b, const MatrixRe
     for (Eigen::Index c = 0; c < m; ++c) result.plan(rows[static_cast<std::size_t>(r)], cols[static_cast<std::size_t>(c)]) = solved.plan(r, c);
   // duals for the original cost; a dropped row or column gets the largest
   // dual that keeps all its entries inactive
-  constexpr double kInf = std::numeric_limits<double>::infinity();
-  Vector f = Vector::Constant(a.size(), kInf), g = Vector::Constant(b.size(), kInf);
-  for (Eigen::Index r = 0; r < n; ++r) f[rows[static_cast<std::size_t>(r)]] = solved.row_dual[r] + row_min[r];
-  for (Eigen::Index c = 0; c < m; ++c) g[cols[static_cast<std::size_t>(c)]] = solved.col_dual[c] + col_min[c];
-  for (Eigen::Index i = 0; i < a.size(); ++i)
-    if (!(a[i] > 0))
-      for (Eigen::Index c = 0; c < m; ++c) f[i] = std::min(f[i], original_cost(i, cols[static_cast<std::size_t>(c)]) - g[cols[static_cast<std::size_t>(c)]]);
-  for (Eigen::Index j = 0; j < b.size(); ++j)
-    if (!(b[j] > 0))
-      for (Eigen::Index i = 0; i < a.size(); ++i)
-        if (std::isfinite(f[i])) g[j] = std::min(g[j], original_cost(i, j) - f[i]);
+  Vector f = Vector::Zero(a.size()), g = Vector::Zero(b.size());
+  for (Eigen::Index r = 0; r < n; ++r) f[rows[static_cast<std::size_t>(r)]] = solved.f[r] + row_min[r];
+  for (Eigen::Index c = 0; c < m; ++c) g[cols[static_cast<std::size_t>(c)]] = solved.g[c] + col_min[c];
+  detail::complete_dropped_duals(a, b, cols, [&](int i, int j) { return original_cost(i, j); }, f, g);
   const double regularization = options.lambda * result.plan.squaredNorm();
-  const bool stalled = solved.message == "stalled";
   finish_regularized(result, "quadratic", a, b, original_cost, std::move(f), std::move(g), regularization, start);
-  if (stalled)
+  if (solved.stalled)
     result.message = fmt::format("quadratic: stalled at marginal error {:.3g}, the rounding limit of lambda = {} against costs up to {:.3g}",
                                  result.marginal_error, options.lambda, original_cost.cwiseAbs().maxCoeff());
   return result;
