@@ -9,7 +9,24 @@ include(GNUInstallDirs)
 
 # psd::core: sample sets, random numbers, senses, the LP simplex, the work
 # queue, files (Eigen, fmt, threads).
+# The build fingerprint (psd/core/version.hpp): regenerated whenever a source,
+# header or CMake file of the library changes (cmake/fingerprint.cmake).
+file(GLOB_RECURSE PSD_FINGERPRINTED CONFIGURE_DEPENDS
+  ${PROJECT_SOURCE_DIR}/src/*.cpp ${PROJECT_SOURCE_DIR}/src/*.hpp ${PROJECT_SOURCE_DIR}/src/*.txt
+  ${PROJECT_SOURCE_DIR}/include/*.hpp ${PROJECT_SOURCE_DIR}/cmake/*.cmake ${PROJECT_SOURCE_DIR}/CMakeLists.txt)
+set(PSD_FINGERPRINT_CPP ${PROJECT_BINARY_DIR}/generated/build_fingerprint.cpp)
+set(PSD_FINGERPRINT_CONFIG
+  "${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}; ${CMAKE_BUILD_TYPE}; flags '${CMAKE_CXX_FLAGS}'; native ${PSD_NATIVE}; sanitize '${PSD_SANITIZE}'; fuzz ${PSD_FUZZ}; mpi ${PSD_HAVE_MPI}")
+add_custom_command(OUTPUT ${PSD_FINGERPRINT_CPP}
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUTPUT=${PSD_FINGERPRINT_CPP}
+          "-DCONFIG_TEXT=${PSD_FINGERPRINT_CONFIG}" -DVERSION=${PROJECT_VERSION} -P ${PROJECT_SOURCE_DIR}/cmake/fingerprint.cmake
+  DEPENDS ${PSD_FINGERPRINTED}
+  COMMENT "psd: build fingerprint of the sources"
+  VERBATIM)
+
 add_library(psd_core
+  ${PSD_FINGERPRINT_CPP}
+  core/sha256.cpp
   core/error.cpp
   core/rng.cpp
   core/sample_set.cpp
@@ -82,7 +99,7 @@ add_library(psd_experiments experiments/lava_world_data.cpp experiments/lava_wor
   experiments/pointbot_data.cpp experiments/pointbot.cpp experiments/pointbot_figures.cpp experiments/policy_tables.cpp
   experiments/policy_runs.cpp experiments/policy_baselines.cpp experiments/policy_units.cpp experiments/policy_experiment.cpp
   experiments/demonstrations.cpp experiments/demonstration_statistics.cpp experiments/readings.cpp experiments/table2_claims.cpp
-  experiments/unit_cache.cpp experiments/study.cpp experiments/train.cpp)
+  experiments/unit_cache.cpp experiments/study.cpp experiments/train.cpp experiments/run_config.cpp)
 target_link_libraries(psd_experiments PUBLIC psd_algo psd_io psd_plot PRIVATE $<BUILD_INTERFACE:psd_warnings>)
 
 # psd::mujoco: the MuJoCo Reacher (optional: needs libmujoco-dev).

@@ -7,7 +7,7 @@ function(psd_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
-psd_test(core_test core/sample_set_test.cpp core/rng_test.cpp core/file_test.cpp core/parallel_test.cpp
+psd_test(core_test core/sample_set_test.cpp core/rng_test.cpp core/file_test.cpp core/sha256_test.cpp core/parallel_test.cpp
          core/distributed_test.cpp)
 psd_test(ot_test ot/exact_test.cpp ot/regularized_test.cpp ot/sorted_1d_test.cpp)
 psd_test(dominance_test dominance/subdominance_test.cpp dominance/pareto_test.cpp dominance/stochastic_test.cpp
@@ -97,3 +97,7 @@ if(PSD_HAVE_MPI AND PSD_MPIEXEC)
   add_test(NAME mpi_resume_test COMMAND bash ${PROJECT_SOURCE_DIR}/tests/mpi/mpi_resume_test.sh $<TARGET_FILE:psd> ${PSD_MPIEXEC})
   set_tests_properties(mpi_resume_test PROPERTIES RUN_SERIAL TRUE)
 endif()
+
+# The build fingerprint that config.json and the unit cache record: it follows
+# every edit of the library's code.
+add_test(NAME fingerprint_test COMMAND bash ${PROJECT_SOURCE_DIR}/tests/build/fingerprint_test.sh ${PROJECT_SOURCE_DIR})

@@ -1,5 +1,7 @@
 // psd: imitation learning with pluralistic stochastic dominance.
-// One try block: exit 0 on success, 2 on usage or input errors, 1 otherwise.
+// One try block: exit 0 on success, 2 on usage or input errors, 3 when an
+// output cannot be written (a full disk, a folder without write permission),
+// 1 otherwise.
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <string>
@@ -86,6 +88,8 @@ int main(int argc, char** argv) {
     return fail(2, "error: ", e.what());
   } catch (const psd::InvalidArgument& e) {
     return fail(2, "error: ", e.what());
+  } catch (const psd::OutputError& e) {
+    return fail(3, "error: ", e.what());
   } catch (const psd::NumericalError& e) {
     return fail(1, "error: ", e.what());
   } catch (const std::exception& e) {

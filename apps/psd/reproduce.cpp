@@ -13,6 +13,7 @@
 #include "psd/experiments/lava_world.hpp"
 #include "psd/experiments/pointbot.hpp"
 #include "psd/experiments/readings.hpp"
+#include "psd/experiments/run_config.hpp"
 #include "psd/experiments/study.hpp"
 #ifdef PSD_WITH_REACHER
 #include "psd/experiments/reacher.hpp"
@@ -56,7 +57,38 @@ void add_reading_option(CLI::App& app, experiments::Readings& readings, experime
 
 // The options of a policy-model experiment (pointbot, reacher), bound into
 // its options struct with CLI11's validators; defaults are the experiment's.
-void add_policy_options(CLI::App& app, experiments::PolicyExperimentOptions& o, experiments::ReadingScope scope) {
+// A run's config.json as the options of `command`; one-line errors naming the file.
+nlohmann::json load_config(const std::string& path, const std::string& command) {
+  const nlohmann::json c = experiments::read_run_config(path);
+  const std::string has = c["command"].get<std::string>();
+  if (!command.empty() && has != command)
+    throw InputError(path, 0, 0, "the config of '" + has + "', not of '" + command + "'");
+  return c;
+}
+
+// --config FILE, registered first so that CLI11 applies it before every
+// other option: the file's options replace the defaults, the flags given
+// beside it override the file.
+template <class Options>
+void add_config_option(CLI::App& app, Options& o, const std::string& command) {
+  app.add_option_function<std::string>(
+         "--config",
+         [&o, command](const std::string& path) {
+           try {
+             o = experiments::options_from_json(load_config(path, command)["options"], o);
+           } catch (const InputError& e) {
+             throw CLI::ValidationError("--config", e.what());
+           } catch (const InvalidArgument& e) {
+             throw CLI::ValidationError("--config", path + ": " + e.what());
+           }
+         },
+         "Rerun from a run's config.json (its options; the flags given beside it override them)")
+      ->check(CLI::ExistingFile);
+}
+
+void add_policy_options(CLI::App& app, experiments::PolicyExperimentOptions& o, experiments::ReadingScope scope,
+                        const std::string& command) {
+  add_config_option(app, o, command);
   add_reading_option(app, o.readings, scope);
   app.add_option("--out", o.out_dir, "Output folder")->capture_default_str();
   app.add_option("--data", o.data_dir, "Folder with the demonstration files (default: the shipped data/)")
@@ -64,7 +96,10 @@ void add_policy_options(CLI::App& app, experiments::PolicyExperimentOptions& o, 
   app.add_option("--seed", o.seed, "Seed of every random choice (named child streams)")->capture_default_str();
   app.add_option("--seeds", o.seeds, "Runs with seeds S, S+1, ...: the table holds their mean and standard deviation")
       ->check(kPositive)->capture_default_str();
-  app.add_flag("--quick", o.quick, "Reduced budgets that finish in seconds");
+  CLI::Option* quick = app.add_flag("--quick", o.quick,
+                                    "Reduced budgets that finish in seconds (iterations, evaluation rollouts and weights: "
+                                    "not with an explicit --iterations, --alpha-iterations, --gail-iterations, "
+                                    "--eval-rollouts or --weights)");
   app.add_option("--jobs", o.jobs, "Learners trained at once (0: all cores); results do not depend on it")
       ->check(kNonNegative)->capture_default_str();
   app.add_option("--iterations", o.iterations, "PSD and subdominance-minimisation iterations of Algorithm 1")
@@ -95,6 +130,14 @@ void add_policy_options(CLI::App& app, experiments::PolicyExperimentOptions& o, 
   app.add_option("--weights", o.num_weights, "Random simplex reward weights for the dominance rate")
       ->check(kPositive)->capture_default_str();
   app.add_flag("--resume", o.resume, "Continue from the checkpoints in <out>/checkpoints");
+  app.add_option("--cache", o.cache_dir,
+                 "Folder of finished learner units: a unit this build computed with the same inputs is read, not trained");
+  app.add_flag("--reuse-units-across-builds", o.reuse_units_across_builds,
+               "With --cache: also read units that another build of psd (other code) computed; counted, printed and "
+               "recorded in config.json");
+  // --quick sets these budgets: an explicit one beside it is refused, never silently replaced
+  for (const char* budget : {"--iterations", "--alpha-iterations", "--gail-iterations", "--eval-rollouts", "--weights"})
+    quick->excludes(app.get_option(budget));
 }
 
 // Under mpirun only the root reports: the other ranks compute units for it.
@@ -125,6 +168,49 @@ int run_policy(const std::string& name, experiments::PolicyExperimentOptions o, 
   const auto rep = run(o);
   progress.finish();
   print_report(rep.summary, rep.files);
+  if (!o.cache_dir.empty())
+    std::cerr << fmt::format("{}: units {} trained, {} read from {}{}\n", name, rep.units.computed,
+                             rep.units.reused + rep.units.reused_other_build, o.cache_dir,
+                             o.reuse_units_across_builds
+                                 ? fmt::format(" ({} of them computed by another build: --reuse-units-across-builds)",
+                                               rep.units.reused_other_build)
+                                 : "");
+  return 0;
+}
+
+int run_pointbot_command(experiments::PolicyExperimentOptions o) {
+  o.validate();  // every option and reading before any work or output
+  o.readings.validate(experiments::ReadingScope::kPointBot);
+  if (o.data_dir.empty()) o.data_dir = find_data_dir("pointbot");
+  return run_policy("pointbot", o, experiments::run_pointbot);
+}
+
+int run_reacher_command([[maybe_unused]] experiments::PolicyExperimentOptions o) {
+#ifdef PSD_WITH_REACHER
+  o.validate();
+  o.readings.validate(experiments::ReadingScope::kReacher);
+  if (o.data_dir.empty()) o.data_dir = find_data_dir("reacher");
+  if (o.data_dir.empty() || !std::filesystem::exists(o.data_dir + "/demos.csv"))
+    throw UsageError("reacher: no demonstrations found (data/reacher/demos.csv); run psd generate reacher or pass --data");
+  return run_policy("reacher", o, experiments::run_reacher);
+#else
+  throw UsageError("reacher: this psd was built without MuJoCo (install libmujoco-dev)");
+#endif
+}
+
+int run_lava_world_command(experiments::LavaWorldOptions o) {
+  if (o.data_dir.empty()) o.data_dir = find_data_dir("lava_world");
+  if (!reporting_rank()) {
+    experiments::run_lava_world(o);
+    return 0;
+  }
+  std::cerr << "lava-world: data " << (o.data_dir.empty() ? "regenerated in memory" : o.data_dir) << ", output "
+            << o.out_dir << "\n";
+  ProgressLine progress("lava-world splits");
+  o.on_progress = [&progress](int done, int total) { progress.update(done, total); };
+  const auto rep = experiments::run_lava_world(o);
+  progress.finish();
+  print_report(rep.summary, rep.files);
   return 0;
 }
 
@@ -132,65 +218,69 @@ int run_policy(const std::string& name, experiments::PolicyExperimentOptions o, 
 }  // namespace
 
 Runner add_reproduce(CLI::App& app) {
-  app.require_subcommand(1);
+  // an experiment, or --config alone: the experiment its config.json names
+  app.require_subcommand(0, 1);
+  struct Rerun {
+    std::string config, out;
+  };
+  auto rerun = std::make_shared<Rerun>();
+  app.add_option("--config", rerun->config,
+                 "Rerun the experiment of a run's config.json with its options (psd reproduce --config FILE [--out DIR])")
+      ->check(CLI::ExistingFile);
+  app.add_option("--out", rerun->out, "With --config: the output folder (default: the config's)");
   auto lava = std::make_shared<experiments::LavaWorldOptions>();
   auto pointbot = std::make_shared<experiments::PolicyExperimentOptions>(experiments::pointbot_options());
   auto reacher = std::make_shared<experiments::PolicyExperimentOptions>(experiments::reacher_options());
 
   auto* lw = app.add_subcommand("lava-world", "Table 1 and Figures 4-6 (Section 4.2): PSD against MaxEnt IRL, LPAL and BROIL");
   lava->out_dir = "results/lava_world";
+  add_config_option(*lw, *lava, "reproduce lava-world");
   lw->add_option("--out", lava->out_dir, "Output folder")->capture_default_str();
   lw->add_option("--data", lava->data_dir, "Folder with candidates.csv and demos.csv (default: the shipped data/)")
       ->check(CLI::ExistingDirectory);
   lw->add_option("--seed", lava->seed, "Seed of splits, random reward weights and MCMC chains")->capture_default_str();
-  lw->add_flag("--quick", lava->quick, "Reduced budget that finishes in seconds (3 splits, 200 weights)");
+  CLI::Option* lava_quick =
+      lw->add_flag("--quick", lava->quick, "Reduced budget that finishes in seconds (3 splits, 200 weights; not with --splits or --weights)");
   lw->add_option("--jobs", lava->jobs, "Worker threads (0: all cores); results do not depend on it")
       ->check(kNonNegative)->capture_default_str();
   lw->add_option("--splits", lava->splits, "Random 12 + 12 train/test splits")->check(kPositive)->capture_default_str();
   lw->add_option("--weights", lava->num_weights, "Random simplex reward weights for the dominance rate")
       ->check(kPositive)->capture_default_str();
+  for (const char* budget : {"--splits", "--weights"}) lava_quick->excludes(lw->get_option(budget));
   lw->add_option("--broil-lambda", lava->broil_lambda, "BROIL's weight of the expected return")
       ->check(in_range(0.0, 1.0))->capture_default_str();
   lw->add_option("--broil-alpha", lava->broil_alpha, "BROIL's CVaR level in [0, 1)")
       ->check(in_range(0.0, 1.0, true))->capture_default_str();
   auto* pb = app.add_subcommand("pointbot", "Table 2's Point Bot rows, Figures 8, 11 and 12 (Section 4.3)");
-  add_policy_options(*pb, *pointbot, experiments::ReadingScope::kPointBot);
+  add_policy_options(*pb, *pointbot, experiments::ReadingScope::kPointBot, "reproduce pointbot");
   auto* re = app.add_subcommand("reacher", "Table 2's Reacher rows and Figure 8's Reacher panels (Section 4.3)");
-  add_policy_options(*re, *reacher, experiments::ReadingScope::kReacher);
+  add_policy_options(*re, *reacher, experiments::ReadingScope::kReacher, "reproduce reacher");
 
   return [=]() {
-    if (pb->parsed()) {
-      pointbot->validate();  // every option and reading before any work or output
-      pointbot->readings.validate(experiments::ReadingScope::kPointBot);
-      if (pointbot->data_dir.empty()) pointbot->data_dir = find_data_dir("pointbot");
-      return run_policy("pointbot", *pointbot, experiments::run_pointbot);
-    }
-    if (re->parsed()) {
+    if ((pb->parsed() || re->parsed() || lw->parsed()) && !(rerun->config.empty() && rerun->out.empty()))
+      throw UsageError("reproduce: with an experiment named, give --config and --out after its name");
+    if (pb->parsed()) return run_pointbot_command(*pointbot);
+    if (re->parsed()) return run_reacher_command(*reacher);
+    if (lw->parsed()) return run_lava_world_command(*lava);
+    // psd reproduce --config FILE [--out DIR]: the experiment the file names
+    if (rerun->config.empty()) throw UsageError("reproduce: name an experiment (lava-world, pointbot, reacher) or give --config");
+    const nlohmann::json c = load_config(rerun->config, "");
+    const std::string command = c["command"].get<std::string>();
+    const auto options = [&](auto base) {
+      try {
+        auto o = experiments::options_from_json(c["options"], base);
+        if (!rerun->out.empty()) o.out_dir = rerun->out;
+        return o;
+      } catch (const InvalidArgument& e) {
+        throw InputError(rerun->config, 0, 0, e.what());
+      }
+    };
+    if (command == "reproduce pointbot") return run_pointbot_command(options(experiments::pointbot_options()));
+    if (command == "reproduce lava-world") return run_lava_world_command(options(experiments::LavaWorldOptions{}));
 #ifdef PSD_WITH_REACHER
-      reacher->validate();
-      reacher->readings.validate(experiments::ReadingScope::kReacher);
-      if (reacher->data_dir.empty()) reacher->data_dir = find_data_dir("reacher");
-      if (reacher->data_dir.empty() || !std::filesystem::exists(reacher->data_dir + "/demos.csv"))
-        throw UsageError("reacher: no demonstrations found (data/reacher/demos.csv); run psd generate reacher or pass --data");
-      return run_policy("reacher", *reacher, experiments::run_reacher);
-#else
-      throw UsageError("reacher: this psd was built without MuJoCo (install libmujoco-dev)");
+    if (command == "reproduce reacher") return run_reacher_command(options(experiments::reacher_options()));
 #endif
-    }
-    experiments::LavaWorldOptions o = *lava;
-    if (o.data_dir.empty()) o.data_dir = find_data_dir("lava_world");
-    if (!reporting_rank()) {
-      experiments::run_lava_world(o);
-      return 0;
-    }
-    std::cerr << "lava-world: data " << (o.data_dir.empty() ? "regenerated in memory" : o.data_dir) << ", output "
-              << o.out_dir << "\n";
-    ProgressLine progress("lava-world splits");
-    o.on_progress = [&progress](int done, int total) { progress.update(done, total); };
-    const auto rep = experiments::run_lava_world(o);
-    progress.finish();
-    print_report(rep.summary, rep.files);
-    return 0;
+    throw InputError(rerun->config, 0, 0, "cannot rerun '" + command + "' with psd reproduce");
   };
 }
 
@@ -217,7 +307,10 @@ Runner add_study(CLI::App& app) {
   t2->add_option("--readings", a->readings,
                  "Only these study readings, comma-separated (headline, KEY=VALUE, all-literal; default: all)")
       ->delimiter(',');
-  t2->add_flag("--quick", a->quick, "The experiments' reduced budgets");
+  CLI::Option* study_quick = t2->add_flag(
+      "--quick", a->quick,
+      "The experiments' reduced budgets (not with an explicit --iterations, --alpha-iterations, --gail-iterations, "
+      "--eval-rollouts or --weights)");
   t2->add_option("--jobs", a->jobs, "Learners trained at once (0: all cores)")->check(kNonNegative)->capture_default_str();
   t2->add_option("--iterations", a->iterations, "PSD iterations (default: the experiment's)")->check(kPositive);
   t2->add_option("--alpha-iterations", a->alpha_iterations, "PSD-alpha* iterations (default: the experiment's)")->check(kPositive);
@@ -225,6 +318,8 @@ Runner add_study(CLI::App& app) {
       ->check(kPositive);
   t2->add_option("--eval-rollouts", a->eval_rollouts, "Evaluation rollouts per policy (default: the experiment's)")->check(kPositive);
   t2->add_option("--weights", a->weights, "Random reward weights (default: the experiment's)")->check(kPositive);
+  for (const char* budget : {"--iterations", "--alpha-iterations", "--gail-iterations", "--eval-rollouts", "--weights"})
+    study_quick->excludes(t2->get_option(budget));
   return [a]() {
     experiments::StudyOptions s;
     const bool reacher = a->env == "reacher";

@@ -17,6 +17,7 @@
 #include "psd/core/error.hpp"
 #include "psd/core/file.hpp"
 #include "psd/experiments/demonstrations.hpp"
+#include "psd/experiments/run_config.hpp"
 #include "psd/experiments/train.hpp"
 
 namespace psd::cli {
@@ -35,24 +36,39 @@ std::string read_text(const std::string& path) {
 
 Runner add_train(CLI::App& app) {
   struct Args {
-    std::string env = "pointbot", demos, init, out = "psd_policy.json", log, log_format = "csv", checkpoint,
-                signal = "demo-normalization", alpha_update = "ascent";
-    algo::PsdTrainerOptions trainer;
-    int bc_iterations = algo::BehaviorCloningOptions{}.iterations;
+    experiments::TrainRunOptions run;  // what the run computes (config.json's options)
+    std::string out = "psd_policy.json", log, log_format = "csv", checkpoint;
     bool resume = false;
   };
   auto args = std::make_shared<Args>();
-  algo::PsdTrainerOptions& t = args->trainer;
-  app.add_option("--env", args->env, "Environment: pointbot or reacher (MuJoCo)")
+  algo::PsdTrainerOptions& t = args->run.train.trainer;
+  // first, so that the flags given beside it override the file
+  app.add_option_function<std::string>(
+         "--config",
+         [args](const std::string& path) {
+           try {
+             const nlohmann::json c = experiments::read_run_config(path);
+             if (c["command"] != "train")
+               throw InputError(path, 0, 0, "the config of '" + c["command"].get<std::string>() + "', not of 'train'");
+             args->run = experiments::options_from_json(c["options"], args->run);
+           } catch (const InputError& e) {
+             throw CLI::ValidationError("--config", e.what());
+           } catch (const InvalidArgument& e) {
+             throw CLI::ValidationError("--config", path + ": " + e.what());
+           }
+         },
+         "Rerun from a train run's config (<out stem>.config.json); the flags given beside it override it")
+      ->check(CLI::ExistingFile);
+  app.add_option("--env", args->run.env, "Environment: pointbot or reacher (MuJoCo)")
       ->check(CLI::IsMember({"pointbot", "reacher"}))
       ->capture_default_str();
-  app.add_option("--demos", args->demos,
+  app.add_option("--demos", args->run.demos,
                  "Demonstrations: <stem>.csv beside its <stem>_steps.csv, as psd generate writes them "
                  "(default: the shipped data/<env>/demos.csv)")
       ->check(CLI::ExistingFile);
-  app.add_option("--init", args->init, "Initial policy (psd-gaussian-mlp-1 JSON); default: behaviour cloning on the demonstrations")
+  app.add_option("--init", args->run.init, "Initial policy (psd-gaussian-mlp-1 JSON); default: behaviour cloning on the demonstrations")
       ->check(CLI::ExistingFile);
-  app.add_option("--bc-iterations", args->bc_iterations, "Behaviour-cloning Adam steps when there is no --init")
+  app.add_option("--bc-iterations", args->run.train.bc_iterations, "Behaviour-cloning Adam steps when there is no --init")
       ->check(kPositive)->capture_default_str();
   app.add_option("--iterations", t.iterations, "Algorithm 1 iterations (C.2: 2000)")->check(kPositive)->capture_default_str();
   app.add_option("--rollouts", t.rollouts, "Rollouts per iteration, shared among the MPI ranks (C.2: 30)")
@@ -64,17 +80,20 @@ Runner add_train(CLI::App& app) {
       ->capture_default_str();
   add_deprecated_alias(app, "--lambda", "--reg", t.lambda)->check(kPositive);
   app.add_option("--margin", t.margin, "Subdominance margin beta (C.2: 0.001)")->check(kNonNegative)->capture_default_str();
-  app.add_option("--signal", args->signal,
-                 "Per-rollout signal: demo-normalization (eq. 10), weighted-best-match (eq. 11) or average-subdominance "
-                 "(subdominance minimisation)")
+  app.add_option_function<std::string>(
+         "--signal", [&t](const std::string& text) { t.signal = algo::parse_psd_signal(text); },
+         "Per-rollout signal: demo-normalization (eq. 10), weighted-best-match (eq. 11) or average-subdominance "
+         "(subdominance minimisation)")
       ->check(library_check("SIGNAL", [](const std::string& text) { algo::parse_psd_signal(text); }))
-      ->capture_default_str();
+      ->default_str(algo::to_string(t.signal));
   app.add_flag("--learn-alpha", t.learn_alpha, "PSD-alpha*: learn alpha jointly (Section 3.3)");
   app.add_option("--alpha-learning-rate", t.alpha_learning_rate, "Adam learning rate of alpha (C.2: 5e-4)")
       ->check(kPositive)->capture_default_str();
-  app.add_option("--alpha-update", args->alpha_update, "PSD-alpha*'s step on alpha: ascent (adversarial) or descent")
+  app.add_option_function<std::string>(
+         "--alpha-update", [&t](const std::string& text) { t.alpha_update = algo::parse_alpha_update(text); },
+         "PSD-alpha*'s step on alpha: ascent (adversarial) or descent")
       ->check(library_check("DIRECTION", [](const std::string& text) { algo::parse_alpha_update(text); }))
-      ->capture_default_str();
+      ->default_str("ascent");
   app.add_option("--seed", t.seed, "Seed of the rollouts (and of behaviour cloning)")->capture_default_str();
   app.add_option("--out", args->out, "The kept policy (lowest selection objective), psd-gaussian-mlp-1 JSON")->capture_default_str();
   app.add_option("--log", args->log,
@@ -89,18 +108,18 @@ Runner add_train(CLI::App& app) {
   app.add_flag("--resume", args->resume, "Continue from --checkpoint when it exists");
   return [args]() {
     const auto comm = distributed::Communicator::world();
-    algo::PsdTrainerOptions o = args->trainer;
-    o.signal = algo::parse_psd_signal(args->signal);
-    o.alpha_update = algo::parse_alpha_update(args->alpha_update);
+    experiments::TrainRunOptions run = args->run;
+    run.validate();
+    algo::PsdTrainerOptions& o = run.train.trainer;
     o.communicator = comm;
     if (args->resume && args->checkpoint.empty()) throw UsageError("--resume needs --checkpoint");
     o.checkpoint_path = args->checkpoint;
     if (args->resume && std::filesystem::exists(args->checkpoint)) o.resume_from = args->checkpoint;
-    const std::unique_ptr<env::Environment> env = make_environment(args->env);
-    std::string demos = args->demos;
+    const std::unique_ptr<env::Environment> env = make_environment(run.env);
+    std::string& demos = run.demos;
     if (demos.empty()) {
-      const std::string dir = find_data_dir(args->env);
-      if (dir.empty()) throw UsageError("--demos: no shipped data/" + args->env + "/demos.csv found; pass --demos");
+      const std::string dir = find_data_dir(run.env);
+      if (dir.empty()) throw UsageError("--demos: no shipped data/" + run.env + "/demos.csv found; pass --demos");
       demos = dir + "/demos.csv";
     }
     const std::filesystem::path path(demos);
@@ -108,16 +127,14 @@ Runner add_train(CLI::App& app) {
     const experiments::Demonstrations d =
         experiments::read_demonstrations(*env, path.parent_path().string(), path.stem().string());
     std::optional<algo::GaussianMlp> init;
-    if (!args->init.empty()) {
+    if (!run.init.empty()) {
       try {
-        init = algo::GaussianMlp::from_json(read_text(args->init));
+        init = algo::GaussianMlp::from_json(read_text(run.init));
       } catch (const InvalidArgument& e) {
-        throw InputError(args->init, 0, 0, e.what());
+        throw InputError(run.init, 0, 0, e.what());
       }
     }
-    experiments::TrainOptions train;
-    train.trainer = o;
-    train.bc_iterations = args->bc_iterations;
+    const experiments::TrainOptions& train = run.train;
     const bool root = comm.is_root();
     if (root)
       std::cerr << fmt::format("train: {} on {}, {} demonstrations from {}, {} rollouts per iteration on {} rank{}\n",
@@ -130,7 +147,7 @@ Runner add_train(CLI::App& app) {
     std::ofstream live;
     if (root && !args->log.empty()) {
       live.open(args->log, std::ios::trunc);
-      if (!live) throw InputError(args->log, 0, 0, "cannot write the log");
+      if (!live) throw OutputError(args->log, "cannot write the log");
       if (!jsonl) live << algo::progress_csv_header(names) << std::flush;
     }
     ProgressLine progress("train");
@@ -143,14 +160,20 @@ Runner add_train(CLI::App& app) {
     progress.finish();
     if (!root) return 0;  // the root writes the outputs
     write_file_atomic(args->out, r.best_policy.to_json());
+    // the run's description beside the policy: <out stem>.config.json
+    std::vector<std::string> read = d.files;
+    if (!run.init.empty()) read.push_back(run.init);
+    const std::filesystem::path out(args->out);
+    const std::string config = (out.parent_path() / (out.stem().string() + ".config.json")).string();
+    write_file_atomic(config, experiments::train_config(run, read).dump(2) + "\n");
     if (!args->log.empty()) {
       live.close();
       std::string whole = jsonl ? "" : algo::progress_csv_header(names);
       for (const algo::IterationLog& l : r.log) whole += row(l);
       write_file_atomic(args->log, whole);  // every iteration, those restored from a checkpoint included
     }
-    std::cout << fmt::format("best iteration {} of {} (selection objective {:.6g}); wrote {}{}\n", r.best_iteration,
-                             o.iterations, r.best_objective, args->out, args->log.empty() ? "" : " and " + args->log);
+    std::cout << fmt::format("best iteration {} of {} (selection objective {:.6g}); wrote {}{}, {}\n", r.best_iteration,
+                             o.iterations, r.best_objective, args->out, args->log.empty() ? "" : ", " + args->log, config);
     return 0;
   };
 }

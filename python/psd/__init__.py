@@ -40,7 +40,9 @@ Optimal transport with POT's interface
     sinkhorn(a, b, M, reg)               entropic
 
 Errors: a malformed file raises psd.InputError (a ValueError) with the CLI's
-one-line "FILE:LINE:COLUMN: message"; an invalid argument raises ValueError.
+one-line "FILE:LINE:COLUMN: message"; an invalid argument raises ValueError;
+an output that cannot be written (a full disk) raises psd.OutputError (an
+OSError) naming the file.
 Large arrays (cost matrices) that are C-contiguous float64 are read without a
 copy, results are returned as numpy arrays without a copy, and the GIL is
 released while psd computes.
@@ -50,6 +52,7 @@ from ._psd import (
     GaussianMlpPolicy,
     InputError,
     MatchResult,
+    OutputError,
     SampleSet,
     bound,
     certify,
@@ -72,6 +75,7 @@ from ._psd import (
 from . import envs
 from .envs import read_steps_csv, write_steps_csv
 from .demonstrations import from_trajectories
+from .config import TrainConfig
 from .policy import TrainResult, from_torch, to_torch, train
 
 __version__ = "0.1.0"
@@ -80,6 +84,7 @@ __all__ = [
     "GaussianMlpPolicy",
     "InputError",
     "MatchResult",
+    "OutputError",
     "SampleSet",
     "bound",
     "certify",
@@ -98,6 +103,7 @@ __all__ = [
     "sinkhorn",
     "subdominance_matrix",
     "Trajectory",
+    "TrainConfig",
     "TrainResult",
     "envs",
     "from_torch",
@@ -109,7 +115,7 @@ __all__ = [
 ]
 
 # the classes and the exception are documented as members of psd
-for _name in ("GaussianMlpPolicy", "InputError", "MatchResult", "SampleSet", "Trajectory"):
+for _name in ("GaussianMlpPolicy", "InputError", "MatchResult", "OutputError", "SampleSet", "Trajectory"):
     globals()[_name].__module__ = "psd"
 del _name
 

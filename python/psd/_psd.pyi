@@ -19,6 +19,9 @@ class InputError(ValueError):
     line: int
     column: int
 
+class OutputError(OSError):
+    file: str
+
 class SampleSet:
     def __init__(self, features: _Array, weights: Optional[_Array] = ..., names: Optional[Sequence[str]] = ...,
                  labels: Optional[Sequence[str]] = ..., ids: Optional[Sequence[str]] = ...) -> None: ...
@@ -134,9 +137,9 @@ class _EnvCore:
               callback: Optional[Callable[[int, Dict[str, float]], Optional[bool]]]) -> Dict[str, Any]: ...
 
 class _TrainArgs:
-    def __init__(self, bc_iterations: int, iterations: int, rollouts: int, signal: str, learn_alpha: bool,
-                 alpha_update: str, learning_rate: float, alpha_learning_rate: float, reg: float, margin: float, seed: int,
-                 checkpoint: Optional[str], checkpoint_every: int, resume: bool) -> None: ...
+    def __init__(self, options: str, checkpoint: Optional[str], resume: bool) -> None: ...
+
+def _train_run_options(options: str) -> str: ...
 
 class _EpisodeActor:
     def __init__(self, policy: GaussianMlpPolicy, seed: int, episode: int, deterministic: bool = ...) -> None: ...

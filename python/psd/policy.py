@@ -18,6 +18,7 @@ import numpy as np
 import numpy.typing as npt
 
 from ._psd import GaussianMlpPolicy, Trajectory, _episode_seed, _EpisodeActor, _train_external, _TrainArgs
+from .config import TrainConfig
 
 __all__ = ["to_torch", "from_torch", "train", "TrainResult"]
 
@@ -176,21 +177,33 @@ def _train_on_python_env(env: Any, demos: Sequence[Any], features: Callable[[Any
 
 
 def train(env: Any, demos: Union[str, "os.PathLike[str]", Sequence[Any]], *,
-          policy: Optional[GaussianMlpPolicy] = None, bc_iterations: int = 3000, iterations: int = 2000,
-          rollouts: int = 30, signal: str = "demo-normalization", alpha: str = "fixed", alpha_update: str = "ascent",
-          learning_rate: float = 3e-5, alpha_learning_rate: float = 5e-4, reg: float = 1e-3, margin: float = 1e-3,
-          seed: int = 0, checkpoint: Optional[Union[str, "os.PathLike[str]"]] = None, checkpoint_every: int = 100,
+          config: Optional[TrainConfig] = None, policy: Optional[GaussianMlpPolicy] = None,
+          bc_iterations: Optional[int] = None, iterations: Optional[int] = None, rollouts: Optional[int] = None,
+          signal: Optional[str] = None, alpha: Optional[str] = None, alpha_update: Optional[str] = None,
+          learning_rate: Optional[float] = None, alpha_learning_rate: Optional[float] = None, reg: Optional[float] = None,
+          margin: Optional[float] = None, seed: Optional[int] = None,
+          checkpoint: Optional[Union[str, "os.PathLike[str]"]] = None, checkpoint_every: Optional[int] = None,
           resume: bool = False,
           callback: Optional[Callable[[int, Dict[str, float]], Optional[bool]]] = None,
           features: Optional[Callable[[Any], Any]] = None, feature_names: Optional[Sequence[str]] = None,
           max_episode_steps: Optional[int] = None) -> TrainResult:
-    """Policy-model PSD, Algorithm 1, on a built-in environment: `psd train` from Python.
+    """Policy-model PSD, Algorithm 1: `psd train` from Python.
 
     env: psd.envs.PointBot() or psd.envs.Reacher(), or any object with
     Gymnasium's reset(seed=...) / step(action) and observation_space /
     action_space shapes. demos: a <stem>.csv path beside its <stem>_steps.csv
     (as psd train --demos takes; built-in environments) or trajectories
     (psd's, imitation's .obs/.acts, Minari's .observations/.actions, dicts).
+
+    config: a psd.TrainConfig (default: TrainConfig(), Appendix C.2's
+    settings), the same description `psd train --config` reads; each keyword
+    given (not None) overrides its field: bc_iterations (3000), iterations
+    (2000), rollouts (30), signal (demo-normalization: eq. 10;
+    weighted-best-match: eq. 11; average-subdominance), alpha ("fixed", or
+    "learned": PSD-alpha*), alpha_update (ascent), learning_rate (3e-5),
+    alpha_learning_rate (5e-4), reg (lambda, 1e-3), margin (beta, 1e-3),
+    seed (0), checkpoint_every (100). The same settings give the policy
+    `psd train` writes, bit for bit.
 
     For your own environment the episodes are stepped in Python, everything
     else runs in C++ as for the built-in ones (behaviour cloning, the
@@ -202,20 +215,19 @@ def train(env: Any, demos: Union[str, "os.PathLike[str]", Sequence[Any]], *,
     default to env.feature_names; episodes longer than max_episode_steps
     (default env.spec.max_episode_steps, else 1000) are an error.
 
-    policy=None starts from behaviour
-    cloning (bc_iterations Adam steps, seeded by seed), as the CLI does.
-    signal: demo-normalization (eq. 10), weighted-best-match (eq. 11) or
-    average-subdominance; alpha: "fixed" or "learned" (PSD-alpha*). The
-    defaults are the CLI's (Appendix C.2's), and the same arguments give the
-    policy `psd train` writes, bit for bit. callback(iteration, log_row) may
+    policy=None starts from behaviour cloning (bc_iterations Adam steps,
+    seeded by seed), as the CLI does. callback(iteration, log_row) may
     return False to stop after that iteration (with a checkpoint path, the
     run is checkpointed there and resume=True continues it).
     """
-    if alpha not in ("fixed", "learned"):
-        raise ValueError(f"alpha: expected 'fixed' or 'learned', got {alpha!r}")
-    args = _TrainArgs(bc_iterations, iterations, rollouts, signal, alpha == "learned", alpha_update, learning_rate,
-                      alpha_learning_rate, reg, margin, seed, None if checkpoint is None else os.fspath(checkpoint),
-                      checkpoint_every, resume)
+    if config is not None and not isinstance(config, TrainConfig):
+        raise TypeError(f"train: config must be a psd.TrainConfig, got {type(config).__name__}")
+    given = {"bc_iterations": bc_iterations, "iterations": iterations, "rollouts": rollouts, "signal": signal,
+             "alpha": alpha, "alpha_update": alpha_update, "learning_rate": learning_rate,
+             "alpha_learning_rate": alpha_learning_rate, "reg": reg, "margin": margin, "seed": seed,
+             "checkpoint_every": checkpoint_every}
+    run = (config or TrainConfig()).replace(**{k: v for k, v in given.items() if v is not None})
+    args = _TrainArgs(json.dumps(run.options()), None if checkpoint is None else os.fspath(checkpoint), resume)
     core = getattr(env, "_core", None)
     if core is not None:
         demos_arg: Any = os.fspath(demos) if isinstance(demos, (str, os.PathLike)) else list(demos)

@@ -21,6 +21,7 @@
 #include "psd/core/rng.hpp"
 #include "psd/env/point_bot.hpp"
 #include "psd/experiments/demonstrations.hpp"
+#include "psd/experiments/run_config.hpp"
 #include "psd/experiments/train.hpp"
 #ifdef PSD_WITH_MUJOCO
 #include "psd/env/reacher.hpp"
@@ -155,33 +156,29 @@ py::dict log_row(const algo::IterationLog& l, const std::vector<std::string>& co
 
 
 // What psd.train passes: the options of psd train, by the CLI's names.
+// psd.TrainConfig's options (config.json's "options" object, as text) read
+// by the library, as psd train --config reads them; ValueError naming the key.
+experiments::TrainRunOptions train_run_options(const std::string& json_text) {
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(json_text);
+  } catch (const nlohmann::json::parse_error& e) {
+    throw InvalidArgument(std::string("train options: not JSON: ") + e.what());
+  }
+  return experiments::options_from_json(j, experiments::TrainRunOptions{});
+}
+
+// What psd.train hands the library: the run's options (psd.TrainConfig as
+// JSON) and where it checkpoints.
 struct TrainArgs {
-  int bc_iterations, iterations, rollouts;
-  std::string signal;
-  bool learn_alpha;
-  std::string alpha_update;
-  double learning_rate, alpha_learning_rate, reg, margin;
-  std::uint64_t seed;
+  experiments::TrainRunOptions run;
   std::optional<std::string> checkpoint;
-  int checkpoint_every;
-  bool resume;
+  bool resume = false;
 };
 
 experiments::TrainOptions train_options(const TrainArgs& a) {
-  experiments::TrainOptions o;
-  o.bc_iterations = a.bc_iterations;
+  experiments::TrainOptions o = a.run.train;
   algo::PsdTrainerOptions& t = o.trainer;
-  t.iterations = a.iterations;
-  t.rollouts = a.rollouts;
-  t.signal = algo::parse_psd_signal(a.signal);
-  t.learn_alpha = a.learn_alpha;
-  t.alpha_update = algo::parse_alpha_update(a.alpha_update);
-  t.learning_rate = a.learning_rate;
-  t.alpha_learning_rate = a.alpha_learning_rate;
-  t.lambda = a.reg;
-  t.margin = a.margin;
-  t.seed = a.seed;
-  t.checkpoint_every = a.checkpoint_every;
   if (a.resume && !a.checkpoint) throw InvalidArgument("resume=True needs checkpoint=PATH");
   if (a.checkpoint) {
     t.checkpoint_path = *a.checkpoint;
@@ -456,7 +453,7 @@ save(path) writes what `psd rollout --policy` reads.)doc")
             if (p.extension() != ".csv") throw InvalidArgument("write_steps_csv " + path + ": expected <stem>.csv");
             if (!labels.empty() && labels.size() != trajectories.size())
               throw InvalidArgument(fmt::format("write_steps_csv: {} labels for {} trajectories", labels.size(), trajectories.size()));
-            experiments::Demonstrations d{trajectories, {}, labels};
+            experiments::Demonstrations d{trajectories, {}, labels, {}};
             experiments::write_demonstrations(d, *e.env, p.parent_path().empty() ? "." : p.parent_path().string(),
                                               p.stem().string());
           },
@@ -481,16 +478,13 @@ save(path) writes what `psd rollout --policy` reads.)doc")
           py::arg("demos"), py::arg("policy"), py::arg("args"), py::arg("callback"));
 
   py::class_<TrainArgs>(m, "_TrainArgs")
-      .def(py::init([](int bc_iterations, int iterations, int rollouts, std::string signal, bool learn_alpha,
-                       std::string alpha_update, double learning_rate, double alpha_learning_rate, double reg, double margin,
-                       std::uint64_t seed, std::optional<std::string> checkpoint, int checkpoint_every, bool resume) {
-             return TrainArgs{bc_iterations, iterations, rollouts, std::move(signal), learn_alpha, std::move(alpha_update),
-                              learning_rate, alpha_learning_rate, reg, margin, seed, std::move(checkpoint), checkpoint_every,
-                              resume};
+      .def(py::init([](const std::string& options_json, std::optional<std::string> checkpoint, bool resume) {
+             return TrainArgs{train_run_options(options_json), std::move(checkpoint), resume};
            }),
-           py::arg("bc_iterations"), py::arg("iterations"), py::arg("rollouts"), py::arg("signal"), py::arg("learn_alpha"),
-           py::arg("alpha_update"), py::arg("learning_rate"), py::arg("alpha_learning_rate"), py::arg("reg"),
-           py::arg("margin"), py::arg("seed"), py::arg("checkpoint"), py::arg("checkpoint_every"), py::arg("resume"));
+           py::arg("options"), py::arg("checkpoint"), py::arg("resume"));
+  m.def(
+      "_train_run_options", [](const std::string& text) { return nlohmann::json(train_run_options(text)).dump(); },
+      py::arg("options"), "psd.TrainConfig's options read and written back by the library (as psd train --config reads them).");
 
   py::class_<algo::EpisodeActor>(m, "_EpisodeActor")
       .def(py::init([](const Policy& policy, std::uint64_t seed, std::uint64_t episode, bool deterministic) {
@@ -520,7 +514,7 @@ save(path) writes what `psd rollout --policy` reads.)doc")
          const TrainArgs& args, const py::object& callback, const py::object& collect) {
         const experiments::TrainOptions o = train_options(args);
         const PythonEnvironment env(observation_size, action_size, std::move(feature_names), max_steps);
-        const experiments::Demonstrations d{demos, {}, labels};
+        const experiments::Demonstrations d{demos, {}, labels, {}};
         // the rollouts: psd.train's Python loop over the caller's environment, under the GIL
         const algo::RolloutFunction rollouts_of = [&](const algo::GaussianMlp& p, const algo::RolloutBatchOptions& ro) {
           py::gil_scoped_acquire acquire;

@@ -13,6 +13,10 @@ PYBIND11_MODULE(_psd, m) {
   static py::exception<psd::InputError> input_error(m, "InputError", PyExc_ValueError);
   input_error.doc() = "A malformed input file: str(e) is 'FILE:LINE:COLUMN: message', as the CLI prints it; "
                       "e.file, e.line and e.column give the place (1-based, 0 when unknown).";
+  // psd.OutputError(OSError): an output that could not be written (full disk,
+  // no write permission), with .file; the CLI exits with 3 for it.
+  static py::exception<psd::OutputError> output_error(m, "OutputError", PyExc_OSError);
+  output_error.doc() = "An output that could not be written: str(e) is 'FILE: message'; e.file names the file.";
   py::register_exception_translator([](std::exception_ptr p) {
     try {
       if (p) std::rethrow_exception(p);
@@ -23,6 +27,11 @@ PYBIND11_MODULE(_psd, m) {
       error.attr("line") = e.line();
       error.attr("column") = e.column();
       PyErr_SetObject(input_error.ptr(), error.ptr());
+    } catch (const psd::OutputError& e) {
+      const py::object type = output_error;
+      py::object error = type(py::str(e.what()));
+      error.attr("file") = e.file();
+      PyErr_SetObject(output_error.ptr(), error.ptr());
     }
     // psd::InvalidArgument derives from std::invalid_argument: pybind11 raises ValueError
   });

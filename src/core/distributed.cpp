@@ -191,7 +191,7 @@ std::size_t share_begin(std::size_t count, int rank, int size) {
 namespace {
 
 // How a unit failed, in a form that crosses processes.
-enum class Failure : std::uint8_t { kNone = 0, kInvalidArgument = 1, kNumerical = 2, kOther = 3 };
+enum class Failure : std::uint8_t { kNone = 0, kInvalidArgument = 1, kNumerical = 2, kOther = 3, kOutput = 4 };
 
 struct Outcome {
   std::size_t index = 0;
@@ -209,6 +209,8 @@ Outcome run_unit(const std::function<std::string(std::size_t)>& task, std::size_
     o = {i, Failure::kInvalidArgument, e.what(), std::current_exception()};
   } catch (const InputError& e) {  // the CLI's exit status 2 as InvalidArgument's
     o = {i, Failure::kInvalidArgument, e.what(), std::current_exception()};
+  } catch (const OutputError& e) {  // the CLI's exit status 3
+    o = {i, Failure::kOutput, e.what(), std::current_exception()};
   } catch (const NumericalError& e) {
     o = {i, Failure::kNumerical, e.what(), std::current_exception()};
   } catch (const std::exception& e) {
@@ -222,6 +224,7 @@ Outcome run_unit(const std::function<std::string(std::size_t)>& task, std::size_
 [[noreturn]] void throw_failure(Failure f, const std::string& message) {
   if (f == Failure::kInvalidArgument) throw InvalidArgument(message);
   if (f == Failure::kNumerical) throw NumericalError(message);
+  if (f == Failure::kOutput) throw OutputError("", message);  // the message names the file
   throw std::runtime_error(message);
 }
 

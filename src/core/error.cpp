@@ -17,4 +17,7 @@ InputError::InputError(std::string file, long line, long column, const std::stri
       line_(line),
       column_(column) {}
 
+OutputError::OutputError(std::string file, const std::string& message)
+    : std::runtime_error(file.empty() ? message : file + ": " + message), file_(std::move(file)) {}
+
 }  // namespace psd

@@ -36,7 +36,7 @@ void write_demonstrations(const Demonstrations& demos, const env::Environment& e
                           const std::string& stem) {
   std::filesystem::create_directories(dir);
   const SampleSet f = env::feature_set(env, demos.trajectories, demos.labels);
-  io::write_sample_set_csv(dir + "/" + stem + ".csv", SampleSet(f.features(), {}, f.names(), demos.labels, demos.ids));
+  io::write_sample_set_csv(path_in(dir, stem + ".csv"), SampleSet(f.features(), {}, f.names(), demos.labels, demos.ids));
   const bool positions = has_positions(env);
   const int no = env.observation_size(), na = env.action_size();
   std::ostringstream s;
@@ -55,15 +55,28 @@ void write_demonstrations(const Demonstrations& demos, const env::Environment& e
       s << "\n";
     }
   }
-  write_file_atomic(dir + "/" + stem + "_steps.csv", s.str());
+  write_file_atomic(path_in(dir, stem + "_steps.csv"), s.str());
 }
 
 Demonstrations read_demonstrations(const env::Environment& env, const std::string& dir, const std::string& stem) {
-  const std::string fpath = dir + "/" + stem + ".csv", spath = dir + "/" + stem + "_steps.csv";
-  const SampleSet f = io::read_sample_set_csv(fpath).reordered(env.feature_names());
+  const std::string fpath = path_in(dir, stem + ".csv"), spath = path_in(dir, stem + "_steps.csv");
   const bool positions = has_positions(env);
-  const SampleSet steps = io::read_sample_set_csv(spath).reordered(step_columns(env, positions));
+  // each file's columns as the environment has them, or an InputError naming the file and the columns it needs
+  const auto read = [&](const std::string& path, const std::vector<std::string>& columns) {
+    const SampleSet s = io::read_sample_set_csv(path);
+    try {
+      return s.reordered(columns);
+    } catch (const InvalidArgument& e) {
+      std::string want, have;
+      for (const auto& c : columns) want += (want.empty() ? "" : ",") + c;
+      for (const auto& c : s.names()) have += (have.empty() ? "" : ",") + c;
+      throw InputError(path, 1, 0, std::string(e.what()) + ": " + env.name() + " needs the columns " + want + ", the file has " + have);
+    }
+  };
+  const SampleSet f = read(fpath, env.feature_names());
+  const SampleSet steps = read(spath, step_columns(env, positions));
   Demonstrations out;
+  out.files = {fpath, spath};
   out.ids = f.ids();
   out.labels = f.labels();
   out.trajectories.resize(static_cast<std::size_t>(f.size()));

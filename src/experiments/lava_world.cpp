@@ -3,6 +3,8 @@
 // IRL, LPAL and BROIL; Table 1 and Figures 4-6.
 #include "psd/experiments/lava_world.hpp"
 
+#include "psd/experiments/run_config.hpp"
+
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -335,6 +337,15 @@ std::vector<std::string> write_lava_world(const LavaWorldReport& rep, const std:
 LavaWorldReport run_lava_world(const LavaWorldOptions& options) {
   LavaWorldReport rep = compute_lava_world(options);
   rep.files = write_lava_world(rep, options.out_dir);
+  if (!rep.files.empty()) {  // the root: config.json beside the tables
+    nlohmann::json c = run_config("reproduce lava-world", nlohmann::json(options));
+    c["data"] = options.data_dir.empty() ? nlohmann::json::array()
+                                         : nlohmann::json(data_files({path_in(options.data_dir, "candidates.csv"),
+                                                                      path_in(options.data_dir, "demos.csv")}));
+    const std::string path = path_in(options.out_dir, "config.json");
+    write_file_atomic(path, c.dump(2) + "\n");
+    rep.files.push_back(path);
+  }
   return rep;
 }
 

@@ -16,7 +16,7 @@ class LiveLog {
   LiveLog(const std::string& path, const std::string& header) {
     if (path.empty()) return;
     out_.open(path, std::ios::trunc);
-    if (!out_) throw InputError(path, 0, 0, "cannot write the training log");
+    if (!out_) throw OutputError(path, "cannot write the training log");
     out_ << header << std::flush;
   }
   void append(const std::string& row) {

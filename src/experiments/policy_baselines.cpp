@@ -42,8 +42,8 @@ BaselineSettings baseline_settings(const PsdRunSettings& psd, const algo::Behavi
 }
 
 namespace {
-algo::GailOptions adversarial_options(const BaselineSettings& settings, const std::string& file, std::uint64_t stream,
-                                      double cvar_weight) {
+algo::GailOptions gail_run_options(const BaselineSettings& settings, const std::string& file, std::uint64_t stream,
+                                   double cvar_weight) {
   algo::GailOptions g = settings.gail;
   g.seed = Rng::child(settings.seed, stream).next_u64();
   g.cvar_weight = cvar_weight;
@@ -53,12 +53,28 @@ algo::GailOptions adversarial_options(const BaselineSettings& settings, const st
 }
 }  // namespace
 
+algo::GailOptions adversarial_options(const BaselineSettings& settings, bool rail) {
+  return gail_run_options(settings, rail ? "rail" : "gail", rail ? settings.rail_stream : settings.gail_stream,
+                          rail ? settings.rail_cvar_weight : 0.0);
+}
+
+algo::OracleInfoGailOptions infogail_options(const BaselineSettings& settings) {
+  algo::OracleInfoGailOptions info;
+  info.bc = settings.bc;
+  info.gail = gail_run_options(settings, "", settings.infogail_stream, 0.0);
+  info.gail.checkpoint_path.clear();
+  info.gail.resume_from.clear();
+  info.seed = info.gail.seed;
+  info.jobs = settings.jobs > 0 ? settings.jobs : 2;
+  info.checkpoint_dir = settings.checkpoint_dir;
+  info.resume = settings.resume;
+  return info;
+}
+
 algo::GailResult train_adversarial(const env::Environment& env, const std::vector<env::Trajectory>& demos,
                                    const algo::GaussianMlp& bc_policy, const BaselineSettings& settings, bool rail) {
   std::filesystem::create_directories(settings.checkpoint_dir);
-  const algo::GailOptions g =
-      adversarial_options(settings, rail ? "rail" : "gail", rail ? settings.rail_stream : settings.gail_stream,
-                          rail ? settings.rail_cvar_weight : 0.0);
+  const algo::GailOptions g = adversarial_options(settings, rail);
   const std::string name = rail ? "RAIL" : "GAIL";
   LiveLog live(settings.live_log_dir.empty() ? "" : settings.live_log_dir + "/progress_" + (rail ? "rail" : "gail") + ".csv",
                gail_progress_header(env.feature_names()));
@@ -72,15 +88,7 @@ InfoGailRun train_infogail(const env::Environment& env, const std::vector<env::T
                            const std::vector<std::string>& labels, const BaselineSettings& settings) {
   std::filesystem::create_directories(settings.checkpoint_dir);
   std::mutex mutex;  // one progress call at a time
-  algo::OracleInfoGailOptions info;
-  info.bc = settings.bc;
-  info.gail = adversarial_options(settings, "", settings.infogail_stream, 0.0);
-  info.gail.checkpoint_path.clear();
-  info.gail.resume_from.clear();
-  info.seed = info.gail.seed;
-  info.jobs = settings.jobs > 0 ? settings.jobs : 2;
-  info.checkpoint_dir = settings.checkpoint_dir;
-  info.resume = settings.resume;
+  const algo::OracleInfoGailOptions info = infogail_options(settings);
   InfoGailRun out;
   std::vector<std::unique_ptr<LiveLog>> live;  // per mode, as infogail_files names them
   for (const auto& m : algo::split_by_mode(demos, labels).modes) {

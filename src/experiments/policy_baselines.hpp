@@ -33,6 +33,14 @@ struct BaselineSettings {
 BaselineSettings baseline_settings(const PsdRunSettings& psd, const algo::BehaviorCloningOptions& bc, int iterations,
                                    int rollouts, const SeedStreams& streams);
 
+// The options of GAIL (rail = false) or RAIL under `settings`: its seed
+// (Rng::child(seed, its stream)), RAIL's CVaR weight, and its checkpoint
+// <checkpoint_dir>/<gail|rail>.json (resumed from with settings.resume).
+algo::GailOptions adversarial_options(const BaselineSettings& settings, bool rail);
+// InfoGAIL*'s options under `settings`: per-mode behaviour cloning, GAIL per
+// mode from Rng::child(seed, infogail_stream), checkpoints in checkpoint_dir.
+algo::OracleInfoGailOptions infogail_options(const BaselineSettings& settings);
+
 // GAIL (rail = false) or RAIL from `bc_policy`, with gail_stream or
 // rail_stream, checkpoints <checkpoint_dir>/gail.json or rail.json.
 algo::GailResult train_adversarial(const env::Environment& env, const std::vector<env::Trajectory>& demos,

@@ -15,6 +15,8 @@
 #include "psd/core/distributed.hpp"
 #include "psd/core/error.hpp"
 #include "psd/core/file.hpp"
+#include "psd/core/version.hpp"
+#include "psd/experiments/run_config.hpp"
 #include "psd/experiments/table2_claims.hpp"
 #include "psd/plot/figure.hpp"
 #include "unit_cache.hpp"
@@ -62,6 +64,32 @@ std::string claim_lines(const std::vector<Claim>& mean, const std::vector<std::v
   return s;
 }
 
+// config.json: the options as given, the seeds, the data files read, the
+// budgets in force, every learner's resolved inputs (those of the first
+// seed: the others differ in their seeds alone) and what the cache did
+nlohmann::json policy_config(const PolicyExperiment& x, const PolicyExperimentOptions& given,
+                             const PolicyExperimentOptions& resolved, const SeedPlan& first,
+                             const PolicyExperimentReport::Units& units) {
+  nlohmann::json c = run_config("reproduce " + x.table_stem, nlohmann::json(given));
+  std::vector<std::uint64_t> seeds;
+  for (int i = 0; i < given.seeds; ++i) seeds.push_back(given.seed + static_cast<std::uint64_t>(i));
+  c["seeds"] = seeds;
+  std::vector<std::string> files = x.demos.files;
+  files.insert(files.end(), x.withheld.files.begin(), x.withheld.files.end());
+  if (runs_noisy_set(x, resolved)) files.insert(files.end(), x.noisy->files.begin(), x.noisy->files.end());
+  c["data"] = data_files(files);
+  c["budgets"] = {{"iterations", resolved.iterations},       {"alpha_iterations", resolved.alpha_iterations},
+                  {"gail_iterations", resolved.gail_iterations}, {"eval_rollouts", resolved.eval_rollouts},
+                  {"num_weights", resolved.num_weights}};
+  nlohmann::json learners = nlohmann::json::object();
+  for (Learner l : learners_of_seed(x, resolved)) learners[to_string(l)] = learner_inputs(x, resolved, first, l);
+  c["learners"] = {{"seed", first.seed}, {"inputs", learners}};
+  c["cache"] = {{"dir", given.cache_dir},
+                {"reuse_units_across_builds", given.reuse_units_across_builds},
+                {"units", {{"computed", units.computed}, {"reused", units.reused}, {"reused_other_build", units.reused_other_build}}}};
+  return c;
+}
+
 }  // namespace
 
 PolicyExperimentReport compute_policy_experiment(const PolicyExperiment& x, const PolicyExperimentOptions& in,
@@ -92,6 +120,9 @@ PolicyExperimentReport compute_policy_experiment(const PolicyExperiment& x, cons
     plans[i].label = o.seeds > 1 ? fmt::format("seed {}: ", plans[i].seed) : "";
     plans[i].figures = i == 0;
   }
+  const UnitCache cache{o.cache_dir, o.code_fingerprint.empty() ? build_fingerprint() : o.code_fingerprint,
+                        o.reuse_units_across_builds};
+  UnitCacheCounts counts;
   // phase 1: behaviour cloning (and on the noisy set), then every rank gets every policy
   const std::size_t per_seed_bc = runs_noisy_set(x, o) ? 2 : 1;
   std::vector<std::string> bc_json(seeds_n * per_seed_bc);
@@ -100,7 +131,8 @@ PolicyExperimentReport compute_policy_experiment(const PolicyExperiment& x, cons
       [&](std::size_t u) {
         const SeedPlan& plan = plans[u / per_seed_bc];
         const bool noisy = u % per_seed_bc == 1;
-        return cached_unit(o.cache_dir, bc_unit_key(x, o, plan, noisy), [&] { return behavior_cloning_unit(x, o, plan, noisy); });
+        return cached_unit(cache, bc_unit_key(x, o, plan, noisy), [&] { return behavior_cloning_unit(x, o, plan, noisy); },
+                           &counts);
       },
       [&](std::size_t u, std::string&& json) { bc_json[u] = std::move(json); });
   {
@@ -135,8 +167,8 @@ PolicyExperimentReport compute_policy_experiment(const PolicyExperiment& x, cons
         // (not a structured binding: clang 14, the fuzz build's compiler, cannot capture one)
         const std::size_t i = unit_of[q].first;
         const Learner learner = unit_of[q].second;
-        return cached_unit(o.cache_dir, unit_key(x, o, plans[i], learner),
-                           [&] { return encode(learner_unit(x, o, plans[i], starts[i], learner)); });
+        return cached_unit(cache, unit_key(x, o, plans[i], learner),
+                           [&] { return encode(learner_unit(x, o, plans[i], starts[i], learner)); }, &counts);
       },
       [&](std::size_t q, std::string&& bytes) {
         const auto [i, learner] = unit_of[q];
@@ -148,6 +180,11 @@ PolicyExperimentReport compute_policy_experiment(const PolicyExperiment& x, cons
         outputs[i] = SeedOutputs{plans[i].seed, plans[i].dir, std::move(seeds[i].files), seeds[i].table};
         if (on_seed) on_seed(outputs[i]);
       });
+  {  // what the cache did, summed over the ranks
+    std::vector<double> c{double(counts.computed), double(counts.reused), double(counts.reused_other_build)};
+    comm.allreduce_sum(c.data(), c.size());
+    rep.units = {static_cast<int>(c[0]), static_cast<int>(c[1]), static_cast<int>(c[2])};
+  }
   if (!comm.is_root()) return rep;  // the other ranks only ran units
   for (std::size_t i = 0; i < seeds_n; ++i) rep.per_seed.push_back(seeds[i].table);
   rep.seed_outputs = std::move(outputs);
@@ -180,6 +217,7 @@ PolicyExperimentReport compute_policy_experiment(const PolicyExperiment& x, cons
   rep.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   sum += fmt::format("\nRun time: {:.1f} s.\n", rep.seconds);
   rep.summary = sum;
+  rep.config = policy_config(x, in, o, plans.front(), rep.units);
   return rep;
 }
 
@@ -218,6 +256,7 @@ std::vector<std::string> write_policy_experiment(const PolicyExperiment& x, cons
   plot::save_figure(o.out_dir + "/training_curves", curves, columns, 600 * columns, 450 * rows);
   for (const char* ext : {".png", ".svg"}) files.push_back(o.out_dir + "/training_curves" + ext);
   write("summary.md", rep.summary);
+  write("config.json", rep.config.dump(2) + "\n");
   return files;
 }
 

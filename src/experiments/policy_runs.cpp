@@ -13,19 +13,24 @@
 
 namespace psd::experiments {
 
+algo::PsdTrainerOptions run_trainer_options(const PsdRun& run, const PsdRunSettings& settings) {
+  algo::PsdTrainerOptions t = settings.trainer;
+  t.iterations = run.iterations;
+  t.learn_alpha = run.learn_alpha;
+  t.alpha_update = run.alpha_update;
+  if (run.signal) t.signal = *run.signal;
+  if (settings.standardize_features) t.feature_scale = algo::standardized_feature_scale(*run.demos);
+  t.seed = Rng::child(settings.seed, run.stream).next_u64();
+  return t;
+}
+
 std::vector<algo::PsdTrainResult> train_psd_runs(const env::Environment& env, const std::vector<PsdRun>& runs,
                                                  const PsdRunSettings& settings) {
   std::vector<std::optional<algo::PsdTrainResult>> trained(runs.size());
   std::mutex mutex;  // one progress call at a time
   std::filesystem::create_directories(settings.checkpoint_dir);
   run_in_parallel(runs.size(), settings.jobs, [&](std::size_t r) {
-    algo::PsdTrainerOptions t = settings.trainer;
-    t.iterations = runs[r].iterations;
-    t.learn_alpha = runs[r].learn_alpha;
-    t.alpha_update = runs[r].alpha_update;
-    if (runs[r].signal) t.signal = *runs[r].signal;
-    if (settings.standardize_features) t.feature_scale = algo::standardized_feature_scale(*runs[r].demos);
-    t.seed = Rng::child(settings.seed, runs[r].stream).next_u64();
+    algo::PsdTrainerOptions t = run_trainer_options(runs[r], settings);
     t.checkpoint_path = settings.checkpoint_dir + "/" + runs[r].file + ".json";
     if (settings.resume && std::filesystem::exists(t.checkpoint_path)) t.resume_from = t.checkpoint_path;
     LiveLog live(settings.live_log_dir.empty() ? "" : settings.live_log_dir + "/progress_" + runs[r].file + ".csv",

@@ -38,6 +38,11 @@ struct PsdRunSettings {
   RunProgress on_progress;
 };
 
+// The trainer options of `run` under `settings`: its iterations, alpha,
+// signal, feature scale and seed (Rng::child(settings.seed, run.stream)); no
+// checkpoint path.
+algo::PsdTrainerOptions run_trainer_options(const PsdRun& run, const PsdRunSettings& settings);
+
 // The runs on one work queue; results in the order of `runs`; rethrows the
 // first failure. Subdominance minimisation (Ziebart et al. 2022) is a run
 // with signal kAverageSubdominance.

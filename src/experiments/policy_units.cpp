@@ -10,6 +10,8 @@
 #include "policy_tables.hpp"
 #include "unit_cache.hpp"
 #include "psd/algo/behavior_cloning.hpp"
+#include "psd/algo/options_json.hpp"
+#include "psd/core/sha256.hpp"
 #include "psd/core/error.hpp"
 #include "psd/dominance/stochastic.hpp"
 #include "psd/io/eigen_json.hpp"
@@ -230,104 +232,92 @@ SeedRun assemble_seed(const PolicyExperiment& x, const PolicyExperimentOptions& 
 
 namespace {
 
-// Bumped whenever a change to the learners or their evaluation changes a
-// unit's bytes for the same inputs, so that old cached units are not read.
-constexpr int kUnitFormat = 1;
-// Bumped whenever the quadratic matching's iterates change (its plans differ
-// within the solver's tolerance, and Algorithm 1's runs then differ): only the
-// units that solve a matching are retrained. 3: Newton from the exact duals,
-// finished by the Newton step on the plan.
-constexpr int kMatchingFormat = 3;
-
-std::string bytes_of(const void* data, std::size_t size) { return {static_cast<const char*>(data), size}; }
-
-// a hash of demonstrations' steps, actions, features and labels
+// a SHA-256 of demonstrations' steps, actions, features and labels
 std::string demonstrations_hash(const Demonstrations& d) {
-  std::string b;
+  Sha256 h;
+  const auto add = [&h](const void* data, std::size_t size) { h.update({static_cast<const char*>(data), size}); };
   for (const env::Trajectory& t : d.trajectories) {
-    b += bytes_of(&t.steps, sizeof t.steps);
-    b += bytes_of(t.observations.data(), t.observations.size() * sizeof(float));
-    b += bytes_of(t.actions.data(), t.actions.size() * sizeof(float));
-    b += bytes_of(t.features.data(), static_cast<std::size_t>(t.features.size()) * sizeof(double));
+    add(&t.steps, sizeof t.steps);
+    add(t.observations.data(), t.observations.size() * sizeof(float));
+    add(t.actions.data(), t.actions.size() * sizeof(float));
+    add(t.features.data(), static_cast<std::size_t>(t.features.size()) * sizeof(double));
   }
-  for (const std::string& l : d.labels) b += l + '\n';
-  return hash_hex(b);
+  for (const std::string& l : d.labels) h.update(l + '\n');
+  return h.hex();
 }
 
-nlohmann::json common_key(const PolicyExperiment& x, const PolicyExperimentOptions& o, const SeedPlan& plan) {
-  nlohmann::json k;
-  k["format"] = kUnitFormat;
-  k["experiment"] = x.title;
-  k["variant"] = x.variant;
-  k["demos"] = demonstrations_hash(x.demos);
-  k["seed"] = plan.seed;
-  k["quick"] = o.quick;
-  k["bc_iterations"] = bc_options(x, o, plan.seed).iterations;
-  k["eval_rollouts"] = o.eval_rollouts;
-  return k;
+// what every unit of a seed reads: the experiment, its data and the seed
+nlohmann::json common_inputs(const PolicyExperiment& x, const SeedPlan& plan) {
+  return {{"experiment", x.title}, {"variant", x.variant}, {"demos", demonstrations_hash(x.demos)}, {"seed", plan.seed}};
+}
+
+// an evaluation's rollouts: how many, from which seed
+nlohmann::json evaluation_inputs(const PolicyExperimentOptions& o, const SeedPlan& plan, std::uint64_t stream) {
+  return {{"rollouts", o.eval_rollouts}, {"seed", Rng::child(plan.seed, stream).next_u64()}};
+}
+
+// the options of an adversarial run that decide its numbers (not its checkpoint)
+nlohmann::json gail_inputs(const algo::GailOptions& g) {
+  nlohmann::json j = g;
+  j.erase("checkpoint_every");
+  return j;
 }
 
 }  // namespace
 
+nlohmann::json learner_inputs(const PolicyExperiment& x, const PolicyExperimentOptions& o, const SeedPlan& plan, Learner learner) {
+  const SeedStreams& s = x.streams;
+  nlohmann::json k;
+  k["learner"] = to_string(learner);
+  k["initial"] = bc_options(x, o, plan.seed);  // every learner starts from (or is) the seed's behaviour cloning
+  if (is_psd_run(learner)) {
+    const SampleSet demo_set = env::feature_set(*x.env, x.demos.trajectories, x.demos.labels);
+    std::optional<SampleSet> noisy_set;
+    if (learner == Learner::kPsdNoisy) noisy_set = env::feature_set(*x.env, x.noisy->trajectories, x.noisy->labels);
+    const PsdRun run = *psd_run(x, o, learner, &demo_set, noisy_set ? &*noisy_set : nullptr, nullptr, nullptr);
+    k["trainer"] = algo::psd_trainer_inputs(run_trainer_options(run, psd_settings(x, o, plan)));
+    if (learner == Learner::kPsdNoisy) k["noisy_demos"] = demonstrations_hash(*x.noisy);
+    k["evaluation"] = evaluation_inputs(o, plan, run.eval_stream);
+    k["figures"] = draws_curve(plan, learner);  // its curve panel is part of the unit
+    return k;
+  }
+  const PsdRunSettings settings = psd_settings(x, o, plan);
+  const BaselineSettings base = baseline_settings(settings, bc_options(x, o, plan.seed), o.gail_iterations, x.baseline_rollouts, s);
+  switch (learner) {
+    case Learner::kGail:
+    case Learner::kRail:
+      k["trainer"] = gail_inputs(adversarial_options(base, learner == Learner::kRail));
+      break;
+    case Learner::kInfoGail: {
+      const algo::OracleInfoGailOptions info = infogail_options(base);
+      k["trainer"] = {{"bc", info.bc}, {"gail", gail_inputs(info.gail)}, {"seed", info.seed}};
+      break;
+    }
+    case Learner::kBehaviorCloning:
+      if (runs_noisy_set(x, o)) {
+        k["noisy_demos"] = demonstrations_hash(*x.noisy);
+        k["noisy_evaluation"] = evaluation_inputs(o, plan, s.eval(Learner::kBehaviorCloningNoisy));
+      }
+      break;
+    default: throw InvalidArgument(std::string("unit_key: ") + to_string(learner) + " is not a unit of a seed");
+  }
+  k["evaluation"] = evaluation_inputs(o, plan, s.eval(learner));
+  k["figures"] = draws_curve(plan, learner);
+  return k;
+}
+
 std::string bc_unit_key(const PolicyExperiment& x, const PolicyExperimentOptions& o, const SeedPlan& plan, bool noisy) {
-  nlohmann::json k = common_key(x, o, plan);
+  nlohmann::json k = common_inputs(x, plan);
   k["unit"] = noisy ? "bc_noisy" : "bc";
+  k["bc"] = bc_options(x, o, plan.seed);
   if (noisy) k["noisy_demos"] = demonstrations_hash(*x.noisy);
   return k.dump();
 }
 
 std::string unit_key(const PolicyExperiment& x, const PolicyExperimentOptions& o, const SeedPlan& plan, Learner learner) {
-  nlohmann::json k = common_key(x, o, plan);
-  const SeedStreams& s = x.streams;
-  if (const std::optional<PsdRun> run = psd_run(x, o, learner, nullptr, nullptr, nullptr, nullptr)) {
-    const PsdRunSettings settings = psd_settings(x, o, plan);
-    const algo::PsdTrainerOptions& t = settings.trainer;
-    k["unit"] = run->file;
-    if (learner == Learner::kPsdNoisy) k["noisy_demos"] = demonstrations_hash(*x.noisy);
-    k["iterations"] = run->iterations;
-    k["stream"] = run->stream;
-    k["eval_stream"] = run->eval_stream;
-    k["learn_alpha"] = run->learn_alpha;
-    k["signal"] = algo::to_string(run->signal ? *run->signal : t.signal);
-    k["rollouts"] = t.rollouts;
-    k["learning_rate"] = t.learning_rate;
-    k["margin"] = t.margin;
-    if (k["signal"] != "average-subdominance") {  // the independent coupling reads no lambda and solves no matching
-      k["lambda"] = t.lambda;
-      k["matching"] = kMatchingFormat;
-    }
-    k["standardize_features"] = settings.standardize_features;
-    if (run->learn_alpha) {
-      k["alpha_update"] = run->alpha_update == algo::AlphaUpdate::kAscent ? "ascent" : "descent";
-      k["alpha_learning_rate"] = t.alpha_learning_rate;
-      k["alpha_floor"] = t.alpha_floor;
-      k["selection"] = t.selection == algo::ModelSelection::kReferenceAlpha ? "uniform" : "current";
-    }
-    k["figures"] = draws_curve(plan, learner);  // its curve panel is part of the unit
-    return k.dump();
-  }
-  switch (learner) {
-    case Learner::kGail:
-    case Learner::kRail:
-    case Learner::kInfoGail:
-      k["unit"] = learner == Learner::kGail ? "gail" : learner == Learner::kRail ? "rail" : "infogail";
-      k["gail_iterations"] = o.gail_iterations;
-      k["baseline_rollouts"] = x.baseline_rollouts;
-      k["baseline_stream"] = s.train(learner);
-      k["eval_stream"] = s.eval(learner);
-      k["figures"] = draws_curve(plan, learner);
-      return k.dump();
-    case Learner::kBehaviorCloning:
-      k["unit"] = "bc_eval";
-      k["eval_stream"] = s.eval(Learner::kBehaviorCloning);
-      k["noisy"] = runs_noisy_set(x, o);
-      if (runs_noisy_set(x, o)) {
-        k["noisy_demos"] = demonstrations_hash(*x.noisy);
-        k["eval_stream_noisy"] = s.eval(Learner::kBehaviorCloningNoisy);
-      }
-      return k.dump();
-    default: throw InvalidArgument(std::string("unit_key: ") + to_string(learner) + " is not a unit of a seed");
-  }
+  nlohmann::json k = common_inputs(x, plan);
+  k["unit"] = learner_inputs(x, o, plan, learner);
+  return k.dump();
 }
 
 }  // namespace psd::experiments

@@ -10,6 +10,8 @@
 //   On the root: the seed's Table 2 rows, files and curves from its units.
 // A unit's bytes depend on its seed, its learner and the options only, never on the
 // thread or rank that ran it.
+#include <nlohmann/json.hpp>
+
 #include <cstdint>
 #include <map>
 #include <optional>
@@ -50,12 +52,17 @@ struct SeedStart {
 std::vector<Learner> learners_of_seed(const PolicyExperiment& x, const PolicyExperimentOptions& o);
 // Whether the noisy training set is used: behaviour cloning and PSD on it (Point Bot with extras).
 bool runs_noisy_set(const PolicyExperiment& x, const PolicyExperimentOptions& o);
-// The key of a unit in PolicyExperimentOptions::cache_dir: a hash of every
-// input its bytes depend on (the experiment and its data variant, the
-// training demonstrations, the seed, the learner and the settings that learner
-// reads), so that readings a learner does not read share its unit;
-// bc_unit_key: a phase-1 unit (noisy or not). InvalidArgument for a learner
-// that is not in learners_of_seed's list.
+// What a learner's unit reads, as JSON: its resolved options (the
+// algorithm's own options structs through algo/options_json.hpp, less what
+// does not decide its numbers), its initial policy's behaviour cloning, its
+// evaluation rollouts and seeds. config.json lists it per learner.
+// InvalidArgument for a learner that is not in learners_of_seed's list.
+nlohmann::json learner_inputs(const PolicyExperiment& x, const PolicyExperimentOptions& o, const SeedPlan& plan, Learner learner);
+// The key of a unit in PolicyExperimentOptions::cache_dir: learner_inputs
+// with the experiment, its data variant, a SHA-256 of the training
+// demonstrations and the seed, so that readings a learner does not read
+// share its unit; bc_unit_key: a phase-1 unit (noisy or not). The build's
+// fingerprint is checked beside the key (unit_cache.hpp).
 std::string unit_key(const PolicyExperiment& x, const PolicyExperimentOptions& o, const SeedPlan& plan, Learner learner);
 std::string bc_unit_key(const PolicyExperiment& x, const PolicyExperimentOptions& o, const SeedPlan& plan, bool noisy);
 // The learners, the longest first (InfoGAIL*: one GAIL per mode; GAIL, RAIL;

@@ -10,6 +10,11 @@ void TrainOptions::validate() const {
   if (bc_iterations < 1) throw InvalidArgument("TrainOptions.bc_iterations must be >= 1, got " + std::to_string(bc_iterations));
 }
 
+void TrainRunOptions::validate() const {
+  train.validate();
+  if (env.empty()) throw InvalidArgument("TrainRunOptions.env is empty (pointbot or reacher)");
+}
+
 algo::GaussianMlp initial_policy(const env::Environment& env, const Demonstrations& demos,
                                  const std::optional<algo::GaussianMlp>& initial, const TrainOptions& options) {
   options.validate();

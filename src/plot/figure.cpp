@@ -163,7 +163,7 @@ void save_figure(const std::string& stem, const std::vector<Panel>& panels, int 
     render(panels, columns);
     if (!figure_is_complete(tmp, ext)) {
       std::remove(tmp.c_str());
-      throw InputError(path, 0, 0, "write failed: PLplot left the figure incomplete (is the disk full?)");
+      throw OutputError(path, "write failed: PLplot left the figure incomplete (is the disk full?)");
     }
     replace_file(tmp, path);
   }

@@ -241,7 +241,7 @@ TEST(PsdTrainer, ACheckpointWriteThatFailsHalfWayLeavesThePreviousCheckpoint) {
     full = std::make_unique<test::FileSizeLimit>(good.size() / 2);
     return IterationControl::kContinue;
   };
-  EXPECT_THROW(train_psd(fx.bot, fx.demo_set, fx.init, faulty, fill_disk), InputError);
+  EXPECT_THROW(train_psd(fx.bot, fx.demo_set, fx.init, faulty, fill_disk), OutputError);
   full.reset();
   ASSERT_FALSE(good.empty());
   EXPECT_EQ(test::read_text(ckpt), good) << "the failed write damaged the previous checkpoint";

@@ -25,6 +25,9 @@ expect_exit() {  # expect_exit CODE CMD...
 one_line_error() {  # stderr is exactly one line mentioning $1
   [ "$(wc -l <"$tmp/err")" -eq 1 ] && grep -q -- "$1" "$tmp/err" || { echo "  stderr:"; cat "$tmp/err"; return 1; }
 }
+last_line_error() {  # after a run's progress lines, the last line of stderr is the error mentioning $1
+  tail -n 1 "$tmp/err" | grep -q -- "^psd: error: .*$1" || { echo "  stderr:"; cat "$tmp/err"; return 1; }
+}
 
 # the shipped example: JSON contract
 check "evaluate example" expect_exit 0 "$PSD" evaluate --demos "$ex/demos.csv" --imitator "$ex/imitator.csv" \
@@ -172,6 +175,44 @@ check "train resume message" one_line_error "--checkpoint"
 check "train bad demos" expect_exit 2 "$PSD" train --demos "$tmp/nope.csv" --out "$tmp/t2.json"
 check "train bad demos name" expect_exit 2 "$PSD" train --demos "$tmp/bad_policy.json" --out "$tmp/t2.json"
 check "train bad rollouts" expect_exit 2 "$PSD" train --rollouts 0 --out "$tmp/t2.json"
+# a bare file name is in the working folder; a steps file with other columns is refused naming it
+mkdir -p "$tmp/bare"
+cp "$EXAMPLES/../data/pointbot/demos.csv" "$EXAMPLES/../data/pointbot/demos_steps.csv" "$tmp/bare/"
+check "train bare demos name" bash -c "cd '$tmp/bare' && '$PSD' train --demos demos.csv --iterations 1 --bc-iterations 5 --out p.json >/dev/null 2>&1 && test -s p.json"
+printf 'demo,t,o0,a0\n0,0,1,1\n' >"$tmp/bare/demos_steps.csv"
+check "train wrong step columns" bash -c "cd '$tmp/bare' && '$PSD' train --demos demos.csv --iterations 1 --out q.json 2>'$tmp/err'; test \$? -eq 2"
+check "wrong step columns message" one_line_error "demos_steps.csv:1: .*needs the columns demo,t,o0,o1,o2,o3,a0,a1,x,y"
+# an output that cannot be written: exit 3 (not 2, bad input), one line naming it, no file
+check "train unwritable output" expect_exit 3 "$PSD" train --iterations 1 --bc-iterations 5 --out "$tmp/no/such/folder/p.json"
+check "unwritable message" last_line_error "no/such/folder/p.json: cannot write file"
+check "full disk" bash -c "trap '' XFSZ; ulimit -f 1; '$PSD' train --iterations 1 --bc-iterations 5 --out '$tmp/big.json' 2>'$tmp/err'; test \$? -eq 3"
+check "full disk message" last_line_error "big.json: write failed"
+check "full disk no output" test ! -e "$tmp/big.json"
+# --quick sets the budgets: an explicit budget beside it is refused
+check "quick with iterations" expect_exit 2 "$PSD" reproduce pointbot --quick --iterations 300 --out "$tmp/q_bad"
+check "quick with iterations message" one_line_error "--quick excludes --iterations"
+check "lava quick with splits" expect_exit 2 "$PSD" reproduce lava-world --quick --splits 5 --out "$tmp/q_bad"
+check "study quick with weights" expect_exit 2 "$PSD" study table2 --quick --weights 5 --out "$tmp/q_bad"
+check "quick refusals no output" test ! -e "$tmp/q_bad"
+# config.json reruns a table byte for byte; flags given beside it override it; a bad config is one line, exit 2
+check "lava config run" expect_exit 0 "$PSD" reproduce lava-world --quick --out "$tmp/lw1"
+check "lava config written" $PY -c "
+import json; c=json.load(open('$tmp/lw1/config.json'))
+assert c['format']=='psd-run-config-1' and c['command']=='reproduce lava-world' and c['options']['quick'] is True
+assert len(c['psd']['build_fingerprint'])==64 and [len(d['sha256']) for d in c['data']]==[64, 64]"
+check "lava rerun from config" expect_exit 0 "$PSD" reproduce --config "$tmp/lw1/config.json" --out "$tmp/lw2"
+check "lava rerun byte-identical" bash -c "cd '$tmp' && for f in table1.csv table1.md figure6.csv splits.csv; do cmp lw1/\$f lw2/\$f || exit 1; done"
+check "config with an override" expect_exit 0 "$PSD" reproduce lava-world --config "$tmp/lw1/config.json" --seed 4 --out "$tmp/lw3"
+check "override applied" $PY -c "import json; c=json.load(open('$tmp/lw3/config.json')); assert c['options']['seed']==4 and c['options']['quick'] is True"
+check "config of another experiment" expect_exit 2 "$PSD" reproduce pointbot --config "$tmp/lw1/config.json" --out "$tmp/c_bad"
+check "another experiment message" one_line_error "the config of 'reproduce lava-world', not of 'reproduce pointbot'"
+printf '{"format": "psd-run-config-1", "command": "reproduce lava-world", "options": {"splits": "many"}}' >"$tmp/bad_config.json"
+check "config bad value" expect_exit 2 "$PSD" reproduce --config "$tmp/bad_config.json" --out "$tmp/c_bad"
+check "config bad value message" one_line_error "options.splits: expected number"
+printf '{"format": "psd-run-config-1", "command": "reproduce lava-world", "options": {"splitz": 3}}' >"$tmp/bad_config.json"
+check "config unknown key" expect_exit 2 "$PSD" reproduce --config "$tmp/bad_config.json" --out "$tmp/c_bad"
+check "config unknown key message" one_line_error "options.splitz: not an option of this run"
+check "config bad no output" test ! -e "$tmp/c_bad"
 
 # reacher: CMake sets WITH_REACHER=1 when psd was built with MuJoCo; then the
 # shipped demonstrations must be there and the case runs

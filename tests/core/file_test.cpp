@@ -1,9 +1,11 @@
 #include "psd/core/file.hpp"
 
 #include <gtest/gtest.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <filesystem>
+#include <fstream>
 #include <string>
 
 #include "psd/core/error.hpp"
@@ -32,7 +34,8 @@ TEST(WriteFileAtomic, AWriteThatFailsHalfWayLeavesThePreviousFileIntact) {
     try {
       write_file_atomic(path, next);
       ADD_FAILURE() << "a write past the file size limit succeeded";
-    } catch (const InputError& e) {
+    } catch (const OutputError& e) {  // not the user's input: the CLI's exit status 3
+      EXPECT_EQ(e.file(), path);
       EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
       EXPECT_NE(std::string(e.what()).find("write failed"), std::string::npos) << e.what();
     }
@@ -48,8 +51,38 @@ TEST(WriteFileAtomic, AWriteThatFailsHalfWayLeavesThePreviousFileIntact) {
   std::filesystem::remove_all(dir);
 }
 
-TEST(WriteFileAtomic, AMissingFolderIsAnInputErrorNamingThePath) {
-  EXPECT_THROW(write_file_atomic("/nonexistent-psd-folder/x.csv", "x"), InputError);
+TEST(WriteFileAtomic, AMissingFolderIsAnOutputErrorNamingThePath) {
+  try {
+    write_file_atomic("/nonexistent-psd-folder/x.csv", "x");
+    ADD_FAILURE() << "a write into a missing folder succeeded";
+  } catch (const OutputError& e) {
+    EXPECT_EQ(e.file(), "/nonexistent-psd-folder/x.csv");
+  }
+}
+
+TEST(WriteFileAtomic, RemovesTheTemporaryFileOfAKilledWrite) {
+  const auto dir = std::filesystem::temp_directory_path() / ("psd_stale_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const std::string path = (dir / "table.csv").string();
+  // a child process that exits at once: its pid then runs no process, as a write killed half way leaves it
+  const pid_t child = ::fork();
+  if (child == 0) ::_exit(0);
+  ASSERT_GT(child, 0);
+  ::waitpid(child, nullptr, 0);
+  const std::string stale = path + ".tmp." + std::to_string(child);
+  const std::string live = path + ".tmp." + std::to_string(::getppid());  // a running process's: a concurrent write
+  const std::string other = (dir / "other.csv.tmp.1").string();           // another file's
+  for (const auto& p : {stale, live, other}) std::ofstream(p) << "half";
+  write_file_atomic(path, "whole");
+  EXPECT_FALSE(std::filesystem::exists(stale));
+  EXPECT_TRUE(std::filesystem::exists(live));
+  EXPECT_TRUE(std::filesystem::exists(other));
+  EXPECT_EQ(read_file(path), "whole");
+  // a bare file name is in the working folder
+  EXPECT_EQ(path_in("", "demos.csv"), "demos.csv");
+  EXPECT_EQ(path_in("data", "demos.csv"), "data/demos.csv");
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace psd

@@ -9,7 +9,11 @@
 #include <fstream>
 #include <sstream>
 
+#include "experiments/policy_tables.hpp"
 #include "psd/core/error.hpp"
+#include "psd/core/sha256.hpp"
+#include "psd/core/version.hpp"
+#include "psd/experiments/run_config.hpp"
 #include "psd/experiments/demonstration_statistics.hpp"
 #include "psd/experiments/pointbot_data.hpp"
 #include "psd/experiments/study.hpp"
@@ -19,6 +23,7 @@ namespace psd::experiments {
 
 namespace {
 const std::string kShipped = std::string(PSD_SOURCE_DIR) + "/data/pointbot";
+std::vector<std::string> bot_features() { return env::PointBot().feature_names(); }
 }  // namespace
 
 TEST(PointBotData, ShippedFilesEqualRegeneratedOnes) {
@@ -182,6 +187,63 @@ TEST(PointBotExperiment, QuickRunWritesTheOutputs) {
   EXPECT_NE(test::read_text(dir + "/summary.md").find("Readings (docs/readings.md): headline."), std::string::npos);
   ASSERT_EQ(rep.claims.size(), 6u);
   ASSERT_EQ(rep.claims_per_seed.size(), 2u);
+
+  // config.json: the options as given, the seeds, the data with digests, every learner's inputs
+  const nlohmann::json config = read_run_config(dir + "/config.json");
+  EXPECT_EQ(config["command"], "reproduce pointbot");
+  EXPECT_EQ(config["psd"]["build_fingerprint"], build_fingerprint());
+  EXPECT_EQ(config["seeds"], nlohmann::json({0, 1}));
+  EXPECT_EQ(config["options"]["quick"], true);
+  EXPECT_EQ(config["budgets"]["iterations"], 20);  // what --quick set
+  ASSERT_EQ(config["data"].size(), 6u);            // training, withheld and noisy sets, two files each
+  EXPECT_EQ(config["data"][0]["path"], kShipped + "/demos.csv");
+  EXPECT_EQ(config["data"][0]["sha256"], sha256_file(kShipped + "/demos.csv"));
+  EXPECT_EQ(config["learners"]["inputs"]["PSD-alpha*"]["trainer"]["learn_alpha"], true);
+  EXPECT_EQ(config["learners"]["inputs"]["GAIL"]["trainer"]["iterations"], 5);
+  // read back (another output folder) it reruns the table byte for byte
+  const std::string again = dir + "_again";
+  std::filesystem::remove_all(again);
+  PolicyExperimentOptions back = options_from_json(config["options"], pointbot_options());
+  back.out_dir = again;
+  run_pointbot(back);
+  for (const char* f : {"table2_pointbot.csv", "table2_pointbot.md", "table2_pointbot_seed_1.csv", "psd.json",
+                        "seed_1/psd_alpha.json", "infogail.json", "seed_1/rail.json"})
+    EXPECT_EQ(test::read_text(again + "/" + f), test::read_text(dir + "/" + f)) << f;
+  std::filesystem::remove_all(again);
+}
+
+TEST(PointBotExperiment, EditedCodeRetrainsEveryUnitUnlessReuseIsAsked) {
+  const auto dir = (std::filesystem::temp_directory_path() / "psd_pointbot_fingerprint").string();
+  std::filesystem::remove_all(dir);
+  PolicyExperimentOptions o = pointbot_options();
+  o.out_dir = dir;
+  o.data_dir = kShipped;
+  o.quick = true;
+  o.extras = false;
+  o.seeds = 1;
+  o.cache_dir = dir + "/cache";
+  const PolicyExperiment x = pointbot_experiment(o);
+  const PolicyExperimentReport first = compute_policy_experiment(x, o);
+  // behaviour cloning, PSD, PSD-alpha*, subdominance minimisation, GAIL, RAIL, InfoGAIL*, BC's evaluation
+  EXPECT_EQ(first.units.computed, 8);
+  EXPECT_EQ(compute_policy_experiment(x, o).units.reused, 8);  // the same code: every unit read
+  // the same options under edited code (another fingerprint): every unit trained again
+  PolicyExperimentOptions edited = o;
+  edited.code_fingerprint = std::string(64, 'e');
+  const PolicyExperimentReport second = compute_policy_experiment(x, edited);
+  EXPECT_EQ(second.units.computed, 8);
+  EXPECT_EQ(second.units.reused + second.units.reused_other_build, 0);
+  EXPECT_EQ(table_csv(second.table, bot_features(), "share", "headline"), table_csv(first.table, bot_features(), "share", "headline"));
+  // reuse across builds, asked for: read, counted and recorded
+  PolicyExperimentOptions reuse = o;
+  reuse.code_fingerprint = std::string(64, 'f');
+  reuse.reuse_units_across_builds = true;
+  const PolicyExperimentReport third = compute_policy_experiment(x, reuse);
+  EXPECT_EQ(third.units.computed, 0);
+  EXPECT_EQ(third.units.reused_other_build, 8);
+  EXPECT_EQ(third.config["cache"]["reuse_units_across_builds"], true);
+  EXPECT_EQ(third.config["cache"]["units"]["reused_other_build"], 8);
+  std::filesystem::remove_all(dir);
 }
 
 TEST(PointBotExperiment, StudyReusesTheUnitsAReadingDoesNotTouch) {

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
 
 #include "experiments/policy_tables.hpp"
 #include "experiments/policy_units.hpp"
@@ -258,13 +259,39 @@ TEST(UnitCache, ReusesAUnitAndRecomputesWhenItsKeyChanges) {
     ++computed;
     return std::string("bytes\0with a zero", 17);
   };
-  EXPECT_EQ(cached_unit(dir, "key a", unit), std::string("bytes\0with a zero", 17));
-  EXPECT_EQ(cached_unit(dir, "key a", unit), std::string("bytes\0with a zero", 17));
+  const UnitCache cache{dir, "build one", false};
+  UnitCacheCounts counts;
+  EXPECT_EQ(cached_unit(cache, "key a", unit, &counts), std::string("bytes\0with a zero", 17));
+  EXPECT_EQ(cached_unit(cache, "key a", unit, &counts), std::string("bytes\0with a zero", 17));
   EXPECT_EQ(computed, 1);
-  cached_unit(dir, "key b", unit);
+  EXPECT_EQ(counts.computed, 1);
+  EXPECT_EQ(counts.reused, 1);
+  cached_unit(cache, "key b", unit);
   EXPECT_EQ(computed, 2);
-  cached_unit("", "key a", unit);  // no folder: no cache
+  cached_unit(UnitCache{"", "build one", false}, "key a", unit);  // no folder: no cache
   EXPECT_EQ(computed, 3);
+}
+
+TEST(UnitCache, AnotherBuildsUnitIsRecomputedUnlessReuseIsAsked) {
+  const auto dir = (std::filesystem::temp_directory_path() / "psd_unit_cache_builds").string();
+  std::filesystem::remove_all(dir);
+  int computed = 0;
+  const auto unit = [&] { return "unit " + std::to_string(++computed); };
+  EXPECT_EQ(cached_unit(UnitCache{dir, "old code", false}, "key", unit), "unit 1");
+  // edited code: the stored unit is not read, but computed again and replaced
+  UnitCacheCounts counts;
+  EXPECT_EQ(cached_unit(UnitCache{dir, "new code", false}, "key", unit, &counts), "unit 2");
+  EXPECT_EQ(counts.computed, 1);
+  EXPECT_EQ(counts.reused + counts.reused_other_build, 0);
+  EXPECT_EQ(cached_unit(UnitCache{dir, "new code", false}, "key", unit), "unit 2");
+  // asked for: another build's unit is read, and counted apart
+  EXPECT_EQ(cached_unit(UnitCache{dir, "third code", true}, "key", unit, &counts), "unit 2");
+  EXPECT_EQ(counts.reused_other_build, 1);
+  EXPECT_EQ(computed, 2);
+  // a damaged file is computed again, never read
+  const auto path = std::filesystem::directory_iterator(dir)->path();
+  std::ofstream(path, std::ios::trunc) << "3\nkey";
+  EXPECT_EQ(cached_unit(UnitCache{dir, "new code", true}, "key", unit), "unit 3");
 }
 
 TEST(UnitCache, KeysFollowTheInputsEachLearnerReads) {

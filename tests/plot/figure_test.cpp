@@ -42,7 +42,7 @@ TEST(SaveFigure, AFailedWriteLeavesThePreviousFigures) {
   EXPECT_NE(svg.find("</svg>"), std::string::npos);
   {
     const test::FileSizeLimit limit(2048);  // both new files would be larger
-    EXPECT_THROW(save_figure(stem, one_panel("second, with many more points", 3000), 1, 800, 600), InputError);
+    EXPECT_THROW(save_figure(stem, one_panel("second, with many more points", 3000), 1, 800, 600), OutputError);
   }
   EXPECT_EQ(test::read_text(stem + ".png"), png);
   EXPECT_EQ(test::read_text(stem + ".svg"), svg);

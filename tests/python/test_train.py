@@ -287,3 +287,39 @@ def test_train_on_your_own_environment_steps_it_in_python_and_gives_the_built_in
 
     with pytest.raises(RuntimeError, match="did not end within 100 steps"):
         psd.train(Endless(), demos, features=pointbot_features, **args)
+
+
+def test_a_train_config_is_the_json_psd_train_reads_and_writes(tmp_path, cli):
+    config = psd.TrainConfig(iterations=4, bc_iterations=50, rollouts=10, seed=7, learning_rate=1e-3, reg=2e-3)
+    # psd train --config with psd.TrainConfig's JSON trains psd.train's policy
+    (tmp_path / "run.json").write_text(config.to_json())
+    cli("train", "--config", tmp_path / "run.json", "--out", tmp_path / "cli.json")
+    r = psd.train(psd.envs.PointBot(), POINTBOT_DEMOS, config=config)
+    assert r.policy.to_json() == (tmp_path / "cli.json").read_text()
+    # the CLI's own description of the run reads back into the same config
+    written = json.loads((tmp_path / "cli.config.json").read_text())
+    assert written["command"] == "train" and len(written["psd"]["build_fingerprint"]) == 64
+    assert [d["path"].rsplit("/", 1)[-1] for d in written["data"]] == ["demos.csv", "demos_steps.csv"]
+    back = psd.TrainConfig.from_json(tmp_path / "cli.config.json")
+    assert back.replace(demos="") == config
+    assert psd.TrainConfig.from_json(config.to_json()) == config
+    # keywords override the config's fields
+    assert psd.train(psd.envs.PointBot(), POINTBOT_DEMOS, config=config.replace(seed=8)).policy.to_json() == \
+        psd.train(psd.envs.PointBot(), POINTBOT_DEMOS, config=config, seed=8).policy.to_json()
+    # a flag beside --config overrides the file too
+    cli("train", "--config", tmp_path / "run.json", "--seed", 8, "--out", tmp_path / "cli8.json")
+    assert psd.train(psd.envs.PointBot(), POINTBOT_DEMOS, config=config, seed=8).policy.to_json() == \
+        (tmp_path / "cli8.json").read_text()
+
+
+def test_a_train_config_refuses_what_the_library_refuses():
+    with pytest.raises(ValueError, match="signal: expected one of demo-normalization"):
+        psd.TrainConfig(signal="louder").to_json()
+    with pytest.raises(ValueError, match="options.train.trainer.iterations: expected number"):
+        psd.TrainConfig.from_json({"train": {"trainer": {"iterations": "many"}}})
+    with pytest.raises(ValueError, match="options.speed: not an option of this run"):
+        psd.TrainConfig.from_json({"speed": 3})
+    with pytest.raises(ValueError, match="not the config of a train run"):
+        psd.TrainConfig.from_json({"format": "psd-run-config-1", "command": "reproduce pointbot", "options": {}})
+    with pytest.raises(TypeError, match="psd.TrainConfig"):
+        psd.train(psd.envs.PointBot(), POINTBOT_DEMOS, config={"iterations": 3})

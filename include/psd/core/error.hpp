@@ -1,6 +1,7 @@
 #pragma once
 // Exceptions thrown by the psd library. The CLI maps them to exit codes:
-// InvalidArgument / InputError -> 2, NumericalError and anything else -> 1.
+// InvalidArgument / InputError -> 2, OutputError -> 3, NumericalError and
+// anything else -> 1.
 #include <stdexcept>
 #include <string>
 
@@ -26,6 +27,19 @@ class InputError : public std::runtime_error {
   std::string file_;
   long line_;
   long column_;
+};
+
+// An output could not be written (a full disk, a folder that cannot be
+// created or written, a file that cannot be replaced): not the user's input
+// but the place it goes. what() is "FILE: message" (the message alone for an
+// empty file name). The CLI exits with 3.
+class OutputError : public std::runtime_error {
+ public:
+  OutputError(std::string file, const std::string& message);
+  const std::string& file() const { return file_; }
+
+ private:
+  std::string file_;
 };
 
 // A computation left the finite range on valid input: a policy whose

@@ -16,6 +16,7 @@ namespace psd::experiments {
 struct Demonstrations {
   std::vector<env::Trajectory> trajectories;
   std::vector<std::string> ids, labels;  // label: the demonstrated mode
+  std::vector<std::string> files;        // the files read (read_demonstrations); empty for sets made in memory
 };
 
 void write_demonstrations(const Demonstrations& demos, const env::Environment& env, const std::string& dir,

@@ -9,6 +9,8 @@
 // demonstrations (Section 4.1's protocol) and writes Table 2's rows (means
 // and standard deviations over seeds), the learners' files, training logs
 // and figures (seed 0's).
+#include <nlohmann/json.hpp>
+
 #include <cstdint>
 #include <functional>
 #include <map>
@@ -49,8 +51,15 @@ struct PolicyExperimentOptions {
   // runs of Figure 12; psd study runs them under the headline reading only
   bool extras = true;
   // folder of finished learner units, keyed by a hash of each unit's inputs
-  // (unit_key); a unit found there is read instead of trained. Empty: none.
+  // (unit_key) and checked against the build's fingerprint; a unit found
+  // there that this code computed is read instead of trained. Empty: none.
   std::string cache_dir;
+  // also read units that another build (other code) computed: an explicit
+  // choice, counted in PolicyExperimentReport::units and in config.json
+  bool reuse_units_across_builds = false;
+  // the fingerprint units are stored and looked up with; empty: the build's
+  // (psd::build_fingerprint()). A test sets another to stand for edited code.
+  std::string code_fingerprint;
   int rollouts = 30;             // per PSD iteration
   int eval_rollouts = 1000;      // per learner, for Table 2
   int num_weights = 1000;        // random simplex reward weights for the dominance rates
@@ -95,6 +104,14 @@ struct PolicyExperimentReport {
   std::vector<std::string> files;  // the paths written (run_policy_experiment's)
   std::string summary;
   double seconds = 0;  // compute_policy_experiment's wall clock
+  // the work units (behaviour cloning per seed, every seed x learner): how
+  // many were trained, read from the cache as this build's, and read as
+  // another build's (reuse_units_across_builds); summed over MPI ranks
+  struct Units {
+    int computed = 0, reused = 0, reused_other_build = 0;
+  } units;
+  // config.json (run_config.hpp): what reruns this report
+  nlohmann::json config;
 };
 
 // Child streams of --seed, one per random choice of a run, by name. The
@@ -171,7 +188,7 @@ std::vector<std::string> write_seed_outputs(const PolicyExperiment& experiment, 
                                             const SeedOutputs& seed);
 
 // Writes the mean table (table2_<stem>.csv and .md), the experiment's
-// figures, training_curves.png/.svg and summary.md into options.out_dir;
+// figures, training_curves.png/.svg, summary.md and config.json into options.out_dir;
 // returns the paths. An empty report (another rank's) writes nothing.
 std::vector<std::string> write_policy_experiment(const PolicyExperiment& experiment, const PolicyExperimentOptions& options,
                                                  const PolicyExperimentReport& report);

@@ -4,6 +4,7 @@
 // `psd.train` both call, so that the same seed gives the same policy from
 // either.
 #include <optional>
+#include <string>
 
 #include "psd/algo/behavior_cloning.hpp"
 #include "psd/algo/psd_policy_gradient.hpp"
@@ -18,6 +19,17 @@ struct TrainOptions {
   // behaviour cloning's Adam steps when no initial policy is given; it is
   // seeded with trainer.seed and runs on the root (every rank gets its policy)
   int bc_iterations = algo::BehaviorCloningOptions{}.iterations;
+  void validate() const;  // InvalidArgument naming the field
+};
+
+// What one `psd train` run (or psd.train on a built-in environment) reads:
+// the environment by name, the demonstrations, the initial policy and the
+// options. Its JSON form is config.json's "options" (run_config.hpp).
+struct TrainRunOptions {
+  std::string env = "pointbot";  // a built-in environment: pointbot, or reacher when built with MuJoCo
+  std::string demos;             // <stem>.csv beside <stem>_steps.csv; empty: the shipped data/<env>/demos.csv
+  std::string init;              // initial policy (psd-gaussian-mlp-1 JSON); empty: behaviour cloning
+  TrainOptions train;
   void validate() const;  // InvalidArgument naming the field
 };
 

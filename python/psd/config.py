@@ -1,0 +1,112 @@
+"""psd.TrainConfig: one Algorithm 1 run described as the JSON that `psd train
+--config` reads and writes (docs/configuration.md)."""
+
+import dataclasses
+import json
+import os
+from typing import Any, Dict, Mapping, Tuple, Union
+
+from ._psd import _train_run_options
+
+_FORMAT = "psd-run-config-1"
+
+
+@dataclasses.dataclass
+class TrainConfig:
+    """The options of one Algorithm 1 run (psd.train, psd train).
+
+    Each field is the JSON key of config.json's options, with the defaults of
+    Appendix C.2: iterations (2000), rollouts per iteration (30), the policy's
+    Adam learning_rate (3e-5), the subdominance margin beta (1e-3), reg, the
+    matching's quadratic weight lambda (1e-3; JSON key "lambda"), the signal
+    (demo-normalization: eq. 10; weighted-best-match: eq. 11;
+    average-subdominance), alpha ("fixed", or "learned": PSD-alpha*, JSON key
+    "learn_alpha") with its alpha_update (ascent or descent),
+    alpha_learning_rate (5e-4), alpha_floor (0.1) and the model selection
+    (uniform: the objective at the uniform alpha; current: at the
+    iteration's own), feature_scale (per-feature factor of alpha; empty: the
+    raw features), seed, checkpoint_every (iterations between checkpoints),
+    bc_iterations (behaviour cloning's Adam steps when no policy is given),
+    and for `psd train` the environment (env), the demonstrations' CSV
+    (demos; empty: the shipped set) and the initial policy file (init).
+
+    to_json() gives the whole config.json that `psd train --config` reads;
+    from_json() takes such a file (its text, a dict or a path) or its
+    "options" object. The values are checked by the library, with the
+    messages the CLI prints.
+    """
+
+    iterations: int = 2000
+    rollouts: int = 30
+    learning_rate: float = 3e-5
+    margin: float = 1e-3
+    reg: float = 1e-3
+    signal: str = "demo-normalization"
+    alpha: str = "fixed"
+    alpha_update: str = "ascent"
+    alpha_learning_rate: float = 5e-4
+    alpha_floor: float = 0.1
+    selection: str = "uniform"
+    feature_scale: Tuple[float, ...] = ()
+    seed: int = 0
+    checkpoint_every: int = 100
+    bc_iterations: int = 3000
+    env: str = "pointbot"
+    demos: str = ""
+    init: str = ""
+
+    def options(self) -> Dict[str, Any]:
+        """config.json's "options" object: what the library reads."""
+        if self.alpha not in ("fixed", "learned"):
+            raise ValueError(f"alpha: expected 'fixed' or 'learned', got {self.alpha!r}")
+        trainer = {
+            "iterations": self.iterations, "rollouts": self.rollouts, "learning_rate": self.learning_rate,
+            "margin": self.margin, "lambda": self.reg, "signal": self.signal, "learn_alpha": self.alpha == "learned",
+            "alpha_learning_rate": self.alpha_learning_rate, "alpha_floor": self.alpha_floor,
+            "alpha_update": self.alpha_update, "selection": self.selection,
+            "feature_scale": list(self.feature_scale), "seed": self.seed, "checkpoint_every": self.checkpoint_every,
+        }
+        return {"env": self.env, "demos": self.demos, "init": self.init,
+                "train": {"trainer": trainer, "bc_iterations": self.bc_iterations}}
+
+    def checked_options(self) -> Dict[str, Any]:
+        """options(), read and written back by the library (ValueError naming the key when a value is refused)."""
+        checked: Dict[str, Any] = json.loads(_train_run_options(json.dumps(self.options())))
+        return checked
+
+    def to_json(self) -> str:
+        """The config.json of this run, as `psd train --config` reads it."""
+        return json.dumps({"format": _FORMAT, "command": "train", "options": self.checked_options()}, indent=2) + "\n"
+
+    def replace(self, **changes: Any) -> "TrainConfig":
+        """A copy with some fields changed (dataclasses.replace)."""
+        return dataclasses.replace(self, **changes)
+
+    @classmethod
+    def from_json(cls, source: Union[str, "os.PathLike[str]", Mapping[str, Any]]) -> "TrainConfig":
+        """A config from config.json (its text, its path or the parsed dict) or from its "options" object."""
+        data: Any
+        if isinstance(source, Mapping):
+            data = dict(source)
+        else:
+            text = os.fspath(source)
+            if not text.lstrip().startswith("{"):
+                with open(text, encoding="utf-8") as f:
+                    text = f.read()
+            data = json.loads(text)
+        if not isinstance(data, dict):
+            raise ValueError("TrainConfig.from_json: expected a JSON object")
+        if "format" in data:
+            if data["format"] != _FORMAT or data.get("command") != "train":
+                raise ValueError(f"TrainConfig.from_json: not the config of a train run "
+                                 f"(format {data.get('format')!r}, command {data.get('command')!r})")
+            data = data.get("options", {})
+        o = json.loads(_train_run_options(json.dumps(data)))
+        t = o["train"]["trainer"]
+        return cls(iterations=t["iterations"], rollouts=t["rollouts"], learning_rate=t["learning_rate"],
+                   margin=t["margin"], reg=t["lambda"], signal=t["signal"],
+                   alpha="learned" if t["learn_alpha"] else "fixed", alpha_update=t["alpha_update"],
+                   alpha_learning_rate=t["alpha_learning_rate"], alpha_floor=t["alpha_floor"],
+                   selection=t["selection"], feature_scale=tuple(t["feature_scale"]), seed=t["seed"],
+                   checkpoint_every=t["checkpoint_every"], bc_iterations=o["train"]["bc_iterations"],
+                   env=o["env"], demos=o["demos"], init=o["init"])
