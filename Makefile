@@ -1,6 +1,7 @@
 # The two commands of the README:
-#   make run   installs what is missing, builds, and runs the main job on built-in data
-#              (the Lava World experiment of Section 4.2: Table 1, Figures 4-6)
+#   make run   installs what the psd binary needs (scripts/deps.sh run), builds it
+#              alone, and runs the main job on built-in data (the Lava World
+#              experiment of Section 4.2: Table 1, Figures 4-6)
 #   make test  installs what is missing, builds, and runs the whole test suite:
 #              ctest in build/, then the unit tests under ASan + UBSan
 #              (make sanitize, build-asan/) and the fuzzers of every file reader,
@@ -24,16 +25,29 @@ FUZZ_SECONDS ?= 60
 # one-process build (a machine without OpenMPI) compiling and tested.
 SAN_TESTS ?= core_test ot_test dominance_test io_test
 
-.PHONY: deps build run test unit-test sanitize fuzz bench clean
+# make run's build: the psd binary alone, without the test suite, the
+# benchmarks and the Python module (make build turns them on again in the same
+# folder; the libraries already compiled are reused)
+RUN_FLAGS ?= -DCMAKE_BUILD_TYPE=Release -DPSD_WERROR=ON -DPSD_BUILD_TESTS=OFF -DPSD_BUILD_BENCH=OFF -DPSD_BUILD_PYTHON=OFF \
+  -DCMAKE_POSITION_INDEPENDENT_CODE=ON
+
+.PHONY: deps deps-run build build-psd run test unit-test sanitize fuzz bench clean
 
 deps:
 	bash scripts/deps.sh
 
+deps-run:
+	bash scripts/deps.sh run
+
 build: deps
-	cmake -S . -B $(BUILD) -G Ninja $(CMAKE_FLAGS)
+	cmake -S . -B $(BUILD) -G Ninja $(CMAKE_FLAGS) -DPSD_BUILD_TESTS=ON -DPSD_BUILD_BENCH=ON -DPSD_BUILD_PYTHON=ON
 	cmake --build $(BUILD) -j $(JOBS)
 
-run: build
+build-psd: deps-run
+	cmake -S . -B $(BUILD) -G Ninja $(RUN_FLAGS)
+	cmake --build $(BUILD) -j $(JOBS) --target psd
+
+run: build-psd
 	$(BUILD)/bin/psd reproduce lava-world
 
 test: unit-test sanitize fuzz
