@@ -11,7 +11,7 @@ pybind11_add_module(psd_python MODULE
   src/bind_dominance.cpp
   src/bind_learning.cpp
   src/bind_policy.cpp)
-target_link_libraries(psd_python PRIVATE psd_io psd_algo psd_experiments psd_warnings)
+target_link_libraries(psd_python PRIVATE psd_io psd_algo psd_experiments psd_environments psd_warnings)
 if(TARGET psd_mujoco)
   target_link_libraries(psd_python PRIVATE psd_mujoco)
   target_compile_definitions(psd_python PRIVATE PSD_WITH_MUJOCO)

@@ -99,7 +99,7 @@ add_library(psd_experiments experiments/lava_world_data.cpp experiments/lava_wor
   experiments/pointbot_data.cpp experiments/pointbot.cpp experiments/pointbot_figures.cpp experiments/policy_tables.cpp
   experiments/policy_runs.cpp experiments/policy_baselines.cpp experiments/policy_units.cpp experiments/policy_experiment.cpp
   experiments/demonstrations.cpp experiments/demonstration_statistics.cpp experiments/readings.cpp experiments/table2_claims.cpp
-  experiments/unit_cache.cpp experiments/study.cpp experiments/train.cpp experiments/run_config.cpp)
+  experiments/unit_cache.cpp experiments/study.cpp experiments/train.cpp experiments/run_config.cpp experiments/registry.cpp)
 target_link_libraries(psd_experiments PUBLIC psd_algo psd_io psd_plot PRIVATE $<BUILD_INTERFACE:psd_warnings>)
 
 # psd::mujoco: the MuJoCo Reacher (optional: needs libmujoco-dev).
@@ -114,11 +114,21 @@ if(TARGET psd_mujoco)
   target_link_libraries(psd_reacher PUBLIC psd_experiments psd_mujoco PRIVATE $<BUILD_INTERFACE:psd_warnings>)
 endif()
 
+# psd::environments: psd's own environments in the registry (Point Bot, and
+# the Reacher when MuJoCo is there): the one place that lists them.
+add_library(psd_environments experiments/builtin_environments.cpp)
+target_link_libraries(psd_environments PUBLIC psd_experiments PRIVATE $<BUILD_INTERFACE:psd_warnings>)
+if(TARGET psd_reacher)
+  target_link_libraries(psd_environments PUBLIC psd_reacher)
+  target_compile_definitions(psd_environments PRIVATE PSD_WITH_REACHER)
+endif()
+
 # exported as psd::<name without the psd_ prefix>
 set(PSD_LIBRARIES psd_core psd_distributed psd_ot psd_dominance psd_io psd_clp psd_env psd_algo psd_plot psd_experiments)
 if(TARGET psd_reacher)
   list(APPEND PSD_LIBRARIES psd_mujoco psd_reacher)
 endif()
+list(APPEND PSD_LIBRARIES psd_environments)
 foreach(lib ${PSD_LIBRARIES})
   string(REGEX REPLACE "^psd_" "" export_name ${lib})
   set_target_properties(${lib} PROPERTIES EXPORT_NAME ${export_name})

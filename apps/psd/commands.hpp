@@ -47,8 +47,11 @@ Vector parse_alpha(const std::string& text, int k);
 // source tree of this build, or empty when neither has a demos.csv.
 std::string find_data_dir(const std::string& name);
 
-// --env: "pointbot", or "reacher" when psd was built with MuJoCo (else a UsageError).
+// --env: a registered environment (experiments/registry.hpp) with its default
+// options; a UsageError naming the registered ones otherwise.
 std::unique_ptr<env::Environment> make_environment(const std::string& name);
+// --env's check: the name of a registered environment.
+extern CLI::Validator kEnvironment;
 
 // CLI11 validators with one-line messages ("must be > 0, got -1"); CLI11's
 // own PositiveNumber prints the whole double range.

@@ -1,16 +1,15 @@
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <filesystem>
 #include <functional>
 
 #include "commands.hpp"
-#include "psd/env/point_bot.hpp"
-#ifdef PSD_WITH_REACHER
-#include "psd/env/reacher.hpp"
-#endif
 #include "psd/core/error.hpp"
+#include "psd/experiments/registry.hpp"
 #include "psd/io/csv.hpp"
 
 #ifndef PSD_SOURCE_DATA_DIR
@@ -100,11 +99,19 @@ CLI::Validator in_range(double low, double high, bool open_high) {
 }
 
 std::unique_ptr<env::Environment> make_environment(const std::string& name) {
-  if (name == "pointbot") return std::make_unique<env::PointBot>();
-#ifdef PSD_WITH_REACHER
-  if (name == "reacher") return std::make_unique<env::Reacher>();
-#endif
-  throw UsageError("--env " + name + ": this psd was built without MuJoCo (install libmujoco-dev)");
+  try {
+    return experiments::make_environment(name);
+  } catch (const InvalidArgument& e) {
+    throw UsageError(std::string("--env: ") + e.what());
+  }
 }
+
+CLI::Validator kEnvironment(
+    [](std::string& name) {
+      const std::vector<std::string> ids = experiments::environment_ids();
+      if (std::find(ids.begin(), ids.end(), name) != ids.end()) return std::string();
+      return fmt::format("no environment '{}' (registered: {})", name, fmt::join(ids, ", "));
+    },
+    "ENV");
 
 }  // namespace psd::cli

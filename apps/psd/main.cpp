@@ -10,6 +10,7 @@
 #include "commands.hpp"
 #include "psd/core/distributed.hpp"
 #include "psd/core/error.hpp"
+#include "psd/experiments/builtin_environments.hpp"
 
 namespace {
 // One line on standard error, then the exit status. Under mpirun with
@@ -29,6 +30,8 @@ int fail(int code, const char* kind, const char* message) {
 int main(int argc, char** argv) {
   // MPI when started by mpirun or srun (and psd was built with it); otherwise one process
   const psd::distributed::Session mpi(&argc, &argv);
+  // the environments the subcommands look up by name
+  psd::experiments::register_builtin_environments();
   CLI::App app{
       "psd: pluralistic stochastic dominance for imitation learning.\n"
       "Evaluates imitator trajectories against demonstrations by Pareto dominance,\n"

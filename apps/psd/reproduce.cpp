@@ -1,5 +1,6 @@
 // psd reproduce <experiment> and psd study table2 (psd generate: generate.cpp).
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <filesystem>
 #include <iostream>
@@ -11,13 +12,10 @@
 #include "psd/core/distributed.hpp"
 #include "psd/core/error.hpp"
 #include "psd/experiments/lava_world.hpp"
-#include "psd/experiments/pointbot.hpp"
 #include "psd/experiments/readings.hpp"
+#include "psd/experiments/registry.hpp"
 #include "psd/experiments/run_config.hpp"
 #include "psd/experiments/study.hpp"
-#ifdef PSD_WITH_REACHER
-#include "psd/experiments/reacher.hpp"
-#endif
 
 namespace psd::cli {
 
@@ -178,24 +176,24 @@ int run_policy(const std::string& name, experiments::PolicyExperimentOptions o, 
   return 0;
 }
 
-int run_pointbot_command(experiments::PolicyExperimentOptions o) {
-  o.validate();  // every option and reading before any work or output
-  o.readings.validate(experiments::ReadingScope::kPointBot);
-  if (o.data_dir.empty()) o.data_dir = find_data_dir("pointbot");
-  return run_policy("pointbot", o, experiments::run_pointbot);
+// The data folder of a registered environment's experiment: the given one,
+// else the shipped data/<id>/; a UsageError when the experiment needs files and none are there.
+std::string experiment_data_dir(const experiments::EnvironmentEntry& e, const std::string& given) {
+  const std::string dir = given.empty() ? find_data_dir(e.id) : given;
+  if (e.needs_data_files && (dir.empty() || !std::filesystem::exists(dir + "/demos.csv")))
+    throw UsageError(e.id + ": no demonstrations found (data/" + e.id + "/demos.csv); run psd generate " + e.id +
+                     " or pass --data");
+  return dir;
 }
 
-int run_reacher_command([[maybe_unused]] experiments::PolicyExperimentOptions o) {
-#ifdef PSD_WITH_REACHER
-  o.validate();
-  o.readings.validate(experiments::ReadingScope::kReacher);
-  if (o.data_dir.empty()) o.data_dir = find_data_dir("reacher");
-  if (o.data_dir.empty() || !std::filesystem::exists(o.data_dir + "/demos.csv"))
-    throw UsageError("reacher: no demonstrations found (data/reacher/demos.csv); run psd generate reacher or pass --data");
-  return run_policy("reacher", o, experiments::run_reacher);
-#else
-  throw UsageError("reacher: this psd was built without MuJoCo (install libmujoco-dev)");
-#endif
+int run_environment_command(const std::string& id, experiments::PolicyExperimentOptions o) {
+  const experiments::EnvironmentEntry& e = experiments::find_environment(id);
+  o.validate();  // every option and reading before any work or output
+  o.readings.validate(e.readings);
+  o.data_dir = experiment_data_dir(e, o.data_dir);
+  return run_policy(id, o, [&id](const experiments::PolicyExperimentOptions& options) {
+    return experiments::run_environment_experiment(id, options);
+  });
 }
 
 int run_lava_world_command(experiments::LavaWorldOptions o) {
@@ -229,8 +227,6 @@ Runner add_reproduce(CLI::App& app) {
       ->check(CLI::ExistingFile);
   app.add_option("--out", rerun->out, "With --config: the output folder (default: the config's)");
   auto lava = std::make_shared<experiments::LavaWorldOptions>();
-  auto pointbot = std::make_shared<experiments::PolicyExperimentOptions>(experiments::pointbot_options());
-  auto reacher = std::make_shared<experiments::PolicyExperimentOptions>(experiments::reacher_options());
 
   auto* lw = app.add_subcommand("lava-world", "Table 1 and Figures 4-6 (Section 4.2): PSD against MaxEnt IRL, LPAL and BROIL");
   lava->out_dir = "results/lava_world";
@@ -251,35 +247,47 @@ Runner add_reproduce(CLI::App& app) {
       ->check(in_range(0.0, 1.0))->capture_default_str();
   lw->add_option("--broil-alpha", lava->broil_alpha, "BROIL's CVaR level in [0, 1)")
       ->check(in_range(0.0, 1.0, true))->capture_default_str();
-  auto* pb = app.add_subcommand("pointbot", "Table 2's Point Bot rows, Figures 8, 11 and 12 (Section 4.3)");
-  add_policy_options(*pb, *pointbot, experiments::ReadingScope::kPointBot, "reproduce pointbot");
-  auto* re = app.add_subcommand("reacher", "Table 2's Reacher rows and Figure 8's Reacher panels (Section 4.3)");
-  add_policy_options(*re, *reacher, experiments::ReadingScope::kReacher, "reproduce reacher");
+  // one subcommand per registered environment with a policy experiment
+  struct PolicyCommand {
+    std::string id;
+    CLI::App* app;
+    std::shared_ptr<experiments::PolicyExperimentOptions> options;
+  };
+  std::vector<PolicyCommand> policies;
+  std::string names = "lava-world";
+  for (const std::string& id : experiments::environment_ids()) {
+    const experiments::EnvironmentEntry& e = experiments::find_environment(id);
+    if (!e.experiment) continue;
+    PolicyCommand c{id, app.add_subcommand(id, e.help), std::make_shared<experiments::PolicyExperimentOptions>(e.defaults())};
+    add_policy_options(*c.app, *c.options, e.readings, "reproduce " + id);
+    policies.push_back(std::move(c));
+    names += ", " + id;
+  }
 
   return [=]() {
-    if ((pb->parsed() || re->parsed() || lw->parsed()) && !(rerun->config.empty() && rerun->out.empty()))
+    bool named = lw->parsed();
+    for (const PolicyCommand& c : policies) named = named || c.app->parsed();
+    if (named && !(rerun->config.empty() && rerun->out.empty()))
       throw UsageError("reproduce: with an experiment named, give --config and --out after its name");
-    if (pb->parsed()) return run_pointbot_command(*pointbot);
-    if (re->parsed()) return run_reacher_command(*reacher);
+    for (const PolicyCommand& c : policies)
+      if (c.app->parsed()) return run_environment_command(c.id, *c.options);
     if (lw->parsed()) return run_lava_world_command(*lava);
     // psd reproduce --config FILE [--out DIR]: the experiment the file names
-    if (rerun->config.empty()) throw UsageError("reproduce: name an experiment (lava-world, pointbot, reacher) or give --config");
-    const nlohmann::json c = load_config(rerun->config, "");
-    const std::string command = c["command"].get<std::string>();
+    if (rerun->config.empty()) throw UsageError("reproduce: name an experiment (" + names + ") or give --config");
+    const nlohmann::json config = load_config(rerun->config, "");
+    const std::string command = config["command"].get<std::string>();
     const auto options = [&](auto base) {
       try {
-        auto o = experiments::options_from_json(c["options"], base);
+        auto o = experiments::options_from_json(config["options"], base);
         if (!rerun->out.empty()) o.out_dir = rerun->out;
         return o;
       } catch (const InvalidArgument& e) {
         throw InputError(rerun->config, 0, 0, e.what());
       }
     };
-    if (command == "reproduce pointbot") return run_pointbot_command(options(experiments::pointbot_options()));
     if (command == "reproduce lava-world") return run_lava_world_command(options(experiments::LavaWorldOptions{}));
-#ifdef PSD_WITH_REACHER
-    if (command == "reproduce reacher") return run_reacher_command(options(experiments::reacher_options()));
-#endif
+    for (const PolicyCommand& c : policies)
+      if (command == "reproduce " + c.id) return run_environment_command(c.id, options(experiments::find_environment(c.id).defaults()));
     throw InputError(rerun->config, 0, 0, "cannot rerun '" + command + "' with psd reproduce");
   };
 }
@@ -290,14 +298,20 @@ Runner add_study(CLI::App& app) {
                                 "Table 2 under the headline reading, each reading of docs/readings.md alone and the all-literal "
                                 "combination: study.csv, study_claims.csv, study.md, study_claims.png/.svg");
   struct Args {
-    std::string env = "pointbot", out, data_dir;
+    std::string env, out, data_dir;
     std::uint64_t seed = 0;
     int seeds = 5, jobs = 0, iterations = 0, alpha_iterations = 0, gail_iterations = 0, eval_rollouts = 0, weights = 0;
     bool quick = false;
     std::vector<std::string> readings;
   };
   auto a = std::make_shared<Args>();
-  t2->add_option("--env", a->env, "pointbot or reacher")->check(CLI::IsMember({"pointbot", "reacher"}))->capture_default_str();
+  std::vector<std::string> ids;  // the registered environments with a policy experiment
+  for (const std::string& id : experiments::environment_ids())
+    if (experiments::find_environment(id).experiment) ids.push_back(id);
+  a->env = ids.empty() ? "" : ids.front();
+  t2->add_option("--env", a->env, "The environment: " + fmt::format("{}", fmt::join(ids, " or ")))
+      ->check(CLI::IsMember(ids))
+      ->capture_default_str();
   t2->add_option("--out", a->out, "Output folder (default results/study_<env>); each reading in its own subfolder, units "
                                   "cached in <out>/cache");
   t2->add_option("--data", a->data_dir, "Folder with the demonstration files (default: the shipped data/)")
@@ -322,27 +336,18 @@ Runner add_study(CLI::App& app) {
     study_quick->excludes(t2->get_option(budget));
   return [a]() {
     experiments::StudyOptions s;
-    const bool reacher = a->env == "reacher";
-    experiments::ExperimentRunner run;
-    if (reacher) {
-#ifdef PSD_WITH_REACHER
-      s.experiment = experiments::reacher_options();
-      run = experiments::run_reacher;
-#else
-      throw UsageError("--env reacher: this psd was built without MuJoCo (install libmujoco-dev)");
-#endif
-    } else {
-      s.experiment = experiments::pointbot_options();
-      run = experiments::run_pointbot;
-    }
-    s.scope = reacher ? experiments::ReadingScope::kReacher : experiments::ReadingScope::kPointBot;
-    s.title = reacher ? "Reacher" : "Point Bot";
+    const experiments::EnvironmentEntry& e = experiments::find_environment(a->env);
+    const std::string id = e.id;
+    const experiments::ExperimentRunner run = [id](const experiments::PolicyExperimentOptions& options) {
+      return experiments::run_environment_experiment(id, options);
+    };
+    s.experiment = e.defaults();
+    s.scope = e.readings;
+    s.title = e.title;
     s.only = a->readings;
     experiments::PolicyExperimentOptions& o = s.experiment;
     o.out_dir = a->out.empty() ? "results/study_" + a->env : a->out;
-    o.data_dir = a->data_dir.empty() ? find_data_dir(a->env) : a->data_dir;
-    if (reacher && (o.data_dir.empty() || !std::filesystem::exists(o.data_dir + "/demos.csv")))
-      throw UsageError("--env reacher: no demonstrations found (data/reacher/demos.csv); run psd generate reacher or pass --data");
+    o.data_dir = experiment_data_dir(e, a->data_dir);
     o.seed = a->seed;
     o.seeds = a->seeds;
     o.quick = a->quick;

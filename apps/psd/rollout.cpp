@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "commands.hpp"
+#include "psd/env/point_bot.hpp"
 #include "psd/algo/common/batched_rollout.hpp"
 #include "psd/core/file.hpp"
 #include "psd/algo/infogail_oracle.hpp"
@@ -18,7 +19,7 @@ namespace psd::cli {
 
 Runner add_rollout(CLI::App& app) {
   struct Args {
-    std::string policy, env = "pointbot", out, states;
+    std::string policy, env = env::kPointBotName, out, states;
     int n = 1000;
     std::uint64_t seed = 0;
     bool deterministic = false;
@@ -26,8 +27,8 @@ Runner add_rollout(CLI::App& app) {
   auto args = std::make_shared<Args>();
   app.add_option("--policy", args->policy, "Policy file: psd-gaussian-mlp-1 JSON (e.g. results/pointbot/psd.json) or a psd-mode-mixture-1 "
                  "mixture (results/pointbot/infogail.json)")->required();
-  app.add_option("--env", args->env, "Environment: pointbot or reacher (MuJoCo)")
-      ->check(CLI::IsMember({"pointbot", "reacher"}))
+  app.add_option("--env", args->env, "A registered environment (pointbot; reacher when built with MuJoCo)")
+      ->check(kEnvironment)
       ->capture_default_str();
   app.add_option("-n", args->n, "Number of rollouts")->capture_default_str();
   app.add_option("--seed", args->seed, "Seed of the environments and the action noise")->capture_default_str();

@@ -59,8 +59,8 @@ Runner add_train(CLI::App& app) {
          },
          "Rerun from a train run's config (<out stem>.config.json); the flags given beside it override it")
       ->check(CLI::ExistingFile);
-  app.add_option("--env", args->run.env, "Environment: pointbot or reacher (MuJoCo)")
-      ->check(CLI::IsMember({"pointbot", "reacher"}))
+  app.add_option("--env", args->run.env, "A registered environment (pointbot; reacher when built with MuJoCo)")
+      ->check(kEnvironment)
       ->capture_default_str();
   app.add_option("--demos", args->run.demos,
                  "Demonstrations: <stem>.csv beside its <stem>_steps.csv, as psd generate writes them "

@@ -7,6 +7,7 @@ import os
 from typing import Any, Dict, Mapping, Tuple, Union
 
 from ._psd import _train_run_options
+from .envs import PointBot
 
 _FORMAT = "psd-run-config-1"
 
@@ -51,7 +52,7 @@ class TrainConfig:
     seed: int = 0
     checkpoint_every: int = 100
     bc_iterations: int = 3000
-    env: str = "pointbot"
+    env: str = PointBot.id
     demos: str = ""
     init: str = ""
 

@@ -10,8 +10,6 @@ from ._psd import SampleSet
 
 __all__ = ["from_trajectories"]
 
-BUILT_IN = ("pointbot", "reacher")
-
 
 def _steps(trajectory: Any) -> Any:
     """The trajectory itself, after checking that it has observations and actions
@@ -46,11 +44,11 @@ def from_trajectories(trajectories: Sequence[Any], features: Union[str, Callable
     if not items:
         raise ValueError("from_trajectories: no trajectories")
     if isinstance(features, str):
-        if features not in BUILT_IN:
-            raise ValueError(f"from_trajectories: features={features!r} is not a built-in environment {BUILT_IN}")
         from . import envs
 
-        env = envs.PointBot() if features == "pointbot" else envs.Reacher()
+        if features not in envs.names():
+            raise ValueError(f"from_trajectories: features={features!r} is not a registered environment {tuple(envs.names())}")
+        env = envs.make(features)
         rows = [env.features(t) for t in items]
         if names is None:
             names = env.feature_names

@@ -20,9 +20,9 @@ from typing import Any, Dict, List, Optional, Sequence, Tuple
 import numpy as np
 import numpy.typing as npt
 
-from ._psd import GaussianMlpPolicy, Trajectory, _EnvCore
+from ._psd import GaussianMlpPolicy, Trajectory, _EnvCore, _environment_ids
 
-__all__ = ["Box", "PointBot", "Reacher", "Environment", "read_steps_csv", "write_steps_csv"]
+__all__ = ["Box", "PointBot", "Reacher", "Environment", "make", "names", "read_steps_csv", "write_steps_csv"]
 
 
 class Box:
@@ -52,7 +52,9 @@ class Box:
 
 
 class Environment:
-    """A built-in psd environment with Gymnasium's reset/step interface."""
+    """A registered psd environment with Gymnasium's reset/step interface."""
+
+    id: str = ""  # the registry's id of the class's environment
 
     def __init__(self, name: str, action_bound: float, **spec: Any) -> None:
         self._core = _EnvCore(name, **spec)
@@ -115,13 +117,31 @@ class Environment:
         return f"psd.envs.{type(self).__name__}()"
 
 
+def names() -> List[str]:
+    """The ids of the registered environments ("pointbot", and "reacher" when psd is built with MuJoCo)."""
+    return list(_environment_ids())
+
+
+def make(name: str, **options: Any) -> Environment:
+    """The registered environment `name` with its keyword options (Point Bot:
+    end_at_goal, horizon, noise), as the CLI's --env looks it up.
+    ValueError naming the registered ids for an unknown name."""
+    if name == PointBot.id:
+        return PointBot(**options)
+    if name == Reacher.id:
+        return Reacher(**options)
+    return Environment(name, 1.0, **options)
+
+
 class PointBot(Environment):
     """Point Bot (Section 4.3): a 2-D point mass from the start to the goal around two
     gray obstacles; features gray_steps, white_steps, goal_distance (costs); actions:
     forces in [-1, 1]^2. Options: end_at_goal (True), horizon (100), noise (0.05)."""
 
+    id = "pointbot"
+
     def __init__(self, **spec: Any) -> None:
-        super().__init__("pointbot", 1.0, **spec)
+        super().__init__(self.id, 1.0, **spec)
 
 
 class Reacher(Environment):
@@ -129,8 +149,10 @@ class Reacher(Environment):
     distances to the red and the yellow target summed over the episode (costs).
     Needs a psd built with MuJoCo."""
 
-    def __init__(self) -> None:
-        super().__init__("reacher", 1.0)
+    id = "reacher"
+
+    def __init__(self, **spec: Any) -> None:
+        super().__init__(self.id, 1.0, **spec)  # it takes none: the library refuses any, naming them
 
 
 def read_steps_csv(path: Any, env: Environment) -> List[Trajectory]:

@@ -19,13 +19,10 @@
 #include "psd/core/error.hpp"
 #include "psd/core/file.hpp"
 #include "psd/core/rng.hpp"
-#include "psd/env/point_bot.hpp"
 #include "psd/experiments/demonstrations.hpp"
+#include "psd/experiments/registry.hpp"
 #include "psd/experiments/run_config.hpp"
 #include "psd/experiments/train.hpp"
-#ifdef PSD_WITH_MUJOCO
-#include "psd/env/reacher.hpp"
-#endif
 
 namespace py = pybind11;
 
@@ -109,33 +106,20 @@ struct EnvCore {
   }
 };
 
+// A registered environment (experiments/registry.hpp) with keyword options:
+// bools, whole numbers, numbers and strings, as a JSON object.
 std::shared_ptr<const env::Environment> make_env(const std::string& name, const py::kwargs& spec) {
-  if (name == "pointbot") {
-    env::PointBotSpec s;
-    for (const auto& [key, value] : spec) {
-      const std::string k = py::str(key);
-      if (k == "end_at_goal") s.end_at_goal = value.cast<bool>();
-      else if (k == "horizon") s.horizon = value.cast<int>();
-      else if (k == "noise") s.noise = value.cast<double>();
-      else throw InvalidArgument("PointBot: unknown option " + k + " (end_at_goal, horizon, noise)");
-    }
-    if (s.horizon < 1) throw InvalidArgument("PointBot: horizon must be >= 1");
-    if (!(s.noise >= 0)) throw InvalidArgument("PointBot: noise must be >= 0");
-    return std::make_shared<env::PointBot>(s);
+  nlohmann::json options = nlohmann::json::object();
+  for (const auto& [key, value] : spec) {
+    const std::string k = py::str(key);
+    if (py::isinstance<py::bool_>(value)) options[k] = value.cast<bool>();
+    else if (py::isinstance<py::int_>(value)) options[k] = value.cast<long long>();
+    else if (py::isinstance<py::float_>(value)) options[k] = value.cast<double>();
+    else if (py::isinstance<py::str>(value)) options[k] = value.cast<std::string>();
+    else throw InvalidArgument(name + ": option " + k + " must be a bool, a number or a string, got " +
+                               std::string(py::str(py::type::of(value).attr("__name__"))));
   }
-#ifdef PSD_WITH_MUJOCO
-  if (name == "reacher") {
-    if (!spec.empty()) throw InvalidArgument("Reacher: takes no options");
-    return std::make_shared<env::Reacher>();
-  }
-#endif
-  throw InvalidArgument("no built-in environment " + name +
-#ifdef PSD_WITH_MUJOCO
-                        " (pointbot, reacher)"
-#else
-                        " (pointbot; reacher needs a psd built with MuJoCo)"
-#endif
-  );
+  return experiments::make_environment(name, options);
 }
 
 experiments::Demonstrations demonstrations_at(const env::Environment& env, const std::string& path) {
@@ -482,6 +466,9 @@ save(path) writes what `psd rollout --policy` reads.)doc")
              return TrainArgs{train_run_options(options_json), std::move(checkpoint), resume};
            }),
            py::arg("options"), py::arg("checkpoint"), py::arg("resume"));
+  m.def(
+      "_environment_ids", [] { return experiments::environment_ids(); },
+      "The ids of the registered environments (psd.envs.make takes them).");
   m.def(
       "_train_run_options", [](const std::string& text) { return nlohmann::json(train_run_options(text)).dump(); },
       py::arg("options"), "psd.TrainConfig's options read and written back by the library (as psd train --config reads them).");

@@ -3,11 +3,13 @@
 
 #include "bindings.hpp"
 #include "psd/core/error.hpp"
+#include "psd/experiments/builtin_environments.hpp"
 
 namespace py = pybind11;
 
 PYBIND11_MODULE(_psd, m) {
   m.doc() = "C++ core of the psd package (see help(psd)).";
+  psd::experiments::register_builtin_environments();  // psd.envs.make looks them up by id
   // psd.InputError(ValueError): a malformed user file, with .file, .line and
   // .column (1-based, 0 when unknown) and the CLI's one-line message.
   static py::exception<psd::InputError> input_error(m, "InputError", PyExc_ValueError);

@@ -11,7 +11,7 @@ namespace psd::experiments {
 
 PolicyExperimentOptions pointbot_options() {
   PolicyExperimentOptions o;
-  o.out_dir = "results/pointbot";
+  o.out_dir = std::string("results/") + env::kPointBotName;
   o.iterations = 2000;          // C.2: 2000
   o.alpha_iterations = 4000;    // C.2: 4000
   o.gail_iterations = 1000;     // docs/baselines.md
@@ -80,7 +80,7 @@ PolicyExperiment pointbot_experiment(const PolicyExperimentOptions& options) {
   x.baseline_rollouts = 30;
   x.quick = QuickBudget{20, 5, 200, 100, 200};
   x.paper = kPaper;
-  x.table_stem = "pointbot";
+  x.table_stem = bot.name();
   x.share_column = "obstacle_free_fraction";
   x.share_label = "obstacle-free rollouts";
   x.share_name = "obstacle-free share";
@@ -95,6 +95,37 @@ PolicyExperiment pointbot_experiment(const PolicyExperimentOptions& options) {
 
 PolicyExperimentReport run_pointbot(const PolicyExperimentOptions& options) {
   return run_policy_experiment(pointbot_experiment(options), options);
+}
+
+namespace {
+// Point Bot from its keyword options: end_at_goal, horizon, noise
+std::unique_ptr<env::Environment> make_pointbot(const nlohmann::json& options) {
+  env::PointBotSpec s;
+  for (const auto& [key, value] : options.items()) {
+    if (key == "end_at_goal" && value.is_boolean()) s.end_at_goal = value.get<bool>();
+    else if (key == "horizon" && value.is_number_integer()) s.horizon = value.get<int>();
+    else if (key == "noise" && value.is_number()) s.noise = value.get<double>();
+    else if (key == "end_at_goal" || key == "horizon" || key == "noise")
+      throw InvalidArgument(fmt::format("PointBot: {} = {} is not a {}", key, value.dump(),
+                                        key == "end_at_goal" ? "bool" : key == "horizon" ? "whole number" : "number"));
+    else throw InvalidArgument("PointBot: unknown option " + key + " (end_at_goal, horizon, noise)");
+  }
+  if (s.horizon < 1) throw InvalidArgument("PointBot: horizon must be >= 1");
+  if (!(s.noise >= 0)) throw InvalidArgument("PointBot: noise must be >= 0");
+  return std::make_unique<env::PointBot>(s);
+}
+}  // namespace
+
+EnvironmentEntry pointbot_entry() {
+  EnvironmentEntry e;
+  e.id = env::kPointBotName;
+  e.title = "Point Bot";
+  e.help = "Table 2's Point Bot rows, Figures 8, 11 and 12 (Section 4.3)";
+  e.make = make_pointbot;
+  e.defaults = pointbot_options;
+  e.experiment = pointbot_experiment;
+  e.readings = ReadingScope::kPointBot;
+  return e;
 }
 
 }  // namespace psd::experiments

@@ -13,7 +13,7 @@ namespace psd::experiments {
 
 PolicyExperimentOptions reacher_options() {
   PolicyExperimentOptions o;
-  o.out_dir = "results/reacher";
+  o.out_dir = std::string("results/") + env::kReacherName;
   o.iterations = 400;           // C.2: 400
   o.alpha_iterations = 1000;    // C.2: 1000
   o.gail_iterations = 300;      // docs/baselines.md
@@ -106,7 +106,7 @@ PolicyExperiment reacher_experiment(const PolicyExperimentOptions& options) {
                   {Learner::kInfoGail, {52, 2007}},     {Learner::kBehaviorCloning, {0, 2001}}};
   x.quick = QuickBudget{10, 5, 200, 100, 200};
   x.paper = kPaper;
-  x.table_stem = "reacher";
+  x.table_stem = env.name();
   x.share_column = "red_target_fraction";
   x.share_label = "red-target rollouts";
   x.share_name = "red-target share";
@@ -127,6 +127,22 @@ PolicyExperiment reacher_experiment(const PolicyExperimentOptions& options) {
 
 PolicyExperimentReport run_reacher(const PolicyExperimentOptions& options) {
   return run_policy_experiment(reacher_experiment(options), options);
+}
+
+EnvironmentEntry reacher_entry() {
+  EnvironmentEntry e;
+  e.id = env::kReacherName;
+  e.title = "Reacher";
+  e.help = "Table 2's Reacher rows and Figure 8's Reacher panels (Section 4.3)";
+  e.make = [](const nlohmann::json& options) -> std::unique_ptr<env::Environment> {
+    if (!options.empty()) throw InvalidArgument("Reacher: takes no options, got " + options.dump());
+    return std::make_unique<env::Reacher>();
+  };
+  e.defaults = reacher_options;
+  e.experiment = reacher_experiment;
+  e.readings = ReadingScope::kReacher;
+  e.needs_data_files = true;
+  return e;
 }
 
 }  // namespace psd::experiments

@@ -226,7 +226,7 @@ def test_sample_sets_from_trajectories_of_every_shape():
         psd.from_trajectories([object()], total)
     with pytest.raises(ValueError, match="carry them|psd.Trajectory"):
         psd.from_trajectories(imitation, "pointbot")
-    with pytest.raises(ValueError, match="not a built-in environment"):
+    with pytest.raises(ValueError, match="not a registered environment"):
         psd.from_trajectories(imitation, "lava")
 
 
@@ -323,3 +323,16 @@ def test_a_train_config_refuses_what_the_library_refuses():
         psd.TrainConfig.from_json({"format": "psd-run-config-1", "command": "reproduce pointbot", "options": {}})
     with pytest.raises(TypeError, match="psd.TrainConfig"):
         psd.train(psd.envs.PointBot(), POINTBOT_DEMOS, config={"iterations": 3})
+
+
+def test_environments_are_looked_up_by_their_registered_ids():
+    assert psd.envs.names()[0] == "pointbot"
+    bot = psd.envs.make("pointbot", horizon=7, noise=0.0)
+    assert isinstance(bot, psd.envs.PointBot) and bot.max_episode_steps == 7
+    assert bot.feature_names == psd.envs.PointBot().feature_names
+    with pytest.raises(ValueError, match=r"no environment 'nowhere' \(registered: pointbot"):
+        psd.envs.make("nowhere")
+    with pytest.raises(ValueError, match="PointBot: unknown option colour"):
+        psd.envs.make("pointbot", colour="red")
+    with pytest.raises(ValueError, match="horizon = \"long\" is not a whole number"):
+        psd.envs.make("pointbot", horizon="long")

@@ -20,6 +20,9 @@ struct Rect {
   bool contains(double x, double y) const { return x >= x0 && x <= x1 && y >= y0 && y <= y1; }
 };
 
+// Point Bot's id: its name, its registry entry's, data/<id>/ and results/<id>/.
+inline constexpr const char* kPointBotName = "pointbot";
+
 struct PointBotSpec {
   double start_x = -170, start_y = -130;  // start position (velocity zero)
   double start_jitter = 1.0;              // uniform jitter of the start position, +-
@@ -42,7 +45,7 @@ class PointBot : public Environment {
   explicit PointBot(PointBotSpec spec = {});
   const PointBotSpec& spec() const { return spec_; }
 
-  std::string name() const override { return "pointbot"; }
+  std::string name() const override { return kPointBotName; }
   int observation_size() const override { return 4; }
   int action_size() const override { return 2; }
   int max_steps() const override { return spec_.horizon; }

@@ -29,6 +29,9 @@ struct ReacherSpec {
   double init_velocity_noise = 0.005;  // qvel ~ U(-0.005, 0.005)
 };
 
+// The Reacher's id: its name, its registry entry's, data/<id>/ and results/<id>/.
+inline constexpr const char* kReacherName = "reacher";
+
 class Reacher : public Environment {
  public:
   explicit Reacher(ReacherSpec spec = {});
@@ -37,7 +40,7 @@ class Reacher : public Environment {
   Reacher& operator=(const Reacher&) = delete;
 
   const ReacherSpec& spec() const { return spec_; }
-  std::string name() const override { return "reacher"; }
+  std::string name() const override { return kReacherName; }
   int observation_size() const override { return 10; }
   int action_size() const override { return 2; }
   int max_steps() const override { return spec_.episode_steps; }

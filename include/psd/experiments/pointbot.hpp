@@ -5,6 +5,7 @@
 // policy-experiment runner.
 #include "psd/env/point_bot.hpp"
 #include "psd/experiments/policy_experiment.hpp"
+#include "psd/experiments/registry.hpp"
 
 namespace psd::experiments {
 
@@ -27,5 +28,9 @@ std::string pointbot_data_subdir(Episode episode);
 // its demonstrations read (for compute_policy_experiment); run_pointbot runs it.
 PolicyExperiment pointbot_experiment(const PolicyExperimentOptions& options);
 PolicyExperimentReport run_pointbot(const PolicyExperimentOptions& options);
+
+// Point Bot's registry entry (registry.hpp): the environment from its
+// options end_at_goal, horizon and noise, and this experiment.
+EnvironmentEntry pointbot_entry();
 
 }  // namespace psd::experiments

@@ -4,6 +4,7 @@
 // (Section 4.3): Table 2's Reacher rows and the Reacher panels of Figure 8,
 // by the policy-experiment runner.
 #include "psd/experiments/policy_experiment.hpp"
+#include "psd/experiments/registry.hpp"
 
 namespace psd::experiments {
 
@@ -23,5 +24,9 @@ inline constexpr const char* kReacherSharedPDir = "shared_p";
 // its demonstrations read (for compute_policy_experiment); run_reacher runs it.
 PolicyExperiment reacher_experiment(const PolicyExperimentOptions& options);
 PolicyExperimentReport run_reacher(const PolicyExperimentOptions& options);
+
+// The Reacher's registry entry (registry.hpp): the environment (no options)
+// and this experiment, which needs the shipped demonstrations.
+EnvironmentEntry reacher_entry();
 
 }  // namespace psd::experiments

@@ -8,6 +8,7 @@
 
 #include "psd/algo/behavior_cloning.hpp"
 #include "psd/algo/psd_policy_gradient.hpp"
+#include "psd/env/point_bot.hpp"
 #include "psd/experiments/demonstrations.hpp"
 
 namespace psd::experiments {
@@ -26,7 +27,7 @@ struct TrainOptions {
 // the environment by name, the demonstrations, the initial policy and the
 // options. Its JSON form is config.json's "options" (run_config.hpp).
 struct TrainRunOptions {
-  std::string env = "pointbot";  // a built-in environment: pointbot, or reacher when built with MuJoCo
+  std::string env = env::kPointBotName;  // a registered environment (registry.hpp): pointbot, or reacher with MuJoCo
   std::string demos;             // <stem>.csv beside <stem>_steps.csv; empty: the shipped data/<env>/demos.csv
   std::string init;              // initial policy (psd-gaussian-mlp-1 JSON); empty: behaviour cloning
   TrainOptions train;
