@@ -17,13 +17,13 @@ SAN_BUILD ?= build-asan
 FUZZ_BUILD ?= build-fuzz
 FUZZ_SECONDS ?= 60
 # the unit tests that run under the sanitizers: the numerical core (sample
-# sets, transport, dominance, CSV). The policy and experiment suites train
+# sets, transport, dominance, CSV, statistics). The policy and experiment suites train
 # networks and would take most of CI's time there. -Werror is off in that
 # build only: GCC's uninitialized-use warnings fire inside Eigen's AVX-512
 # intrinsics under ASan (false positives; the normal build keeps -Werror).
 # Both sanitizer builds are built without MPI, which also keeps the
 # one-process build (a machine without OpenMPI) compiling and tested.
-SAN_TESTS ?= core_test ot_test dominance_test io_test
+SAN_TESTS ?= core_test ot_test dominance_test io_test stats_test
 
 # make run's build: the psd binary alone, without the test suite, the
 # benchmarks and the Python module (make build turns them on again in the same

@@ -10,14 +10,15 @@ pybind11_add_module(psd_python MODULE
   src/bind_transport.cpp
   src/bind_dominance.cpp
   src/bind_learning.cpp
-  src/bind_policy.cpp)
-target_link_libraries(psd_python PRIVATE psd_io psd_algo psd_experiments psd_environments psd_warnings)
+  src/bind_policy.cpp
+  src/bind_stats.cpp)
+target_link_libraries(psd_python PRIVATE psd_io psd_algo psd_experiments psd_environments psd_stats psd_warnings)
 if(TARGET psd_mujoco)
   target_link_libraries(psd_python PRIVATE psd_mujoco)
   target_compile_definitions(psd_python PRIVATE PSD_WITH_MUJOCO)
 endif()
 set_target_properties(psd_python PROPERTIES OUTPUT_NAME _psd LIBRARY_OUTPUT_DIRECTORY ${PSD_PYTHON_PACKAGE_DIR})
-foreach(py_file __init__.py config.py demonstrations.py envs.py policy.py torch.py _psd.pyi py.typed)
+foreach(py_file __init__.py config.py demonstrations.py envs.py policy.py stats.py torch.py _psd.pyi py.typed)
   configure_file(psd/${py_file} ${PSD_PYTHON_PACKAGE_DIR}/${py_file} COPYONLY)
 endforeach()
 
@@ -35,4 +36,4 @@ if(NOT DEFINED PSD_PYTHON_INSTALL_DIR)
   set(PSD_PYTHON_INSTALL_DIR ${psd_python_site} CACHE STRING "Install directory of the psd Python package, relative to the prefix")
 endif()
 install(TARGETS psd_python LIBRARY DESTINATION ${PSD_PYTHON_INSTALL_DIR}/psd)
-install(FILES psd/__init__.py psd/config.py psd/demonstrations.py psd/envs.py psd/policy.py psd/torch.py psd/_psd.pyi psd/py.typed DESTINATION ${PSD_PYTHON_INSTALL_DIR}/psd)
+install(FILES psd/__init__.py psd/config.py psd/stats.py psd/demonstrations.py psd/envs.py psd/policy.py psd/torch.py psd/_psd.pyi psd/py.typed DESTINATION ${PSD_PYTHON_INSTALL_DIR}/psd)

@@ -67,6 +67,11 @@ add_library(psd_dominance dominance/subdominance.cpp dominance/match.cpp dominan
 target_link_libraries(psd_dominance PUBLIC psd_ot PRIVATE $<BUILD_INTERFACE:psd_warnings>)
 target_compile_options(psd_dominance PRIVATE -fopenmp-simd)
 
+# psd::stats: estimates over seeds with bootstrap intervals, exact tests and
+# Holm's correction (Table 2's claims, psd aggregate, psd.stats).
+add_library(psd_stats stats/stats.cpp)
+target_link_libraries(psd_stats PUBLIC psd_core PRIVATE $<BUILD_INTERFACE:psd_warnings>)
+
 # psd::io: CSV and JSON files.
 add_library(psd_io io/csv.cpp io/json.cpp io/plan.cpp)
 target_link_libraries(psd_io PUBLIC psd_dominance nlohmann_json::nlohmann_json PRIVATE $<BUILD_INTERFACE:psd_warnings>)
@@ -100,7 +105,7 @@ add_library(psd_experiments experiments/lava_world_data.cpp experiments/lava_wor
   experiments/policy_runs.cpp experiments/policy_baselines.cpp experiments/policy_units.cpp experiments/policy_experiment.cpp
   experiments/demonstrations.cpp experiments/demonstration_statistics.cpp experiments/readings.cpp experiments/table2_claims.cpp
   experiments/unit_cache.cpp experiments/study.cpp experiments/train.cpp experiments/run_config.cpp experiments/registry.cpp)
-target_link_libraries(psd_experiments PUBLIC psd_algo psd_io psd_plot PRIVATE $<BUILD_INTERFACE:psd_warnings>)
+target_link_libraries(psd_experiments PUBLIC psd_algo psd_io psd_plot psd_stats PRIVATE $<BUILD_INTERFACE:psd_warnings>)
 
 # psd::mujoco: the MuJoCo Reacher (optional: needs libmujoco-dev).
 if(mujoco_FOUND)
@@ -124,7 +129,7 @@ if(TARGET psd_reacher)
 endif()
 
 # exported as psd::<name without the psd_ prefix>
-set(PSD_LIBRARIES psd_core psd_distributed psd_ot psd_dominance psd_io psd_clp psd_env psd_algo psd_plot psd_experiments)
+set(PSD_LIBRARIES psd_core psd_distributed psd_ot psd_dominance psd_stats psd_io psd_clp psd_env psd_algo psd_plot psd_experiments)
 if(TARGET psd_reacher)
   list(APPEND PSD_LIBRARIES psd_mujoco psd_reacher)
 endif()

@@ -14,6 +14,8 @@ psd_test(dominance_test dominance/subdominance_test.cpp dominance/pareto_test.cp
          dominance/risk_test.cpp dominance/pss_test.cpp dominance/bound_test.cpp dominance/properties_test.cpp
          dominance/certificate_test.cpp)
 psd_test(io_test io/csv_test.cpp io/plan_test.cpp)
+psd_test(stats_test stats/stats_test.cpp)
+target_link_libraries(stats_test PRIVATE psd_stats)
 psd_test(plot_test plot/figure_test.cpp)
 target_link_libraries(plot_test PRIVATE psd_plot)
 

@@ -75,6 +75,7 @@ from ._psd import (
 from . import envs
 from .envs import read_steps_csv, write_steps_csv
 from .demonstrations import from_trajectories
+from . import stats
 from .config import TrainConfig
 from .policy import TrainResult, from_torch, to_torch, train
 
@@ -101,6 +102,7 @@ __all__ = [
     "risk_profile",
     "signal",
     "sinkhorn",
+    "stats",
     "subdominance_matrix",
     "Trajectory",
     "TrainConfig",

@@ -10,5 +10,6 @@ void bind_dominance(pybind11::module_& m);   // evaluate, subdominance_matrix, p
                                              // risk_profile, pss, bound
 void bind_learning(pybind11::module_& m);    // fit (eq. 9), signal (Algorithm 1)
 void bind_policy(pybind11::module_& m);      // GaussianMlpPolicy, Trajectory, the environments' core, training
+void bind_stats(pybind11::module_& m);       // psd.stats: estimates over seeds, bootstrap intervals, exact tests, Holm
 
 }  // namespace psd::python

@@ -42,4 +42,5 @@ PYBIND11_MODULE(_psd, m) {
   psd::python::bind_dominance(m);
   psd::python::bind_learning(m);
   psd::python::bind_policy(m);
+  psd::python::bind_stats(m);
 }
