@@ -104,7 +104,7 @@ add_library(psd_experiments experiments/lava_world_data.cpp experiments/lava_wor
   experiments/pointbot_data.cpp experiments/pointbot.cpp experiments/pointbot_figures.cpp experiments/policy_tables.cpp
   experiments/policy_runs.cpp experiments/policy_baselines.cpp experiments/policy_units.cpp experiments/policy_experiment.cpp
   experiments/demonstrations.cpp experiments/demonstration_statistics.cpp experiments/readings.cpp experiments/table2_claims.cpp
-  experiments/unit_cache.cpp experiments/study.cpp experiments/train.cpp experiments/run_config.cpp experiments/registry.cpp)
+  experiments/unit_cache.cpp experiments/study.cpp experiments/train.cpp experiments/run_config.cpp experiments/registry.cpp experiments/aggregate.cpp)
 target_link_libraries(psd_experiments PUBLIC psd_algo psd_io psd_plot psd_stats PRIVATE $<BUILD_INTERFACE:psd_warnings>)
 
 # psd::mujoco: the MuJoCo Reacher (optional: needs libmujoco-dev).

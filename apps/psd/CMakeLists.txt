@@ -1,4 +1,4 @@
-add_executable(psd main.cpp common.cpp evaluate.cpp match.cpp bound.cpp certify.cpp fit.cpp generate.cpp reproduce.cpp rollout.cpp train.cpp)
+add_executable(psd main.cpp common.cpp evaluate.cpp match.cpp bound.cpp certify.cpp fit.cpp generate.cpp reproduce.cpp rollout.cpp train.cpp aggregate.cpp)
 target_include_directories(psd PRIVATE ${CLI11_INCLUDE_DIR})
 target_compile_definitions(psd PRIVATE PSD_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 target_link_libraries(psd PRIVATE psd_environments psd_experiments psd_io psd_warnings)

@@ -27,6 +27,7 @@ Runner add_generate(CLI::App& app);
 Runner add_study(CLI::App& app);
 Runner add_rollout(CLI::App& app);
 Runner add_train(CLI::App& app);
+Runner add_aggregate(CLI::App& app);
 
 // Shared helpers (common.cpp).
 // Thrown for a bad option value; main prints it and exits 2.

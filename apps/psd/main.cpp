@@ -67,6 +67,8 @@ int main(int argc, char** argv) {
   auto run_rollout = psd::cli::add_rollout(*rollout);
   auto* train = app.add_subcommand("train", "Train a policy with PSD (Algorithm 1) on a built-in environment");
   auto run_train = psd::cli::add_train(*train);
+  auto* aggregate = app.add_subcommand("aggregate", "Per-seed tables to means, medians and IQMs with bootstrap intervals");
+  auto run_aggregate = psd::cli::add_aggregate(*aggregate);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -84,6 +86,7 @@ int main(int argc, char** argv) {
     if (study->parsed()) return run_study();
     if (rollout->parsed()) return run_rollout();
     if (train->parsed()) return run_train();
+    if (aggregate->parsed()) return run_aggregate();
     return 2;
   } catch (const psd::cli::UsageError& e) {
     return fail(2, "error: ", e.what());

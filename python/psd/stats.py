@@ -79,7 +79,7 @@ def bootstrap_ci(x: Union[npt.ArrayLike, Sequence[npt.ArrayLike]], statistic: St
     """Percentile-bootstrap interval of statistic(x) ("mean", "median", "iqm" or a
     callable on a 1-D array). x: one sample, or a list of samples (tasks), each
     resampled within itself and the statistic taken of them pooled (stratified)."""
-    tasks = list(x) if _is_tasks(x) else [x]  # type: ignore[arg-type]
+    tasks: List[Any] = list(x) if _is_tasks(x) else [x]  # type: ignore[arg-type]
     return Interval(**_psd._stats_bootstrap_ci(tasks, statistic, confidence, n_resamples, seed))
 
 

@@ -52,15 +52,28 @@ std::string training_summary(const PolicyExperiment& x, const PolicyExperimentOp
       x.baseline_rollouts, o.seed, o.readings.label());
 }
 
-// "holds on the mean; on 2 of 3 seeds"
-std::string claim_lines(const std::vector<Claim>& mean, const std::vector<std::vector<Claim>>& seeds) {
+// Table 2's claims judged by docs/statistics.md: the verdict with its
+// binding comparison's interval, then the numbers compared on the mean and
+// on how many seeds' own tables the comparison comes out the claim's way
+std::string verdict_lines(const std::vector<ClaimVerdict>& verdicts, const std::vector<Claim>& mean,
+                          const std::vector<std::vector<Claim>>& seeds) {
   std::string s;
-  for (std::size_t c = 0; c < mean.size(); ++c) {
+  for (std::size_t c = 0; c < verdicts.size(); ++c) {
+    const ClaimVerdict& v = verdicts[c];
     int held = 0;
     for (const auto& seed : seeds) held += seed[c].holds ? 1 : 0;
-    s += fmt::format("- {}: {} on the mean; holds on {} of {} seeds.\n", mean[c].text, mean[c].holds ? "holds" : "does not hold",
-                     held, seeds.size());
+    s += fmt::format("- {}: **{}** (against {}: {:+.3f}, 90% interval [{:+.3f}, {:+.3f}], {} seeds; docs/statistics.md). "
+                     "Means: {}; the seeds' own tables: {} of {}.\n",
+                     v.text, to_string(v.verdict), v.competitor, v.estimate, v.ci_low, v.ci_high, v.seeds, mean[c].text, held,
+                     seeds.size());
   }
+  return s;
+}
+
+// the lines on the baselines: descriptive, compared on the mean (no test)
+std::string descriptive_lines(const std::vector<Claim>& lines) {
+  std::string s;
+  for (const Claim& c : lines) s += fmt::format("- {} (on the mean, not tested): {}.\n", c.text, c.holds ? "yes" : "no");
   return s;
 }
 
@@ -198,13 +211,9 @@ PolicyExperimentReport compute_policy_experiment(const PolicyExperiment& x, cons
   // Table 2's claims (table2_claims), then the lines on the baselines
   rep.claims = table2_claims(rep.table, o.readings.theta_features, x.share_name);
   for (const auto& t : rep.per_seed) rep.claims_per_seed.push_back(table2_claims(t, o.readings.theta_features, x.share_name));
-  const auto with_baselines = [&](std::vector<Claim> c, const std::vector<PolicyRow>& table) {
-    for (auto& b : baseline_claims(table, x.share_name)) c.push_back(std::move(b));
-    return c;
-  };
-  std::vector<std::vector<Claim>> per_seed_claims;
-  for (std::size_t i = 0; i < rep.per_seed.size(); ++i) per_seed_claims.push_back(with_baselines(rep.claims_per_seed[i], rep.per_seed[i]));
-  sum += claim_lines(with_baselines(rep.claims, rep.table), per_seed_claims);
+  rep.verdicts = table2_verdicts(rep.per_seed, o.readings.theta_features, x.share_name);
+  sum += verdict_lines(rep.verdicts, rep.claims, rep.claims_per_seed);
+  sum += descriptive_lines(baseline_claims(rep.table, x.share_name));
   if (runs_noisy_set(x, o)) {
     std::vector<std::vector<PolicyRow>> noisy;
     for (const auto& s : seeds) noisy.push_back(s.noisy);
@@ -255,6 +264,7 @@ std::vector<std::string> write_policy_experiment(const PolicyExperiment& x, cons
   const int rows = (static_cast<int>(curves.size()) + columns - 1) / columns;
   plot::save_figure(o.out_dir + "/training_curves", curves, columns, 600 * columns, 450 * rows);
   for (const char* ext : {".png", ".svg"}) files.push_back(o.out_dir + "/training_curves" + ext);
+  write("claims.csv", verdicts_csv(rep.verdicts));
   write("summary.md", rep.summary);
   write("config.json", rep.config.dump(2) + "\n");
   return files;

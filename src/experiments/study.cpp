@@ -68,12 +68,15 @@ int seeds_held(const StudyRow& r, std::size_t claim) {
   return held;
 }
 
+// the verdicts of docs/statistics.md, and (for reference) on how many seeds' own tables the comparison goes the claim's way
 std::string claims_csv(const std::vector<StudyRow>& rows) {
-  std::string t = "reading,claim,holds_on_mean,seeds_held,seeds\n";
+  std::string t = "reading,claim,verdict,estimate,ci_low,ci_high,competitor,seeds,seeds_held\n";
   for (const StudyRow& r : rows)
-    for (std::size_t c = 0; c < r.report.claims.size(); ++c)
-      t += fmt::format("{},{},{},{},{}\n", r.reading.name, r.report.claims[c].name, r.report.claims[c].holds ? 1 : 0, seeds_held(r, c),
-                       r.report.claims_per_seed.size());
+    for (std::size_t c = 0; c < r.report.verdicts.size(); ++c) {
+      const ClaimVerdict& v = r.report.verdicts[c];
+      t += fmt::format("{},{},{},{:.6f},{:.6f},{:.6f},{},{},{}\n", r.reading.name, v.name, to_string(v.verdict), v.estimate, v.ci_low,
+                       v.ci_high, v.competitor, v.seeds, seeds_held(r, c));
+    }
   return t;
 }
 
@@ -82,8 +85,9 @@ std::string study_markdown(const StudyOptions& o, const std::vector<StudyRow>& r
   std::string md = fmt::format("# Table 2 readings study: {}\n\n", o.title);
   md += fmt::format(
       "{} study readings, {} seeds each (seeds {}..{}); every reading's full outputs are in its folder. Cells are means ± "
-      "standard deviations over the seeds. Claims (docs/readings.md): a cell reads 'holds on the mean' (yes/no) and on how many "
-      "seeds it holds. Run time {:.0f} s.\n\n",
+      "standard deviations over the seeds. Claims (docs/readings.md), judged by docs/statistics.md: a cell reads the verdict "
+      "(holds, fails, undecided: the 90% interval of the binding comparison against its margin) and on how many seeds' own "
+      "tables the comparison goes the claim's way. Run time {:.0f} s.\n\n",
       rows.size(), o.experiment.seeds, o.experiment.seed, o.experiment.seed + static_cast<std::uint64_t>(o.experiment.seeds) - 1,
       seconds);
   md += "## Claims × readings\n\n| reading |";
@@ -93,8 +97,9 @@ std::string study_markdown(const StudyOptions& o, const std::vector<StudyRow>& r
   md += "\n";
   for (const StudyRow& r : rows) {
     md += "| " + r.reading.name + " |";
-    for (std::size_t c = 0; c < r.report.claims.size(); ++c)
-      md += fmt::format(" {} {}/{} |", r.report.claims[c].holds ? "yes" : "no", seeds_held(r, c), r.report.claims_per_seed.size());
+    for (std::size_t c = 0; c < r.report.verdicts.size(); ++c)
+      md += fmt::format(" {} [{:+.3f}, {:+.3f}] {}/{} |", to_string(r.report.verdicts[c].verdict), r.report.verdicts[c].ci_low,
+                        r.report.verdicts[c].ci_high, seeds_held(r, c), r.report.claims_per_seed.size());
     md += "\n";
   }
   md += "\n## Table 2 cells per reading\n\n";
@@ -110,18 +115,22 @@ std::string study_markdown(const StudyOptions& o, const std::vector<StudyRow>& r
                         mean_sd_cell(p.mode_share, p.sd.mode_share, p.seeds));
     }
     md += "\n";
-    for (const Claim& c : r.report.claims) md += fmt::format("- {}: {}.\n", c.text, c.holds ? "holds on the mean" : "does not hold on the mean");
+    for (std::size_t c = 0; c < r.report.verdicts.size(); ++c) {
+      const ClaimVerdict& v = r.report.verdicts[c];
+      md += fmt::format("- {}: {} (against {}: {:+.3f}, 90% interval [{:+.3f}, {:+.3f}], {} seeds). Means: {}.\n", v.text,
+                        to_string(v.verdict), v.competitor, v.estimate, v.ci_low, v.ci_high, v.seeds, r.report.claims[c].text);
+    }
     md += "\n";
   }
   return md;
 }
 
-// claims (columns) x readings (rows): the share of seeds on which each holds,
-// from red (none) to green (all); a black frame where it holds on the mean
+// claims (columns) x readings (rows): the verdict's colour (green holds, red
+// fails, grey undecided) and the share of seeds on which the comparison goes the claim's way
 plot::Panel claims_panel(const StudyOptions& o, const std::vector<StudyRow>& rows) {
   const auto& names = table2_claim_names();
   plot::Panel p;
-  p.title = o.title + ": claims x readings (share of seeds; framed: holds on the mean)";
+  p.title = o.title + ": claims x readings (green holds, red fails, grey undecided; seeds the claim's way)";
   p.axes = false;
   p.legend = false;
   const double label_width = 3.4;
@@ -134,15 +143,15 @@ plot::Panel claims_panel(const StudyOptions& o, const std::vector<StudyRow>& row
     const double y0 = n_rows - 1 - static_cast<double>(r);
     p.texts.push_back({-label_width + 0.05, y0 + 0.4, rows[r].reading.name, plot::kBlack, 0.0, 0.7});
     const double seeds = static_cast<double>(std::max<std::size_t>(1, rows[r].report.claims_per_seed.size()));
-    for (std::size_t c = 0; c < rows[r].report.claims.size(); ++c) {
-      const double share = seeds_held(rows[r], c) / seeds;
+    for (std::size_t c = 0; c < rows[r].report.verdicts.size(); ++c) {
+      const Verdict v = rows[r].report.verdicts[c].verdict;
       const double x0 = static_cast<double>(c);
-      p.cells.push_back({x0 + 0.04, y0 + 0.06, x0 + 0.96, y0 + 0.94,
-                         plot::Color{static_cast<int>(215 - 170 * share), static_cast<int>(60 + 130 * share), 60, 0.85}});
-      p.texts.push_back({x0 + 0.5, y0 + 0.4, fmt::format("{}/{}", seeds_held(rows[r], c), static_cast<int>(seeds)), plot::kBlack, 0.5, 0.8});
-      if (rows[r].report.claims[c].holds)
-        for (const auto& [a, b, d, e] : {std::array<double, 4>{0, 0, 1, 0}, {0, 1, 1, 1}, {0, 0, 0, 1}, {1, 0, 1, 1}})
-          p.segments.push_back({x0 + 0.04 + 0.92 * a, y0 + 0.06 + 0.88 * b, x0 + 0.04 + 0.92 * d, y0 + 0.06 + 0.88 * e, plot::kBlack, 2.5});
+      const plot::Color fill = v == Verdict::kHolds  ? plot::Color{45, 170, 60, 0.85}
+                               : v == Verdict::kFails ? plot::Color{215, 60, 60, 0.85}
+                                                      : plot::Color{190, 190, 190, 0.85};
+      p.cells.push_back({x0 + 0.04, y0 + 0.06, x0 + 0.96, y0 + 0.94, fill});
+      p.texts.push_back({x0 + 0.5, y0 + 0.55, to_string(v), plot::kBlack, 0.5, 0.7});
+      p.texts.push_back({x0 + 0.5, y0 + 0.2, fmt::format("{}/{}", seeds_held(rows[r], c), static_cast<int>(seeds)), plot::kBlack, 0.5, 0.7});
     }
   }
   // the claims' names in three staggered rows above their columns

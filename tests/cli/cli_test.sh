@@ -194,6 +194,17 @@ check "quick with iterations message" one_line_error "--quick excludes --iterati
 check "lava quick with splits" expect_exit 2 "$PSD" reproduce lava-world --quick --splits 5 --out "$tmp/q_bad"
 check "study quick with weights" expect_exit 2 "$PSD" study table2 --quick --weights 5 --out "$tmp/q_bad"
 check "quick refusals no output" test ! -e "$tmp/q_bad"
+# psd aggregate: the per-seed tables of the quick Point Bot run, with intervals and a figure
+printf 'seed,learner,score\n0,a,1\n1,a,3\n0,b,0\n1,b,1\n' >"$tmp/long.csv"
+check "aggregate" expect_exit 0 "$PSD" aggregate "$tmp/long.csv" --reference b --out "$tmp/agg"
+check "aggregate outputs" $PY -c "
+import csv; rows = {r['method']: r for r in csv.DictReader(open('$tmp/agg/aggregate.csv'))}
+assert float(rows['a']['mean']) == 2.0 and float(rows['a']['difference']) == 1.5 and float(rows['a']['probability_of_improvement']) == 0.875
+import os; assert os.path.getsize('$tmp/agg/aggregate.png') > 0"
+printf 'seed,learner,score\n0,a,1\n1,a,3\n0,b,0\n' >"$tmp/gap.csv"
+check "aggregate missing seed" expect_exit 2 "$PSD" aggregate "$tmp/gap.csv" --out "$tmp/agg_bad"
+check "aggregate missing seed message" one_line_error "b has no row for seed 1"
+check "aggregate no output" test ! -e "$tmp/agg_bad"
 # config.json reruns a table byte for byte; flags given beside it override it; a bad config is one line, exit 2
 check "lava config run" expect_exit 0 "$PSD" reproduce lava-world --quick --out "$tmp/lw1"
 check "lava config written" $PY -c "

@@ -13,6 +13,7 @@
 #include "psd/core/error.hpp"
 #include "psd/core/sha256.hpp"
 #include "psd/core/version.hpp"
+#include "psd/experiments/aggregate.hpp"
 #include "psd/experiments/run_config.hpp"
 #include "psd/experiments/demonstration_statistics.hpp"
 #include "psd/experiments/pointbot_data.hpp"
@@ -183,11 +184,27 @@ TEST(PointBotExperiment, QuickRunWritesTheOutputs) {
   EXPECT_NE(mixture.find("\"avoid\""), std::string::npos);
   EXPECT_NE(mixture.find("[0.5,0.5]"), std::string::npos);
   // the summary counts the seeds on which each claim holds
-  EXPECT_NE(test::read_text(dir + "/summary.md").find(" of 2 seeds."), std::string::npos);
+  EXPECT_NE(test::read_text(dir + "/summary.md").find("the seeds' own tables: "), std::string::npos);
+  EXPECT_NE(test::read_text(dir + "/summary.md").find("90% interval ["), std::string::npos);
+  ASSERT_EQ(rep.verdicts.size(), 6u);
+  EXPECT_EQ(rep.verdicts[0].seeds, 2);
+  const std::string verdicts = test::read_text(dir + "/claims.csv");
+  EXPECT_EQ(verdicts.substr(0, verdicts.find('\n')), "claim,verdict,estimate,ci_low,ci_high,competitor,seeds");
+  EXPECT_EQ(std::count(verdicts.begin(), verdicts.end(), '\n'), 7);
   EXPECT_NE(test::read_text(dir + "/summary.md").find("Readings (docs/readings.md): headline."), std::string::npos);
   ASSERT_EQ(rep.claims.size(), 6u);
   ASSERT_EQ(rep.claims_per_seed.size(), 2u);
 
+  // psd aggregate of the per-seed tables gives the table's cells
+  AggregateOptions agg;
+  agg.inputs = {dir + "/table2_pointbot_seed_0.csv", dir + "/table2_pointbot_seed_1.csv"};
+  agg.metrics = {"pareto_min", "pareto_avg", "strict_rate"};
+  const AggregateReport cells = aggregate(agg);
+  for (const AggregateCell& c : cells.cells) {
+    const PolicyRow& row = find_row(rep.table, c.method);
+    const double want = c.metric == "pareto_min" ? row.pareto_min : c.metric == "pareto_avg" ? row.pareto_avg : row.strict_rate;
+    EXPECT_NEAR(c.mean, want, 1e-6) << c.method << " " << c.metric;  // the per-seed files keep 6 decimals
+  }
   // config.json: the options as given, the seeds, the data with digests, every learner's inputs
   const nlohmann::json config = read_run_config(dir + "/config.json");
   EXPECT_EQ(config["command"], "reproduce pointbot");
@@ -286,7 +303,7 @@ TEST(PointBotExperiment, StudyReusesTheUnitsAReadingDoesNotTouch) {
   for (const char* f : {"study.csv", "study_claims.csv", "study.md", "study_claims.png", "study_claims.svg"})
     EXPECT_TRUE(std::filesystem::exists(dir + "/" + f)) << f;
   const std::string claims = test::read_text(dir + "/study_claims.csv");
-  EXPECT_EQ(claims.substr(0, claims.find('\n')), "reading,claim,holds_on_mean,seeds_held,seeds");
+  EXPECT_EQ(claims.substr(0, claims.find('\n')), "reading,claim,verdict,estimate,ci_low,ci_high,competitor,seeds,seeds_held");
   EXPECT_EQ(std::count(claims.begin(), claims.end(), '\n'), 7);  // header + six claims of the one reading
   EXPECT_NE(test::read_text(dir + "/lambda_reciprocal/table2_pointbot.csv").find(",lambda=reciprocal\n"), std::string::npos);
 }

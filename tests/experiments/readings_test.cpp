@@ -6,6 +6,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <functional>
 
 #include "experiments/policy_tables.hpp"
 #include "experiments/policy_units.hpp"
@@ -14,6 +15,7 @@
 #include "psd/algo/common/psd_signal.hpp"
 #include "psd/algo/psd_policy_gradient.hpp"
 #include "psd/core/error.hpp"
+#include "psd/core/rng.hpp"
 #include "psd/dominance/pareto.hpp"
 #include "psd/experiments/pointbot.hpp"
 #include "psd/experiments/pointbot_data.hpp"
@@ -249,6 +251,76 @@ TEST(Table2Claims, HandMadeTables) {
   EXPECT_FALSE(holds(table2_claims(t, FeatureScale::kRaw, "share"), "alpha-at-least-psd"));
   t.pop_back();  // no subdominance row
   EXPECT_THROW(table2_claims(t, FeatureScale::kRaw, "share"), InvalidArgument);
+}
+
+namespace {
+// ten seeds of hand_table(), each cell moved by a seed's own noise of size `noise`
+std::vector<std::vector<PolicyRow>> seeds_of(const std::function<void(std::vector<PolicyRow>&, int)>& edit, double noise = 0.005) {
+  std::vector<std::vector<PolicyRow>> out;
+  Rng rng(3);
+  for (int s = 0; s < 10; ++s) {
+    std::vector<PolicyRow> t = hand_table();
+    for (PolicyRow& r : t) {
+      r.pareto_min += noise * (rng.uniform() - 0.5);
+      r.pareto_avg += noise * (rng.uniform() - 0.5);
+      r.strict_rate += noise * (rng.uniform() - 0.5);
+      r.mode_share += noise * (rng.uniform() - 0.5);
+    }
+    edit(t, s);
+    out.push_back(t);
+  }
+  return out;
+}
+Verdict verdict_of(const std::vector<ClaimVerdict>& v, const std::string& name) {
+  for (const auto& c : v)
+    if (c.name == name) return c.verdict;
+  ADD_FAILURE() << "no claim " << name;
+  return Verdict::kUndecided;
+}
+}  // namespace
+
+TEST(Table2Verdicts, IntervalsDecideAndTiesAreUndecided) {
+  const auto none = [](std::vector<PolicyRow>&, int) {};
+  auto v = table2_verdicts(seeds_of(none), FeatureScale::kRaw, "share");
+  ASSERT_EQ(v.size(), 6u);
+  // PSD's minimum .05 against BC's .01 and zero, every seed: above by more than the 0.01 margin
+  EXPECT_EQ(verdict_of(v, "psd-min-above-baselines"), Verdict::kHolds);
+  EXPECT_EQ(v[0].seeds, 10);
+  EXPECT_EQ(v[0].competitor, "Behavior Cloning");  // the binding comparison: the closest baseline
+  EXPECT_NEAR(v[0].estimate, 0.04, 0.005);
+  EXPECT_LT(v[0].ci_low, v[0].estimate);
+  EXPECT_GT(v[0].ci_high, v[0].estimate);
+  // InfoGAIL*'s average .30 against PSD's .25: PSD is behind by more than the margin
+  EXPECT_EQ(verdict_of(v, "psd-avg-above-baselines"), Verdict::kFails);
+  EXPECT_EQ(v[1].competitor, "InfoGAIL*");
+  EXPECT_EQ(verdict_of(v, "psd-strict-above-baselines"), Verdict::kHolds);
+  EXPECT_EQ(verdict_of(v, "alpha-at-least-psd"), Verdict::kHolds);
+  EXPECT_EQ(verdict_of(v, "psd-modes-in-proportion"), Verdict::kHolds);   // .45 vs .4: inside 0.1
+  EXPECT_EQ(verdict_of(v, "subdominance-one-mode"), Verdict::kHolds);     // share .02, minimum 0 < .05
+  EXPECT_EQ(v[1].ci_high < -0.01, true);  // the failing comparison's interval lies below minus the margin
+  // a tie within the margin is not "above": PSD's minimum equal to BC's
+  v = table2_verdicts(seeds_of([](std::vector<PolicyRow>& t, int) { t[5].pareto_min = t[1].pareto_min; }), FeatureScale::kRaw, "s");
+  EXPECT_EQ(verdict_of(v, "psd-min-above-baselines"), Verdict::kUndecided);
+  // "at least": a tie holds (non-inferiority within the margin)
+  v = table2_verdicts(seeds_of([](std::vector<PolicyRow>& t, int) { t[4].pareto_avg = t[5].pareto_avg; }), FeatureScale::kRaw, "s");
+  EXPECT_EQ(verdict_of(v, "psd-avg-above-baselines"), Verdict::kHolds);
+  // one seed far off among ten (a bimodal cell) widens the interval: the mean alone would decide, the interval does not
+  v = table2_verdicts(seeds_of([](std::vector<PolicyRow>& t, int s) { t[5].pareto_avg = s == 0 ? 0.9 : 0.22; }), FeatureScale::kRaw, "s");
+  EXPECT_EQ(verdict_of(v, "psd-avg-above-baselines"), Verdict::kUndecided);
+  // the mode share: .15 off is outside the 0.1 band with confidence; .1 off is undecided
+  v = table2_verdicts(seeds_of([](std::vector<PolicyRow>& t, int) { t[5].mode_share = 0.6; }), FeatureScale::kRaw, "s");
+  EXPECT_EQ(verdict_of(v, "psd-modes-in-proportion"), Verdict::kFails);
+  v = table2_verdicts(seeds_of([](std::vector<PolicyRow>& t, int s) { t[5].mode_share = s % 2 ? 0.45 : 0.55; }), FeatureScale::kRaw,
+                      "s");  // .1 off on the mean, an interval across the band's edge
+  EXPECT_EQ(verdict_of(v, "psd-modes-in-proportion"), Verdict::kUndecided);
+  // subdominance minimisation at a share of .5 keeps both modes: the claim fails
+  v = table2_verdicts(seeds_of([](std::vector<PolicyRow>& t, int) { t[7].mode_share = 0.5; }), FeatureScale::kRaw, "s");
+  EXPECT_EQ(verdict_of(v, "subdominance-one-mode"), Verdict::kFails);
+  // the same tables, the same verdicts and intervals
+  const auto a = table2_verdicts(seeds_of(none), FeatureScale::kRaw, "s"), b = table2_verdicts(seeds_of(none), FeatureScale::kRaw, "s");
+  for (std::size_t c = 0; c < a.size(); ++c) EXPECT_EQ(a[c].ci_low, b[c].ci_low);
+  EXPECT_NE(verdicts_csv(a).find("psd-avg-above-baselines,fails,"), std::string::npos);
+  EXPECT_THROW(table2_verdicts({}, FeatureScale::kRaw, "s"), InvalidArgument);
 }
 
 TEST(UnitCache, ReusesAUnitAndRecomputesWhenItsKeyChanges) {

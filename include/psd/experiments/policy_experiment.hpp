@@ -24,6 +24,7 @@
 #include "psd/experiments/demonstrations.hpp"
 #include "psd/experiments/policy_row.hpp"
 #include "psd/experiments/readings.hpp"
+#include "psd/experiments/table2_claims.hpp"
 #include "psd/plot/figure.hpp"
 
 namespace psd::experiments {
@@ -96,9 +97,12 @@ struct PolicyExperimentReport {
   std::vector<PolicyRow> table;
   std::vector<std::vector<PolicyRow>> per_seed;
   std::vector<SeedOutputs> seed_outputs;  // per seed, in seed order
-  // table2_claims() on the mean table and on each seed's table
+  // table2_claims() on the mean table and on each seed's table (comparisons
+  // of numbers, for the text), and the claims judged over the seeds by
+  // docs/statistics.md (table2_verdicts): what decides them
   std::vector<Claim> claims;
   std::vector<std::vector<Claim>> claims_per_seed;
+  std::vector<ClaimVerdict> verdicts;
   PolicyExperimentRollouts figure_rollouts;  // the first seed's evaluation rollouts (the figures')
   std::vector<plot::Panel> training_curves;  // the first seed's training-curve panels
   std::vector<std::string> files;  // the paths written (run_policy_experiment's)
@@ -188,7 +192,7 @@ std::vector<std::string> write_seed_outputs(const PolicyExperiment& experiment, 
                                             const SeedOutputs& seed);
 
 // Writes the mean table (table2_<stem>.csv and .md), the experiment's
-// figures, training_curves.png/.svg, summary.md and config.json into options.out_dir;
+// figures, training_curves.png/.svg, claims.csv (the verdicts), summary.md and config.json into options.out_dir;
 // returns the paths. An empty report (another rank's) writes nothing.
 std::vector<std::string> write_policy_experiment(const PolicyExperiment& experiment, const PolicyExperimentOptions& options,
                                                  const PolicyExperimentReport& report);
