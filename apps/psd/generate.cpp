@@ -11,6 +11,8 @@
 #include "progress.hpp"
 #include "psd/core/error.hpp"
 #include "psd/core/file.hpp"
+#include "psd/env/point_bot.hpp"
+#include "psd/env/reacher.hpp"
 #include "psd/experiments/lava_world_data.hpp"
 #include "psd/experiments/pointbot.hpp"
 #include "psd/experiments/pointbot_data.hpp"
@@ -36,7 +38,7 @@ Runner add_generate(CLI::App& app) {
                  "Data set to regenerate: lava-world (candidates.csv, demos.csv), pointbot (demos*.csv) or reacher "
                  "(SAC experts expert_*.json, demos*.csv)")
       ->required()
-      ->check(CLI::IsMember({"lava-world", "pointbot", "reacher"}));
+      ->check(CLI::IsMember({"lava-world", env::kPointBotName, env::kReacherName}));
   app.add_option("--out", args->out, "Output folder (default data/<data set>)");
   app.add_option("--seed", args->seed, "pointbot, reacher: seed of the demonstrator (and of the SAC experts)")->capture_default_str();
   app.add_option("--expert-steps", args->expert_steps, "reacher: SAC environment steps per expert")->capture_default_str();
@@ -73,11 +75,11 @@ Runner add_generate(CLI::App& app) {
   return [args]() {
     if (!args->experts_dir.empty() && !args->reuse_experts) throw UsageError("--experts: needs --reuse-experts");
     if (args->resume && args->reuse_experts) throw UsageError("--resume: resumes training the experts; --reuse-experts trains none");
-    if (args->resume && args->data_set != "reacher") throw UsageError("--resume: for reacher only (the other data sets train nothing)");
-    if (args->data_set == "reacher") {
+    if (args->resume && args->data_set != env::kReacherName) throw UsageError("--resume: for reacher only (the other data sets train nothing)");
+    if (args->data_set == env::kReacherName) {
 #ifdef PSD_WITH_REACHER
       args->reacher.validate();  // before any expert trains
-      const std::string dir = args->out.empty() ? "data/reacher" : args->out;
+      const std::string dir = args->out.empty() ? std::string("data/") + env::kReacherName : args->out;
       std::filesystem::create_directories(dir);
       const env::Reacher env;
       std::vector<algo::SacActor> experts;
@@ -135,10 +137,10 @@ Runner add_generate(CLI::App& app) {
       throw UsageError("reacher: this psd was built without MuJoCo (install libmujoco-dev)");
 #endif
     }
-    if (args->data_set == "pointbot") {
+    if (args->data_set == env::kPointBotName) {
       const experiments::Episode episode = args->episode == "goal" ? experiments::Episode::kGoal : experiments::Episode::kFixedHorizon;
       const std::string sub = experiments::pointbot_data_subdir(episode);
-      const std::string dir = args->out.empty() ? (sub.empty() ? "data/pointbot" : "data/pointbot/" + sub) : args->out;
+      const std::string dir = args->out.empty() ? std::string("data/") + env::kPointBotName + (sub.empty() ? "" : "/" + sub) : args->out;
       const env::PointBot& bot = experiments::pointbot_environment(episode);
       if (args->calibrate) {
         if (episode != experiments::Episode::kGoal) throw UsageError("--calibrate: for --episode goal only");

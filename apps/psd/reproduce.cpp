@@ -300,7 +300,7 @@ Runner add_study(CLI::App& app) {
   struct Args {
     std::string env, out, data_dir;
     std::uint64_t seed = 0;
-    int seeds = 5, jobs = 0, iterations = 0, alpha_iterations = 0, gail_iterations = 0, eval_rollouts = 0, weights = 0;
+    int seeds = 10, jobs = 0, iterations = 0, alpha_iterations = 0, gail_iterations = 0, eval_rollouts = 0, weights = 0;
     bool quick = false;
     std::vector<std::string> readings;
   };

@@ -1,6 +1,9 @@
 // Behaviour cloning (Pomerleau 1988) by minibatch Adam on -log pi(a | s).
 #include "psd/algo/behavior_cloning.hpp"
 
+#include <algorithm>
+#include <cmath>
+
 #include "psd/algo/common/batched_rollout.hpp"
 #include "psd/core/error.hpp"
 
@@ -15,6 +18,13 @@ BehaviorCloningResult behavior_cloning(const std::vector<env::Trajectory>& demos
                                        const BehaviorCloningOptions& options) {
   options.validate();
   if (demos.empty()) throw InvalidArgument("behavior_cloning: no demonstrations");
+  for (std::size_t i = 0; i < demos.size(); ++i) {
+    const auto finite = [](const std::vector<float>& v) {
+      return std::all_of(v.begin(), v.end(), [](float x) { return std::isfinite(x); });
+    };
+    if (!finite(demos[i].observations) || !finite(demos[i].actions))
+      throw InvalidArgument("demonstration " + std::to_string(i) + ": its observations or actions are not all finite");
+  }
   MatrixF obs, act;
   VectorF unused;
   stack_steps(demos, std::vector<double>(demos.size(), 1.0), observation_size, action_size, obs, act, unused);

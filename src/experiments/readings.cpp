@@ -6,6 +6,8 @@
 #include <functional>
 
 #include "psd/core/error.hpp"
+#include "psd/env/point_bot.hpp"
+#include "psd/env/reacher.hpp"
 
 namespace psd::experiments {
 
@@ -61,8 +63,8 @@ bool applies(ReadingScope of, ReadingScope scope) { return of == ReadingScope::k
 
 const char* scope_name(ReadingScope s) {
   switch (s) {
-    case ReadingScope::kPointBot: return "pointbot";
-    case ReadingScope::kReacher: return "reacher";
+    case ReadingScope::kPointBot: return env::kPointBotName;
+    case ReadingScope::kReacher: return env::kReacherName;
     case ReadingScope::kBoth: break;
   }
   return "both";

@@ -51,4 +51,29 @@ TEST(BatchedRollout, EpisodesAreTheSameWhateverTheBlockSize) {
   }
 }
 
+TEST(StackSteps, ATrajectoryNarrowerOrWiderThanTheSpacesIsRefusedNotReadPastItsEnd) {
+  env::Trajectory t;
+  t.steps = 3;
+  t.observations.assign(3 * 4, 0.5f);
+  t.actions.assign(3 * 2, 0.1f);
+  MatrixF obs, act;
+  VectorF w;
+  stack_steps({t}, {1.0}, 4, 2, obs, act, w);
+  EXPECT_EQ(obs.rows(), 3);
+  EXPECT_EQ(obs(2, 3), 0.5f);
+  // demonstrations with two observation columns for an environment of four: refused, naming the trajectory and the sizes
+  env::Trajectory narrow = t;
+  narrow.observations.assign(3 * 2, 0.5f);
+  try {
+    stack_steps({t, narrow}, {1.0, 1.0}, 4, 2, obs, act, w);
+    ADD_FAILURE() << "a narrow trajectory was accepted";
+  } catch (const InvalidArgument& e) {
+    EXPECT_NE(std::string(e.what()).find("trajectory 1: 3 steps with 6 observation values"), std::string::npos) << e.what();
+  }
+  env::Trajectory wide = t;
+  wide.actions.assign(3 * 3, 0.1f);
+  EXPECT_THROW(stack_steps({wide}, {1.0}, 4, 2, obs, act, w), InvalidArgument);
+  EXPECT_THROW(stack_steps({t}, {1.0, 1.0}, 4, 2, obs, act, w), InvalidArgument);
+}
+
 }  // namespace psd::algo

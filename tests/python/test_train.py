@@ -336,3 +336,25 @@ def test_environments_are_looked_up_by_their_registered_ids():
         psd.envs.make("pointbot", colour="red")
     with pytest.raises(ValueError, match="horizon = \"long\" is not a whole number"):
         psd.envs.make("pointbot", horizon="long")
+
+
+def test_demonstrations_narrower_or_wider_than_the_spaces_are_refused_not_read_past_their_end():
+    demos = psd.envs.PointBot().read_steps_csv(POINTBOT_DEMOS)  # four observation columns
+
+    class Wide(HiddenPointBot):  # declares six observation columns
+        def __init__(self):
+            super().__init__()
+            self.observation_space = psd.envs.Box(np.full(6, -np.inf), np.full(6, np.inf))
+
+    class Narrow(HiddenPointBot):  # declares two
+        def __init__(self):
+            super().__init__()
+            self.observation_space = psd.envs.Box(np.full(2, -np.inf), np.full(2, np.inf))
+
+    for env in (Wide(), Narrow()):
+        with pytest.raises(ValueError, match="trajectory 0: .* observation values"):
+            psd.train(env, demos, features=pointbot_features, iterations=1, bc_iterations=5, rollouts=2)
+    bad = [dict(obs=np.full((3, 4), np.nan), acts=np.zeros((3, 2)), features=np.zeros(3))]
+    with pytest.raises(ValueError, match="demonstration 0: its observations or actions are not all finite"):
+        psd.train(HiddenPointBot(), bad, features=lambda t: np.zeros(3) if isinstance(t, dict) and "infos" in t else t["features"],
+                  iterations=1, bc_iterations=5, rollouts=2)

@@ -38,7 +38,7 @@ struct PolicyExperimentOptions {
   std::string out_dir;
   std::string data_dir;          // folder with the demonstration files; empty: the experiment's own (or regenerated)
   std::uint64_t seed = 0;        // every random choice derives from it through the experiment's seed streams
-  int seeds = 5;                 // runs with seeds seed, seed + 1, ...; the table holds their mean and spread (docs/readings.md)
+  int seeds = 10;                // runs with seeds seed, seed + 1, ...; the table holds their mean and spread (docs/statistics.md)
   bool quick = false;            // the experiment's reduced budgets: seconds
   int jobs = 0;                  // learners trained at once (0: this process's share of the cores, resolve_jobs); results do not depend on it
   int iterations = 1;            // PSD and subdominance minimisation (Algorithm 1 iterations)

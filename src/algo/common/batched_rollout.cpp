@@ -1,5 +1,7 @@
 #include "psd/algo/common/batched_rollout.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 
 #include "psd/core/error.hpp"
@@ -98,8 +100,21 @@ std::vector<env::Trajectory> collect_rollouts(const env::Environment& env, const
 
 void stack_steps(const std::vector<env::Trajectory>& trajectories, const std::vector<double>& step_weight, int obs_size,
                  int act_size, MatrixF& observations, MatrixF& actions, VectorF& weights) {
+  if (step_weight.size() != trajectories.size())
+    throw InvalidArgument(fmt::format("stack_steps: {} weights for {} trajectories", step_weight.size(), trajectories.size()));
   Eigen::Index total = 0;
-  for (const auto& t : trajectories) total += t.steps;
+  // every trajectory as wide as the spaces: a narrower one would be read past its end, a wider one misaligned
+  for (std::size_t i = 0; i < trajectories.size(); ++i) {
+    const auto& t = trajectories[i];
+    const auto steps = static_cast<std::size_t>(std::max(t.steps, 0));
+    if (t.steps < 0 || t.observations.size() != steps * static_cast<std::size_t>(obs_size) ||
+        t.actions.size() != steps * static_cast<std::size_t>(act_size))
+      throw InvalidArgument(fmt::format(
+          "trajectory {}: {} steps with {} observation values and {} action values; the environment's spaces need {} x {} and "
+          "{} x {}",
+          i, t.steps, t.observations.size(), t.actions.size(), t.steps, obs_size, t.steps, act_size));
+    total += t.steps;
+  }
   observations.resize(total, obs_size);
   actions.resize(total, act_size);
   weights.resize(total);
