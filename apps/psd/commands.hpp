@@ -11,7 +11,9 @@
 #include "psd/core/sample_set.hpp"
 #include "psd/io/csv.hpp"
 #include "psd/core/sense.hpp"
+#include "psd/core/error.hpp"
 #include "psd/env/environment.hpp"
+#include "psd/experiments/run_config.hpp"
 
 namespace psd::cli {
 
@@ -72,6 +74,31 @@ CLI::Option* add_deprecated_alias(CLI::App& app, const std::string& old_name, co
         std::cerr << "psd: warning: " << old_name << " is deprecated; use " << new_name << "\n";
       })
       ->excludes(canonical);
+}
+
+// A run's config.json (experiments/run_config.hpp) as the options of
+// `command` ("reproduce pointbot", "train"; empty: any); InputError naming the
+// file for another command's config.
+nlohmann::json load_config(const std::string& path, const std::string& command);
+
+// --config FILE, to be registered first so that CLI11 applies it before
+// every other option: the file's options replace the defaults, the flags
+// given beside it override the file; a bad file is CLI11's one-line error.
+template <class Options>
+void add_config_option(CLI::App& app, Options& o, const std::string& command, const std::string& help) {
+  app.add_option_function<std::string>(
+         "--config",
+         [&o, command](const std::string& path) {
+           try {
+             o = experiments::options_from_json(load_config(path, command)["options"], o);
+           } catch (const InputError& e) {
+             throw CLI::ValidationError("--config", e.what());
+           } catch (const InvalidArgument& e) {
+             throw CLI::ValidationError("--config", path + ": " + e.what());
+           }
+         },
+         help)
+      ->check(CLI::ExistingFile);
 }
 
 // A validator from a library parser: `parse` throws InvalidArgument, whose

@@ -98,6 +98,13 @@ CLI::Validator in_range(double low, double high, bool open_high) {
       want);
 }
 
+nlohmann::json load_config(const std::string& path, const std::string& command) {
+  const nlohmann::json c = experiments::read_run_config(path);
+  const std::string has = c["command"].get<std::string>();
+  if (!command.empty() && has != command) throw InputError(path, 0, 0, "the config of '" + has + "', not of '" + command + "'");
+  return c;
+}
+
 std::unique_ptr<env::Environment> make_environment(const std::string& name) {
   try {
     return experiments::make_environment(name);

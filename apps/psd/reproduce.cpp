@@ -53,40 +53,11 @@ void add_reading_option(CLI::App& app, experiments::Readings& readings, experime
       ->take_all();
 }
 
-// The options of a policy-model experiment (pointbot, reacher), bound into
-// its options struct with CLI11's validators; defaults are the experiment's.
-// A run's config.json as the options of `command`; one-line errors naming the file.
-nlohmann::json load_config(const std::string& path, const std::string& command) {
-  const nlohmann::json c = experiments::read_run_config(path);
-  const std::string has = c["command"].get<std::string>();
-  if (!command.empty() && has != command)
-    throw InputError(path, 0, 0, "the config of '" + has + "', not of '" + command + "'");
-  return c;
-}
-
-// --config FILE, registered first so that CLI11 applies it before every
-// other option: the file's options replace the defaults, the flags given
-// beside it override the file.
-template <class Options>
-void add_config_option(CLI::App& app, Options& o, const std::string& command) {
-  app.add_option_function<std::string>(
-         "--config",
-         [&o, command](const std::string& path) {
-           try {
-             o = experiments::options_from_json(load_config(path, command)["options"], o);
-           } catch (const InputError& e) {
-             throw CLI::ValidationError("--config", e.what());
-           } catch (const InvalidArgument& e) {
-             throw CLI::ValidationError("--config", path + ": " + e.what());
-           }
-         },
-         "Rerun from a run's config.json (its options; the flags given beside it override them)")
-      ->check(CLI::ExistingFile);
-}
-
+// The options of a policy-model experiment, bound into its options struct
+// with CLI11's validators; defaults are the experiment's.
 void add_policy_options(CLI::App& app, experiments::PolicyExperimentOptions& o, experiments::ReadingScope scope,
                         const std::string& command) {
-  add_config_option(app, o, command);
+  add_config_option(app, o, command, "Rerun from a run's config.json (its options; the flags given beside it override them)");
   add_reading_option(app, o.readings, scope);
   app.add_option("--out", o.out_dir, "Output folder")->capture_default_str();
   app.add_option("--data", o.data_dir, "Folder with the demonstration files (default: the shipped data/)")
@@ -230,7 +201,7 @@ Runner add_reproduce(CLI::App& app) {
 
   auto* lw = app.add_subcommand("lava-world", "Table 1 and Figures 4-6 (Section 4.2): PSD against MaxEnt IRL, LPAL and BROIL");
   lava->out_dir = "results/lava_world";
-  add_config_option(*lw, *lava, "reproduce lava-world");
+  add_config_option(*lw, *lava, "reproduce lava-world", "Rerun from a run's config.json (its options; the flags given beside it override them)");
   lw->add_option("--out", lava->out_dir, "Output folder")->capture_default_str();
   lw->add_option("--data", lava->data_dir, "Folder with candidates.csv and demos.csv (default: the shipped data/)")
       ->check(CLI::ExistingDirectory);

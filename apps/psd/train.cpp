@@ -42,23 +42,8 @@ Runner add_train(CLI::App& app) {
   };
   auto args = std::make_shared<Args>();
   algo::PsdTrainerOptions& t = args->run.train.trainer;
-  // first, so that the flags given beside it override the file
-  app.add_option_function<std::string>(
-         "--config",
-         [args](const std::string& path) {
-           try {
-             const nlohmann::json c = experiments::read_run_config(path);
-             if (c["command"] != "train")
-               throw InputError(path, 0, 0, "the config of '" + c["command"].get<std::string>() + "', not of 'train'");
-             args->run = experiments::options_from_json(c["options"], args->run);
-           } catch (const InputError& e) {
-             throw CLI::ValidationError("--config", e.what());
-           } catch (const InvalidArgument& e) {
-             throw CLI::ValidationError("--config", path + ": " + e.what());
-           }
-         },
-         "Rerun from a train run's config (<out stem>.config.json); the flags given beside it override it")
-      ->check(CLI::ExistingFile);
+  add_config_option(app, args->run, "train",
+                    "Rerun from a train run's config (<out stem>.config.json); the flags given beside it override it");
   app.add_option("--env", args->run.env, "A registered environment (pointbot; reacher when built with MuJoCo)")
       ->check(kEnvironment)
       ->capture_default_str();
