@@ -53,11 +53,11 @@ PolicyRow evaluate_samples(const std::string& method, const SampleSet& samples, 
 std::vector<PolicyRow> table2_rows(const env::Environment& env, const Demonstrations& training,
                                    const Demonstrations& withheld, const PolicyExperimentRollouts& r, const Matrix& thetas,
                                    const std::function<double(const std::vector<env::Trajectory>&)>& share,
-                                   const std::vector<PaperRow>& paper, Scoring scoring) {
+                                   const std::vector<PaperRow>& paper, Scoring scoring, DemoRow demo_row) {
   const SampleSet train = env::feature_set(env, training.trajectories);
   const SampleSet test = scoring == Scoring::kWithheld ? env::feature_set(env, withheld.trajectories) : train;
   std::vector<PolicyRow> rows{evaluate_samples(to_string(Learner::kDemonstrations), train, test, thetas, share(training.trajectories), paper)};
-  if (scoring == Scoring::kTrainingLeaveOneOut) {
+  if (scoring == Scoring::kTrainingLeaveOneOut || demo_row == DemoRow::kLeaveOneOut) {
     const auto loo = dominance::leave_one_out_pareto_dominance(train, Sense::kCost);
     rows[0].pareto_min = loo.min;
     rows[0].pareto_avg = loo.avg;

@@ -26,10 +26,13 @@ PolicyRow evaluate_samples(const std::string& method, const SampleSet& samples, 
 // demonstrations; the Demonstrations row's Pareto dominance of demonstration
 // j by the other training demonstrations (never j itself), its stochastic
 // rates those of the set against itself (weak 1, strict 0).
+// DemoRow::kLeaveOneOut: the Demonstrations row's Pareto dominance is the
+// leave-one-out one above whatever the scoring (the learners' rows unchanged).
 std::vector<PolicyRow> table2_rows(const env::Environment& env, const Demonstrations& training,
                                    const Demonstrations& withheld, const PolicyExperimentRollouts& rollouts,
                                    const Matrix& thetas, const std::function<double(const std::vector<env::Trajectory>&)>& share,
-                                   const std::vector<PaperRow>& paper, Scoring scoring = Scoring::kWithheld);
+                                   const std::vector<PaperRow>& paper, Scoring scoring = Scoring::kWithheld,
+                                   DemoRow demo_row = DemoRow::kAsScored);
 
 
 // Row-wise mean and standard deviation over seeds (the tables must list the

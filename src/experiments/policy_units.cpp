@@ -211,7 +211,21 @@ SeedRun assemble_seed(const PolicyExperiment& x, const PolicyExperimentOptions& 
   roll.bc = take(Learner::kBehaviorCloning);
   const SampleSet withheld_set = env::feature_set(env, x.withheld.trajectories, x.withheld.labels);
   Rng weight_rng(plan.seed);
-  const Matrix thetas = dominance::random_simplex_weights(o.num_weights, withheld_set.num_features(), weight_rng);
+  // the random reward weights: uniform on the simplex (Dirichlet(1)), or (theta=cube) uniform on [0, 1]^K
+  Matrix thetas;
+  if (o.readings.theta == ThetaDistribution::kSimplex) {
+    thetas = dominance::random_simplex_weights(o.num_weights, withheld_set.num_features(), weight_rng);
+  } else {
+    thetas.resize(o.num_weights, withheld_set.num_features());
+    for (Eigen::Index i = 0; i < thetas.rows(); ++i)
+      for (Eigen::Index k = 0; k < thetas.cols(); ++k) thetas(i, k) = weight_rng.uniform();
+  }
+  // eval-rollouts=200: each learner scored on the first 200 of its evaluation rollouts (an evaluation-only
+  // reading: the units, and their rollouts, are the headline's)
+  if (o.readings.eval_rollouts == EvaluationRollouts::kFirst200)
+    for (std::vector<env::Trajectory>* t : {&roll.bc, &roll.gail, &roll.rail, &roll.infogail, &roll.psd, &roll.psd_alpha,
+                                            &roll.subdominance, &roll.psd_alpha_descent})
+      if (t->size() > 200) t->resize(200);
   if (runs_noisy_set(x, o)) {
     roll.psd_noisy = take(Learner::kPsdNoisy);
     roll.bc_noisy = take(Learner::kBehaviorCloning, 1);
@@ -219,7 +233,7 @@ SeedRun assemble_seed(const PolicyExperiment& x, const PolicyExperimentOptions& 
                                   {to_string(Learner::kPsdNoisy), &roll.psd_noisy}})
       out.noisy.push_back(evaluate_samples(name, env::feature_set(env, *t), withheld_set, thetas, x.share(*t), x.paper));
   }
-  out.table = table2_rows(env, x.demos, x.withheld, roll, thetas, x.share, x.paper, o.readings.scoring);
+  out.table = table2_rows(env, x.demos, x.withheld, roll, thetas, x.share, x.paper, o.readings.scoring, o.readings.demo_row);
   // files and curve panels in unit order (the training-curve figure's panel order)
   for (Learner l : order) {
     LearnerResult& r = learners.at(l);

@@ -47,6 +47,17 @@ const std::vector<Binding>& bindings() {
            &Readings::alpha_update),
       bind({"alpha-selection", {"uniform", "current"}, ReadingScope::kBoth, "PSD-alpha*'s kept policy", "current"},
            &Readings::alpha_selection),
+      bind({"demo-row", {"as-scored", "loo"}, ReadingScope::kBoth,
+            "the evaluation only (the Demonstrations row's Pareto dominance: as the learners are scored, or leave-one-out over "
+            "the training demonstrations)",
+            ""},
+           &Readings::demo_row),
+      bind({"theta", {"simplex", "cube"}, ReadingScope::kBoth,
+            "the evaluation only (the random reward weights: uniform on the simplex, or on [0, 1]^K as Def. 3.2 states it)", ""},
+           &Readings::theta),
+      bind({"eval-rollouts", {"all", "200"}, ReadingScope::kBoth,
+            "the evaluation only (each learner scored on all its evaluation rollouts, or on the first 200)", ""},
+           &Readings::eval_rollouts),
   };
   return b;
 }

@@ -229,6 +229,51 @@ TEST(PointBotExperiment, QuickRunWritesTheOutputs) {
   std::filesystem::remove_all(again);
 }
 
+TEST(PointBotExperiment, EvaluationOnlyReadingsRescoreTheSameUnits) {
+  const auto dir = (std::filesystem::temp_directory_path() / "psd_pointbot_scoring").string();
+  std::filesystem::remove_all(dir);
+  PolicyExperimentOptions o = pointbot_options();
+  o.out_dir = dir;
+  o.data_dir = kShipped;
+  o.iterations = o.alpha_iterations = 3;
+  o.gail_iterations = 2;
+  o.eval_rollouts = 300;
+  o.num_weights = 100;
+  o.extras = false;
+  o.seeds = 1;
+  o.cache_dir = dir + "/cache";
+  const auto table_of = [&](const std::string& reading) {
+    PolicyExperimentOptions r = o;
+    if (!reading.empty()) r.readings.set(reading);
+    const PolicyExperimentReport rep = compute_policy_experiment(pointbot_experiment(r), r);
+    if (!reading.empty()) {
+      EXPECT_EQ(rep.units.computed, 0) << reading;  // nothing trained again
+    }
+    return rep.table;
+  };
+  const auto head = table_of("");
+  const auto loo = table_of("demo-row=loo");
+  const auto cube = table_of("theta=cube");
+  const auto first200 = table_of("eval-rollouts=200");
+  const std::string demos = to_string(Learner::kDemonstrations), psd = to_string(Learner::kPsd);
+  // demo-row=loo: the Demonstrations row's Pareto dominance in ninths, every learner's row unchanged
+  EXPECT_NEAR(find_row(loo, demos).pareto_max * 9, std::round(find_row(loo, demos).pareto_max * 9), 1e-12);
+  EXPECT_NE(find_row(loo, demos).pareto_avg, find_row(head, demos).pareto_avg);
+  EXPECT_EQ(find_row(loo, psd).pareto_avg, find_row(head, psd).pareto_avg);
+  EXPECT_EQ(find_row(loo, psd).strict_rate, find_row(head, psd).strict_rate);
+  // theta=cube: other reward weights, the same Pareto dominance
+  EXPECT_EQ(find_row(cube, psd).pareto_avg, find_row(head, psd).pareto_avg);
+  EXPECT_EQ(find_row(cube, demos).pareto_avg, find_row(head, demos).pareto_avg);
+  // eval-rollouts=200: the first 200 of the 300 rollouts; the Demonstrations row needs no rollouts
+  EXPECT_EQ(find_row(first200, demos).pareto_avg, find_row(head, demos).pareto_avg);
+  bool moved = false;
+  for (const char* m : {"Behavior Cloning", "GAIL", "RAIL", "InfoGAIL*", "PSD", "PSD-alpha*"})
+    moved = moved || find_row(first200, m).pareto_avg != find_row(head, m).pareto_avg ||
+            find_row(first200, m).mode_share != find_row(head, m).mode_share;
+  EXPECT_TRUE(moved);
+  std::filesystem::remove_all(dir);
+}
+
 TEST(PointBotExperiment, EditedCodeRetrainsEveryUnitUnlessReuseIsAsked) {
   const auto dir = (std::filesystem::temp_directory_path() / "psd_pointbot_fingerprint").string();
   std::filesystem::remove_all(dir);

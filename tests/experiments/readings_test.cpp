@@ -59,8 +59,8 @@ TEST(Readings, ParseLabelAndScope) {
   const auto study = study_readings(ReadingScope::kPointBot);
   EXPECT_EQ(study.front().name, "headline");
   EXPECT_EQ(study.back().name, "all-literal");
-  EXPECT_EQ(study.size(), 12u);
-  EXPECT_EQ(study_readings(ReadingScope::kReacher).size(), 10u);  // no episode, demos or eq10-baseline
+  EXPECT_EQ(study.size(), 15u);  // with the three evaluation-only readings demo-row, theta, eval-rollouts
+  EXPECT_EQ(study_readings(ReadingScope::kReacher).size(), 13u);  // no episode, demos or eq10-baseline
   // the calibrated demonstrations exist for goal-terminated episodes only
   Readings c;
   c.set("demos=calibrated");

@@ -18,6 +18,9 @@ enum class LambdaMeaning { kWeight, kReciprocal, kPerRollout };  // lambda=weigh
 enum class Eq10Baseline { kMean, kSum };               // eq10-baseline=mean|sum (Point Bot)
 enum class AlphaDirection { kAscent, kDescent };       // alpha-update=ascent|descent
 enum class AlphaSelection { kUniform, kCurrent };      // alpha-selection=uniform|current
+enum class DemoRow { kAsScored, kLeaveOneOut };        // demo-row=as-scored|loo (the Demonstrations row alone)
+enum class ThetaDistribution { kSimplex, kCube };      // theta=simplex|cube (the random reward weights)
+enum class EvaluationRollouts { kAll, kFirst200 };     // eval-rollouts=all|200
 
 // Which experiment a reading applies to.
 enum class ReadingScope { kBoth, kPointBot, kReacher };
@@ -33,6 +36,9 @@ struct Readings {
   Eq10Baseline eq10_baseline = Eq10Baseline::kMean;
   AlphaDirection alpha_update = AlphaDirection::kAscent;
   AlphaSelection alpha_selection = AlphaSelection::kUniform;
+  DemoRow demo_row = DemoRow::kAsScored;
+  ThetaDistribution theta = ThetaDistribution::kSimplex;
+  EvaluationRollouts eval_rollouts = EvaluationRollouts::kAll;
 
   // "key=value" with a key and value of the catalogue; InvalidArgument naming
   // the key and the values it takes otherwise.
