@@ -48,6 +48,8 @@ copy, results are returned as numpy arrays without a copy, and the GIL is
 released while psd computes.
 """
 
+from typing import Any
+
 from ._psd import (
     GaussianMlpPolicy,
     InputError,
@@ -120,6 +122,16 @@ __all__ = [
 for _name in ("GaussianMlpPolicy", "InputError", "MatchResult", "OutputError", "SampleSet", "Trajectory"):
     globals()[_name].__module__ = "psd"
 del _name
+
+def _predict(self: GaussianMlpPolicy, observation: Any, state: Any = None, episode_start: Any = None,
+             deterministic: bool = False) -> Any:
+    """Stable-Baselines3's predict: (action, None) for an observation (or a batch
+    of them); deterministic=True acts with the mean. state and episode_start are
+    SB3's recurrent-policy arguments, unused by this feed-forward policy."""
+    return self.act(observation, deterministic=deterministic), None
+
+
+setattr(GaussianMlpPolicy, "predict", _predict)
 
 # conversions to and from PyTorch as methods too
 setattr(GaussianMlpPolicy, "to_torch", to_torch)

@@ -192,6 +192,10 @@ py::dict train_from_python(const env::Environment& env, const experiments::Demon
           py::gil_scoped_acquire acquire;
           try {
             const py::object answer = callback(l.iteration, log_row(l, columns));
+            // None or True: go on; False: stop; anything else is a mistake, not a stop
+            if (!answer.is_none() && !py::isinstance<py::bool_>(answer))
+              throw py::type_error("psd.train: the callback must return None, True or False (False stops the run); it returned " +
+                                   std::string(py::str(py::repr(answer))));
             const bool stop = !answer.is_none() && !answer.cast<bool>();
             return stop ? algo::IterationControl::kStop : algo::IterationControl::kContinue;
           } catch (...) {

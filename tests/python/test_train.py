@@ -358,3 +358,24 @@ def test_demonstrations_narrower_or_wider_than_the_spaces_are_refused_not_read_p
     with pytest.raises(ValueError, match="demonstration 0: its observations or actions are not all finite"):
         psd.train(HiddenPointBot(), bad, features=lambda t: np.zeros(3) if isinstance(t, dict) and "infos" in t else t["features"],
                   iterations=1, bc_iterations=5, rollouts=2)
+
+
+def test_a_callback_stops_on_false_only_and_any_other_answer_is_a_type_error():
+    env = psd.envs.PointBot()
+    for answer in ([], 0, "stop"):
+        with pytest.raises(TypeError, match="the callback must return None, True or False"):
+            psd.train(env, POINTBOT_DEMOS, iterations=3, bc_iterations=20, rollouts=4, callback=lambda i, row, a=answer: a)
+    r = psd.train(env, POINTBOT_DEMOS, iterations=3, bc_iterations=20, rollouts=4, callback=lambda i, row: True)
+    assert len(r.log) == 3
+    r = psd.train(env, POINTBOT_DEMOS, iterations=3, bc_iterations=20, rollouts=4, callback=lambda i, row: i < 0 and None)
+    assert len(r.log) == 1  # False after the first iteration
+
+
+def test_policies_predict_as_stable_baselines3_does():
+    policy = psd.GaussianMlpPolicy(4, 2, seed=1)
+    obs = np.array([0.1, -0.2, 0.3, 0.0])
+    action, state = policy.predict(obs, deterministic=True)
+    assert state is None
+    np.testing.assert_array_equal(action, policy.act(obs, deterministic=True))
+    batch, _ = policy.predict(np.stack([obs, obs]), deterministic=True)
+    assert batch.shape == (2, 2)
