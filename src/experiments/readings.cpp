@@ -28,8 +28,7 @@ Binding bind(ReadingSwitch info, Enum Readings::*field) {
 
 const std::vector<Binding>& bindings() {
   static const std::vector<Binding> b{
-      bind({"episode", {"goal", "fixed-horizon"}, ReadingScope::kPointBot, "the environment and its demonstrations",
-            "fixed-horizon"},
+      bind({"episode", {"goal", "fixed-horizon"}, ReadingScope::kPointBot, "the environment and its demonstrations", ""},
            &Readings::episode),
       bind({"demos", {"scripted", "calibrated"}, ReadingScope::kPointBot, "the demonstrations", ""}, &Readings::pointbot_demos),
       bind({"expert-p", {"schedule", "shared"}, ReadingScope::kReacher, "the demonstrations", "shared"}, &Readings::expert_p),

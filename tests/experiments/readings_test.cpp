@@ -53,7 +53,7 @@ TEST(Readings, ParseLabelAndScope) {
   EXPECT_DOUBLE_EQ(l.effective_lambda(1e-3, 30), 0.03);
   // the all-literal combinations of docs/readings.md
   EXPECT_EQ(all_literal_readings(ReadingScope::kPointBot).label(),
-            "episode=fixed-horizon;eq10-baseline=sum;alpha-update=descent;alpha-selection=current");
+            "eq10-baseline=sum;alpha-update=descent;alpha-selection=current");  // episode=goal: docs/readings.md
   EXPECT_EQ(all_literal_readings(ReadingScope::kReacher).label(), "expert-p=shared;alpha-update=descent;alpha-selection=current");
   // the study: headline, every other value alone, all-literal
   const auto study = study_readings(ReadingScope::kPointBot);
