@@ -8,7 +8,6 @@
 #include <tuple>
 
 #include "psd/core/error.hpp"
-#include "psd/core/rng.hpp"
 #include "psd/stats/stats.hpp"
 
 namespace psd::experiments {
@@ -121,16 +120,11 @@ struct Comparison {
 
 Comparison compare(const std::string& claim, const std::string& competitor, const Vector& d) {
   Comparison c{competitor, d, {}, d.mean()};
-  // the resampled means themselves (as psd::stats::paired_ci draws them): resample b from Rng::child(seed, b)
-  const std::uint64_t seed = fnv1a(claim + "/" + competitor);
-  c.means.resize(kResamples);
-  const auto n = static_cast<std::uint64_t>(d.size());
-  for (int b = 0; b < kResamples; ++b) {
-    Rng rng = Rng::child(seed, static_cast<std::uint64_t>(b));
-    double s = 0;
-    for (Eigen::Index i = 0; i < d.size(); ++i) s += d[static_cast<Eigen::Index>(rng.uniform_int(n))];
-    c.means[static_cast<std::size_t>(b)] = s / static_cast<double>(d.size());
-  }
+  // the resampled means (psd::stats' bootstrap, as paired_ci takes it), seeded by the claim and competitor
+  stats::BootstrapOptions o;
+  o.n_resamples = kResamples;
+  o.seed = fnv1a(claim + "/" + competitor);
+  c.means = stats::bootstrap_distribution(d, stats::function_of(stats::Statistic::kMean), o);
   std::sort(c.means.begin(), c.means.end());
   return c;
 }

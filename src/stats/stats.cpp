@@ -126,6 +126,13 @@ void BootstrapOptions::validate() const {
   if (jobs < 0) throw InvalidArgument(fmt::format("jobs must be >= 0, got {}", jobs));
 }
 
+std::vector<double> bootstrap_distribution(const Vector& x, const StatisticFunction& statistic, const BootstrapOptions& o) {
+  o.validate();
+  require_sample(x, "bootstrap_distribution");
+  if (!statistic) throw InvalidArgument("bootstrap_distribution: no statistic");
+  return resample(o, [&](Rng& rng) { return statistic(draw(x, rng)); });
+}
+
 Interval bootstrap_ci(const Vector& x, const StatisticFunction& statistic, const BootstrapOptions& o) {
   return bootstrap_ci(std::vector<Vector>{x}, statistic, o);
 }

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "psd/core/error.hpp"
@@ -52,6 +53,11 @@ TEST(Stats, BootstrapIntervalsAreSeededAndIndependentOfThreads) {
   // close to the normal interval mean +- 1.96 s / sqrt(n) (within 15 % of its half-width)
   const double s = std::sqrt((x.array() - x.mean()).square().sum() / 39.0), half = 1.96 * s / std::sqrt(40.0);
   EXPECT_NEAR(one.high - one.low, 2 * half, 0.3 * half);
+  // the interval's ends are the distribution's 2.5 % and 97.5 % quantiles
+  std::vector<double> dist = bootstrap_distribution(x, function_of(Statistic::kMean), o);
+  ASSERT_EQ(dist.size(), 10000u);
+  std::sort(dist.begin(), dist.end());
+  EXPECT_NEAR(one.low, dist[249] + 0.975 * (dist[250] - dist[249]), 1e-12);  // numpy's linear interpolation at 0.025 (B - 1)
   o.seed = 12;
   EXPECT_NE(bootstrap_ci(x, function_of(Statistic::kMean), o).low, one.low);
   // a constant sample: a point interval

@@ -53,6 +53,11 @@ struct Interval {
   int n = 0;  // observations (over all tasks)
 };
 
+// The bootstrap distribution itself: statistic(resample b) for b = 0 ..
+// n_resamples - 1, resample b drawn from Rng::child(seed, b), in that order
+// (what bootstrap_ci takes its quantiles of).
+std::vector<double> bootstrap_distribution(const Vector& x, const StatisticFunction& statistic, const BootstrapOptions& options = {});
+
 // Percentile bootstrap of statistic(x): x resampled with replacement
 // n_resamples times. O(n_resamples * cost of the statistic).
 Interval bootstrap_ci(const Vector& x, const StatisticFunction& statistic, const BootstrapOptions& options = {});
