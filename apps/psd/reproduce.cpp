@@ -107,6 +107,13 @@ void add_policy_options(CLI::App& app, experiments::PolicyExperimentOptions& o, 
   // --quick sets these budgets: an explicit one beside it is refused, never silently replaced
   for (const char* budget : {"--iterations", "--alpha-iterations", "--gail-iterations", "--eval-rollouts", "--weights"})
     quick->excludes(app.get_option(budget));
+  // the same when quick comes from --config
+  app.parse_complete_callback([&app, &o] {
+    if (!o.quick) return;
+    for (const char* budget : {"--iterations", "--alpha-iterations", "--gail-iterations", "--eval-rollouts", "--weights"})
+      if (app.count(budget) > 0)
+        throw CLI::ValidationError(budget, "the config's quick (its reduced budgets) would replace it; set \"quick\": false there");
+  });
 }
 
 // Under mpirun only the root reports: the other ranks compute units for it.
