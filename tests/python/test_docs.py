@@ -7,6 +7,7 @@ import pytest
 from conftest import SOURCE
 
 SNIPPETS = re.findall(r"```python\n(.*?)```", (SOURCE / "docs" / "python.md").read_text(), re.S)
+README_SNIPPETS = re.findall(r"```python\n(.*?)```", (SOURCE / "README.md").read_text(), re.S)
 
 
 def test_the_docs_have_a_snippet_per_task():
@@ -17,3 +18,10 @@ def test_the_docs_have_a_snippet_per_task():
 def test_snippet_runs(index, monkeypatch):
     monkeypatch.chdir(SOURCE)
     exec(compile(SNIPPETS[index], f"docs/python.md snippet {index + 1}", "exec"), {"__name__": "__doc_snippet__"})
+
+
+@pytest.mark.parametrize("index", range(len(README_SNIPPETS)))
+def test_readme_snippet_runs(index, monkeypatch):
+    """The README's Python block runs as written, from the repository's root."""
+    monkeypatch.chdir(SOURCE)
+    exec(compile(README_SNIPPETS[index], f"README.md snippet {index + 1}", "exec"), {"__name__": "__doc_snippet__"})
