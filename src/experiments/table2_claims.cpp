@@ -129,12 +129,8 @@ Comparison compare(const std::string& claim, const std::string& competitor, cons
   return c;
 }
 
-// numpy's linear-interpolation quantile of the sorted means
-double quantile(const std::vector<double>& v, double q) {
-  const double h = q * static_cast<double>(v.size() - 1);
-  const auto lo = static_cast<std::size_t>(h);
-  return lo + 1 >= v.size() ? v.back() : v[lo] + (h - static_cast<double>(lo)) * (v[lo + 1] - v[lo]);
-}
+// the q-quantile of the sorted means
+double quantile(const std::vector<double>& v, double q) { return stats::quantile_sorted(v, q); }
 
 // (1 + #{means on the wrong side}) / (B + 1): above `bound` (support) or below it (contradiction)
 double p_above(const Comparison& c, double bound) {

@@ -29,14 +29,6 @@ std::vector<double> sorted(const Vector& x) {
   return v;
 }
 
-// numpy's percentile with linear interpolation, q in [0, 1], of a sorted sample
-double quantile_sorted(const std::vector<double>& v, double q) {
-  const double h = q * static_cast<double>(v.size() - 1);
-  const auto lo = static_cast<std::size_t>(std::floor(h));
-  if (lo + 1 >= v.size()) return v.back();
-  return v[lo] + (h - static_cast<double>(lo)) * (v[lo + 1] - v[lo]);
-}
-
 // the percentile interval of the resampled statistics
 Interval percentile_interval(std::vector<double> resampled, double estimate, const BootstrapOptions& o, int n) {
   for (double v : resampled)
@@ -68,6 +60,14 @@ Vector draw(const Vector& x, Rng& rng) {
 }
 
 }  // namespace
+
+double quantile_sorted(const std::vector<double>& v, double q) {
+  if (v.empty()) throw InvalidArgument("quantile_sorted: the sample is empty");
+  const double h = q * static_cast<double>(v.size() - 1);
+  const auto lo = static_cast<std::size_t>(std::floor(h));
+  if (lo + 1 >= v.size()) return v.back();
+  return v[lo] + (h - static_cast<double>(lo)) * (v[lo + 1] - v[lo]);
+}
 
 double mean(const Vector& x) {
   require_sample(x, "mean");

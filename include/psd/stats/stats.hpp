@@ -53,6 +53,10 @@ struct Interval {
   int n = 0;  // observations (over all tasks)
 };
 
+// The q-quantile (q in [0, 1]) of an ascending sorted, non-empty sample, by
+// linear interpolation between order statistics (numpy's default).
+double quantile_sorted(const std::vector<double>& sorted, double q);
+
 // The bootstrap distribution itself: statistic(resample b) for b = 0 ..
 // n_resamples - 1, resample b drawn from Rng::child(seed, b), in that order
 // (what bootstrap_ci takes its quantiles of).
