@@ -102,7 +102,7 @@ target_link_libraries(psd_plot PUBLIC psd_core PRIVATE PkgConfig::PLPLOT $<BUILD
 # psd::experiments: the `psd reproduce` experiments and `psd study`.
 add_library(psd_experiments experiments/lava_world_data.cpp experiments/lava_world.cpp experiments/lava_world_figures.cpp
   experiments/pointbot_data.cpp experiments/pointbot.cpp experiments/pointbot_figures.cpp experiments/policy_tables.cpp
-  experiments/policy_runs.cpp experiments/policy_baselines.cpp experiments/policy_units.cpp experiments/policy_experiment.cpp
+  experiments/policy_runs.cpp experiments/policy_baselines.cpp experiments/policy_units.cpp experiments/table2_learners.cpp experiments/policy_experiment.cpp
   experiments/demonstrations.cpp experiments/demonstration_statistics.cpp experiments/readings.cpp experiments/table2_claims.cpp
   experiments/unit_cache.cpp experiments/study.cpp experiments/train.cpp experiments/run_config.cpp experiments/registry.cpp experiments/aggregate.cpp)
 target_link_libraries(psd_experiments PUBLIC psd_algo psd_io psd_plot psd_stats PRIVATE $<BUILD_INTERFACE:psd_warnings>)

@@ -16,7 +16,7 @@
 #include "psd/experiments/lava_world_data.hpp"
 #include "psd/experiments/pointbot.hpp"
 #include "psd/experiments/pointbot_data.hpp"
-#include "psd/experiments/readings.hpp"
+#include "psd/experiments/data_sets.hpp"
 #ifdef PSD_WITH_REACHER
 #include "psd/experiments/reacher_data.hpp"
 #endif
@@ -138,12 +138,13 @@ Runner add_generate(CLI::App& app) {
 #endif
     }
     if (args->data_set == env::kPointBotName) {
-      const experiments::Episode episode = args->episode == "goal" ? experiments::Episode::kGoal : experiments::Episode::kFixedHorizon;
-      const std::string sub = experiments::pointbot_data_subdir(episode);
-      const std::string dir = args->out.empty() ? std::string("data/") + env::kPointBotName + (sub.empty() ? "" : "/" + sub) : args->out;
-      const env::PointBot& bot = experiments::pointbot_environment(episode);
+      const bool end_at_goal = args->episode == "goal";
+      const std::string dir = args->out.empty() ? std::string("data/") + env::kPointBotName +
+                                                      (end_at_goal ? "" : std::string("/") + experiments::kPointBotFixedHorizonDir)
+                                                : args->out;
+      const env::PointBot& bot = experiments::pointbot_environment({{"end_at_goal", end_at_goal}});
       if (args->calibrate) {
-        if (episode != experiments::Episode::kGoal) throw UsageError("--calibrate: for --episode goal only");
+        if (!end_at_goal) throw UsageError("--calibrate: for --episode goal only");
         const auto grid = experiments::calibrate_pointbot_demos(bot, experiments::pointbot_calibration_noise(),
                                                                 experiments::pointbot_calibration_jitter(), 1000, 5);
         std::filesystem::create_directories(dir);

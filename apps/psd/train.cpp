@@ -98,8 +98,7 @@ Runner add_train(CLI::App& app) {
     algo::PsdTrainerOptions& o = run.train.trainer;
     o.communicator = comm;
     if (args->resume && args->checkpoint.empty()) throw UsageError("--resume needs --checkpoint");
-    o.checkpoint_path = args->checkpoint;
-    if (args->resume && std::filesystem::exists(args->checkpoint)) o.resume_from = args->checkpoint;
+    run.train.checkpoint_at(args->checkpoint, args->resume);
     const std::unique_ptr<env::Environment> env = make_environment(run.env);
     std::string& demos = run.demos;
     if (demos.empty()) {

@@ -162,12 +162,8 @@ struct TrainArgs {
 
 experiments::TrainOptions train_options(const TrainArgs& a) {
   experiments::TrainOptions o = a.run.train;
-  algo::PsdTrainerOptions& t = o.trainer;
   if (a.resume && !a.checkpoint) throw InvalidArgument("resume=True needs checkpoint=PATH");
-  if (a.checkpoint) {
-    t.checkpoint_path = *a.checkpoint;
-    if (a.resume && std::filesystem::exists(*a.checkpoint)) t.resume_from = *a.checkpoint;
-  }
+  o.checkpoint_at(a.checkpoint.value_or(""), a.resume);
   o.validate();  // every option before the demonstrations are read or anything trains
   return o;
 }

@@ -3,6 +3,10 @@
 
 #include <fmt/format.h>
 
+#include <map>
+#include <memory>
+#include <mutex>
+
 #include "pointbot_figures.hpp"
 #include "psd/core/error.hpp"
 #include "psd/experiments/pointbot_data.hpp"
@@ -42,34 +46,51 @@ double obstacle_free(const std::vector<env::Trajectory>& trajectories) {
 
 }  // namespace
 
-const env::PointBot& pointbot_environment(Episode episode) {
-  static const env::PointBot goal;
-  static const env::PointBot fixed_horizon = [] {
-    env::PointBotSpec spec;
-    spec.end_at_goal = false;
-    return env::PointBot(spec);
-  }();
-  return episode == Episode::kGoal ? goal : fixed_horizon;
+namespace {
+// Point Bot from its keyword options: end_at_goal, horizon, noise
+std::unique_ptr<env::Environment> make_pointbot(const nlohmann::json& options) {
+  env::PointBotSpec s;
+  for (const auto& [key, value] : options.items()) {
+    if (key == "end_at_goal" && value.is_boolean()) s.end_at_goal = value.get<bool>();
+    else if (key == "horizon" && value.is_number_integer()) s.horizon = value.get<int>();
+    else if (key == "noise" && value.is_number()) s.noise = value.get<double>();
+    else if (key == "end_at_goal" || key == "horizon" || key == "noise")
+      throw InvalidArgument(fmt::format("PointBot: {} = {} is not a {}", key, value.dump(),
+                                        key == "end_at_goal" ? "bool" : key == "horizon" ? "whole number" : "number"));
+    else throw InvalidArgument("PointBot: unknown option " + key + " (end_at_goal, horizon, noise)");
+  }
+  if (s.horizon < 1) throw InvalidArgument("PointBot: horizon must be >= 1");
+  if (!(s.noise >= 0)) throw InvalidArgument("PointBot: noise must be >= 0");
+  return std::make_unique<env::PointBot>(s);
 }
+}  // namespace
 
-std::string pointbot_data_subdir(Episode episode) { return episode == Episode::kGoal ? "" : "fixed_horizon"; }
+const env::PointBot& pointbot_environment(const nlohmann::json& options) {
+  // one object per set of options, for the program's life (experiments hold pointers to them)
+  static std::mutex mutex;
+  static std::map<std::string, std::unique_ptr<env::PointBot>> made;
+  const std::lock_guard<std::mutex> lock(mutex);
+  const nlohmann::json given = options.is_null() ? nlohmann::json::object() : options;
+  std::unique_ptr<env::PointBot>& bot = made[given.dump()];
+  if (!bot) bot.reset(static_cast<env::PointBot*>(make_pointbot(given).release()));
+  return *bot;
+}
 
 PolicyExperiment pointbot_experiment(const PolicyExperimentOptions& options) {
   options.readings.validate(ReadingScope::kPointBot);
-  const Episode episode = options.readings.episode;
-  const bool calibrated = options.readings.pointbot_demos == PointBotDemos::kCalibrated;
-  if (calibrated && options.data_dir.empty())
+  const ReadingSettings settings = options.readings.settings(options);
+  const env::PointBot& bot = pointbot_environment(settings.environment);
+  // the demonstrations: generated in memory without a data folder (the headline set only), else read
+  if (options.data_dir.empty() && settings.data_set == kPointBotCalibratedDir)
     throw InvalidArgument("reading demos=calibrated: needs the data folder (psd generate pointbot --calibrate)");
-  const env::PointBot& bot = pointbot_environment(episode);
-  std::string dir = options.data_dir;
-  if (!dir.empty() && episode != Episode::kGoal) dir += "/" + pointbot_data_subdir(episode);
-  if (calibrated) dir += std::string("/") + kPointBotCalibratedDir;
+  const std::string dir =
+      options.data_dir.empty() || settings.data_set.empty() ? options.data_dir : options.data_dir + "/" + settings.data_set;
   const auto load = [&](const std::string& stem, bool noisy, std::uint64_t seed) {
     return dir.empty() ? make_pointbot_demos(bot, seed, noisy) : read_demonstrations(bot, dir, stem);
   };
   PolicyExperiment x;
   x.title = "Point Bot";
-  x.variant = options.readings.get("episode") + (calibrated ? ",calibrated" : "");
+  x.variant = settings.environment.dump() + ";" + settings.data_set;
   x.readings_scope = ReadingScope::kPointBot;
   x.env = &bot;
   x.demos = load("demos", false, kPointBotTrainingSeed);
@@ -97,24 +118,6 @@ PolicyExperimentReport run_pointbot(const PolicyExperimentOptions& options) {
   return run_policy_experiment(pointbot_experiment(options), options);
 }
 
-namespace {
-// Point Bot from its keyword options: end_at_goal, horizon, noise
-std::unique_ptr<env::Environment> make_pointbot(const nlohmann::json& options) {
-  env::PointBotSpec s;
-  for (const auto& [key, value] : options.items()) {
-    if (key == "end_at_goal" && value.is_boolean()) s.end_at_goal = value.get<bool>();
-    else if (key == "horizon" && value.is_number_integer()) s.horizon = value.get<int>();
-    else if (key == "noise" && value.is_number()) s.noise = value.get<double>();
-    else if (key == "end_at_goal" || key == "horizon" || key == "noise")
-      throw InvalidArgument(fmt::format("PointBot: {} = {} is not a {}", key, value.dump(),
-                                        key == "end_at_goal" ? "bool" : key == "horizon" ? "whole number" : "number"));
-    else throw InvalidArgument("PointBot: unknown option " + key + " (end_at_goal, horizon, noise)");
-  }
-  if (s.horizon < 1) throw InvalidArgument("PointBot: horizon must be >= 1");
-  if (!(s.noise >= 0)) throw InvalidArgument("PointBot: noise must be >= 0");
-  return std::make_unique<env::PointBot>(s);
-}
-}  // namespace
 
 EnvironmentEntry pointbot_entry() {
   EnvironmentEntry e;

@@ -74,29 +74,32 @@ std::vector<std::string> write_pointbot_figures(const std::string& dir, const en
   };
   // one frame per figure, wide enough for all of its panels
   Frame frame;
-  for (const auto* t : {&demos.trajectories, &r.bc, &r.gail, &r.rail, &r.infogail, &r.psd, &r.psd_alpha, &r.subdominance})
-    frame.include(*t);
+  const auto& bc = r.at(Learner::kBehaviorCloning), &gail = r.at(Learner::kGail), &rail = r.at(Learner::kRail),
+              &infogail = r.at(Learner::kInfoGail), &psd = r.at(Learner::kPsd), &psd_alpha = r.at(Learner::kPsdAlpha),
+              &subdominance = r.at(Learner::kSubdominance);
+  for (const auto* t : {&demos.trajectories, &bc, &gail, &rail, &infogail, &psd, &psd_alpha, &subdominance}) frame.include(*t);
   auto map = [&](const std::string& title, const std::vector<env::Trajectory>& t, const std::vector<std::string>& labels) {
     return map_panel(bot, frame, title, t, labels);
   };
   // (a)-(e) as in the paper's Figure 8, then the rows the paper shows only in Table 2 or Figure 11
   save("figure8",
-       {map("(a) demonstrations", demos.trajectories, demos.labels), map("(b) behaviour cloning", r.bc, {}),
-        map("(c) GAIL", r.gail, {}), map("(d) InfoGAIL*", r.infogail, {}), map("(e) PSD", r.psd, {}),
-        map("(f) PSD-alpha*", r.psd_alpha, {}), map("(g) RAIL", r.rail, {}),
-        map("(h) subdominance min.", r.subdominance, {})},
+       {map("(a) demonstrations", demos.trajectories, demos.labels), map("(b) behaviour cloning", bc, {}),
+        map("(c) GAIL", gail, {}), map("(d) InfoGAIL*", infogail, {}), map("(e) PSD", psd, {}),
+        map("(f) PSD-alpha*", psd_alpha, {}), map("(g) RAIL", rail, {}),
+        map("(h) subdominance min.", subdominance, {})},
        4, 1800, 960);
-  if (!rollouts.psd_noisy.empty()) {  // the noisy-demonstration runs ran (PolicyExperimentOptions::extras)
+  const auto& bc_noisy = r.at(Learner::kBehaviorCloningNoisy), &psd_noisy = r.at(Learner::kPsdNoisy);
+  if (!psd_noisy.empty()) {  // the noisy-demonstration runs ran (PolicyExperimentOptions::extras)
     frame = Frame();
-    for (const auto* t : {&noisy.trajectories, &rollouts.bc_noisy, &rollouts.psd_noisy}) frame.include(*t);
+    for (const auto* t : {&noisy.trajectories, &bc_noisy, &psd_noisy}) frame.include(*t);
     save("figure12",
-         {map("noisy demonstrations", noisy.trajectories, noisy.labels),
-          map("behaviour cloning", rollouts.bc_noisy, {}), map("PSD", rollouts.psd_noisy, {})},
+         {map("noisy demonstrations", noisy.trajectories, noisy.labels), map("behaviour cloning", bc_noisy, {}),
+          map("PSD", psd_noisy, {})},
          3, 1400, 480);
   }
   frame = Frame();
-  frame.include(r.subdominance);
-  save("figure11", {map("subdominance minimisation", r.subdominance, {})}, 1, 520, 480);
+  frame.include(subdominance);
+  save("figure11", {map("subdominance minimisation", subdominance, {})}, 1, 520, 480);
   return files;
 }
 

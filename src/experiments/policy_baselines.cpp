@@ -23,16 +23,13 @@ std::string detail(const algo::GailIterationLog& l) {
 }  // namespace
 
 BaselineSettings baseline_settings(const PsdRunSettings& psd, const algo::BehaviorCloningOptions& bc, int iterations,
-                                   int rollouts, const SeedStreams& streams) {
+                                   int rollouts) {
   BaselineSettings b;
   b.gail.iterations = iterations;
   b.gail.rollouts = rollouts;
   b.gail.ppo.policy_learning_rate = 1e-4;  // docs/baselines.md
   b.bc = bc;
   b.seed = psd.seed;
-  b.gail_stream = streams.train(Learner::kGail);
-  b.rail_stream = streams.train(Learner::kRail);
-  b.infogail_stream = streams.train(Learner::kInfoGail);
   b.checkpoint_dir = psd.checkpoint_dir;
   b.live_log_dir = psd.live_log_dir;
   b.resume = psd.resume;

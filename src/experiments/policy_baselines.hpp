@@ -20,7 +20,7 @@ struct BaselineSettings {
   double rail_cvar_weight = 0.5;    // RAIL's weight of CVaR_alpha (alpha: gail.cvar_alpha)
   algo::BehaviorCloningOptions bc;  // InfoGAIL*'s per-mode initialisation
   std::uint64_t seed = 0;           // GAIL, RAIL and InfoGAIL* train with Rng::child(seed, their stream)
-  std::uint64_t gail_stream = 40, rail_stream = 41, infogail_stream = 42;
+  std::uint64_t gail_stream = 0, rail_stream = 0, infogail_stream = 0;  // set by each learner's row (its train stream)
   std::string checkpoint_dir;       // gail.json, rail.json, infogail_<mode>.json
   std::string live_log_dir;         // progress_<run>.csv grows there while a run trains (empty: none)
   bool resume = false;
@@ -29,9 +29,10 @@ struct BaselineSettings {
 };
 
 // Baseline settings sharing the PSD runs' seed, checkpoint folder, resume
-// flag, jobs and progress; `iterations` and `rollouts` per run.
+// flag, jobs and progress; `iterations` and `rollouts` per run (the streams
+// are set by each learner's row).
 BaselineSettings baseline_settings(const PsdRunSettings& psd, const algo::BehaviorCloningOptions& bc, int iterations,
-                                   int rollouts, const SeedStreams& streams);
+                                   int rollouts);
 
 // The options of GAIL (rail = false) or RAIL under `settings`: its seed
 // (Rng::child(seed, its stream)), RAIL's CVaR weight, and its checkpoint

@@ -23,6 +23,12 @@
 
 namespace psd::experiments {
 
+const std::vector<env::Trajectory>& PolicyExperimentRollouts::at(const std::string& name) const {
+  static const std::vector<env::Trajectory> none;
+  const auto it = of.find(name);
+  return it == of.end() ? none : it->second;
+}
+
 void PolicyExperimentOptions::validate() const {
   if (iterations < 1 || alpha_iterations < 1 || gail_iterations < 1 || rollouts < 1 || eval_rollouts < 1 || num_weights < 1 ||
       seeds < 1)
@@ -37,6 +43,7 @@ void PolicyExperimentOptions::validate() const {
 namespace {
 
 std::string training_summary(const PolicyExperiment& x, const PolicyExperimentOptions& o) {
+  const ReadingSettings read = o.readings.settings(o);
   return fmt::format(
       "{}{}; {} evaluation rollouts per policy scored against {} withheld demonstrations (training: {}), {} random "
       "reward weights. PSD: {} iterations, PSD-alpha*: {} (alpha {}, learning rate {}), Adam learning rate {}, lambda {} "
@@ -46,9 +53,8 @@ std::string training_summary(const PolicyExperiment& x, const PolicyExperimentOp
       o.seeds == 1 ? fmt::format("Seed {}", o.seed) : fmt::format("Seeds {}..{}", o.seed, o.seed + static_cast<std::uint64_t>(o.seeds) - 1),
       o.quick ? " (--quick)" : "", o.eval_rollouts,
       x.withheld.trajectories.size(), x.demos.trajectories.size(), o.num_weights, o.iterations, o.alpha_iterations,
-      o.readings.alpha_update == AlphaDirection::kAscent ? "ascended" : "descended", o.alpha_learning_rate, o.learning_rate,
-      o.lambda, o.readings.effective_lambda(o.lambda, o.rollouts), o.rollouts,
-      o.readings.train_features == FeatureScale::kStandardized ? "standardised (K / sigma_k)" : "raw", o.gail_iterations,
+      read.alpha_update == algo::AlphaUpdate::kAscent ? "ascended" : "descended", o.alpha_learning_rate, o.learning_rate,
+      o.lambda, read.matching_lambda, o.rollouts, read.standardize_features ? "standardised (K / sigma_k)" : "raw", o.gail_iterations,
       x.baseline_rollouts, o.seed, o.readings.label());
 }
 
@@ -95,7 +101,7 @@ nlohmann::json policy_config(const PolicyExperiment& x, const PolicyExperimentOp
                   {"gail_iterations", resolved.gail_iterations}, {"eval_rollouts", resolved.eval_rollouts},
                   {"num_weights", resolved.num_weights}};
   nlohmann::json learners = nlohmann::json::object();
-  for (Learner l : learners_of_seed(x, resolved)) learners[to_string(l)] = learner_inputs(x, resolved, first, l);
+  for (const LearnerSpec* l : learners_of_run(x, resolved)) learners[l->name] = learner_inputs(x, resolved, first, *l);
   c["learners"] = {{"seed", first.seed}, {"inputs", learners}};
   c["cache"] = {{"dir", given.cache_dir},
                 {"reuse_units_across_builds", given.reuse_units_across_builds},
@@ -111,6 +117,7 @@ PolicyExperimentReport compute_policy_experiment(const PolicyExperiment& x, cons
   o.validate();
   if (!x.env || !x.share || x.demos.trajectories.empty() || x.withheld.trajectories.empty())
     throw InvalidArgument("PolicyExperiment: needs an environment, training and withheld demonstrations and a share function");
+  validate_learners(x.learners);
   if (o.quick) {
     o.iterations = o.alpha_iterations = x.quick.iterations;
     o.gail_iterations = x.quick.gail_iterations;
@@ -164,12 +171,12 @@ PolicyExperimentReport compute_policy_experiment(const PolicyExperiment& x, cons
     starts.push_back(std::move(seed_start));
   }
   // phase 2: every seed x learner; a seed is assembled and handed to on_seed as soon as its last learner is in
-  const std::size_t learners = learners_of_seed(x, o).size();
+  const std::size_t learners = learners_of_run(x, o).size();
   // queue position q -> unit (seed i, learner l): each learner for every seed, the longest learners first
-  std::vector<std::pair<std::size_t, Learner>> unit_of;
-  for (Learner l : learners_longest_first(x, o))
+  std::vector<std::pair<std::size_t, const LearnerSpec*>> unit_of;
+  for (const LearnerSpec* l : learners_longest_first(x, o))
     for (std::size_t i = 0; i < seeds_n; ++i) unit_of.emplace_back(i, l);
-  std::vector<std::map<Learner, LearnerResult>> results(seeds_n);
+  std::vector<std::map<std::string, LearnerResult>> results(seeds_n);
   std::vector<std::size_t> missing(seeds_n, learners);
   std::vector<SeedRun> seeds(seeds_n);
   std::vector<SeedOutputs> outputs(seeds_n);
@@ -179,13 +186,13 @@ PolicyExperimentReport compute_policy_experiment(const PolicyExperiment& x, cons
       [&](std::size_t q) {
         // (not a structured binding: clang 14, the fuzz build's compiler, cannot capture one)
         const std::size_t i = unit_of[q].first;
-        const Learner learner = unit_of[q].second;
+        const LearnerSpec& learner = *unit_of[q].second;
         return cached_unit(cache, unit_key(x, o, plans[i], learner),
                            [&] { return encode(learner_unit(x, o, plans[i], starts[i], learner)); }, &counts);
       },
       [&](std::size_t q, std::string&& bytes) {
         const auto [i, learner] = unit_of[q];
-        results[i][learner] = decode_learner_result(bytes);
+        results[i][learner->name] = decode_learner_result(bytes);
         if (o.on_progress && comm.size() > 1)
           o.on_progress("learners done", ++units_done, static_cast<int>(unit_of.size()), "");
         if (--missing[i] > 0) return;
@@ -209,9 +216,10 @@ PolicyExperimentReport compute_policy_experiment(const PolicyExperiment& x, cons
   std::string sum = "# " + x.title + " (Section 4.3): what holds here\n\n" + training_summary(x, o);
   sum += table_markdown(rep.table, features, x.share_label) + "\n";
   // Table 2's claims (table2_claims), then the lines on the baselines
-  rep.claims = table2_claims(rep.table, o.readings.theta_features, x.share_name);
-  for (const auto& t : rep.per_seed) rep.claims_per_seed.push_back(table2_claims(t, o.readings.theta_features, x.share_name));
-  rep.verdicts = table2_verdicts(rep.per_seed, o.readings.theta_features, x.share_name);
+  const FeatureScale theta_features = o.readings.settings(o).evaluation.theta_features;
+  rep.claims = table2_claims(rep.table, theta_features, x.share_name);
+  for (const auto& t : rep.per_seed) rep.claims_per_seed.push_back(table2_claims(t, theta_features, x.share_name));
+  rep.verdicts = table2_verdicts(rep.per_seed, theta_features, x.share_name);
   sum += verdict_lines(rep.verdicts, rep.claims, rep.claims_per_seed);
   sum += descriptive_lines(baseline_claims(rep.table, x.share_name));
   if (runs_noisy_set(x, o)) {

@@ -51,7 +51,9 @@ PolicyRow evaluate_samples(const std::string& method, const SampleSet& samples, 
 }
 
 std::vector<PolicyRow> table2_rows(const env::Environment& env, const Demonstrations& training,
-                                   const Demonstrations& withheld, const PolicyExperimentRollouts& r, const Matrix& thetas,
+                                   const Demonstrations& withheld,
+                                   const std::vector<std::pair<std::string, const std::vector<env::Trajectory>*>>& learners,
+                                   const Matrix& thetas,
                                    const std::function<double(const std::vector<env::Trajectory>&)>& share,
                                    const std::vector<PaperRow>& paper, Scoring scoring, DemoRow demo_row) {
   const SampleSet train = env::feature_set(env, training.trajectories);
@@ -63,14 +65,8 @@ std::vector<PolicyRow> table2_rows(const env::Environment& env, const Demonstrat
     rows[0].pareto_avg = loo.avg;
     rows[0].pareto_max = loo.max;
   }
-  const std::pair<const char*, const std::vector<env::Trajectory>*> learners[] = {
-      {to_string(Learner::kBehaviorCloning), &r.bc},   {to_string(Learner::kGail), &r.gail},         {to_string(Learner::kRail), &r.rail},
-      {to_string(Learner::kInfoGail), &r.infogail},    {to_string(Learner::kPsd), &r.psd},           {to_string(Learner::kPsdAlpha), &r.psd_alpha},
-      {to_string(Learner::kSubdominance), &r.subdominance}, {to_string(Learner::kPsdAlphaDescent), &r.psd_alpha_descent}};
-  for (const auto& [name, trajectories] : learners) {
-    if (trajectories->empty() && std::string(name) == to_string(Learner::kPsdAlphaDescent)) continue;  // not run (extras off)
+  for (const auto& [name, trajectories] : learners)
     rows.push_back(evaluate_samples(name, env::feature_set(env, *trajectories), test, thetas, share(*trajectories), paper));
-  }
   return rows;
 }
 

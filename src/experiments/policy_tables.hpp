@@ -3,6 +3,7 @@
 // policy-model experiments (Point Bot, Reacher).
 #include <functional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "psd/algo/psd_policy_gradient.hpp"
@@ -17,9 +18,8 @@ namespace psd::experiments {
 PolicyRow evaluate_samples(const std::string& method, const SampleSet& samples, const SampleSet& demos,
                            const Matrix& thetas, double share, const std::vector<PaperRow>& paper);
 
-// Table 2's rows in the paper's order (Demonstrations, Behavior Cloning,
-// GAIL, RAIL, InfoGAIL*, PSD, PSD-alpha*), then subdominance minimisation and
-// the descent-alpha ablation (when its rollouts are there).
+// Table 2's rows: the Demonstrations row, then one per learner, in the
+// order given (each learner's name and evaluation rollouts).
 // Scoring::kWithheld: every learner against the withheld demonstrations,
 // the Demonstrations row the training set against them (Table 1's protocol).
 // Scoring::kTrainingLeaveOneOut: every learner against the training
@@ -29,7 +29,8 @@ PolicyRow evaluate_samples(const std::string& method, const SampleSet& samples, 
 // DemoRow::kLeaveOneOut: the Demonstrations row's Pareto dominance is the
 // leave-one-out one above whatever the scoring (the learners' rows unchanged).
 std::vector<PolicyRow> table2_rows(const env::Environment& env, const Demonstrations& training,
-                                   const Demonstrations& withheld, const PolicyExperimentRollouts& rollouts,
+                                   const Demonstrations& withheld,
+                                   const std::vector<std::pair<std::string, const std::vector<env::Trajectory>*>>& learners,
                                    const Matrix& thetas, const std::function<double(const std::vector<env::Trajectory>&)>& share,
                                    const std::vector<PaperRow>& paper, Scoring scoring = Scoring::kWithheld,
                                    DemoRow demo_row = DemoRow::kAsScored);

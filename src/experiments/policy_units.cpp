@@ -7,6 +7,7 @@
 #include <map>
 
 #include "policy_runs.hpp"
+#include "psd/experiments/learners.hpp"
 #include "policy_tables.hpp"
 #include "unit_cache.hpp"
 #include "psd/algo/behavior_cloning.hpp"
@@ -18,8 +19,6 @@
 
 namespace psd::experiments {
 
-namespace {
-
 algo::BehaviorCloningOptions bc_options(const PolicyExperiment& x, const PolicyExperimentOptions& o, std::uint64_t seed) {
   algo::BehaviorCloningOptions bc;
   bc.seed = seed;
@@ -27,78 +26,30 @@ algo::BehaviorCloningOptions bc_options(const PolicyExperiment& x, const PolicyE
   return bc;
 }
 
-algo::AlphaUpdate alpha_update(AlphaDirection d) {
-  return d == AlphaDirection::kAscent ? algo::AlphaUpdate::kAscent : algo::AlphaUpdate::kDescent;
-}
-
-// Whether a learner is one Algorithm 1 run.
-bool is_psd_run(Learner learner) {
-  switch (learner) {
-    case Learner::kPsd:
-    case Learner::kPsdAlpha:
-    case Learner::kPsdAlphaDescent:
-    case Learner::kSubdominance:
-    case Learner::kPsdNoisy: return true;
-    default: return false;
-  }
-}
-
-// The Algorithm 1 run of `learner` (PSD, PSD-alpha*, its descent ablation,
-// subdominance minimisation, PSD on the noisy set); nullopt for the other
-// learners. The pointers must outlive the run.
-std::optional<PsdRun> psd_run(const PolicyExperiment& x, const PolicyExperimentOptions& o, Learner learner,
-                              const SampleSet* demos, const SampleSet* noisy, const algo::GaussianMlp* bc,
-                              const algo::GaussianMlp* bc_noisy) {
-  const algo::AlphaUpdate update = alpha_update(o.readings.alpha_update);
-  const algo::AlphaUpdate ablation = update == algo::AlphaUpdate::kAscent ? algo::AlphaUpdate::kDescent : algo::AlphaUpdate::kAscent;
-  const SeedStreams& st = x.streams;
-  const auto run = [&](const char* file, const SampleSet* d, const algo::GaussianMlp* init, bool learn_alpha, int iterations,
-                       algo::AlphaUpdate a, std::optional<algo::PsdSignal> signal) {
-    return PsdRun{to_string(learner), file, d, init, learn_alpha, iterations, st.train(learner), a, signal, st.eval(learner)};
-  };
-  switch (learner) {
-    case Learner::kPsd: return run("psd", demos, bc, false, o.iterations, algo::AlphaUpdate::kAscent, std::nullopt);
-    case Learner::kPsdAlpha: return run("psd_alpha", demos, bc, true, o.alpha_iterations, update, std::nullopt);
-    case Learner::kPsdAlphaDescent: return run("psd_alpha_descent", demos, bc, true, o.alpha_iterations, ablation, std::nullopt);
-    case Learner::kSubdominance:
-      return run("subdominance", demos, bc, false, o.iterations, algo::AlphaUpdate::kAscent, algo::PsdSignal::kAverageSubdominance);
-    case Learner::kPsdNoisy: return run("psd_noisy", noisy, bc_noisy, false, o.iterations, algo::AlphaUpdate::kAscent, std::nullopt);
-    default: return std::nullopt;
-  }
-}
-
-
-// The experiment's signal under the eq10-baseline reading.
-algo::PsdSignal signal_of(const PolicyExperiment& x, const PolicyExperimentOptions& o) {
-  if (x.signal == algo::PsdSignal::kDemoNormalization && o.readings.eq10_baseline == Eq10Baseline::kSum)
-    return algo::PsdSignal::kDemoNormalizationSum;
-  return x.signal;
-}
-
-PsdRunSettings psd_settings(const PolicyExperiment& x, const PolicyExperimentOptions& o, const SeedPlan& plan) {
+PsdRunSettings psd_settings(const LearnerUnit& u) {
+  const PolicyExperiment& x = u.experiment;
+  const PolicyExperimentOptions& o = u.options;
+  const ReadingSettings read = o.readings.settings(o);
   PsdRunSettings settings;
   settings.trainer.rollouts = o.rollouts;
   settings.trainer.learning_rate = o.learning_rate;
   settings.trainer.alpha_learning_rate = o.alpha_learning_rate;
-  settings.trainer.lambda = o.readings.effective_lambda(o.lambda, o.rollouts);
-  settings.trainer.selection = o.readings.alpha_selection == AlphaSelection::kUniform ? algo::ModelSelection::kReferenceAlpha
-                                                                                       : algo::ModelSelection::kCurrentAlpha;
-  settings.standardize_features = o.readings.train_features == FeatureScale::kStandardized;
-  settings.trainer.signal = signal_of(x, o);
+  settings.trainer.lambda = read.matching_lambda;
+  settings.trainer.selection = read.alpha_selection;
+  settings.standardize_features = read.standardize_features;
+  settings.trainer.signal = read.signal.value_or(x.signal);
   settings.trainer.checkpoint_every = x.checkpoint_every;
-  settings.seed = plan.seed;
-  settings.checkpoint_dir = plan.dir + "/checkpoints";
-  settings.live_log_dir = plan.dir;  // the learners' progress_*.csv as they train
+  settings.seed = u.seed;
+  settings.checkpoint_dir = u.dir + "/checkpoints";
+  settings.live_log_dir = u.dir;  // the learners' progress_*.csv as they train
   settings.resume = o.resume;
   settings.jobs = o.jobs;
   if (o.on_progress)
-    settings.on_progress = [&o, label = plan.label](const std::string& learner, int done, int total, const std::string& detail) {
+    settings.on_progress = [&o, label = u.label](const std::string& learner, int done, int total, const std::string& detail) {
       o.on_progress(label + learner, done, total, detail);
     };
   return settings;
 }
-
-}  // namespace
 
 std::string behavior_cloning_unit(const PolicyExperiment& x, const PolicyExperimentOptions& o, const SeedPlan& plan,
                                   bool noisy) {
@@ -110,133 +61,69 @@ std::string behavior_cloning_unit(const PolicyExperiment& x, const PolicyExperim
 
 bool runs_noisy_set(const PolicyExperiment& x, const PolicyExperimentOptions& o) { return x.noisy && o.extras; }
 
-std::vector<Learner> learners_of_seed(const PolicyExperiment& x, const PolicyExperimentOptions& o) {
-  std::vector<Learner> l{Learner::kPsd, Learner::kPsdAlpha};
-  if (o.extras) l.push_back(Learner::kPsdAlphaDescent);
-  l.push_back(Learner::kSubdominance);
-  if (runs_noisy_set(x, o)) l.push_back(Learner::kPsdNoisy);
-  l.insert(l.end(), {Learner::kGail, Learner::kRail, Learner::kInfoGail, Learner::kBehaviorCloning});
-  return l;
+LearnerUnit learner_unit_of(const PolicyExperiment& x, const PolicyExperimentOptions& o, const SeedPlan& plan,
+                            const LearnerSpec& learner, const SeedStart* start) {
+  LearnerUnit u{x, o, learner, plan.seed, plan.dir, plan.label, plan.figures, nullptr};
+  if (start) {
+    u.initial = learner.data == LearnerData::kTraining ? &start->bc : (start->bc_noisy ? &*start->bc_noisy : nullptr);
+    PSD_ASSERT(u.initial, "learner_unit: " + learner.name + " needs the noisy set's behaviour cloning");
+  }
+  return u;
 }
 
-std::vector<Learner> learners_longest_first(const PolicyExperiment& x, const PolicyExperimentOptions& o) {
-  std::vector<Learner> order{Learner::kInfoGail, Learner::kGail, Learner::kRail};
-  // the Algorithm 1 runs by their iteration budgets (PSD-alpha* and its ablation: alpha_iterations)
-  std::vector<Learner> psd;
-  for (Learner l : learners_of_seed(x, o))
-    if (is_psd_run(l)) psd.push_back(l);
-  const auto budget = [&](Learner l) {
-    return l == Learner::kPsdAlpha || l == Learner::kPsdAlphaDescent ? o.alpha_iterations : o.iterations;
-  };
-  std::stable_sort(psd.begin(), psd.end(), [&](Learner p, Learner q) { return budget(p) > budget(q); });
-  order.insert(order.end(), psd.begin(), psd.end());
-  order.push_back(Learner::kBehaviorCloning);  // BC: evaluation rollouts only
+std::vector<const LearnerSpec*> learners_longest_first(const PolicyExperiment& x, const PolicyExperimentOptions& o) {
+  std::vector<const LearnerSpec*> order = learners_of_run(x, o);
+  std::stable_sort(order.begin(), order.end(),
+                   [&](const LearnerSpec* p, const LearnerSpec* q) { return p->work(x, o) > q->work(x, o); });
   return order;
 }
 
-// Whether a learner's training-curve panel is drawn (figure seed only): PSD's and PSD-alpha*'s among the runs.
-bool draws_curve(const SeedPlan& plan, Learner learner) {
-  return plan.figures && (!is_psd_run(learner) || learner == Learner::kPsd || learner == Learner::kPsdAlpha);
-}
-
 LearnerResult learner_unit(const PolicyExperiment& x, const PolicyExperimentOptions& o, const SeedPlan& plan,
-                           const SeedStart& start, Learner learner) {
-  const env::Environment& env = *x.env;
-  const SeedStreams& s = x.streams;
-  const auto eval = [&](const algo::GaussianMlp& p, Learner l) {
-    return evaluation_rollouts(env, p, o.eval_rollouts, Rng::child(plan.seed, s.eval(l)).next_u64());
-  };
-  const PsdRunSettings settings = psd_settings(x, o, plan);
-  LearnerResult out;
-  if (is_psd_run(learner)) {  // one Algorithm 1 run
-    const SampleSet demo_set = env::feature_set(env, x.demos.trajectories, x.demos.labels);
-    const std::optional<SampleSet> noisy_set =
-        x.noisy ? std::optional<SampleSet>(env::feature_set(env, x.noisy->trajectories, x.noisy->labels)) : std::nullopt;
-    const PsdRun run = *psd_run(x, o, learner, &demo_set, noisy_set ? &*noisy_set : nullptr, &start.bc,
-                                start.bc_noisy ? &*start.bc_noisy : nullptr);
-    PSD_ASSERT(run.demos && run.init, "learner_unit: the noisy set is missing");
-    const algo::PsdTrainResult trained = std::move(train_psd_runs(env, {run}, settings).front());
-    out.rollouts.push_back(eval(trained.best_policy, learner));
-    out.files = {{"progress_" + run.file + ".csv", progress_csv(trained.log, env.feature_names())},
-                 {run.file + ".json", trained.best_policy.to_json()}};
-    if (draws_curve(plan, learner)) out.curves.push_back(training_curve_panel(run.name, trained.log));
-    return out;
-  }
-  const BaselineSettings base =
-      baseline_settings(settings, bc_options(x, o, plan.seed), o.gail_iterations, x.baseline_rollouts, s);
-  switch (learner) {
-    case Learner::kGail:
-    case Learner::kRail: {
-      const bool rail = learner == Learner::kRail;
-      const algo::GailResult r = train_adversarial(env, x.demos.trajectories, start.bc, base, rail);
-      out.rollouts.push_back(eval(r.policy, learner));
-      out.files = adversarial_files(env, r, rail);
-      if (draws_curve(plan, learner)) out.curves.push_back(gail_curve_panel(rail ? "RAIL" : "GAIL", r.log));
-      return out;
-    }
-    case Learner::kInfoGail: {
-      const InfoGailRun r = train_infogail(env, x.demos.trajectories, x.demos.labels, base);
-      out.rollouts.push_back(
-          mixture_evaluation_rollouts(env, r.result.mixture, o.eval_rollouts, Rng::child(plan.seed, s.eval(learner)).next_u64()));
-      out.files = infogail_files(env, r);
-      if (draws_curve(plan, learner))
-        for (std::size_t m = 0; m < r.result.runs.size(); ++m) out.curves.push_back(gail_curve_panel(r.names[m], r.result.runs[m].log));
-      return out;
-    }
-    case Learner::kBehaviorCloning:  // its evaluation, and the noisy BC's with the noisy set
-      out.rollouts.push_back(eval(start.bc, Learner::kBehaviorCloning));
-      if (start.bc_noisy) out.rollouts.push_back(eval(*start.bc_noisy, Learner::kBehaviorCloningNoisy));
-      out.files = {{"bc.json", start.bc.to_json()}};
-      return out;
-    default: throw InvalidArgument(std::string("learner_unit: ") + to_string(learner) + " is not a unit of a seed");
-  }
+                           const SeedStart& start, const LearnerSpec& learner) {
+  LearnerResult r = learner.train(learner_unit_of(x, o, plan, learner, &start));
+  if (!plan.figures) r.curves.clear();
+  return r;
 }
 
 SeedRun assemble_seed(const PolicyExperiment& x, const PolicyExperimentOptions& o, const SeedPlan& plan,
-                      std::map<Learner, LearnerResult>&& learners) {
+                      std::map<std::string, LearnerResult>&& learners) {
   const env::Environment& env = *x.env;
-  const std::vector<Learner> order = learners_of_seed(x, o);
-  for (Learner l : order) PSD_ASSERT(learners.count(l) == 1, std::string("assemble_seed: ") + to_string(l) + " is missing");
+  const std::vector<const LearnerSpec*> order = learners_of_run(x, o);
+  for (const LearnerSpec* l : order) PSD_ASSERT(learners.count(l->name) == 1, "assemble_seed: " + l->name + " is missing");
   PSD_ASSERT(learners.size() == order.size(), "assemble_seed: a learner that is not a unit of this seed");
-  const auto take = [&](Learner l, std::size_t set = 0) { return std::move(learners.at(l).rollouts.at(set)); };
   SeedRun out;
-  PolicyExperimentRollouts& roll = out.rollouts;
-  roll.psd = take(Learner::kPsd);
-  roll.psd_alpha = take(Learner::kPsdAlpha);
-  if (o.extras) roll.psd_alpha_descent = take(Learner::kPsdAlphaDescent);
-  roll.subdominance = take(Learner::kSubdominance);
-  roll.gail = take(Learner::kGail);
-  roll.rail = take(Learner::kRail);
-  roll.infogail = take(Learner::kInfoGail);
-  roll.bc = take(Learner::kBehaviorCloning);
+  for (const LearnerSpec* l : order) out.rollouts.of[l->name] = std::move(learners.at(l->name).rollouts);
   const SampleSet withheld_set = env::feature_set(env, x.withheld.trajectories, x.withheld.labels);
+  const EvaluationOptions evaluation = o.readings.settings(o).evaluation;
   Rng weight_rng(plan.seed);
   // the random reward weights: uniform on the simplex (Dirichlet(1)), or (theta=cube) uniform on [0, 1]^K
   Matrix thetas;
-  if (o.readings.theta == ThetaDistribution::kSimplex) {
+  if (evaluation.theta == ThetaDistribution::kSimplex) {
     thetas = dominance::random_simplex_weights(o.num_weights, withheld_set.num_features(), weight_rng);
   } else {
     thetas.resize(o.num_weights, withheld_set.num_features());
     for (Eigen::Index i = 0; i < thetas.rows(); ++i)
       for (Eigen::Index k = 0; k < thetas.cols(); ++k) thetas(i, k) = weight_rng.uniform();
   }
-  // eval-rollouts=200: each learner scored on the first 200 of its evaluation rollouts (an evaluation-only
-  // reading: the units, and their rollouts, are the headline's)
-  if (o.readings.eval_rollouts == EvaluationRollouts::kFirst200)
-    for (std::vector<env::Trajectory>* t : {&roll.bc, &roll.gail, &roll.rail, &roll.infogail, &roll.psd, &roll.psd_alpha,
-                                            &roll.subdominance, &roll.psd_alpha_descent})
-      if (t->size() > 200) t->resize(200);
-  if (runs_noisy_set(x, o)) {
-    roll.psd_noisy = take(Learner::kPsdNoisy);
-    roll.bc_noisy = take(Learner::kBehaviorCloning, 1);
-    for (const auto& [name, t] : {std::pair{to_string(Learner::kBehaviorCloningNoisy), &roll.bc_noisy},
-                                  {to_string(Learner::kPsdNoisy), &roll.psd_noisy}})
-      out.noisy.push_back(evaluate_samples(name, env::feature_set(env, *t), withheld_set, thetas, x.share(*t), x.paper));
-  }
-  out.table = table2_rows(env, x.demos, x.withheld, roll, thetas, x.share, x.paper, o.readings.scoring, o.readings.demo_row);
+  // each learner scored on the first scored_rollouts of its evaluation rollouts (eval-rollouts=200: an
+  // evaluation-only reading, the units and their rollouts are the headline's)
+  std::map<std::string, std::vector<env::Trajectory>> scored = out.rollouts.of;
+  if (const auto n = static_cast<std::size_t>(evaluation.scored_rollouts); n > 0)
+    for (auto& [name, t] : scored)
+      if (t.size() > n) t.resize(n);
+  // the rows in Table 2's order, each set's apart
+  std::vector<const LearnerSpec*> rows = order;
+  std::stable_sort(rows.begin(), rows.end(), [](const LearnerSpec* p, const LearnerSpec* q) { return p->row < q->row; });
+  std::vector<std::pair<std::string, const std::vector<env::Trajectory>*>> main;
+  for (const LearnerSpec* l : rows)
+    if (l->data == LearnerData::kTraining) main.emplace_back(l->name, &scored.at(l->name));
+    else
+      out.noisy.push_back(evaluate_samples(l->name, env::feature_set(env, scored.at(l->name)), withheld_set, thetas,
+                                           x.share(scored.at(l->name)), x.paper));
+  out.table = table2_rows(env, x.demos, x.withheld, main, thetas, x.share, x.paper, evaluation.scoring, evaluation.demo_row);
   // files and curve panels in unit order (the training-curve figure's panel order)
-  for (Learner l : order) {
-    LearnerResult& r = learners.at(l);
+  for (const LearnerSpec* l : order) {
+    LearnerResult& r = learners.at(l->name);
     for (auto& f : r.files) out.files.push_back(std::move(f));
     for (auto& c : r.curves) out.curves.push_back(std::move(c));
   }
@@ -260,63 +147,25 @@ std::string demonstrations_hash(const Demonstrations& d) {
   return h.hex();
 }
 
-// what every unit of a seed reads: the experiment, its data and the seed
+// what every unit of a seed reads: the experiment, its data and the seed;
+// `encoding` is that of the unit's bytes (LearnerResult's JSON below)
 nlohmann::json common_inputs(const PolicyExperiment& x, const SeedPlan& plan) {
-  return {{"experiment", x.title}, {"variant", x.variant}, {"demos", demonstrations_hash(x.demos)}, {"seed", plan.seed}};
-}
-
-// an evaluation's rollouts: how many, from which seed
-nlohmann::json evaluation_inputs(const PolicyExperimentOptions& o, const SeedPlan& plan, std::uint64_t stream) {
-  return {{"rollouts", o.eval_rollouts}, {"seed", Rng::child(plan.seed, stream).next_u64()}};
-}
-
-// the options of an adversarial run that decide its numbers (not its checkpoint)
-nlohmann::json gail_inputs(const algo::GailOptions& g) {
-  nlohmann::json j = g;
-  j.erase("checkpoint_every");
-  return j;
+  return {{"experiment", x.title}, {"variant", x.variant}, {"demos", demonstrations_hash(x.demos)}, {"seed", plan.seed},
+          {"encoding", "files, curves, rollouts"}};
 }
 
 }  // namespace
 
-nlohmann::json learner_inputs(const PolicyExperiment& x, const PolicyExperimentOptions& o, const SeedPlan& plan, Learner learner) {
-  const SeedStreams& s = x.streams;
-  nlohmann::json k;
-  k["learner"] = to_string(learner);
-  k["initial"] = bc_options(x, o, plan.seed);  // every learner starts from (or is) the seed's behaviour cloning
-  if (is_psd_run(learner)) {
-    const SampleSet demo_set = env::feature_set(*x.env, x.demos.trajectories, x.demos.labels);
-    std::optional<SampleSet> noisy_set;
-    if (learner == Learner::kPsdNoisy) noisy_set = env::feature_set(*x.env, x.noisy->trajectories, x.noisy->labels);
-    const PsdRun run = *psd_run(x, o, learner, &demo_set, noisy_set ? &*noisy_set : nullptr, nullptr, nullptr);
-    k["trainer"] = algo::psd_trainer_inputs(run_trainer_options(run, psd_settings(x, o, plan)));
-    if (learner == Learner::kPsdNoisy) k["noisy_demos"] = demonstrations_hash(*x.noisy);
-    k["evaluation"] = evaluation_inputs(o, plan, run.eval_stream);
-    k["figures"] = draws_curve(plan, learner);  // its curve panel is part of the unit
-    return k;
-  }
-  const PsdRunSettings settings = psd_settings(x, o, plan);
-  const BaselineSettings base = baseline_settings(settings, bc_options(x, o, plan.seed), o.gail_iterations, x.baseline_rollouts, s);
-  switch (learner) {
-    case Learner::kGail:
-    case Learner::kRail:
-      k["trainer"] = gail_inputs(adversarial_options(base, learner == Learner::kRail));
-      break;
-    case Learner::kInfoGail: {
-      const algo::OracleInfoGailOptions info = infogail_options(base);
-      k["trainer"] = {{"bc", info.bc}, {"gail", gail_inputs(info.gail)}, {"seed", info.seed}};
-      break;
-    }
-    case Learner::kBehaviorCloning:
-      if (runs_noisy_set(x, o)) {
-        k["noisy_demos"] = demonstrations_hash(*x.noisy);
-        k["noisy_evaluation"] = evaluation_inputs(o, plan, s.eval(Learner::kBehaviorCloningNoisy));
-      }
-      break;
-    default: throw InvalidArgument(std::string("unit_key: ") + to_string(learner) + " is not a unit of a seed");
-  }
-  k["evaluation"] = evaluation_inputs(o, plan, s.eval(learner));
-  k["figures"] = draws_curve(plan, learner);
+nlohmann::json learner_inputs(const PolicyExperiment& x, const PolicyExperimentOptions& o, const SeedPlan& plan,
+                              const LearnerSpec& learner) {
+  const LearnerUnit u = learner_unit_of(x, o, plan, learner, nullptr);
+  nlohmann::json k = learner.inputs(u);
+  k["learner"] = learner.name;
+  // every learner starts from (or is) the seed's behaviour cloning on its data
+  k["initial"] = bc_options(x, o, plan.seed);
+  if (learner.data == LearnerData::kNoisy) k["initial_demos"] = demonstrations_hash(u.demos());
+  k["evaluation"] = {{"rollouts", o.eval_rollouts}, {"seed", u.evaluation_seed()}};
+  k["figures"] = plan.figures;  // its curve panels are kept on the figure seed only
   return k;
 }
 
@@ -328,7 +177,7 @@ std::string bc_unit_key(const PolicyExperiment& x, const PolicyExperimentOptions
   return k.dump();
 }
 
-std::string unit_key(const PolicyExperiment& x, const PolicyExperimentOptions& o, const SeedPlan& plan, Learner learner) {
+std::string unit_key(const PolicyExperiment& x, const PolicyExperimentOptions& o, const SeedPlan& plan, const LearnerSpec& learner) {
   nlohmann::json k = common_inputs(x, plan);
   k["unit"] = learner_inputs(x, o, plan, learner);
   return k.dump();

@@ -4,9 +4,9 @@
 // to the root.
 //   Phase 1, per seed: behaviour cloning on the training demonstrations (and
 //     on the noisy set): the initial policy of every other learner.
-//   Phase 2, per seed x learner: one learner trained (an Algorithm 1 run,
-//     GAIL, RAIL or InfoGAIL*) or BC itself, then evaluated on its own
-//     fresh rollouts.
+//   Phase 2, per seed x learner (a row of PolicyExperiment::learners): one
+//     learner trained (an Algorithm 1 run, GAIL, RAIL or InfoGAIL*) or BC
+//     itself, then evaluated on its own fresh rollouts.
 //   On the root: the seed's Table 2 rows, files and curves from its units.
 // A unit's bytes depend on its seed, its learner and the options only, never on the
 // thread or rank that ran it.
@@ -18,8 +18,10 @@
 #include <string>
 #include <vector>
 
-#include "policy_baselines.hpp"
+#include "policy_runs.hpp"
 #include "psd/algo/common/gaussian_mlp.hpp"
+#include "psd/algo/behavior_cloning.hpp"
+#include "psd/experiments/learners.hpp"
 #include "psd/experiments/policy_experiment.hpp"
 #include "psd/plot/figure.hpp"
 
@@ -37,6 +39,8 @@ struct SeedPlan {
 // demonstrations or (noisy) on the noisy set, as its JSON.
 std::string behavior_cloning_unit(const PolicyExperiment& x, const PolicyExperimentOptions& o, const SeedPlan& plan,
                                   bool noisy);
+// Its options: the defaults with the seed, and the quick budget's iterations.
+algo::BehaviorCloningOptions bc_options(const PolicyExperiment& x, const PolicyExperimentOptions& o, std::uint64_t seed);
 
 // The initial policies of a seed, decoded from phase 1.
 struct SeedStart {
@@ -44,52 +48,46 @@ struct SeedStart {
   std::optional<algo::GaussianMlp> bc_noisy;
 };
 
-// Phase 2: the learners of a seed, one unit each, in unit order: the
-// Algorithm 1 runs (PSD, PSD-alpha*, with extras its descent ablation,
-// subdominance minimisation, with the noisy set PSD on it), GAIL, RAIL,
-// InfoGAIL*, and behaviour cloning (its evaluation; with the noisy set also
-// the noisy BC's, whose rows have no unit of their own).
-std::vector<Learner> learners_of_seed(const PolicyExperiment& x, const PolicyExperimentOptions& o);
 // Whether the noisy training set is used: behaviour cloning and PSD on it (Point Bot with extras).
 bool runs_noisy_set(const PolicyExperiment& x, const PolicyExperimentOptions& o);
-// What a learner's unit reads, as JSON: its resolved options (the
-// algorithm's own options structs through algo/options_json.hpp, less what
-// does not decide its numbers), its initial policy's behaviour cloning, its
-// evaluation rollouts and seeds. config.json lists it per learner.
-// InvalidArgument for a learner that is not in learners_of_seed's list.
-nlohmann::json learner_inputs(const PolicyExperiment& x, const PolicyExperimentOptions& o, const SeedPlan& plan, Learner learner);
+
+// The unit of `learner` for a seed (initial: null while only its inputs are asked).
+LearnerUnit learner_unit_of(const PolicyExperiment& x, const PolicyExperimentOptions& o, const SeedPlan& plan,
+                            const LearnerSpec& learner, const SeedStart* start);
+// The Algorithm 1 runs' shared settings for a unit (its seed, checkpoints, progress, the readings' trainer options).
+PsdRunSettings psd_settings(const LearnerUnit& u);
+
+// What a learner's unit reads, as JSON: its row's inputs with its initial
+// policy's behaviour cloning and its evaluation rollouts' count and seed.
+// config.json lists it per learner.
+nlohmann::json learner_inputs(const PolicyExperiment& x, const PolicyExperimentOptions& o, const SeedPlan& plan,
+                              const LearnerSpec& learner);
 // The key of a unit in PolicyExperimentOptions::cache_dir: learner_inputs
 // with the experiment, its data variant, a SHA-256 of the training
 // demonstrations and the seed, so that readings a learner does not read
 // share its unit; bc_unit_key: a phase-1 unit (noisy or not). The build's
 // fingerprint is checked beside the key (unit_cache.hpp).
-std::string unit_key(const PolicyExperiment& x, const PolicyExperimentOptions& o, const SeedPlan& plan, Learner learner);
+std::string unit_key(const PolicyExperiment& x, const PolicyExperimentOptions& o, const SeedPlan& plan, const LearnerSpec& learner);
 std::string bc_unit_key(const PolicyExperiment& x, const PolicyExperimentOptions& o, const SeedPlan& plan, bool noisy);
-// The learners, the longest first (InfoGAIL*: one GAIL per mode; GAIL, RAIL;
-// PSD-alpha* with its alpha iterations; the other runs; BC's evaluation), so
-// that the queue does not start a long unit last.
-std::vector<Learner> learners_longest_first(const PolicyExperiment& x, const PolicyExperimentOptions& o);
+// The learners of the run, the most work first (LearnerSpec::work; ties in
+// table order), so that the queue does not start a long unit last.
+std::vector<const LearnerSpec*> learners_longest_first(const PolicyExperiment& x, const PolicyExperimentOptions& o);
 
-struct LearnerResult {
-  std::vector<TextFile> files;                       // for the seed's folder
-  std::vector<plot::Panel> curves;                   // its training-curve panels (figure seed only)
-  std::vector<std::vector<env::Trajectory>> rollouts;  // its evaluation rollouts (BC: also the noisy BC's)
-};
-
+// Trains and evaluates one learner of a seed (its row's train).
 LearnerResult learner_unit(const PolicyExperiment& x, const PolicyExperimentOptions& o, const SeedPlan& plan,
-                           const SeedStart& start, Learner learner);
+                           const SeedStart& start, const LearnerSpec& learner);
 
 struct SeedRun {
-  std::vector<PolicyRow> table, noisy;  // noisy: BC and PSD trained on the noisy set
+  std::vector<PolicyRow> table, noisy;  // noisy: the rows of the learners on the noisy set
   PolicyExperimentRollouts rollouts;    // the evaluation rollouts (figure seed only)
   std::vector<TextFile> files;          // the learners' files, for the seed's folder
   std::vector<plot::Panel> curves;      // training curves (figure seed only)
 };
 
 // On the root: a seed's rows, files and curves from its learners' results
-// (one per learner of learners_of_seed).
+// (one per learner of the run, by name).
 SeedRun assemble_seed(const PolicyExperiment& x, const PolicyExperimentOptions& o, const SeedPlan& plan,
-                      std::map<Learner, LearnerResult>&& learners);
+                      std::map<std::string, LearnerResult>&& learners);
 
 // CBOR bytes, every double kept bit for bit.
 std::string encode(const LearnerResult& result);

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "psd/core/error.hpp"
+#include "psd/experiments/data_sets.hpp"
 #include "psd/env/reacher.hpp"
 #include "psd/plot/figure.hpp"
 
@@ -87,11 +88,11 @@ PolicyExperiment reacher_experiment(const PolicyExperimentOptions& options) {
     throw InvalidArgument("reacher: the demonstrations folder (data_dir) is required (psd generate reacher)");
   options.readings.validate(ReadingScope::kReacher);
   static const env::Reacher env;
-  const bool shared = options.readings.expert_p == ExpertProbability::kShared;
-  const std::string data = shared ? options.data_dir + "/" + kReacherSharedPDir : options.data_dir;
+  const ReadingSettings settings = options.readings.settings(options);
+  const std::string data = settings.data_set.empty() ? options.data_dir : options.data_dir + "/" + settings.data_set;
   PolicyExperiment x;
   x.title = "Reacher";
-  x.variant = options.readings.get("expert-p");
+  x.variant = settings.data_set;
   x.readings_scope = ReadingScope::kReacher;
   x.env = &env;
   x.demos = read_demonstrations(env, data, "demos");
@@ -100,10 +101,10 @@ PolicyExperiment reacher_experiment(const PolicyExperimentOptions& options) {
   x.checkpoint_every = 50;
   x.baseline_rollouts = options.rollouts;
   // the Reacher's own streams (train, evaluation), apart from Point Bot's
-  x.streams.of = {{Learner::kPsd, {20, 2002}},          {Learner::kPsdAlpha, {21, 2003}},
-                  {Learner::kSubdominance, {23, 2004}}, {Learner::kPsdAlphaDescent, {24, 2008}},
-                  {Learner::kGail, {50, 2005}},         {Learner::kRail, {51, 2006}},
-                  {Learner::kInfoGail, {52, 2007}},     {Learner::kBehaviorCloning, {0, 2001}}};
+  x.streams.of = {{to_string(Learner::kPsd), {20, 2002}},          {to_string(Learner::kPsdAlpha), {21, 2003}},
+                  {to_string(Learner::kSubdominance), {23, 2004}}, {to_string(Learner::kPsdAlphaDescent), {24, 2008}},
+                  {to_string(Learner::kGail), {50, 2005}},         {to_string(Learner::kRail), {51, 2006}},
+                  {to_string(Learner::kInfoGail), {52, 2007}},     {to_string(Learner::kBehaviorCloning), {0, 2001}}};
   x.quick = QuickBudget{10, 5, 200, 100, 200};
   x.paper = kPaper;
   x.table_stem = env.name();
@@ -113,10 +114,10 @@ PolicyExperiment reacher_experiment(const PolicyExperimentOptions& options) {
   x.share = [](const std::vector<env::Trajectory>& t) { return red_share(env, t); };
   x.figures = [demos = x.demos.trajectories](const std::string& dir, const PolicyExperimentRollouts& r) {
     plot::save_figure(dir + "/figure_reacher",
-                      {path_panel(env, "(a) demonstrations", demos), path_panel(env, "(b) behaviour cloning", r.bc),
-                       path_panel(env, "(c) GAIL", r.gail), path_panel(env, "(d) InfoGAIL*", r.infogail),
-                       path_panel(env, "(e) PSD", r.psd), path_panel(env, "(f) PSD-alpha*", r.psd_alpha),
-                       path_panel(env, "(g) RAIL", r.rail), path_panel(env, "(h) subdominance min.", r.subdominance)},
+                      {path_panel(env, "(a) demonstrations", demos), path_panel(env, "(b) behaviour cloning", r.at(Learner::kBehaviorCloning)),
+                       path_panel(env, "(c) GAIL", r.at(Learner::kGail)), path_panel(env, "(d) InfoGAIL*", r.at(Learner::kInfoGail)),
+                       path_panel(env, "(e) PSD", r.at(Learner::kPsd)), path_panel(env, "(f) PSD-alpha*", r.at(Learner::kPsdAlpha)),
+                       path_panel(env, "(g) RAIL", r.at(Learner::kRail)), path_panel(env, "(h) subdominance min.", r.at(Learner::kSubdominance))},
                       4, 1800, 960);
     return std::vector<std::string>{dir + "/figure_reacher.png", dir + "/figure_reacher.svg"};
   };

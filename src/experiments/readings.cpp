@@ -3,70 +3,107 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <functional>
 
 #include "psd/core/error.hpp"
 #include "psd/env/point_bot.hpp"
 #include "psd/env/reacher.hpp"
+#include "psd/experiments/policy_experiment.hpp"
+#include "psd/experiments/data_sets.hpp"
 
 namespace psd::experiments {
 
 namespace {
 
-// A switch of the catalogue with its field: the value's index read and set.
-struct Binding {
-  ReadingSwitch info;
-  std::function<int(const Readings&)> get;
-  std::function<void(Readings&, int)> set;
-};
+using Apply = std::function<void(ReadingSettings&, const PolicyExperimentOptions&)>;
 
-template <class Enum>
-Binding bind(ReadingSwitch info, Enum Readings::*field) {
-  return {std::move(info), [field](const Readings& r) { return static_cast<int>(r.*field); },
-          [field](Readings& r, int v) { r.*field = static_cast<Enum>(v); }};
+// a value whose change is a plain assignment of one setting
+template <class T>
+ReadingValue set_to(std::string name, T ReadingSettings::*field, T value) {
+  return {std::move(name), [field, value](ReadingSettings& s, const PolicyExperimentOptions&) { s.*field = value; }};
 }
+template <class T>
+ReadingValue set_evaluation(std::string name, T EvaluationOptions::*field, T value) {
+  return {std::move(name), [field, value](ReadingSettings& s, const PolicyExperimentOptions&) { s.evaluation.*field = value; }};
+}
+ReadingValue keep(std::string name) { return {std::move(name), [](ReadingSettings&, const PolicyExperimentOptions&) {}}; }
 
-const std::vector<Binding>& bindings() {
-  static const std::vector<Binding> b{
-      bind({"episode", {"goal", "fixed-horizon"}, ReadingScope::kPointBot, "the environment and its demonstrations", ""},
-           &Readings::episode),
-      bind({"demos", {"scripted", "calibrated"}, ReadingScope::kPointBot, "the demonstrations", ""}, &Readings::pointbot_demos),
-      bind({"expert-p", {"schedule", "shared"}, ReadingScope::kReacher, "the demonstrations", "shared"}, &Readings::expert_p),
-      bind({"scoring", {"withheld", "training-loo"}, ReadingScope::kBoth, "the evaluation only", ""}, &Readings::scoring),
-      bind({"theta-features", {"raw", "standardized"}, ReadingScope::kBoth, "the evaluation only (the claims' strict rate)", ""},
-           &Readings::theta_features),
-      bind({"train-features", {"raw", "standardized"}, ReadingScope::kBoth, "the Algorithm 1 runs", ""},
-           &Readings::train_features),
-      bind({"lambda", {"weight", "reciprocal", "per-rollout"}, ReadingScope::kBoth, "the Algorithm 1 runs", ""},
-           &Readings::lambda),
-      bind({"eq10-baseline", {"mean", "sum"}, ReadingScope::kPointBot, "PSD and PSD-alpha* (eq. 10)", "sum"},
-           &Readings::eq10_baseline),
-      bind({"alpha-update", {"ascent", "descent"}, ReadingScope::kBoth, "PSD-alpha* (the ablation row takes the other)",
-            "descent"},
-           &Readings::alpha_update),
-      bind({"alpha-selection", {"uniform", "current"}, ReadingScope::kBoth, "PSD-alpha*'s kept policy", "current"},
-           &Readings::alpha_selection),
-      bind({"demo-row", {"as-scored", "loo"}, ReadingScope::kBoth,
-            "the evaluation only (the Demonstrations row's Pareto dominance: as the learners are scored, or leave-one-out over "
-            "the training demonstrations)",
-            ""},
-           &Readings::demo_row),
-      bind({"theta", {"simplex", "cube"}, ReadingScope::kBoth,
-            "the evaluation only (the random reward weights: uniform on the simplex, or on [0, 1]^K as Def. 3.2 states it)", ""},
-           &Readings::theta),
-      bind({"eval-rollouts", {"all", "200"}, ReadingScope::kBoth,
-            "the evaluation only (each learner scored on all its evaluation rollouts, or on the first 200)", ""},
-           &Readings::eval_rollouts),
+// the table: one row per switch, the headline value first
+std::vector<ReadingSwitch> make_catalogue() {
+  using algo::AlphaUpdate;
+  using algo::ModelSelection;
+  const std::string page = "docs/readings.md#";
+  return {
+      {"episode",
+       {keep("goal"),
+        {"fixed-horizon",
+         [](ReadingSettings& s, const PolicyExperimentOptions&) {
+           s.environment["end_at_goal"] = false;
+           s.data_set = kPointBotFixedHorizonDir;
+         }}},
+       ReadingScope::kPointBot, "the environment and its demonstrations",
+       page + "episode-point-bot-does-reaching-the-goal-end-the-episode", ""},
+      {"demos",
+       {keep("scripted"), set_to("calibrated", &ReadingSettings::data_set, std::string(kPointBotCalibratedDir))},
+       ReadingScope::kPointBot, "the demonstrations", page + "demos-point-bot-scripted-or-calibrated-demonstrations", ""},
+      {"expert-p",
+       {keep("schedule"), set_to("shared", &ReadingSettings::data_set, std::string(kReacherSharedPDir))},
+       ReadingScope::kReacher, "the demonstrations", page + "expert-p-reacher-one-expert-probability-or-a-schedule", "shared"},
+      {"scoring",
+       {keep("withheld"), set_evaluation("training-loo", &EvaluationOptions::scoring, Scoring::kTrainingLeaveOneOut)},
+       ReadingScope::kBoth, "the evaluation only", page + "scoring-which-demonstrations-score-the-learners", ""},
+      {"theta-features",
+       {keep("raw"), set_evaluation("standardized", &EvaluationOptions::theta_features, FeatureScale::kStandardized)},
+       ReadingScope::kBoth, "the evaluation only (the claims' strict rate)",
+       page + "theta-features-the-scale-of-the-random-reward-weights", ""},
+      {"train-features",
+       {keep("raw"), set_to("standardized", &ReadingSettings::standardize_features, true)},
+       ReadingScope::kBoth, "the Algorithm 1 runs", page + "train-features-the-feature-scale-inside-algorithm-1", ""},
+      {"lambda",
+       {{"weight", [](ReadingSettings& s, const PolicyExperimentOptions& o) { s.matching_lambda = o.lambda; }},
+        {"reciprocal", [](ReadingSettings& s, const PolicyExperimentOptions& o) { s.matching_lambda = 1.0 / o.lambda; }},
+        {"per-rollout", [](ReadingSettings& s, const PolicyExperimentOptions& o) { s.matching_lambda = o.lambda * o.rollouts; }}},
+       ReadingScope::kBoth, "the Algorithm 1 runs", page + "lambda-what-the-papers-λ-weighs", ""},
+      {"eq10-baseline",
+       {keep("mean"), set_to("sum", &ReadingSettings::signal, std::optional<algo::PsdSignal>(algo::PsdSignal::kDemoNormalizationSum))},
+       ReadingScope::kPointBot, "PSD and PSD-alpha* (eq. 10)", page + "eq10-baseline-point-bot-eq-10s-subtracted-term", "sum"},
+      {"alpha-update",
+       {keep("ascent"), set_to("descent", &ReadingSettings::alpha_update, AlphaUpdate::kDescent)},
+       ReadingScope::kBoth, "PSD-alpha* (the ablation row takes the other)", page + "alpha-update-which-way-psd-α-moves-α",
+       "descent"},
+      {"alpha-selection",
+       {keep("uniform"), set_to("current", &ReadingSettings::alpha_selection, ModelSelection::kCurrentAlpha)},
+       ReadingScope::kBoth, "PSD-alpha*'s kept policy", page + "alpha-selection-the-objective-that-picks-the-kept-policy",
+       "current"},
+      {"demo-row",
+       {keep("as-scored"), set_evaluation("loo", &EvaluationOptions::demo_row, DemoRow::kLeaveOneOut)},
+       ReadingScope::kBoth,
+       "the evaluation only (the Demonstrations row's Pareto dominance: as the learners are scored, or leave-one-out over "
+       "the training demonstrations)",
+       page + "demo-row-the-demonstrations-row-apart-from-the-learners", ""},
+      {"theta",
+       {keep("simplex"), set_evaluation("cube", &EvaluationOptions::theta, ThetaDistribution::kCube)},
+       ReadingScope::kBoth,
+       "the evaluation only (the random reward weights: uniform on the simplex, or on [0, 1]^K as Def. 3.2 states it)",
+       page + "theta-the-distribution-of-the-random-reward-weights", ""},
+      {"eval-rollouts",
+       {keep("all"), set_evaluation("200", &EvaluationOptions::scored_rollouts, 200)},
+       ReadingScope::kBoth, "the evaluation only (each learner scored on all its evaluation rollouts, or on the first 200)",
+       page + "eval-rollouts-how-many-rollouts-score-a-learner", ""},
   };
-  return b;
 }
 
-const Binding& binding(std::string_view key) {
-  for (const Binding& b : bindings())
-    if (b.info.key == key) return b;
+const ReadingSwitch& find_switch(std::string_view key) {
+  for (const ReadingSwitch& s : reading_catalogue())
+    if (s.key == key) return s;
   std::vector<std::string> keys;
-  for (const Binding& b : bindings()) keys.push_back(b.info.key);
+  for (const ReadingSwitch& s : reading_catalogue()) keys.push_back(s.key);
   throw InvalidArgument(fmt::format("unknown reading '{}' (readings: {})", key, fmt::join(keys, ", ")));
+}
+
+const ReadingValue* find_value(const ReadingSwitch& s, std::string_view value) {
+  for (const ReadingValue& v : s.values)
+    if (v.name == value) return &v;
+  return nullptr;
 }
 
 bool applies(ReadingScope of, ReadingScope scope) { return of == ReadingScope::kBoth || of == scope; }
@@ -82,12 +119,14 @@ const char* scope_name(ReadingScope s) {
 
 }  // namespace
 
+std::vector<std::string> ReadingSwitch::value_names() const {
+  std::vector<std::string> names;
+  for (const ReadingValue& v : values) names.push_back(v.name);
+  return names;
+}
+
 const std::vector<ReadingSwitch>& reading_catalogue() {
-  static const std::vector<ReadingSwitch> c = [] {
-    std::vector<ReadingSwitch> out;
-    for (const Binding& b : bindings()) out.push_back(b.info);
-    return out;
-  }();
+  static const std::vector<ReadingSwitch> c = make_catalogue();
   return c;
 }
 
@@ -101,54 +140,60 @@ std::vector<const ReadingSwitch*> reading_switches(ReadingScope scope) {
 void Readings::set(std::string_view key_value) {
   const auto eq = key_value.find('=');
   if (eq == std::string_view::npos) throw InvalidArgument(fmt::format("reading '{}': expected key=value", key_value));
-  const Binding& b = binding(key_value.substr(0, eq));
+  const ReadingSwitch& s = find_switch(key_value.substr(0, eq));
   const std::string_view value = key_value.substr(eq + 1);
-  const auto it = std::find(b.info.values.begin(), b.info.values.end(), value);
-  if (it == b.info.values.end())
-    throw InvalidArgument(fmt::format("reading {}: '{}' is not one of {}", b.info.key, value, fmt::join(b.info.values, ", ")));
-  b.set(*this, static_cast<int>(it - b.info.values.begin()));
+  if (!find_value(s, value))
+    throw InvalidArgument(fmt::format("reading {}: '{}' is not one of {}", s.key, value, fmt::join(s.value_names(), ", ")));
+  if (value == s.values.front().name) chosen_.erase(s.key);
+  else chosen_[s.key] = std::string(value);
 }
 
 std::string Readings::get(std::string_view key) const {
-  const Binding& b = binding(key);
-  return b.info.values[static_cast<std::size_t>(b.get(*this))];
+  const ReadingSwitch& s = find_switch(key);
+  const auto it = chosen_.find(s.key);
+  return it == chosen_.end() ? s.values.front().name : it->second;
 }
 
 std::string Readings::label() const {
   std::vector<std::string> changed;
-  for (const Binding& b : bindings())
-    if (b.get(*this) != 0) changed.push_back(b.info.key + "=" + b.info.values[static_cast<std::size_t>(b.get(*this))]);
+  for (const ReadingSwitch& s : reading_catalogue())
+    if (const auto it = chosen_.find(s.key); it != chosen_.end()) changed.push_back(s.key + "=" + it->second);
   return changed.empty() ? "headline" : fmt::format("{}", fmt::join(changed, ";"));
 }
 
 void Readings::validate(ReadingScope scope) const {
-  for (const Binding& b : bindings())
-    if (b.get(*this) != 0 && !applies(b.info.scope, scope))
-      throw InvalidArgument(fmt::format("reading {}: only {} has it", b.info.key, scope_name(b.info.scope)));
-  if (pointbot_demos == PointBotDemos::kCalibrated && episode != Episode::kGoal)
-    throw InvalidArgument("reading demos=calibrated: calibrated for episode=goal only");
+  std::vector<std::string> data_sets;  // the changed switches that pick the demonstrations
+  const PolicyExperimentOptions defaults;
+  for (const ReadingSwitch& s : reading_catalogue()) {
+    const auto it = chosen_.find(s.key);
+    if (it == chosen_.end()) continue;
+    if (!applies(s.scope, scope)) throw InvalidArgument(fmt::format("reading {}: only {} has it", s.key, scope_name(s.scope)));
+    ReadingSettings alone;
+    find_value(s, it->second)->apply(alone, defaults);
+    if (alone.data_set != ReadingSettings{}.data_set) data_sets.push_back(s.key + "=" + it->second);
+  }
+  if (data_sets.size() > 1)
+    throw InvalidArgument(fmt::format("readings {}: each picks the demonstrations; there is no set for both",
+                                      fmt::join(data_sets, " and ")));
 }
 
-double Readings::effective_lambda(double paper_lambda, int rollouts) const {
-  switch (lambda) {
-    case LambdaMeaning::kWeight: return paper_lambda;
-    case LambdaMeaning::kReciprocal: return 1.0 / paper_lambda;
-    case LambdaMeaning::kPerRollout: return paper_lambda * rollouts;
-  }
-  return paper_lambda;
+ReadingSettings Readings::settings(const PolicyExperimentOptions& options) const {
+  ReadingSettings s;
+  for (const ReadingSwitch& w : reading_catalogue()) find_value(w, get(w.key))->apply(s, options);
+  return s;
 }
 
 Readings all_literal_readings(ReadingScope scope) {
   Readings r;
-  for (const Binding& b : bindings())
-    if (!b.info.literal.empty() && applies(b.info.scope, scope)) r.set(b.info.key + "=" + b.info.literal);
+  for (const ReadingSwitch& s : reading_catalogue())
+    if (!s.literal.empty() && applies(s.scope, scope)) r.set(s.key + "=" + s.literal);
   return r;
 }
 
 std::string readings_help(ReadingScope scope) {
   std::string s;
   for (const ReadingSwitch* w : reading_switches(scope))
-    s += fmt::format("  {}={} (headline {}): {}\n", w->key, fmt::join(w->values, "|"), w->values.front(), w->acts_on);
+    s += fmt::format("  {}={} (headline {}): {}\n", w->key, fmt::join(w->value_names(), "|"), w->values.front().name, w->acts_on);
   return s;
 }
 

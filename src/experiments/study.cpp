@@ -20,7 +20,7 @@ std::vector<StudyReading> study_readings(ReadingScope scope) {
   std::vector<StudyReading> out{{"headline", Readings{}}};
   for (const ReadingSwitch* s : reading_switches(scope)) {
     for (std::size_t v = 1; v < s->values.size(); ++v) {
-      StudyReading r{s->key + "=" + s->values[v], Readings{}};
+      StudyReading r{s->key + "=" + s->values[v].name, Readings{}};
       r.readings.set(r.name);
       out.push_back(std::move(r));
     }

@@ -1,6 +1,8 @@
 // One Algorithm 1 run from behaviour cloning or a given policy (psd train, psd.train).
 #include "psd/experiments/train.hpp"
 
+#include <filesystem>
+
 #include "psd/core/error.hpp"
 
 namespace psd::experiments {
@@ -8,6 +10,12 @@ namespace psd::experiments {
 void TrainOptions::validate() const {
   trainer.validate();
   if (bc_iterations < 1) throw InvalidArgument("TrainOptions.bc_iterations must be >= 1, got " + std::to_string(bc_iterations));
+}
+
+void TrainOptions::checkpoint_at(const std::string& path, bool resume) {
+  if (resume && path.empty()) throw InvalidArgument("resume needs a checkpoint file to continue from (--checkpoint, checkpoint=)");
+  trainer.checkpoint_path = path;
+  trainer.resume_from = resume && std::filesystem::exists(path) ? path : "";
 }
 
 void TrainRunOptions::validate() const {

@@ -106,7 +106,7 @@ TEST(PointBotExperiment, ComputeWritesOnlyCheckpointsAndLiveLogsAndReportsEachSe
   EXPECT_TRUE(rep.files.empty());
   ASSERT_EQ(rep.seed_outputs.size(), 1u);
   EXPECT_FALSE(rep.training_curves.empty());
-  EXPECT_EQ(rep.figure_rollouts.psd.size(), static_cast<std::size_t>(x.quick.eval_rollouts));
+  EXPECT_EQ(rep.figure_rollouts.at(Learner::kPsd).size(), static_cast<std::size_t>(x.quick.eval_rollouts));
   const std::vector<std::string> written = write_policy_experiment(x, o, rep);
   EXPECT_TRUE(std::filesystem::file_size(dir + "/table2_pointbot.csv") > 0);
   EXPECT_EQ(test::read_text(dir + "/summary.md"), rep.summary);
@@ -326,11 +326,11 @@ TEST(PointBotExperiment, StudyReusesTheUnitsAReadingDoesNotTouch) {
   };
   s.only = {"headline"};
   const StudyReport headline = run_study(s, run_pointbot);
-  // BC and noisy BC, five Algorithm 1 runs, GAIL, RAIL, InfoGAIL*, BC's evaluation
-  EXPECT_EQ(units(), 11);
+  // BC and noisy BC, five Algorithm 1 runs, GAIL, RAIL, InfoGAIL*, the two BCs' evaluations
+  EXPECT_EQ(units(), 12);
   s.only = {"scoring=training-loo"};
   const StudyReport loo = run_study(s, run_pointbot);
-  // evaluation only: nothing trained again; one new unit, BC's evaluation without the noisy set (no extras)
+  // evaluation only (and no extras): no new unit
   EXPECT_EQ(units(), 12);
   s.only = {"lambda=reciprocal"};
   const StudyReport lambda = run_study(s, run_pointbot);

@@ -6,6 +6,7 @@
 #include <filesystem>
 
 #include "psd/experiments/reacher.hpp"
+#include "psd/experiments/data_sets.hpp"
 #include "psd/io/csv.hpp"
 #include "psd/experiments/reacher_data.hpp"
 

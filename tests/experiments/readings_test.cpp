@@ -6,7 +6,10 @@
 
 #include <filesystem>
 #include <fstream>
+#include <cctype>
 #include <functional>
+#include <set>
+#include <sstream>
 
 #include "experiments/policy_tables.hpp"
 #include "experiments/policy_units.hpp"
@@ -18,6 +21,7 @@
 #include "psd/core/rng.hpp"
 #include "psd/dominance/pareto.hpp"
 #include "psd/experiments/pointbot.hpp"
+#include "psd/experiments/data_sets.hpp"
 #include "psd/experiments/pointbot_data.hpp"
 #include "psd/experiments/study.hpp"
 #include "psd/experiments/table2_claims.hpp"
@@ -28,6 +32,41 @@ namespace psd::experiments {
 
 namespace {
 const std::string kShipped = std::string(PSD_SOURCE_DIR) + "/data/pointbot";
+
+// the anchors GitHub gives a page's headings: lower case, punctuation but
+// '-' and '_' dropped (other scripts' letters kept), spaces as '-'
+std::set<std::string> markdown_anchors(const std::string& page) {
+  std::set<std::string> anchors;
+  std::istringstream lines(page);
+  for (std::string line; std::getline(lines, line);) {
+    if (line.rfind("#", 0) != 0) continue;
+    const std::size_t text = line.find_first_not_of('#');
+    if (text == std::string::npos || line[text] != ' ') continue;
+    std::string slug;
+    for (std::size_t i = text + 1; i < line.size(); ++i) {
+      const unsigned char c = static_cast<unsigned char>(line[i]);
+      if (c >= 0x80 || std::isalnum(c) || c == '-' || c == '_') slug += static_cast<char>(std::tolower(c));
+      else if (c == ' ') slug += '-';
+    }
+    anchors.insert(slug);
+  }
+  return anchors;
+}
+
+// the settings as JSON, to compare two of them
+nlohmann::json settings_json(const ReadingSettings& s) {
+  const EvaluationOptions& e = s.evaluation;
+  return {{"environment", s.environment},
+          {"data_set", s.data_set},
+          {"matching_lambda", s.matching_lambda},
+          {"signal", s.signal ? static_cast<int>(*s.signal) : -1},
+          {"standardize_features", s.standardize_features},
+          {"alpha_update", static_cast<int>(s.alpha_update)},
+          {"alpha_selection", static_cast<int>(s.alpha_selection)},
+          {"evaluation",
+           {static_cast<int>(e.scoring), static_cast<int>(e.demo_row), static_cast<int>(e.theta), static_cast<int>(e.theta_features),
+            e.scored_rollouts}}};
+}
 }  // namespace
 
 TEST(Readings, ParseLabelAndScope) {
@@ -36,7 +75,7 @@ TEST(Readings, ParseLabelAndScope) {
   EXPECT_TRUE(r.is_headline());
   r.set("episode=fixed-horizon");
   r.set("lambda=per-rollout");
-  EXPECT_EQ(r.episode, Episode::kFixedHorizon);
+  EXPECT_EQ(r.get("episode"), "fixed-horizon");
   EXPECT_EQ(r.label(), "episode=fixed-horizon;lambda=per-rollout");
   EXPECT_EQ(r.get("lambda"), "per-rollout");
   EXPECT_NO_THROW(r.validate(ReadingScope::kPointBot));
@@ -44,13 +83,18 @@ TEST(Readings, ParseLabelAndScope) {
   EXPECT_THROW(r.set("episode=sometimes"), InvalidArgument);
   EXPECT_THROW(r.set("horizon=fixed"), InvalidArgument);
   EXPECT_THROW(r.set("episode"), InvalidArgument);
+  r.set("episode=goal");  // the headline value: no change
+  EXPECT_EQ(r.label(), "lambda=per-rollout");
   // lambda's three meanings as our solver's weight on ||gamma||^2
+  PolicyExperimentOptions o;
+  o.lambda = 1e-3;
+  o.rollouts = 30;
   Readings l;
-  EXPECT_DOUBLE_EQ(l.effective_lambda(1e-3, 30), 1e-3);
+  EXPECT_DOUBLE_EQ(l.settings(o).matching_lambda, 1e-3);
   l.set("lambda=reciprocal");
-  EXPECT_DOUBLE_EQ(l.effective_lambda(1e-3, 30), 1e3);
+  EXPECT_DOUBLE_EQ(l.settings(o).matching_lambda, 1e3);
   l.set("lambda=per-rollout");
-  EXPECT_DOUBLE_EQ(l.effective_lambda(1e-3, 30), 0.03);
+  EXPECT_DOUBLE_EQ(l.settings(o).matching_lambda, 0.03);
   // the all-literal combinations of docs/readings.md
   EXPECT_EQ(all_literal_readings(ReadingScope::kPointBot).label(),
             "eq10-baseline=sum;alpha-update=descent;alpha-selection=current");  // episode=goal: docs/readings.md
@@ -69,13 +113,58 @@ TEST(Readings, ParseLabelAndScope) {
   EXPECT_THROW(c.validate(ReadingScope::kPointBot), InvalidArgument);
 }
 
+// Each value is a change of the run's settings in the types of the code that reads them.
+TEST(Readings, EachValueChangesTheSettingsItNames) {
+  const PolicyExperimentOptions o;
+  const ReadingSettings headline = Readings{}.settings(o);
+  EXPECT_TRUE(headline.environment.empty());
+  EXPECT_EQ(headline.data_set, "");
+  EXPECT_EQ(headline.matching_lambda, o.lambda);
+  EXPECT_FALSE(headline.signal.has_value());
+  EXPECT_EQ(headline.alpha_update, algo::AlphaUpdate::kAscent);
+  EXPECT_EQ(headline.alpha_selection, algo::ModelSelection::kReferenceAlpha);
+  const auto with = [&](const char* kv) {
+    Readings r;
+    r.set(kv);
+    return r.settings(o);
+  };
+  EXPECT_EQ(with("episode=fixed-horizon").environment, (nlohmann::json{{"end_at_goal", false}}));
+  EXPECT_EQ(with("episode=fixed-horizon").data_set, kPointBotFixedHorizonDir);
+  EXPECT_EQ(with("demos=calibrated").data_set, kPointBotCalibratedDir);
+  EXPECT_EQ(with("expert-p=shared").data_set, kReacherSharedPDir);
+  EXPECT_EQ(with("eq10-baseline=sum").signal, algo::PsdSignal::kDemoNormalizationSum);
+  EXPECT_EQ(with("alpha-update=descent").alpha_update, algo::AlphaUpdate::kDescent);
+  EXPECT_EQ(with("alpha-selection=current").alpha_selection, algo::ModelSelection::kCurrentAlpha);
+  EXPECT_TRUE(with("train-features=standardized").standardize_features);
+  EXPECT_EQ(with("scoring=training-loo").evaluation.scoring, Scoring::kTrainingLeaveOneOut);
+  EXPECT_EQ(with("theta-features=standardized").evaluation.theta_features, FeatureScale::kStandardized);
+  EXPECT_EQ(with("demo-row=loo").evaluation.demo_row, DemoRow::kLeaveOneOut);
+  EXPECT_EQ(with("theta=cube").evaluation.theta, ThetaDistribution::kCube);
+  EXPECT_EQ(with("eval-rollouts=200").evaluation.scored_rollouts, 200);
+  EXPECT_EQ(headline.evaluation.scored_rollouts, 0);
+  // every other value of every switch changes something; each switch has its section in docs/readings.md
+  const std::string page = test::read_text(std::string(PSD_SOURCE_DIR) + "/docs/readings.md");
+  for (const ReadingSwitch& s : reading_catalogue()) {
+    const std::string prefix = "docs/readings.md#";
+    ASSERT_EQ(s.anchor.rfind(prefix, 0), 0u) << s.key;
+    EXPECT_TRUE(markdown_anchors(page).count(s.anchor.substr(prefix.size()))) << s.key << ": " << s.anchor;
+    for (std::size_t v = 1; v < s.values.size(); ++v) {
+      ReadingSettings changed;
+      s.values[v].apply(changed, o);
+      ReadingSettings base;
+      s.values.front().apply(base, o);
+      EXPECT_NE(nlohmann::json(settings_json(changed)), nlohmann::json(settings_json(base))) << s.key << "=" << s.values[v].name;
+    }
+  }
+}
+
 TEST(Readings, FixedHorizonRunsEveryEpisodeToTheHorizon) {
-  const env::PointBot& fixed = pointbot_environment(Episode::kFixedHorizon);
-  const env::PointBot& goal = pointbot_environment(Episode::kGoal);
+  const env::PointBot& fixed = pointbot_environment({{"end_at_goal", false}});
+  const env::PointBot& goal = pointbot_environment();
   ASSERT_FALSE(fixed.spec().end_at_goal);
   const int h = fixed.spec().horizon;
   // the shipped fixed-horizon demonstrations: gray + white = H on every one
-  const Demonstrations d = read_demonstrations(fixed, kShipped + "/" + pointbot_data_subdir(Episode::kFixedHorizon), "demos");
+  const Demonstrations d = read_demonstrations(fixed, kShipped + "/" + kPointBotFixedHorizonDir, "demos");
   ASSERT_EQ(d.trajectories.size(), 10u);
   for (const auto& t : d.trajectories) {
     EXPECT_EQ(t.steps, h);
@@ -99,7 +188,7 @@ TEST(Readings, FixedHorizonRunsEveryEpisodeToTheHorizon) {
 }
 
 TEST(Readings, CalibratedDemonstratorIsTheGridPointNearestThePaperRow) {
-  const env::PointBot& bot = pointbot_environment(Episode::kGoal);
+  const env::PointBot& bot = pointbot_environment();
   const auto grid = calibrate_pointbot_demos(bot, {0.1, 0.75}, {0, 5}, 1000, 2);
   ASSERT_EQ(grid.size(), 4u);
   for (std::size_t i = 1; i < grid.size(); ++i) EXPECT_LE(grid[i - 1].distance, grid[i].distance);
@@ -367,7 +456,7 @@ TEST(UnitCache, AnotherBuildsUnitIsRecomputedUnlessReuseIsAsked) {
 }
 
 TEST(UnitCache, KeysFollowTheInputsEachLearnerReads) {
-  static const env::PointBot& bot = pointbot_environment(Episode::kGoal);
+  static const env::PointBot& bot = pointbot_environment();
   PolicyExperiment x;
   x.title = "Point Bot";
   x.variant = "goal";
@@ -378,7 +467,13 @@ TEST(UnitCache, KeysFollowTheInputsEachLearnerReads) {
   o.extras = false;
   SeedPlan plan;
   plan.seed = 3;
-  const Learner psd = Learner::kPsd, alpha = Learner::kPsdAlpha, gail = Learner::kGail, bc = Learner::kBehaviorCloning;
+  const auto row = [&](Learner l) -> const LearnerSpec& {
+    for (const LearnerSpec& s : x.learners)
+      if (s.name == to_string(l)) return s;
+    throw std::logic_error(std::string("no row ") + to_string(l));
+  };
+  const LearnerSpec &psd = row(Learner::kPsd), &alpha = row(Learner::kPsdAlpha), &gail = row(Learner::kGail),
+                    &bc = row(Learner::kBehaviorCloning);
   const auto keys = [&](const PolicyExperimentOptions& opt) {
     return std::vector<std::string>{unit_key(x, opt, plan, psd), unit_key(x, opt, plan, alpha), unit_key(x, opt, plan, gail),
                                     unit_key(x, opt, plan, bc)};

@@ -15,10 +15,10 @@ namespace psd::experiments {
 // iterations; output results/pointbot.
 PolicyExperimentOptions pointbot_options();
 
-// The Point Bot of a reading of `episode` (docs/readings.md): ends at the goal or runs the full horizon.
-const env::PointBot& pointbot_environment(Episode episode);
-// The folder of its demonstrations inside the data folder ("" for the headline, "fixed_horizon").
-std::string pointbot_data_subdir(Episode episode);
+// Point Bot with its keyword options (the registry's: end_at_goal, horizon,
+// noise; none: the headline's); one object per set of options, for the
+// program's life. InvalidArgument for an unknown option.
+const env::PointBot& pointbot_environment(const nlohmann::json& options = nlohmann::json::object());
 
 // data_dir: folder with demos.csv, demos_steps.csv, the demos_noisy and
 // demos_withheld pairs (episode=fixed-horizon: those of

@@ -9,6 +9,7 @@
 
 #include "psd/env/point_bot.hpp"
 #include "psd/env/pointbot_demonstrator.hpp"
+#include "psd/experiments/data_sets.hpp"
 #include "psd/experiments/demonstrations.hpp"
 
 namespace psd::experiments {
@@ -45,7 +46,5 @@ std::vector<double> pointbot_calibration_jitter();
 // calibration.csv: one row per grid point
 std::string pointbot_calibration_csv(const std::vector<PointBotCalibrationPoint>& points);
 
-// The folder, inside the Point Bot data folder, of the calibrated demonstrations.
-inline constexpr const char* kPointBotCalibratedDir = "calibrated";
 
 }  // namespace psd::experiments

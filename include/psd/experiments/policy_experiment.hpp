@@ -2,10 +2,10 @@
 // The policy-model experiments of Section 4.3 (Point Bot, Reacher) as one
 // runner: an experiment is a description (environment, demonstrations,
 // budgets, signal, seed streams, the paper's rows, its figures and claims)
-// given to run_policy_experiment, which trains behaviour cloning, PSD and
-// PSD-alpha* (Algorithm 1; alpha ascended, and descended as an ablation),
-// subdominance minimisation, GAIL, RAIL and InfoGAIL* for each of several
-// seeds, evaluates each on fresh rollouts against the withheld
+// given to run_policy_experiment, which trains its learners (a table,
+// learners.hpp; Table 2's by default: behaviour cloning, PSD and PSD-alpha*
+// (Algorithm 1; alpha ascended, and descended as an ablation), subdominance
+// minimisation, GAIL, RAIL and InfoGAIL*) for each of several seeds, evaluates each on fresh rollouts against the withheld
 // demonstrations (Section 4.1's protocol) and writes Table 2's rows (means
 // and standard deviations over seeds), the learners' files, training logs
 // and figures (seed 0's).
@@ -22,6 +22,7 @@
 #include "psd/core/error.hpp"
 #include "psd/algo/psd_policy_gradient.hpp"
 #include "psd/experiments/demonstrations.hpp"
+#include "psd/experiments/learners.hpp"
 #include "psd/experiments/policy_row.hpp"
 #include "psd/experiments/readings.hpp"
 #include "psd/experiments/table2_claims.hpp"
@@ -69,13 +70,6 @@ struct PolicyExperimentOptions {
   void validate() const;         // InvalidArgument naming the field and the constraint
 };
 
-// A file of a learner (a policy, a training log), for its seed's folder.
-// Under MPI the root writes every output, whichever rank trained the learner.
-struct TextFile {
-  std::string name;  // relative to the seed's folder
-  std::string text;
-};
-
 // One seed's outputs.
 struct SeedOutputs {
   std::uint64_t seed = 0;
@@ -84,10 +78,12 @@ struct SeedOutputs {
   std::vector<PolicyRow> table;  // its Table 2 rows (the order of PolicyExperimentReport::table)
 };
 
-// The evaluation rollouts, for the figures.
+// The evaluation rollouts of each learner, by its name (LearnerSpec::name), for the figures.
 struct PolicyExperimentRollouts {
-  std::vector<env::Trajectory> bc, gail, rail, infogail, psd, psd_alpha, subdominance, psd_alpha_descent;
-  std::vector<env::Trajectory> bc_noisy, psd_noisy;  // when the experiment has a noisy set
+  std::map<std::string, std::vector<env::Trajectory>> of;
+  // the rollouts of the learner named `name`; empty when it did not run
+  const std::vector<env::Trajectory>& at(const std::string& name) const;
+  const std::vector<env::Trajectory>& at(Learner learner) const { return at(to_string(learner)); }
 };
 
 struct PolicyExperimentReport {
@@ -118,33 +114,6 @@ struct PolicyExperimentReport {
   nlohmann::json config;
 };
 
-// Child streams of --seed, one per random choice of a run, by name. The
-// defaults are Point Bot's streams; the Reacher description sets its own
-// (20, 23, 24, 50, 2001...), kept from before so that old runs reproduce.
-// The child streams of a seed (Rng::child(seed, stream)) that each learner
-// draws from: `train` for its training (none for behaviour cloning, seeded by
-// the seed itself) and `eval` for its evaluation rollouts. Constants per
-// experiment, not derived from the names: a derivation would change every
-// number of the tables already shipped.
-struct LearnerStreams {
-  std::uint64_t train = 0, eval = 0;
-};
-struct SeedStreams {
-  std::map<Learner, LearnerStreams> of{
-      {Learner::kPsd, {10, 1002}},          {Learner::kPsdAlpha, {11, 1003}},
-      {Learner::kPsdNoisy, {12, 1005}},     {Learner::kSubdominance, {13, 1006}},
-      {Learner::kPsdAlphaDescent, {14, 1010}}, {Learner::kGail, {40, 1007}},
-      {Learner::kRail, {41, 1008}},         {Learner::kInfoGail, {42, 1009}},
-      {Learner::kBehaviorCloning, {0, 1001}}, {Learner::kBehaviorCloningNoisy, {0, 1004}}};
-  std::uint64_t train(Learner learner) const { return streams_of(learner).train; }
-  std::uint64_t eval(Learner learner) const { return streams_of(learner).eval; }
-  const LearnerStreams& streams_of(Learner learner) const {
-    const auto it = of.find(learner);
-    PSD_ASSERT(it != of.end(), std::string("no seed streams for ") + to_string(learner));
-    return it->second;
-  }
-};
-
 // The reduced budgets of --quick.
 struct QuickBudget {
   int iterations = 20, gail_iterations = 5, bc_iterations = 200, eval_rollouts = 100, num_weights = 200;
@@ -163,7 +132,11 @@ struct PolicyExperiment {
   algo::PsdSignal signal = algo::PsdSignal::kDemoNormalization;
   int checkpoint_every = 100;         // iterations between checkpoints of the PSD runs
   int baseline_rollouts = 30;         // rollouts per GAIL iteration
-  SeedStreams streams;
+  // the learners, one row each (learners.hpp): Table 2's by default
+  std::vector<LearnerSpec> learners = table2_learners();
+  // the child streams of a seed each learner draws from, by name; the
+  // defaults are Point Bot's, the Reacher's are its own
+  SeedStreams streams = pointbot_seed_streams();
   QuickBudget quick;
   std::vector<PaperRow> paper;        // Table 2 of the paper, typed in for comparison
   std::string table_stem;             // table2_<stem>.csv / .md

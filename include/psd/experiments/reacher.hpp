@@ -14,10 +14,6 @@ namespace psd::experiments {
 // iterations; output results/reacher.
 PolicyExperimentOptions reacher_options();
 
-// The folder, inside the data folder, of the demonstrations with one shared
-// expert probability (the reading expert-p=shared, docs/readings.md).
-inline constexpr const char* kReacherSharedPDir = "shared_p";
-
 // data_dir (required): folder with demos.csv, demos_withheld.csv and their
 // _steps.csv (psd generate reacher); expert-p=shared reads data_dir/shared_p.
 // reacher_experiment: the experiment's description under options.readings,

@@ -1,45 +1,85 @@
 #pragma once
 // The readings of the paper behind Table 2 (docs/readings.md): each choice
-// the paper leaves open, as a named switch with the headline value as its
-// default. `psd reproduce pointbot|reacher --reading key=value` and
-// `psd study table2` set them; every output records them (Readings::label).
+// the paper leaves open is a switch of one table (reading_catalogue), and
+// each of its values is a named change of the run's settings, written in the
+// types of the code that reads them (ReadingSettings: the environment's
+// keyword options, the demonstration set, the Algorithm 1 runs' options, the
+// evaluation's). `psd reproduce pointbot|reacher --reading key=value` and
+// `psd study table2` choose values; every output records them
+// (Readings::label).
+#include <nlohmann/json.hpp>
+
+#include <functional>
+#include <map>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "psd/algo/common/psd_signal.hpp"
+#include "psd/algo/psd_policy_gradient.hpp"
+
 namespace psd::experiments {
 
-enum class Episode { kGoal, kFixedHorizon };           // episode=goal|fixed-horizon (Point Bot)
-enum class PointBotDemos { kScripted, kCalibrated };   // demos=scripted|calibrated (Point Bot)
-enum class ExpertProbability { kSchedule, kShared };   // expert-p=schedule|shared (Reacher)
-enum class Scoring { kWithheld, kTrainingLeaveOneOut };  // scoring=withheld|training-loo
-enum class FeatureScale { kRaw, kStandardized };       // theta-features / train-features=raw|standardized
-enum class LambdaMeaning { kWeight, kReciprocal, kPerRollout };  // lambda=weight|reciprocal|per-rollout
-enum class Eq10Baseline { kMean, kSum };               // eq10-baseline=mean|sum (Point Bot)
-enum class AlphaDirection { kAscent, kDescent };       // alpha-update=ascent|descent
-enum class AlphaSelection { kUniform, kCurrent };      // alpha-selection=uniform|current
-enum class DemoRow { kAsScored, kLeaveOneOut };        // demo-row=as-scored|loo (the Demonstrations row alone)
-enum class ThetaDistribution { kSimplex, kCube };      // theta=simplex|cube (the random reward weights)
-enum class EvaluationRollouts { kAll, kFirst200 };     // eval-rollouts=all|200
+struct PolicyExperimentOptions;
+
+// How the evaluation scores the learners (Table 2's protocol, Section 4.1).
+enum class Scoring { kWithheld, kTrainingLeaveOneOut };  // against the withheld set, or the training set leave-one-out
+enum class DemoRow { kAsScored, kLeaveOneOut };          // the Demonstrations row's Pareto dominance
+enum class ThetaDistribution { kSimplex, kCube };        // the random reward weights
+enum class FeatureScale { kRaw, kStandardized };         // the features the claims' strict rate weighs
+
+struct EvaluationOptions {
+  Scoring scoring = Scoring::kWithheld;
+  DemoRow demo_row = DemoRow::kAsScored;
+  ThetaDistribution theta = ThetaDistribution::kSimplex;
+  FeatureScale theta_features = FeatureScale::kRaw;
+  int scored_rollouts = 0;  // each learner scored on its first n evaluation rollouts; 0: all
+};
+
+// What the readings set, for one run.
+struct ReadingSettings {
+  // the data: the environment's keyword options (EnvironmentEntry::make)
+  // and the demonstration set, a subfolder of the data folder ("": the headline set)
+  nlohmann::json environment = nlohmann::json::object();
+  std::string data_set;
+  // every Algorithm 1 run (algo::PsdTrainerOptions)
+  double matching_lambda = 1e-3;             // the weight on ||gamma||^2 as our solver takes it (gamma of mass 1)
+  std::optional<algo::PsdSignal> signal;     // the signal where it is not the experiment's own
+  bool standardize_features = false;         // train on f_k * K / sigma_k (algo::standardized_feature_scale)
+  algo::AlphaUpdate alpha_update = algo::AlphaUpdate::kAscent;  // PSD-alpha*'s; its ablation row takes the other
+  algo::ModelSelection alpha_selection = algo::ModelSelection::kReferenceAlpha;  // PSD-alpha*'s kept policy
+  EvaluationOptions evaluation;
+};
 
 // Which experiment a reading applies to.
 enum class ReadingScope { kBoth, kPointBot, kReacher };
 
-struct Readings {
-  Episode episode = Episode::kGoal;
-  PointBotDemos pointbot_demos = PointBotDemos::kScripted;
-  ExpertProbability expert_p = ExpertProbability::kSchedule;
-  Scoring scoring = Scoring::kWithheld;
-  FeatureScale theta_features = FeatureScale::kRaw;
-  FeatureScale train_features = FeatureScale::kRaw;
-  LambdaMeaning lambda = LambdaMeaning::kWeight;
-  Eq10Baseline eq10_baseline = Eq10Baseline::kMean;
-  AlphaDirection alpha_update = AlphaDirection::kAscent;
-  AlphaSelection alpha_selection = AlphaSelection::kUniform;
-  DemoRow demo_row = DemoRow::kAsScored;
-  ThetaDistribution theta = ThetaDistribution::kSimplex;
-  EvaluationRollouts eval_rollouts = EvaluationRollouts::kAll;
+// One value of a switch: its name and the change it makes to the settings
+// (given the run's options: the paper's lambda, the rollouts per iteration).
+struct ReadingValue {
+  std::string name;
+  std::function<void(ReadingSettings&, const PolicyExperimentOptions&)> apply;
+};
 
+// One switch: its key, its values (the headline first), the experiments that
+// have it, what it acts on, its section of docs/readings.md, and its literal
+// value (the paper's words taken literally; empty when the headline already is).
+struct ReadingSwitch {
+  std::string key;
+  std::vector<ReadingValue> values;
+  ReadingScope scope;
+  std::string acts_on;
+  std::string anchor;  // "docs/readings.md#episode"
+  std::string literal;
+  // the value names, the headline's first
+  std::vector<std::string> value_names() const;
+};
+const std::vector<ReadingSwitch>& reading_catalogue();
+
+// The values chosen for a run: every switch at its headline value unless set.
+class Readings {
+ public:
   // "key=value" with a key and value of the catalogue; InvalidArgument naming
   // the key and the values it takes otherwise.
   void set(std::string_view key_value);
@@ -47,29 +87,18 @@ struct Readings {
   std::string get(std::string_view key) const;
   // "headline", or the changed switches as "key=value;key=value" in catalogue order.
   std::string label() const;
-  bool is_headline() const { return label() == "headline"; }
+  bool is_headline() const { return chosen_.empty(); }
   // InvalidArgument when a switch is changed that `scope` does not have, or
-  // for demos=calibrated with episode=fixed-horizon (no such data).
+  // when two changed switches set the demonstration set (no such data).
   void validate(ReadingScope scope) const;
-
-  // The matching's lambda as our solver takes it (weight on ||gamma||^2,
-  // gamma of total mass 1) for the paper's lambda and `rollouts` per iteration.
-  double effective_lambda(double paper_lambda, int rollouts) const;
+  // The settings of a run with these readings: each switch's value applied in catalogue order.
+  ReadingSettings settings(const PolicyExperimentOptions& options) const;
 
   friend bool operator==(const Readings&, const Readings&) = default;
-};
 
-// One switch: its key, its values (the headline first), the experiments
-// that have it, what it acts on, and its literal value (the paper's words
-// taken literally; empty when the headline already is).
-struct ReadingSwitch {
-  std::string key;
-  std::vector<std::string> values;
-  ReadingScope scope;
-  std::string acts_on;
-  std::string literal;
+ private:
+  std::map<std::string, std::string> chosen_;  // key -> value, the changed switches only
 };
-const std::vector<ReadingSwitch>& reading_catalogue();
 
 // The switches an experiment has (scope kBoth or its own).
 std::vector<const ReadingSwitch*> reading_switches(ReadingScope scope);

@@ -21,6 +21,11 @@ struct TrainOptions {
   // seeded with trainer.seed and runs on the root (every rank gets its policy)
   int bc_iterations = algo::BehaviorCloningOptions{}.iterations;
   void validate() const;  // InvalidArgument naming the field
+  // Checkpoints written to `path` (empty: none); with `resume`, the run
+  // continues from that file when it exists and starts afresh when it does
+  // not (psd train --checkpoint/--resume, psd.train(checkpoint=, resume=)).
+  // InvalidArgument for resume without a path.
+  void checkpoint_at(const std::string& path, bool resume);
 };
 
 // What one `psd train` run (or psd.train on a built-in environment) reads:

@@ -1,0 +1,13 @@
+#pragma once
+// The demonstration sets that readings pick (docs/readings.md): folders
+// inside an experiment's data folder, beside its headline set.
+namespace psd::experiments {
+
+// Point Bot, episode=fixed-horizon: every episode runs the full horizon.
+inline constexpr const char* kPointBotFixedHorizonDir = "fixed_horizon";
+// Point Bot, demos=calibrated: psd generate pointbot --calibrate's set.
+inline constexpr const char* kPointBotCalibratedDir = "calibrated";
+// Reacher, expert-p=shared: one expert probability per demonstration set.
+inline constexpr const char* kReacherSharedPDir = "shared_p";
+
+}  // namespace psd::experiments
