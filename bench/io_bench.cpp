@@ -44,9 +44,10 @@ void BM_WritePlan(benchmark::State& state) {
   psd::dominance::MatchResult r;
   r.solver = psd::dominance::MatchSolver::kSinkhorn;
   psd::Rng rng(5);
-  r.dense_plan.resize(n, n);
+  psd::Matrix plan(n, n);
   for (int i = 0; i < n; ++i)
-    for (int j = 0; j < n; ++j) r.dense_plan(i, j) = rng.uniform() / (double(n) * n);
+    for (int j = 0; j < n; ++j) plan(i, j) = rng.uniform() / (double(n) * n);
+  r.plan = psd::dominance::Plan(std::move(plan));
   r.row_dual = psd::Vector::Zero(n);
   r.col_dual = psd::Vector::Zero(n);
   const std::string path = (std::filesystem::temp_directory_path() / (npy ? "psd_bench_plan.npy" : "psd_bench_plan.csv")).string();

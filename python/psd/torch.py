@@ -9,8 +9,9 @@ envelope): with respect to M the optimal plan G*; to a and b the dual
 potentials, centred so that a.u = b.v (only their differences matter, since
 a and b keep equal sums); to the features through eq. (7)'s subgradient
 sum_j G*_ij alpha_k [alpha_k (x_ik - y_jk) + beta > 0] (and its negative for
-y), to alpha sum_ij G*_ij (x_ik - y_jk) [...]. Where the optimal plan is
-not unique these are one subgradient.
+y), to alpha sum_ij G*_ij (x_ik - y_jk) [...], computed by the library's
+dominance::subdominance_gradient, as Algorithm 1's alpha step uses it.
+Where the optimal plan is not unique these are one subgradient.
 """
 
 from __future__ import annotations
@@ -20,6 +21,7 @@ from typing import Any, Optional, Tuple
 import numpy as np
 import torch
 
+from . import _psd
 from ._psd import emd2 as _emd2
 from ._psd import match as _match
 
@@ -59,27 +61,18 @@ class _MatchedSubdominance(torch.autograd.Function):
         xn, yn, an = _numpy(x), _numpy(y), _numpy(alpha)
         r = _match(xn, yn, alpha=an, margin=margin)
         plan = r.plan  # scipy.sparse COO of the optimal plan's non-zero entries
-        rows, cols, mass = plan.row, plan.col, plan.data
-        diff = xn[rows] - yn[cols]  # nnz x K
-        active = (an * diff + margin > 0).astype(np.float64)
+        # eq. (7)'s subgradient over the plan, by the library (dominance::subdominance_gradient)
+        gx, gy, galpha = _psd._subdominance_gradient(xn, yn, plan.row.astype(np.int32), plan.col.astype(np.int32),
+                                                     plan.data.astype(np.float64), an, margin)
         like = dict(dtype=x.dtype, device=x.device)
-        ctx.save_for_backward(torch.as_tensor(rows, device=x.device), torch.as_tensor(cols, device=x.device),
-                              torch.as_tensor(mass, **like), torch.as_tensor(diff, **like),
-                              torch.as_tensor(active, **like), alpha)
-        ctx.shapes = (x.shape, y.shape)
+        ctx.save_for_backward(torch.as_tensor(gx, **like), torch.as_tensor(gy, **like),
+                              torch.as_tensor(galpha, dtype=alpha.dtype, device=alpha.device))
         return torch.tensor(r.value, **like)
 
     @staticmethod
     def backward(ctx: Any, grad: torch.Tensor) -> Tuple[Optional[torch.Tensor], ...]:  # type: ignore[override]
-        rows, cols, mass, diff, active, alpha = ctx.saved_tensors
-        x_shape, y_shape = ctx.shapes
-        per_entry = mass[:, None] * active  # nnz x K
-        gx = torch.zeros(x_shape, dtype=mass.dtype, device=mass.device)
-        gy = torch.zeros(y_shape, dtype=mass.dtype, device=mass.device)
-        gx.index_add_(0, rows, per_entry * alpha.to(mass.dtype))
-        gy.index_add_(0, cols, -per_entry * alpha.to(mass.dtype))
-        galpha = (per_entry * diff).sum(0)
-        return grad * gx, grad * gy, (grad * galpha).to(alpha.dtype), None
+        gx, gy, galpha = ctx.saved_tensors
+        return grad * gx, grad * gy, grad.to(galpha.dtype) * galpha, None
 
 
 def matched_subdominance(imitator_features: torch.Tensor, demo_features: torch.Tensor,

@@ -98,15 +98,14 @@ objective, optimality_gap (certified) and converged.)doc");
         {
           py::gil_scoped_release release;
           step = algo::psd_step(rollouts, demos, o);
-          gradient = algo::alpha_gradient(step.match.plan, rollouts.features(), demos.features(), o.alpha,
-                                          Vector::Ones(o.alpha.size()), o.margin);
+          gradient = dominance::subdominance_gradient(rollouts, demos, step.match.plan, o.alpha, o.margin, Sense::kCost).alpha;
         }
         py::dict d;
         d["advantages"] = to_numpy(std::move(step.signal));
         d["objective"] = step.match.objective;
         d["value"] = step.match.value;
         d["marginal_error"] = step.match.marginal_error;
-        d["plan"] = to_numpy(std::move(step.match.plan));
+        d["plan"] = to_numpy(step.match.plan.dense());
         d["cost"] = to_numpy(std::move(step.cost));
         d["alpha_gradient"] = to_numpy(std::move(gradient));
         return d;

@@ -87,13 +87,8 @@ void bind_transport(py::module_& m) {
           "plan",
           [](const MatchAnswer& a) -> py::object {
             const dominance::MatchResult& r = a.result;
-            if (r.solver != dominance::MatchSolver::kExact) return to_numpy(Matrix(r.dense_plan));
-            const dominance::SparsePlan& p = r.sparse_plan;
-            if (a.dense) {
-              Matrix plan = Matrix::Zero(a.rows, a.cols);
-              for (std::size_t e = 0; e < p.mass.size(); ++e) plan(p.rows[e], p.cols[e]) = p.mass[e];
-              return to_numpy(std::move(plan));
-            }
+            if (!r.plan.is_sparse() || a.dense) return to_numpy(r.plan.dense());
+            const dominance::SparsePlan p = r.plan.entries();
             py::array_t<double> mass(static_cast<py::ssize_t>(p.mass.size()), p.mass.data());
             py::array_t<int> rows(static_cast<py::ssize_t>(p.rows.size()), p.rows.data());
             py::array_t<int> cols(static_cast<py::ssize_t>(p.cols.size()), p.cols.data());
@@ -147,6 +142,24 @@ O((N + M) K), no N x M cost; value 0 certifies PSD, Theorem 3.6),
 Returns a MatchResult: .value, .plan (scipy.sparse COO for 'exact', dense
 with dense=True; N x M array otherwise), .status, .marginal_error,
 .iterations, .row_dual, .col_dual.)doc");
+
+  m.def(
+      "_subdominance_gradient",
+      [](const MatrixRef& imitator, const MatrixRef& demos, std::vector<int> rows, std::vector<int> cols, std::vector<double> mass,
+         const Vector& alpha, double margin) {
+        const SampleSet x{Matrix(imitator)}, y{Matrix(demos)};
+        const dominance::Plan plan(x.size(), y.size(), dominance::SparsePlan{std::move(rows), std::move(cols), std::move(mass)});
+        dominance::SubdominanceGradient g;
+        {
+          py::gil_scoped_release release;
+          g = dominance::subdominance_gradient(x, y, plan, alpha, margin, Sense::kCost);
+        }
+        return py::make_tuple(to_numpy(std::move(g.imitator)), to_numpy(std::move(g.demos)), to_numpy(std::move(g.alpha)));
+      },
+      py::arg("imitator"), py::arg("demos"), py::arg("rows"), py::arg("cols"), py::arg("mass"), py::arg("alpha"),
+      py::arg("margin"),
+      "Eq. (7)'s subgradient summed over a plan's entries (cost sense): d/d imitator, d/d demos, d/d alpha "
+      "(dominance::subdominance_gradient; psd.torch's backward).");
 
   m.def(
       "emd",

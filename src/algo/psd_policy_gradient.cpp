@@ -211,8 +211,6 @@ PsdTrainResult train_psd(const env::Environment& env, const SampleSet& demos, co
   MlpWorkspace workspace;
   // the demonstrations under the environment's feature names (the subdominance needs equal names)
   const SampleSet demo_set(demos.features(), demos.weights(), env.feature_names());
-  ot::QuadraticOptions qopt;
-  qopt.lambda = options.lambda;
   const auto step = [&](int it) {
     st.iteration = it;
     IterationLog log;
@@ -258,7 +256,7 @@ PsdTrainResult train_psd(const env::Environment& env, const SampleSet& demos, co
       po.lambda = options.lambda;
       po.signal = options.signal;
       const PsdStep matched = psd_step(samples, demo_set, po);
-      const ot::TransportResult& match = matched.match;
+      const dominance::MatchResult& match = matched.match;
       log.objective = match.objective;
       log.matched = match.value;
       log.marginal_error = match.marginal_error;
@@ -266,9 +264,12 @@ PsdTrainResult train_psd(const env::Environment& env, const SampleSet& demos, co
       log.selection_objective = log.objective;
       if (options.learn_alpha && options.signal != PsdSignal::kAverageSubdominance &&
           options.selection == ModelSelection::kReferenceAlpha) {
-        const Matrix reference_cost =
-            dominance::subdominance_matrix(samples, demo_set, reference_alpha.cwiseProduct(scale), options.margin, Sense::kCost);
-        log.selection_objective = ot::solve_quadratic(samples.weights(), demo_set.weights(), reference_cost, qopt).objective;
+        dominance::MatchOptions reference;
+        reference.solver = dominance::MatchSolver::kQuadratic;
+        reference.reg = options.lambda;
+        reference.alpha = reference_alpha.cwiseProduct(scale);
+        reference.margin = options.margin;
+        log.selection_objective = dominance::match(samples, demo_set, reference).objective;
       }
       const auto pareto = dominance::pareto_dominance(samples, demo_set, Sense::kCost);
       log.pareto_min = pareto.min;
@@ -283,7 +284,8 @@ PsdTrainResult train_psd(const env::Environment& env, const SampleSet& demos, co
       }
       log.best_objective = st.best_objective;
       if (options.learn_alpha) {
-        const Vector g = alpha_gradient(match.plan, samples.features(), demo_set.features(), st.alpha, scale, options.margin);
+        const Vector g =
+            dominance::subdominance_gradient(samples, demo_set, match.plan, st.alpha, options.margin, Sense::kCost, scale).alpha;
         st.alpha = step_alpha(st.alpha, g, options.alpha_update, options.alpha_floor, st.alpha_adam);
       }
       std::copy(matched.signal.data(), matched.signal.data() + n, shared.begin());

@@ -11,7 +11,7 @@
 #include "psd/core/error.hpp"
 #include "psd/dominance/bound.hpp"
 #include "psd/dominance/pareto.hpp"
-#include "psd/dominance/subdominance.hpp"
+#include "psd/dominance/match.hpp"
 
 namespace psd::dominance {
 
@@ -198,10 +198,11 @@ GeneralizationCertificate certify_generalization(const SampleSet& imitator, cons
   c.support_points = static_cast<int>(shifted.points.rows());
   c.grid_points = shifted.grid_points;
 
-  const Vector ones = Vector::Ones(c.k);
+  MatchOptions exact;  // alpha ones, no margin
+  exact.sense = sense;
   auto matched = [&](const Matrix& points, const Vector& mass) {
     const SampleSet target(points, mass, demos.names());
-    return matched_subdominance(imitator, target, ones, 0.0, sense).value;
+    return match(imitator, target, exact).value;
   };
   const double u = shifted.unrealizable_mass;
   if (u <= kMassTolerance) {

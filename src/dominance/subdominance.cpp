@@ -11,6 +11,7 @@
 
 #include "../ot/exact_glue.hpp"
 #include "../ot/network_simplex_impl.hpp"
+#include "sparse_match.hpp"
 #include "subdominance_cost.hpp"
 #include "psd/core/error.hpp"
 
@@ -63,18 +64,12 @@ Matrix subdominance_matrix(const SampleSet& imitator, const SampleSet& demos, co
   return c;
 }
 
-MatchedSubdominance matched_subdominance(const SampleSet& imitator, const SampleSet& demos, const Vector& alpha,
-                                         double beta, Sense sense, const ot::ExactOptions& options) {
-  const Matrix cost = subdominance_matrix(imitator, demos, alpha, beta, sense);
-  MatchedSubdominance out;
-  out.match = ot::solve_exact(imitator.weights(), demos.weights(), cost, options);
-  out.value = out.match.value;
-  return out;
-}
+}  // namespace psd::dominance
 
-SparseMatchedSubdominance matched_subdominance_sparse(const SampleSet& imitator, const SampleSet& demos,
-                                                      const Vector& alpha, double beta, Sense sense,
-                                                      const ot::ExactOptions& options) {
+namespace psd::dominance::detail {
+
+SparseMatch exact_sparse_match(const SampleSet& imitator, const SampleSet& demos, const Vector& alpha, double beta, Sense sense,
+                               const ot::ExactOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   require_same_features(imitator, demos);
   const int k = imitator.num_features();
@@ -83,8 +78,8 @@ SparseMatchedSubdominance matched_subdominance_sparse(const SampleSet& imitator,
 
   const ot::detail::PositiveSupport support = ot::detail::positive_support(imitator.weights(), demos.weights());
   const int n = static_cast<int>(support.rows.size()), m = static_cast<int>(support.cols.size());
-  const detail::SubdominanceLayout layout(imitator, support.rows, demos, support.cols, alpha, sense);
-  const detail::SubdominanceCost cost = layout.cost(beta);
+  const SubdominanceLayout layout(imitator, support.rows, demos, support.cols, alpha, sense);
+  const SubdominanceCost cost = layout.cost(beta);
   // the largest cost scales the simplex's tolerance: exact, as the dense path
   // takes it, so that both make the same pivots (one O(N M K) pass)
   double max_cost = 0;
@@ -93,14 +88,14 @@ SparseMatchedSubdominance matched_subdominance_sparse(const SampleSet& imitator,
     for (int r = 0; r < n; ++r) max_cost = std::max(max_cost, ot::detail::max_abs_cost(cost.row(r, 0, m, row.data()), m));
   }
   // the duals of zero-weight rows and columns need their costs: priced from every row and column
-  std::optional<detail::SubdominanceLayout> full;
+  std::optional<SubdominanceLayout> full;
   if (n < imitator.size() || m < demos.size())
-    full.emplace(imitator, all_indices(imitator.size()), demos, all_indices(demos.size()), alpha, sense);
+    full.emplace(imitator, dominance::all_indices(imitator.size()), demos, dominance::all_indices(demos.size()), alpha, sense);
   const ot::detail::BasicSolution solution = ot::detail::solve_on_support(
       support, imitator.weights(), demos.weights(), cost, max_cost, options, [&](int i, int j) { return full->cost(beta)(i, j); });
   const auto& stats = solution.stats;
 
-  SparseMatchedSubdominance out;
+  SparseMatch out;
   out.value = solution.value;
   std::vector<std::size_t> order(solution.mass.size());
   for (std::size_t e = 0; e < order.size(); ++e) order[e] = e;
@@ -121,4 +116,4 @@ SparseMatchedSubdominance matched_subdominance_sparse(const SampleSet& imitator,
   return out;
 }
 
-}  // namespace psd::dominance
+}  // namespace psd::dominance::detail

@@ -2,7 +2,7 @@
 // Internal: eq. (7), written once. One term of the subdominance, the cost
 // model the network simplex prices from the features, and through it the
 // N x M matrix; subdominance(), subdominance_matrix() and
-// matched_subdominance_sparse() all evaluate it here, bit for bit alike.
+// exact_sparse_match() (dominance::match) all evaluate it here, bit for bit alike.
 #include <algorithm>
 #include <cstdint>
 #include <vector>

@@ -26,7 +26,7 @@
 #include "psd/core/error.hpp"
 #include "psd/dominance/pareto.hpp"
 #include "psd/dominance/stochastic.hpp"
-#include "psd/dominance/subdominance.hpp"
+#include "psd/dominance/match.hpp"
 #include "psd/experiments/lava_world_data.hpp"
 #include "psd/io/csv.hpp"
 
@@ -126,8 +126,7 @@ SplitResult run_split(const Context& c, std::uint64_t seed, int split) {
       if (n == kTrainHalf) {
         r.weak_rate.push_back(d.rate);
         r.pareto.push_back(dominance::pareto_dominance(imitators[m], test, Sense::kCost));
-        r.matched.push_back(
-            dominance::matched_subdominance(imitators[m], test, Vector::Ones(2), 0.0, Sense::kCost).value);
+        r.matched.push_back(dominance::match(imitators[m], test, {}).value);  // exact, alpha ones, no margin, cost sense
       }
     }
   }
@@ -282,7 +281,7 @@ LavaWorldReport compute_lava_world(const LavaWorldOptions& options_in) {
                           c.data.demos.subset({order.begin() + kTrainHalf, order.end()}),
                           algo::FullyRealizableResult{c.data.candidates, {}, {}, 0, 0, false}, Matrix(), {}, {}};
     const auto imitators = fit_all(c, f.train, fit_seed(o.seed, 0, kTrainHalf), &f.psd);
-    f.test_plan = dominance::matched_subdominance(f.psd.imitator, f.test, Vector::Ones(2), 0.0, Sense::kCost).match.plan;
+    f.test_plan = dominance::match(f.psd.imitator, f.test, {}).plan.dense();
     f.curves = {f.test, imitators[method_index("PSD")], imitators[method_index("MaxEnt IRL")], imitators[method_index("BROIL")]};
     f.curve_names = {"demos (test)", "PSD", "MaxEnt IRL", "BROIL (Regret)"};
     rep.figure_data = std::move(f);

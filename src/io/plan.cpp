@@ -58,15 +58,11 @@ void PlanFileOptions::validate(const std::string& path, dominance::MatchSolver s
 PlanFileReport write_plan(const std::string& path, const dominance::MatchResult& result, const PlanFileOptions& options) {
   options.validate(path, result.solver);
   const bool npy = ends_with(path, ".npy");
-  const bool exact = result.solver == dominance::MatchSolver::kExact;
   PlanFileReport report;
   std::string out;
   if (npy && options.dense) {
     // the whole array; an exact plan scattered into its N x M zeros
-    Matrix dense = exact ? Matrix::Zero(result.row_dual.size(), result.col_dual.size()) : result.dense_plan;
-    if (exact)
-      for (std::size_t e = 0; e < result.sparse_plan.mass.size(); ++e)
-        dense(result.sparse_plan.rows[e], result.sparse_plan.cols[e]) = result.sparse_plan.mass[e];
+    const Matrix dense = result.plan.dense();
     const auto rows = static_cast<std::size_t>(dense.rows()), cols = static_cast<std::size_t>(dense.cols());
     out = npy_header(rows, cols);
     out.reserve(out.size() + rows * cols * sizeof(double));
@@ -79,12 +75,13 @@ PlanFileReport write_plan(const std::string& path, const dominance::MatchResult&
   // the entries kept, in increasing (i, j) order
   std::vector<int> rows, cols;
   std::vector<double> mass;
-  if (exact) {
-    rows = result.sparse_plan.rows;
-    cols = result.sparse_plan.cols;
-    mass = result.sparse_plan.mass;
+  if (result.plan.is_sparse()) {
+    const dominance::SparsePlan entries = result.plan.entries();
+    rows = entries.rows;
+    cols = entries.cols;
+    mass = entries.mass;
   } else {
-    const Matrix& p = result.dense_plan;
+    const Matrix& p = result.plan.dense_storage();
     const double cut = options.threshold.value_or(1e-12) * p.sum();
     const Eigen::Index kept = (p.array() > 0 && p.array() >= cut).count();
     rows.reserve(static_cast<std::size_t>(kept));

@@ -6,7 +6,7 @@
 // columns are defined one way for every caller: the largest value keeping
 // f_i + g_j <= C_ij (rows first, against the kept columns; then columns,
 // against every row). Used by solve_exact (dense costs) and by
-// dominance::matched_subdominance_sparse (eq. 7 priced from the features);
+// dominance::match's exact solver (eq. 7 priced from the features);
 // solve_quadratic uses positive_support's rows and columns and
 // complete_dropped_duals.
 #include <algorithm>

@@ -61,7 +61,7 @@ TEST(PsdSignal, OneStepIsCostThenQuadraticMatchThenSignal) {
   const PsdStep step = psd_step(rollouts, demos, o);
   EXPECT_EQ(step.cost, dominance::subdominance_matrix(rollouts, demos, Vector::Ones(2), 0.01, Sense::kCost));
   EXPECT_LE(step.match.marginal_error, 1e-9);
-  EXPECT_EQ(step.signal, psd_signal(step.match.plan, step.cost, PsdSignal::kDemoNormalization));
+  EXPECT_EQ(step.signal, psd_signal(step.match.plan.dense(), step.cost, PsdSignal::kDemoNormalization));
   EXPECT_NEAR(step.signal.sum(), 0.0, 1e-15);
   Eigen::Index worst = 0;
   step.signal.maxCoeff(&worst);
@@ -91,7 +91,8 @@ TEST(PsdSignal, AlphaGradientIsTheSubgradientOfTheMatchedCost) {
   Vector alpha(2), scale = Vector::Ones(2);
   alpha << 0.5, 0.5;
   // cost = [0.5 * 2 + b]_+ + [0.5 * (-1) + b]_+ : only feature 0 active
-  const Vector grad = alpha_gradient(gamma, f, g, alpha, scale, 0.001);
+  const Vector grad =
+      dominance::subdominance_gradient(SampleSet(f), SampleSet(g), dominance::Plan(gamma), alpha, 0.001, Sense::kCost, scale).alpha;
   EXPECT_DOUBLE_EQ(grad[0], 2.0);
   EXPECT_DOUBLE_EQ(grad[1], 0.0);
 }
@@ -117,7 +118,8 @@ TEST(PsdAlpha, OneAscentStepRaisesTheMatchedCostAtAFixedPlanAndDescentLowersIt) 
   gamma << 0.2, 0.1333333333, 0.1, 0.2333333333, 0.2, 0.1333333333;
   const Vector alpha = Vector::Constant(3, 1.0 / 3), scale = Vector::Ones(3);
   const double beta = 0.001, before = matched_cost(gamma, f, g, alpha, beta);
-  const Vector grad = alpha_gradient(gamma, f, g, alpha, scale, beta);
+  const Vector grad =
+      dominance::subdominance_gradient(SampleSet(f), SampleSet(g), dominance::Plan(gamma), alpha, beta, Sense::kCost, scale).alpha;
   Adam up(3, 0.05), down(3, 0.05);
   const Vector raised = step_alpha(alpha, grad, AlphaUpdate::kAscent, 0.1, up);
   const Vector lowered = step_alpha(alpha, grad, AlphaUpdate::kDescent, 0.1, down);

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "psd/core/error.hpp"
-#include "psd/dominance/subdominance.hpp"
+#include "psd/dominance/match.hpp"
 
 namespace psd::dominance {
 
@@ -106,7 +106,7 @@ TEST(Certificate, OneDimensionalDominatorIsCertifiedAndAnEmpiricalDominatorIsNot
   EXPECT_NEAR(strong.confidence, std::max(0.0, 1 - 3 * std::exp(-2 * 3 * 0.04)), 1e-15);
   const SampleSet weak = column({3, 2}, {0.5, 0.5});
   // it dominates the demonstrations themselves (matched subdominance 0) ...
-  EXPECT_EQ(matched_subdominance(weak, demos, Vector::Ones(1), 0.0, Sense::kReward).value, 0.0);
+  EXPECT_EQ(match(weak, demos, MatchOptions{MatchSolver::kExact, std::nullopt, {}, Vector::Ones(1), 0.0, Sense::kReward}).value, 0.0);
   // ... but not the epsilon-shifted distribution
   const auto c = certify_generalization(weak, demos, 0.2, Sense::kReward);
   EXPECT_FALSE(c.certified);

@@ -3,7 +3,7 @@
 
 #include "psd/dominance/pss.hpp"
 #include "psd/dominance/stochastic.hpp"
-#include "psd/dominance/subdominance.hpp"
+#include "psd/dominance/match.hpp"
 #include "test_util.hpp"
 
 namespace psd::dominance {
@@ -27,7 +27,7 @@ TEST(Properties, ZeroMatchedSubdominanceImpliesDominanceForEverySampledTheta) {
     const SampleSet imit = trial % 2 ? improved_copy(rng, demos) : test::random_set(rng, 6, 3, 5);
     Vector alpha(3);
     alpha << 0.5 + rng.uniform(), 0.5 + rng.uniform(), 0.5 + rng.uniform();
-    const double m = matched_subdominance(imit, demos, alpha, 0.0, Sense::kCost).value;
+    const double m = match(imit, demos, MatchOptions{MatchSolver::kExact, std::nullopt, {}, alpha, 0.0, Sense::kCost}).value;
     if (m > 1e-12) continue;
     ++zero_cases;
     Rng wr(static_cast<std::uint64_t>(trial));
@@ -69,8 +69,8 @@ TEST(Properties, LemmaB1MatchedSubdominanceBoundsPssAndGrowsWithMargin) {
     const int k = 2 + trial % 2;
     const SampleSet demos = test::random_set(rng, 7, k, 6), imit = test::random_set(rng, 6, k, 6);
     const auto pss = pluralistic_subdominance(imit, demos, Sense::kCost, {.max_nodes = 200});
-    const double m0 = matched_subdominance(imit, demos, Vector::Ones(k), 0.0, Sense::kCost).value;
-    const double m1 = matched_subdominance(imit, demos, Vector::Ones(k), 0.5, Sense::kCost).value;
+    const double m0 = match(imit, demos, MatchOptions{MatchSolver::kExact, std::nullopt, {}, Vector::Ones(k), 0.0, Sense::kCost}).value;
+    const double m1 = match(imit, demos, MatchOptions{MatchSolver::kExact, std::nullopt, {}, Vector::Ones(k), 0.5, Sense::kCost}).value;
     EXPECT_LE(pss.lower, m0 + 1e-12);
     EXPECT_LE(pss.upper, m0 + 1e-9);
     EXPECT_LE(m0, m1 + 1e-12);

@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include "psd/dominance/subdominance.hpp"
+#include "psd/dominance/match.hpp"
 #include "test_util.hpp"
 
 namespace psd::dominance {
@@ -113,7 +113,7 @@ TEST(Pss, ThreeFeatureBracketIsValid) {
     const auto r = pluralistic_subdominance(imit, demos, Sense::kCost, {.max_nodes = 400});
     EXPECT_LE(r.lower, r.upper + 1e-12);
     // Lemma B.1: the bracket's upper end never exceeds matched subdominance (alpha 1, beta 0)
-    const double matched = matched_subdominance(imit, demos, Vector::Ones(3), 0.0, Sense::kCost).value;
+    const double matched = match(imit, demos, MatchOptions{MatchSolver::kExact, std::nullopt, {}, Vector::Ones(3), 0.0, Sense::kCost}).value;
     EXPECT_LE(r.upper, matched + 1e-9);
     // every grid point of the faces lies below the certified upper bound
     double grid = 0;
@@ -218,7 +218,7 @@ TEST(Pss, BracketClosesAtTheSizesPeopleEvaluate) {
     EXPECT_TRUE(r.exact) << "K = " << k << ": [" << r.lower << ", " << r.upper << "] after " << r.nodes << " regions";
     EXPECT_DOUBLE_EQ(r.lower, pss_objective(imit, demos, r.theta, Sense::kCost));
     // Lemma B.1: never above matched subdominance with alpha = 1, beta = 0
-    EXPECT_LE(r.upper, matched_subdominance(imit, demos, Vector::Ones(k), 0.0, Sense::kCost).value + 1e-9);
+    EXPECT_LE(r.upper, match(imit, demos, MatchOptions{MatchSolver::kExact, std::nullopt, {}, Vector::Ones(k), 0.0, Sense::kCost}).value + 1e-9);
     // and no theta anywhere in the cube is above the certified value
     for (int t = 0; t < 2000; ++t) {
       Vector theta(k);
@@ -236,7 +236,7 @@ TEST(Pss, ManyFeaturesStayCheapAndValid) {
   const auto r = pluralistic_subdominance(imit, demos, Sense::kCost, {.max_nodes = 3000});
   EXPECT_LE(r.lower, r.upper);
   EXPECT_DOUBLE_EQ(r.lower, pss_objective(imit, demos, r.theta, Sense::kCost));
-  EXPECT_LE(r.upper, matched_subdominance(imit, demos, Vector::Ones(14), 0.0, Sense::kCost).value + 1e-12);
+  EXPECT_LE(r.upper, match(imit, demos, MatchOptions{MatchSolver::kExact, std::nullopt, {}, Vector::Ones(14), 0.0, Sense::kCost}).value + 1e-12);
   for (int t = 0; t < 500; ++t) {
     Vector theta(14);
     for (int l = 0; l < 14; ++l) theta[l] = rng.uniform();
@@ -252,7 +252,7 @@ TEST(Pss, BudgetRunsOutWithUpperCappedByLemmaB1) {
   const auto r = pluralistic_subdominance(imit, demos, Sense::kCost, {.max_nodes = 1});
   EXPECT_FALSE(r.exact);
   EXPECT_LE(r.lower, r.upper);
-  EXPECT_LE(r.upper, matched_subdominance(imit, demos, Vector::Ones(3), 0.0, Sense::kCost).value + 1e-12);
+  EXPECT_LE(r.upper, match(imit, demos, MatchOptions{MatchSolver::kExact, std::nullopt, {}, Vector::Ones(3), 0.0, Sense::kCost}).value + 1e-12);
   const auto full = pluralistic_subdominance(imit, demos, Sense::kCost);
   ASSERT_TRUE(full.exact);
   EXPECT_LE(r.lower, full.lower + 1e-12);

@@ -1,5 +1,8 @@
 #include "psd/dominance/subdominance.hpp"
 
+#include "psd/dominance/match.hpp"
+#include "psd/ot/exact.hpp"
+
 #include <gtest/gtest.h>
 
 #include "psd/core/error.hpp"
@@ -26,12 +29,12 @@ TEST(MatchedSubdominance, FigureOneTwoModesIsZeroForTheMixture) {
   demo << 10, 1, 11, 0, 5, 4, 6, 3;
   imit << 9, 0, 5, 2;
   const SampleSet demos(demo), imitator(imit);
-  const auto m = matched_subdominance(imitator, demos, Vector::Ones(2), 0.0, Sense::kCost);
+  const auto m = match(imitator, demos, {});
   EXPECT_EQ(m.value, 0.0);
   // the compromise (8, 2) is better on average but cannot cover both modes
   Matrix mid(1, 2);
   mid << 8, 2;
-  const auto c = matched_subdominance(SampleSet(mid), demos, Vector::Ones(2), 0.0, Sense::kCost);
+  const auto c = match(SampleSet(mid), demos, {});
   // pairs: (10,1):1 (11,0):2 (5,4):3 (6,3):2, each with mass 1/4
   EXPECT_DOUBLE_EQ(c.value, 2.0);
 }
@@ -54,13 +57,15 @@ TEST(MatchedSubdominance, SparseSolveFromFeaturesEqualsTheDenseSolve) {
     for (int f = 0; f < k; ++f) alpha[f] = 0.5 + rng.uniform();
     const double beta = trial % 2 ? 0.05 : 0.0;
     const Sense sense = trial % 4 == 1 ? Sense::kReward : Sense::kCost;
-    const auto dense = matched_subdominance(imit, demos, alpha, beta, sense);
-    const auto sparse = matched_subdominance_sparse(imit, demos, alpha, beta, sense);
-    EXPECT_EQ(sparse.value, dense.value) << "trial " << trial << " pivots " << sparse.iterations << " vs " << dense.match.iterations;
-    EXPECT_LE(static_cast<int>(sparse.plan.mass.size()), n + m - 1);
-    Matrix plan = Matrix::Zero(n, m);
-    for (std::size_t e = 0; e < sparse.plan.mass.size(); ++e) plan(sparse.plan.rows[e], sparse.plan.cols[e]) = sparse.plan.mass[e];
-    EXPECT_EQ(plan, dense.match.plan) << "trial " << trial;
+    // the dense solve: the stored N x M cost to the network simplex
+    const ot::TransportResult dense =
+        ot::solve_exact(imit.weights(), demos.weights(), subdominance_matrix(imit, demos, alpha, beta, sense));
+    // dominance::match's exact solver: costs priced from the features, the plan kept sparse
+    const MatchResult sparse = match(imit, demos, MatchOptions{MatchSolver::kExact, std::nullopt, {}, alpha, beta, sense});
+    EXPECT_EQ(sparse.value, dense.value) << "trial " << trial << " pivots " << sparse.iterations << " vs " << dense.iterations;
+    ASSERT_TRUE(sparse.plan.is_sparse());
+    EXPECT_LE(static_cast<int>(sparse.plan.entries().mass.size()), n + m - 1);
+    EXPECT_EQ(sparse.plan.dense(), dense.plan) << "trial " << trial;
     EXPECT_EQ(sparse.status, ot::Status::kOptimal);
     // the duals certify the value: a.f + b.g over the rows and columns with mass
     double dual = 0;
@@ -72,8 +77,8 @@ TEST(MatchedSubdominance, SparseSolveFromFeaturesEqualsTheDenseSolve) {
     // one definition of the duals, zero-weight rows and columns included: the
     // same numbers as the dense solve's (they were NaN here before), feasible
     // on every arc, and tight for the dropped ones (the largest feasible value)
-    EXPECT_EQ(sparse.row_dual, dense.match.row_dual) << "trial " << trial;
-    EXPECT_EQ(sparse.col_dual, dense.match.col_dual) << "trial " << trial;
+    EXPECT_EQ(sparse.row_dual, dense.row_dual) << "trial " << trial;
+    EXPECT_EQ(sparse.col_dual, dense.col_dual) << "trial " << trial;
     const Matrix cost = subdominance_matrix(imit, demos, alpha, beta, sense);
     for (int i = 0; i < n; ++i) {
       double slack = INFINITY;
@@ -87,6 +92,76 @@ TEST(MatchedSubdominance, SparseSolveFromFeaturesEqualsTheDenseSolve) {
     }
     EXPECT_LE(sparse.marginal_error, 1e-12);
   }
+}
+
+// Eq. (7)'s subgradient over a fixed plan: central differences of
+// sum_ij gamma_ij subdom(x_i, y_j) in every feature of both sets and in alpha,
+// both senses, with and without a feature scale.
+TEST(SubdominanceGradient, IsTheDerivativeOfTheCostOverAFixedPlan) {
+  Rng rng(5);
+  const int n = 4, m = 3, k = 3;
+  Matrix x(n, k), y(m, k), gamma(n, m);
+  for (int i = 0; i < n; ++i)
+    for (int f = 0; f < k; ++f) x(i, f) = rng.uniform();
+  for (int j = 0; j < m; ++j)
+    for (int f = 0; f < k; ++f) y(j, f) = rng.uniform();
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < m; ++j) gamma(i, j) = (i + j) % 3 == 0 ? 0.0 : rng.uniform();
+  Vector alpha(k), scale(k);
+  alpha << 0.7, 1.3, 0.4;
+  scale << 1.0, 2.5, 0.5;
+  const double beta = 0.05, h = 1e-6;
+  for (const Sense sense : {Sense::kCost, Sense::kReward})
+    for (const bool scaled : {false, true}) {
+      const Vector s = scaled ? scale : Vector::Ones(k);
+      // the cost with alpha_eff = alpha * s (the trainer's feature scale)
+      const auto cost = [&](const Matrix& xi, const Matrix& yj, const Vector& a) {
+        return (gamma.array() *
+                subdominance_matrix(SampleSet(xi), SampleSet(yj), a.cwiseProduct(s), beta, sense).array())
+            .sum();
+      };
+      const SubdominanceGradient g =
+          subdominance_gradient(SampleSet(x), SampleSet(y), Plan(gamma), alpha, beta, sense, scaled ? scale : Vector());
+      for (int f = 0; f < k; ++f) {
+        Vector up = alpha, down = alpha;
+        up[f] += h;
+        down[f] -= h;
+        EXPECT_NEAR(g.alpha[f], (cost(x, y, up) - cost(x, y, down)) / (2 * h), 1e-6) << "alpha " << f;
+        for (int i = 0; i < n; ++i) {
+          Matrix xu = x, xd = x;
+          xu(i, f) += h;
+          xd(i, f) -= h;
+          EXPECT_NEAR(g.imitator(i, f), (cost(xu, y, alpha) - cost(xd, y, alpha)) / (2 * h), 1e-6) << i << "," << f;
+        }
+        for (int j = 0; j < m; ++j) {
+          Matrix yu = y, yd = y;
+          yu(j, f) += h;
+          yd(j, f) -= h;
+          EXPECT_NEAR(g.demos(j, f), (cost(x, yu, alpha) - cost(x, yd, alpha)) / (2 * h), 1e-6) << j << "," << f;
+        }
+      }
+    }
+  // a plan of another shape is refused
+  EXPECT_THROW(subdominance_gradient(SampleSet(x), SampleSet(y), Plan(Matrix::Zero(2, 2)), alpha, beta, Sense::kCost),
+               InvalidArgument);
+}
+
+TEST(Plan, SparseAndDenseFormsAgree) {
+  const Plan sparse(2, 3, {{0, 1}, {2, 0}, {0.25, 0.75}});
+  Matrix expected = Matrix::Zero(2, 3);
+  expected(0, 2) = 0.25;
+  expected(1, 0) = 0.75;
+  EXPECT_TRUE(sparse.is_sparse());
+  EXPECT_EQ(sparse.dense(), expected);
+  const Plan dense(expected);
+  EXPECT_FALSE(dense.is_sparse());
+  const SparsePlan e = dense.entries();
+  EXPECT_EQ(e.rows, (std::vector<int>{0, 1}));
+  EXPECT_EQ(e.cols, (std::vector<int>{2, 0}));
+  EXPECT_EQ(e.mass, (std::vector<double>{0.25, 0.75}));
+  EXPECT_EQ(&dense.dense_storage(), &dense.dense_storage());
+  EXPECT_THROW(sparse.dense_storage(), InvalidArgument);
+  EXPECT_THROW(Plan(2, 3, {{2}, {0}, {1.0}}), InvalidArgument);  // a row outside the plan
 }
 
 }  // namespace psd::dominance

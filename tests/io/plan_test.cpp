@@ -17,8 +17,9 @@ std::string temp(const std::string& name) { return (std::filesystem::temp_direct
 dominance::MatchResult regularised() {
   dominance::MatchResult r;
   r.solver = dominance::MatchSolver::kSinkhorn;
-  r.dense_plan.resize(2, 3);
-  r.dense_plan << 0.25, 1e-20, 0.25, 0.0, 0.5, 3e-13;
+  Matrix plan(2, 3);
+  plan << 0.25, 1e-20, 0.25, 0.0, 0.5, 3e-13;
+  r.plan = dominance::Plan(plan);
   r.row_dual = Vector::Zero(2);
   r.col_dual = Vector::Zero(3);
   return r;
@@ -27,7 +28,7 @@ dominance::MatchResult regularised() {
 dominance::MatchResult exact() {
   dominance::MatchResult r;
   r.solver = dominance::MatchSolver::kExact;
-  r.sparse_plan = {{0, 1}, {2, 0}, {0.5, 0.1 + 0.2}};
+  r.plan = dominance::Plan(2, 3, {{0, 1}, {2, 0}, {0.5, 0.1 + 0.2}});
   r.row_dual = Vector::Zero(2);
   r.col_dual = Vector::Zero(3);
   return r;

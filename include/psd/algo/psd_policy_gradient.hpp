@@ -145,7 +145,7 @@ Vector standardized_feature_scale(const SampleSet& demos);
 
 // One PSD-alpha* step: Adam on -gradient (ascent) or +gradient (descent),
 // then the Euclidean projection onto {sum alpha = 1, alpha >= floor}.
-// gradient: alpha_gradient() of the matched cost at the current plan.
+// gradient: dominance::subdominance_gradient(...).alpha of the matched cost at the current plan.
 Vector step_alpha(const Vector& alpha, const Vector& gradient, AlphaUpdate update, double floor, Adam& adam);
 
 }  // namespace psd::algo

@@ -17,7 +17,7 @@ struct ExactOptions {
 // solve and get zero plan rows / columns. Returns the plan, its value and the
 // dual potentials (row_dual f, col_dual g) certifying optimality.
 // O(N M) per full pricing pass; 1000 x 1000 subdominance costs take 30-130 ms
-// (docs/performance.md). dominance::matched_subdominance_sparse solves eq. (8)
+// (docs/performance.md). dominance::match (exact) solves eq. (8)
 // without the N x M matrices.
 TransportResult solve_exact(const Vector& a, const Vector& b, const MatrixRef& cost, const ExactOptions& options = {});
 

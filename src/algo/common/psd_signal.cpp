@@ -8,7 +8,6 @@
 #include "psd/core/error.hpp"
 #include "psd/core/simplex.hpp"
 #include "psd/dominance/subdominance.hpp"
-#include "psd/ot/quadratic.hpp"
 
 namespace psd::algo {
 
@@ -67,30 +66,20 @@ PsdStep psd_step(const SampleSet& rollouts, const SampleSet& demos, const PsdSte
   step.cost = dominance::subdominance_matrix(rollouts, demos, alpha, options.margin, Sense::kCost);
   if (options.signal == PsdSignal::kAverageSubdominance) {
     // subdominance minimisation: every rollout against every demonstration
-    step.match.plan = rollouts.weights() * demos.weights().transpose();
-    step.match.value = step.match.objective = (step.match.plan.array() * step.cost.array()).sum();
+    Matrix independent = rollouts.weights() * demos.weights().transpose();
+    step.match.value = step.match.objective = (independent.array() * step.cost.array()).sum();
+    step.match.plan = dominance::Plan(std::move(independent));
   } else {
-    ot::QuadraticOptions qopt;
-    qopt.lambda = options.lambda;
-    step.match = ot::solve_quadratic(rollouts.weights(), demos.weights(), step.cost, qopt);
+    dominance::MatchOptions m;
+    m.solver = dominance::MatchSolver::kQuadratic;
+    m.reg = options.lambda;
+    m.alpha = alpha;
+    m.margin = options.margin;
+    m.sense = Sense::kCost;
+    step.match = dominance::match(rollouts, demos, m);
   }
-  step.signal = psd_signal(step.match.plan, step.cost, options.signal);
+  step.signal = psd_signal(step.match.plan.dense_storage(), step.cost, options.signal);
   return step;
-}
-
-Vector alpha_gradient(const Matrix& gamma, const Matrix& rollout_features, const Matrix& demo_features,
-                      const Vector& alpha, const Vector& scale, double beta) {
-  const Eigen::Index k = alpha.size();
-  Vector g = Vector::Zero(k);
-  for (Eigen::Index i = 0; i < gamma.rows(); ++i)
-    for (Eigen::Index j = 0; j < gamma.cols(); ++j) {
-      if (gamma(i, j) <= 0) continue;
-      for (Eigen::Index f = 0; f < k; ++f) {
-        const double d = scale[f] * (rollout_features(i, f) - demo_features(j, f));
-        if (alpha[f] * d + beta > 0) g[f] += gamma(i, j) * d;
-      }
-    }
-  return g;
 }
 
 Vector project_alpha(const Vector& alpha, double floor) {

@@ -6,7 +6,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "psd/dominance/subdominance.hpp"
+#include "psd/dominance/match.hpp"
 
 int main() {
   using psd::Matrix;
@@ -14,11 +14,10 @@ int main() {
   demos << 2, 4, 4, 2;
   good << 1, 3, 3, 1;
   worse << 2, 4, 4, 2;
-  const psd::Vector alpha = psd::Vector::Ones(2);
-  const double zero = psd::dominance::matched_subdominance(psd::SampleSet(good), psd::SampleSet(demos), alpha, 1.0,
-                                                           psd::Sense::kCost).value;
-  const double two = psd::dominance::matched_subdominance(psd::SampleSet(worse), psd::SampleSet(demos), alpha, 1.0,
-                                                          psd::Sense::kCost).value;
+  psd::dominance::MatchOptions options;  // exact, alpha all ones, cost sense
+  options.margin = 1.0;
+  const double zero = psd::dominance::match(psd::SampleSet(good), psd::SampleSet(demos), options).value;
+  const double two = psd::dominance::match(psd::SampleSet(worse), psd::SampleSet(demos), options).value;
   std::printf("matched subdominance %g %g\n", zero, two);
   return std::abs(zero) < 1e-12 && std::abs(two - 2.0) < 1e-12 ? 0 : 1;
 }

@@ -5,7 +5,7 @@
 #include <string_view>
 
 #include "psd/core/sample_set.hpp"
-#include "psd/ot/transport_result.hpp"
+#include "psd/dominance/match.hpp"
 
 namespace psd::algo {
 
@@ -45,19 +45,15 @@ struct PsdStepOptions {
 };
 
 struct PsdStep {
-  Matrix cost;               // N x M subdominance of rollout i against demonstration j (cost sense)
-  ot::TransportResult match; // plan gamma (N x M), value <gamma, C>, objective value + lambda ||gamma||^2
-  Vector signal;             // N per-rollout signals a_i of eq. (10) / (11); they sum to zero
+  Matrix cost;                    // N x M subdominance of rollout i against demonstration j (cost sense)
+  dominance::MatchResult match;   // dominance::match's: dense plan gamma (N x M), value <gamma, C>, objective value + lambda ||gamma||^2
+  Vector signal;                  // N per-rollout signals a_i of eq. (10) / (11); they sum to zero
 };
 
 // rollouts and demos: cost-sense features with the same names; their weights
-// are the matching's marginals. O(N M K) for the cost plus one quadratic OT.
+// are the matching's marginals. O(N M K) for the cost (twice: once for the
+// signal, once inside dominance::match) plus one quadratic OT.
 PsdStep psd_step(const SampleSet& rollouts, const SampleSet& demos, const PsdStepOptions& options);
-
-// Gradient of sum_ij gamma_ij sum_k [scale_k alpha_k d_ijk + beta]_+ with respect to alpha, where
-// d_ijk = f_k(rollout_i) - f_k(demo_j) (cost sense), gamma held fixed.
-Vector alpha_gradient(const Matrix& gamma, const Matrix& rollout_features, const Matrix& demo_features,
-                      const Vector& alpha, const Vector& scale, double beta);
 
 // Euclidean projection onto {sum alpha = 1, alpha_k >= floor}.
 Vector project_alpha(const Vector& alpha, double floor);
