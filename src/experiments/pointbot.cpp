@@ -96,7 +96,7 @@ PolicyExperiment pointbot_experiment(const PolicyExperimentOptions& options) {
   x.demos = load("demos", false, kPointBotTrainingSeed);
   x.withheld = load("demos_withheld", false, kPointBotWithheldSeed);
   x.noisy = load("demos_noisy", true, kPointBotTrainingSeed);
-  x.signal = algo::PsdSignal::kDemoNormalization;  // Section 4.3 for Point Bot
+  x.signal = algo::PsdSignal::kDemoNormalizationSum;  // Section 4.3 for Point Bot: eq. (10) as printed (docs/readings.md)
   x.checkpoint_every = 100;
   x.baseline_rollouts = 30;
   x.quick = QuickBudget{20, 5, 200, 100, 200};

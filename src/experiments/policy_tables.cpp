@@ -20,11 +20,17 @@ SampleSet scaled(const SampleSet& s, const Vector& inverse_sigma) {
 
 }  // namespace
 
+Vector range_tolerance(const SampleSet& set, double relative) {
+  if (relative == 0) return Vector();
+  const Matrix& f = set.features();
+  return relative * (f.colwise().maxCoeff() - f.colwise().minCoeff()).transpose();
+}
+
 PolicyRow evaluate_samples(const std::string& method, const SampleSet& samples, const SampleSet& demos,
-                           const Matrix& thetas, double share, const std::vector<PaperRow>& paper) {
+                           const Matrix& thetas, double share, const std::vector<PaperRow>& paper, double relative_tolerance) {
   PolicyRow row;
   row.method = method;
-  const auto p = dominance::pareto_dominance(samples, demos, Sense::kCost);
+  const auto p = dominance::pareto_dominance(samples, demos, Sense::kCost, range_tolerance(demos, relative_tolerance));
   const auto d = dominance::dominance_rate(samples, demos, thetas, Sense::kCost);
   row.pareto_min = p.min;
   row.pareto_avg = p.avg;
@@ -55,18 +61,20 @@ std::vector<PolicyRow> table2_rows(const env::Environment& env, const Demonstrat
                                    const std::vector<std::pair<std::string, const std::vector<env::Trajectory>*>>& learners,
                                    const Matrix& thetas,
                                    const std::function<double(const std::vector<env::Trajectory>&)>& share,
-                                   const std::vector<PaperRow>& paper, Scoring scoring, DemoRow demo_row) {
+                                   const std::vector<PaperRow>& paper, const EvaluationOptions& evaluation) {
   const SampleSet train = env::feature_set(env, training.trajectories);
-  const SampleSet test = scoring == Scoring::kWithheld ? env::feature_set(env, withheld.trajectories) : train;
-  std::vector<PolicyRow> rows{evaluate_samples(to_string(Learner::kDemonstrations), train, test, thetas, share(training.trajectories), paper)};
-  if (scoring == Scoring::kTrainingLeaveOneOut || demo_row == DemoRow::kLeaveOneOut) {
-    const auto loo = dominance::leave_one_out_pareto_dominance(train, Sense::kCost);
+  const SampleSet test = evaluation.scoring == Scoring::kWithheld ? env::feature_set(env, withheld.trajectories) : train;
+  const double tol = evaluation.pareto_tolerance;
+  std::vector<PolicyRow> rows{
+      evaluate_samples(to_string(Learner::kDemonstrations), train, test, thetas, share(training.trajectories), paper, tol)};
+  if (evaluation.scoring == Scoring::kTrainingLeaveOneOut || evaluation.demo_row == DemoRow::kLeaveOneOut) {
+    const auto loo = dominance::leave_one_out_pareto_dominance(train, Sense::kCost, range_tolerance(train, tol));
     rows[0].pareto_min = loo.min;
     rows[0].pareto_avg = loo.avg;
     rows[0].pareto_max = loo.max;
   }
   for (const auto& [name, trajectories] : learners)
-    rows.push_back(evaluate_samples(name, env::feature_set(env, *trajectories), test, thetas, share(*trajectories), paper));
+    rows.push_back(evaluate_samples(name, env::feature_set(env, *trajectories), test, thetas, share(*trajectories), paper, tol));
   return rows;
 }
 

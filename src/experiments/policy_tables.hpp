@@ -15,8 +15,13 @@ namespace psd::experiments {
 
 // Pareto and stochastic dominance of samples against the evaluation
 // demonstrations (cost sense); `share` fills PolicyStats::mode_share.
+// relative_tolerance: Pareto dominance within that fraction of each
+// feature's range over `demos` (the tolerance reading; 0: exact).
 PolicyRow evaluate_samples(const std::string& method, const SampleSet& samples, const SampleSet& demos,
-                           const Matrix& thetas, double share, const std::vector<PaperRow>& paper);
+                           const Matrix& thetas, double share, const std::vector<PaperRow>& paper, double relative_tolerance = 0);
+
+// relative x (max_k - min_k) of each feature over `set`; empty for 0 (exact comparisons).
+Vector range_tolerance(const SampleSet& set, double relative);
 
 // Table 2's rows: the Demonstrations row, then one per learner, in the
 // order given (each learner's name and evaluation rollouts).
@@ -28,12 +33,13 @@ PolicyRow evaluate_samples(const std::string& method, const SampleSet& samples, 
 // rates those of the set against itself (weak 1, strict 0).
 // DemoRow::kLeaveOneOut: the Demonstrations row's Pareto dominance is the
 // leave-one-out one above whatever the scoring (the learners' rows unchanged).
+// EvaluationOptions::pareto_tolerance: every Pareto comparison within that
+// fraction of each feature's range over the demonstrations compared with.
 std::vector<PolicyRow> table2_rows(const env::Environment& env, const Demonstrations& training,
                                    const Demonstrations& withheld,
                                    const std::vector<std::pair<std::string, const std::vector<env::Trajectory>*>>& learners,
                                    const Matrix& thetas, const std::function<double(const std::vector<env::Trajectory>&)>& share,
-                                   const std::vector<PaperRow>& paper, Scoring scoring = Scoring::kWithheld,
-                                   DemoRow demo_row = DemoRow::kAsScored);
+                                   const std::vector<PaperRow>& paper, const EvaluationOptions& evaluation = {});
 
 
 // Row-wise mean and standard deviation over seeds (the tables must list the

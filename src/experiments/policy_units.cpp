@@ -119,8 +119,8 @@ SeedRun assemble_seed(const PolicyExperiment& x, const PolicyExperimentOptions& 
     if (l->data == LearnerData::kTraining) main.emplace_back(l->name, &scored.at(l->name));
     else
       out.noisy.push_back(evaluate_samples(l->name, env::feature_set(env, scored.at(l->name)), withheld_set, thetas,
-                                           x.share(scored.at(l->name)), x.paper));
-  out.table = table2_rows(env, x.demos, x.withheld, main, thetas, x.share, x.paper, evaluation.scoring, evaluation.demo_row);
+                                           x.share(scored.at(l->name)), x.paper, evaluation.pareto_tolerance));
+  out.table = table2_rows(env, x.demos, x.withheld, main, thetas, x.share, x.paper, evaluation);
   // files and curve panels in unit order (the training-curve figure's panel order)
   for (const LearnerSpec* l : order) {
     LearnerResult& r = learners.at(l->name);

@@ -65,7 +65,7 @@ nlohmann::json settings_json(const ReadingSettings& s) {
           {"alpha_selection", static_cast<int>(s.alpha_selection)},
           {"evaluation",
            {static_cast<int>(e.scoring), static_cast<int>(e.demo_row), static_cast<int>(e.theta), static_cast<int>(e.theta_features),
-            e.scored_rollouts}}};
+            e.scored_rollouts, e.pareto_tolerance}}};
 }
 }  // namespace
 
@@ -96,15 +96,15 @@ TEST(Readings, ParseLabelAndScope) {
   l.set("lambda=per-rollout");
   EXPECT_DOUBLE_EQ(l.settings(o).matching_lambda, 0.03);
   // the all-literal combinations of docs/readings.md
-  EXPECT_EQ(all_literal_readings(ReadingScope::kPointBot).label(),
-            "eq10-baseline=sum;alpha-update=descent;alpha-selection=current");  // episode=goal: docs/readings.md
-  EXPECT_EQ(all_literal_readings(ReadingScope::kReacher).label(), "expert-p=shared;alpha-update=descent;alpha-selection=current");
+  // (eq. (10) as printed and C.2's model selection are headlines; episode=goal: docs/readings.md)
+  EXPECT_EQ(all_literal_readings(ReadingScope::kPointBot).label(), "alpha-update=descent");
+  EXPECT_EQ(all_literal_readings(ReadingScope::kReacher).label(), "expert-p=shared;alpha-update=descent");
   // the study: headline, every other value alone, all-literal
   const auto study = study_readings(ReadingScope::kPointBot);
   EXPECT_EQ(study.front().name, "headline");
   EXPECT_EQ(study.back().name, "all-literal");
-  EXPECT_EQ(study.size(), 15u);  // with the three evaluation-only readings demo-row, theta, eval-rollouts
-  EXPECT_EQ(study_readings(ReadingScope::kReacher).size(), 13u);  // no episode, demos or eq10-baseline
+  EXPECT_EQ(study.size(), 16u);  // with the four evaluation-only readings demo-row, theta, eval-rollouts, tolerance
+  EXPECT_EQ(study_readings(ReadingScope::kReacher).size(), 14u);  // no episode, demos or eq10-baseline
   // the calibrated demonstrations exist for goal-terminated episodes only
   Readings c;
   c.set("demos=calibrated");
@@ -122,7 +122,7 @@ TEST(Readings, EachValueChangesTheSettingsItNames) {
   EXPECT_EQ(headline.matching_lambda, o.lambda);
   EXPECT_FALSE(headline.signal.has_value());
   EXPECT_EQ(headline.alpha_update, algo::AlphaUpdate::kAscent);
-  EXPECT_EQ(headline.alpha_selection, algo::ModelSelection::kReferenceAlpha);
+  EXPECT_EQ(headline.alpha_selection, algo::ModelSelection::kCurrentAlpha);  // C.2's words
   const auto with = [&](const char* kv) {
     Readings r;
     r.set(kv);
@@ -132,9 +132,11 @@ TEST(Readings, EachValueChangesTheSettingsItNames) {
   EXPECT_EQ(with("episode=fixed-horizon").data_set, kPointBotFixedHorizonDir);
   EXPECT_EQ(with("demos=calibrated").data_set, kPointBotCalibratedDir);
   EXPECT_EQ(with("expert-p=shared").data_set, kReacherSharedPDir);
-  EXPECT_EQ(with("eq10-baseline=sum").signal, algo::PsdSignal::kDemoNormalizationSum);
+  EXPECT_EQ(with("eq10-baseline=mean").signal, algo::PsdSignal::kDemoNormalization);  // our correction; the headline is the experiment's (printed) eq. (10)
   EXPECT_EQ(with("alpha-update=descent").alpha_update, algo::AlphaUpdate::kDescent);
-  EXPECT_EQ(with("alpha-selection=current").alpha_selection, algo::ModelSelection::kCurrentAlpha);
+  EXPECT_EQ(with("alpha-selection=uniform").alpha_selection, algo::ModelSelection::kReferenceAlpha);
+  EXPECT_EQ(with("tolerance=1e-6").evaluation.pareto_tolerance, 1e-6);
+  EXPECT_EQ(headline.evaluation.pareto_tolerance, 0.0);
   EXPECT_TRUE(with("train-features=standardized").standardize_features);
   EXPECT_EQ(with("scoring=training-loo").evaluation.scoring, Scoring::kTrainingLeaveOneOut);
   EXPECT_EQ(with("theta-features=standardized").evaluation.theta_features, FeatureScale::kStandardized);
@@ -494,7 +496,7 @@ TEST(UnitCache, KeysFollowTheInputsEachLearnerReads) {
   EXPECT_EQ(k[3], base[3]);
   // alpha's selection changes PSD-alpha* only
   PolicyExperimentOptions selection = o;
-  selection.readings.set("alpha-selection=current");
+  selection.readings.set("alpha-selection=uniform");
   k = keys(selection);
   EXPECT_EQ(k[0], base[0]);
   EXPECT_NE(k[1], base[1]);

@@ -12,14 +12,17 @@ struct ParetoDominance {
   double max = 0;   // max over demonstrations
 };
 
-// Feature comparisons are exact (no tolerance); "no worse" is <= for costs
-// and >= for rewards. O(N M K).
-ParetoDominance pareto_dominance(const SampleSet& imitator, const SampleSet& demos, Sense sense);
+// "No worse" is <= for costs and >= for rewards; the comparisons are exact
+// unless `tolerance` (K entries >= 0, in the features' units) lets a sample
+// be worse by up to tolerance_k in feature k. O(N M K). InvalidArgument for a
+// tolerance of another size or with a negative entry.
+ParetoDominance pareto_dominance(const SampleSet& imitator, const SampleSet& demos, Sense sense,
+                                 const Vector& tolerance = Vector());
 
 // Leave-one-out: P(another row of `set` no worse than row j), the other rows'
 // weights renormalised, for every row j; a row is never compared with
-// itself. Needs at least two rows. O(N^2 K).
-ParetoDominance leave_one_out_pareto_dominance(const SampleSet& set, Sense sense);
+// itself. Needs at least two rows. O(N^2 K). `tolerance` as above.
+ParetoDominance leave_one_out_pareto_dominance(const SampleSet& set, Sense sense, const Vector& tolerance = Vector());
 
 // Indices of the rows of `set` not Pareto-dominated by another row (a row
 // dominates another if it is no worse everywhere and better somewhere;

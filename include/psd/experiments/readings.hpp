@@ -35,6 +35,9 @@ struct EvaluationOptions {
   ThetaDistribution theta = ThetaDistribution::kSimplex;
   FeatureScale theta_features = FeatureScale::kRaw;
   int scored_rollouts = 0;  // each learner scored on its first n evaluation rollouts; 0: all
+  // Pareto dominance within this fraction of each feature's range over the
+  // demonstrations compared with (0: exact comparisons)
+  double pareto_tolerance = 0;
 };
 
 // What the readings set, for one run.
@@ -48,7 +51,7 @@ struct ReadingSettings {
   std::optional<algo::PsdSignal> signal;     // the signal where it is not the experiment's own
   bool standardize_features = false;         // train on f_k * K / sigma_k (algo::standardized_feature_scale)
   algo::AlphaUpdate alpha_update = algo::AlphaUpdate::kAscent;  // PSD-alpha*'s; its ablation row takes the other
-  algo::ModelSelection alpha_selection = algo::ModelSelection::kReferenceAlpha;  // PSD-alpha*'s kept policy
+  algo::ModelSelection alpha_selection = algo::ModelSelection::kCurrentAlpha;  // PSD-alpha*'s kept policy (C.2)
   EvaluationOptions evaluation;
 };
 
