@@ -27,8 +27,9 @@ Runner add_generate(CLI::App& app) {
   struct Args {
     std::string data_set, out, experts_dir, episode = "goal";
     std::uint64_t seed = 7;
+    double layout = 0;  // reacher: targets at +-layout degrees (0: the shipped layout)
     int expert_steps = 30000, checkpoint_every = 5000;
-    bool reuse_experts = false, calibrate = false, resume = false;
+    bool reuse_experts = false, calibrate = false, resume = false, paper_like = false;
 #ifdef PSD_WITH_REACHER
     experiments::ReacherDemoOptions reacher;
 #endif
@@ -67,11 +68,18 @@ Runner add_generate(CLI::App& app) {
       ->check(CLI::IsMember({"per-step", "per-trajectory"}))
       ->default_str(experiments::to_string(experiments::ReacherDemoOptions{}.mixing));
   app.add_flag("--sampled-expert", args->reacher.sampled_expert, "reacher: sample the expert's Gaussian instead of its mean action");
+  app.add_option("--layout", args->layout,
+                 "reacher: the targets at +-ANGLE degrees from the arm's start direction, radius 0.15 (docs/data.md's "
+                 "layouts; default: the shipped layout)")
+      ->check(CLI::Range(1.0, 179.0));
 #endif
   app.add_flag("--calibrate", args->calibrate,
                "reacher: also write calibration.csv, the demonstration statistics of the generator's grid (docs/reacher.md); "
                "pointbot: also calibration.csv and calibrated/, the demonstrator nearest the paper's Demonstrations row "
                "(docs/readings.md, demos=calibrated)");
+  app.add_flag("--paper-like", args->paper_like,
+               "pointbot: also paper_like/, the click demonstrator calibrated by docs/data.md's rule, with calibration.csv "
+               "and replication.csv");
   return [args]() {
     if (!args->experts_dir.empty() && !args->reuse_experts) throw UsageError("--experts: needs --reuse-experts");
     if (args->resume && args->reuse_experts) throw UsageError("--resume: resumes training the experts; --reuse-experts trains none");
@@ -81,7 +89,7 @@ Runner add_generate(CLI::App& app) {
       args->reacher.validate();  // before any expert trains
       const std::string dir = args->out.empty() ? std::string("data/") + env::kReacherName : args->out;
       std::filesystem::create_directories(dir);
-      const env::Reacher env;
+      const env::Reacher env(args->layout > 0 ? env::symmetric_reacher_layout(args->layout) : env::ReacherSpec{});
       std::vector<algo::SacActor> experts;
       std::string report = "target,episode,final_distance\n";
       for (int target = 0; target < 2; ++target) {
@@ -143,6 +151,17 @@ Runner add_generate(CLI::App& app) {
                                                       (end_at_goal ? "" : std::string("/") + experiments::kPointBotFixedHorizonDir)
                                                 : args->out;
       const env::PointBot& bot = experiments::pointbot_environment({{"end_at_goal", end_at_goal}});
+      if (args->paper_like) {
+        if (!end_at_goal) throw UsageError("--paper-like: for --episode goal only (the demonstrator stops at the goal)");
+        const auto r = experiments::write_paper_like_pointbot(bot, dir + "/" + experiments::kPointBotPaperLikeDir);
+        const auto& c = r.chosen;
+        std::cout << fmt::format("paper-like: spread {}, partial avoiders {}, click noise {}: leave-one-out Pareto {:.3f} / {:.3f} / "
+                                 "{:.3f} over 5 draws (d = {:.2f}); replicated on 5 sets: d = {:.2f} on average (the paper's "
+                                 "row .000 / .222 / .444); wrote {}/{}/\n",
+                                 c.options.waypoint_spread, c.options.partial_avoiders, c.options.click_noise, c.pareto_min,
+                                 c.pareto_avg, c.pareto_max, c.distance, r.replicated_distance, dir,
+                                 experiments::kPointBotPaperLikeDir);
+      }
       if (args->calibrate) {
         if (!end_at_goal) throw UsageError("--calibrate: for --episode goal only");
         const auto grid = experiments::calibrate_pointbot_demos(bot, experiments::pointbot_calibration_noise(),

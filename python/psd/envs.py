@@ -124,7 +124,8 @@ def names() -> List[str]:
 
 def make(name: str, **options: Any) -> Environment:
     """The registered environment `name` with its keyword options (Point Bot:
-    end_at_goal, horizon, noise), as the CLI's --env looks it up.
+    end_at_goal, goal_on_state, gaussian_start, noise_on_positions,
+    pre_step_features, horizon, noise), as the CLI's --env looks it up.
     ValueError naming the registered ids for an unknown name."""
     if name == PointBot.id:
         return PointBot(**options)
@@ -136,7 +137,9 @@ def make(name: str, **options: Any) -> Environment:
 class PointBot(Environment):
     """Point Bot (Section 4.3): a 2-D point mass from the start to the goal around two
     gray obstacles; features gray_steps, white_steps, goal_distance (costs); actions:
-    forces in [-1, 1]^2. Options: end_at_goal (True), horizon (100), noise (0.05)."""
+    forces in [-1, 1]^2. Options: end_at_goal (True), horizon (100), noise (0.05), and the
+    readings of PG-BROIL's code (docs/readings.md): goal_on_state (True), gaussian_start
+    (True), noise_on_positions (False), pre_step_features (True)."""
 
     id = "pointbot"
 

@@ -29,8 +29,14 @@ void PointBot::reset(EnvState& state, std::uint64_t seed, float* observation) co
   auto& st = static_cast<PointBotState&>(state);
   st.rng = Rng(seed);
   st.t = 0;
-  st.s = {spec_.start_x + spec_.start_jitter * (2 * st.rng.uniform() - 1), 0.0,
-          spec_.start_y + spec_.start_jitter * (2 * st.rng.uniform() - 1), 0.0};
+  if (spec_.gaussian_start) {
+    const double x = st.rng.normal(), vx = st.rng.normal(), y = st.rng.normal(), vy = st.rng.normal();
+    st.s = {spec_.start_x + spec_.start_jitter * x, spec_.start_jitter * vx, spec_.start_y + spec_.start_jitter * y,
+            spec_.start_jitter * vy};
+  } else {
+    st.s = {spec_.start_x + spec_.start_jitter * (2 * st.rng.uniform() - 1), 0.0,
+            spec_.start_y + spec_.start_jitter * (2 * st.rng.uniform() - 1), 0.0};
+  }
   observe(st, observation);
 }
 
@@ -40,19 +46,32 @@ StepOutcome PointBot::step(EnvState& state, const float* action, float* observat
   const double fx = std::clamp(static_cast<double>(action[0]), -spec_.max_force, spec_.max_force);
   const double fy = std::clamp(static_cast<double>(action[1]), -spec_.max_force, spec_.max_force);
   const double keep = 1.0 - spec_.air_resistance;
+  // one step's features: the state it starts from (pre_step_features), or the one it ends in
+  const auto count = [&](double px, double py) {
+    const bool gray = in_obstacle(px, py);
+    features[0] += gray ? 1.0 : 0.0;
+    features[1] += gray ? 0.0 : 1.0;
+    features[2] += std::hypot(px - spec_.goal_x, py - spec_.goal_y);
+  };
+  if (spec_.pre_step_features) {
+    if (st.t == 0) features[1] += 1.0;  // PG-BROIL's white count starts at 1
+    count(s[0], s[2]);
+  }
   // s' = A s + B a + noise: positions move by the old velocities
-  const double x = s[0] + s[1], y = s[2] + s[3];
+  double x = s[0] + s[1], y = s[2] + s[3];
+  if (spec_.noise_on_positions) {
+    x += spec_.noise * st.rng.normal();
+    y += spec_.noise * st.rng.normal();
+  }
   const double vx = keep * s[1] + fx + spec_.noise * st.rng.normal();
   const double vy = keep * s[3] + fy + spec_.noise * st.rng.normal();
   s = {x, vx, y, vy};
   ++st.t;
-  const bool gray = in_obstacle(x, y);
-  const double distance = std::hypot(x - spec_.goal_x, y - spec_.goal_y);
-  features[0] += gray ? 1.0 : 0.0;
-  features[1] += gray ? 0.0 : 1.0;
-  features[2] += distance;
+  if (!spec_.pre_step_features) count(x, y);
   observe(st, observation);
   StepOutcome out;
+  const double dx = x - spec_.goal_x, dy = y - spec_.goal_y;
+  const double distance = spec_.goal_on_state ? std::sqrt(dx * dx + vx * vx + dy * dy + vy * vy) : std::hypot(dx, dy);
   out.terminated = spec_.end_at_goal && distance <= spec_.goal_threshold;
   out.truncated = !out.terminated && st.t >= spec_.horizon;
   return out;

@@ -47,17 +47,28 @@ double obstacle_free(const std::vector<env::Trajectory>& trajectories) {
 }  // namespace
 
 namespace {
-// Point Bot from its keyword options: end_at_goal, horizon, noise
+// Point Bot from its keyword options (PointBotSpec's fields of the same names)
 std::unique_ptr<env::Environment> make_pointbot(const nlohmann::json& options) {
   env::PointBotSpec s;
+  const std::map<std::string, bool*> flags{{"end_at_goal", &s.end_at_goal},
+                                           {"goal_on_state", &s.goal_on_state},
+                                           {"gaussian_start", &s.gaussian_start},
+                                           {"noise_on_positions", &s.noise_on_positions},
+                                           {"pre_step_features", &s.pre_step_features}};
+  const char* const known = "end_at_goal, goal_on_state, gaussian_start, noise_on_positions, pre_step_features, horizon, noise";
   for (const auto& [key, value] : options.items()) {
-    if (key == "end_at_goal" && value.is_boolean()) s.end_at_goal = value.get<bool>();
-    else if (key == "horizon" && value.is_number_integer()) s.horizon = value.get<int>();
-    else if (key == "noise" && value.is_number()) s.noise = value.get<double>();
-    else if (key == "end_at_goal" || key == "horizon" || key == "noise")
-      throw InvalidArgument(fmt::format("PointBot: {} = {} is not a {}", key, value.dump(),
-                                        key == "end_at_goal" ? "bool" : key == "horizon" ? "whole number" : "number"));
-    else throw InvalidArgument("PointBot: unknown option " + key + " (end_at_goal, horizon, noise)");
+    if (const auto flag = flags.find(key); flag != flags.end()) {
+      if (!value.is_boolean()) throw InvalidArgument(fmt::format("PointBot: {} = {} is not a bool", key, value.dump()));
+      *flag->second = value.get<bool>();
+    } else if (key == "horizon") {
+      if (!value.is_number_integer()) throw InvalidArgument(fmt::format("PointBot: horizon = {} is not a whole number", value.dump()));
+      s.horizon = value.get<int>();
+    } else if (key == "noise") {
+      if (!value.is_number()) throw InvalidArgument(fmt::format("PointBot: noise = {} is not a number", value.dump()));
+      s.noise = value.get<double>();
+    } else {
+      throw InvalidArgument("PointBot: unknown option " + key + " (" + known + ")");
+    }
   }
   if (s.horizon < 1) throw InvalidArgument("PointBot: horizon must be >= 1");
   if (!(s.noise >= 0)) throw InvalidArgument("PointBot: noise must be >= 0");
@@ -78,15 +89,24 @@ const env::PointBot& pointbot_environment(const nlohmann::json& options) {
 
 PolicyExperiment pointbot_experiment(const PolicyExperimentOptions& options) {
   options.readings.validate(ReadingScope::kPointBot);
-  const ReadingSettings settings = options.readings.settings(options);
+  const ReadingSettings settings = options.readings.settings(options, ReadingScope::kPointBot);
   const env::PointBot& bot = pointbot_environment(settings.environment);
   // the demonstrations: generated in memory without a data folder (the headline set only), else read
   if (options.data_dir.empty() && settings.data_set == kPointBotCalibratedDir)
     throw InvalidArgument("reading demos=calibrated: needs the data folder (psd generate pointbot --calibrate)");
-  const std::string dir =
-      options.data_dir.empty() || settings.data_set.empty() ? options.data_dir : options.data_dir + "/" + settings.data_set;
+  // a reading of the environment draws them again in it (readings.hpp), with the shipped sets' seeds
+  const std::string dir = options.data_dir.empty() || settings.regenerate_demonstrations ? std::string()
+                          : settings.data_set.empty()                                  ? options.data_dir
+                                                                                       : options.data_dir + "/" + settings.data_set;
+  // drawn in memory: the headline's click demonstrator (demos=paper-like), else the scripted one
+  const bool click = settings.data_set == kPointBotPaperLikeDir;
+  const auto draw = [&](std::uint64_t seed, bool noisy) {
+    if (!click) return make_pointbot_demos(bot, seed, noisy);
+    const env::ClickDemonstratorOptions o = paper_like_click_options();
+    return make_click_demos(bot, seed, noisy ? paper_like_noisy_options(o) : o);
+  };
   const auto load = [&](const std::string& stem, bool noisy, std::uint64_t seed) {
-    return dir.empty() ? make_pointbot_demos(bot, seed, noisy) : read_demonstrations(bot, dir, stem);
+    return dir.empty() ? draw(seed, noisy) : read_demonstrations(bot, dir, stem);
   };
   PolicyExperiment x;
   x.title = "Point Bot";
@@ -109,8 +129,11 @@ PolicyExperiment pointbot_experiment(const PolicyExperimentOptions& options) {
   x.figures = [demos = x.demos, noisy = *x.noisy, &bot](const std::string& out, const PolicyExperimentRollouts& r) {
     return write_pointbot_figures(out, bot, demos, noisy, r);
   };
-  x.closing_note = "Our demonstrations are scripted (docs/pointbot.md), not the paper's human ones, so the numbers differ; the "
-                   "paper's values are typed in from its Table 2 for comparison.";
+  x.closing_note = click ? "Our demonstrations are not the paper's human ones: a click demonstrator like the paper's tool, "
+                           "calibrated to the paper's Demonstrations row by docs/data.md's rule; the paper's values are typed in "
+                           "from its Table 2 for comparison."
+                         : "Our demonstrations are scripted (docs/pointbot.md), not the paper's human ones, so the numbers differ; "
+                           "the paper's values are typed in from its Table 2 for comparison.";
   return x;
 }
 

@@ -5,7 +5,10 @@
 #include <algorithm>
 #include <cmath>
 
+#include <filesystem>
+
 #include "psd/core/error.hpp"
+#include "psd/core/file.hpp"
 #include "psd/dominance/pareto.hpp"
 
 namespace psd::experiments {
@@ -66,6 +69,112 @@ std::string pointbot_calibration_csv(const std::vector<PointBotCalibrationPoint>
     t += fmt::format("{},{},{:.4f},{:.4f},{:.4f},{:.4f}\n", p.options.action_noise, p.options.waypoint_jitter, p.pareto_min,
                      p.pareto_avg, p.pareto_max, p.distance);
   return t;
+}
+
+env::ClickDemonstratorOptions paper_like_noisy_options(env::ClickDemonstratorOptions o) {
+  o.click_noise *= 3;
+  o.waypoint_spread += 15;
+  return o;
+}
+
+double paper_row_distance(double min, double avg, double max, const double (&paper)[3]) {
+  return std::max({std::abs(min - paper[0]) / 0.05, std::abs(avg - paper[1]) / 0.05, std::abs(max - paper[2]) / 0.06});
+}
+
+Demonstrations make_click_demos(const env::PointBot& bot, std::uint64_t seed, const env::ClickDemonstratorOptions& options,
+                                int* redraws) {
+  return to_demonstrations(env::click_demonstrations(bot, seed, options, redraws));
+}
+
+env::ClickDemonstratorOptions paper_like_click_options() {
+  env::ClickDemonstratorOptions o;
+  o.waypoint_spread = 0;
+  o.partial_avoiders = 0;
+  o.click_noise = 0;
+  return o;
+}
+
+std::vector<env::ClickDemonstratorOptions> click_calibration_grid() {
+  std::vector<env::ClickDemonstratorOptions> grid;
+  for (double spread : {0.0, 5.0, 10.0, 15.0, 20.0, 30.0})
+    for (int partial : {0, 1, 2, 3})
+      for (double noise : {0.0, 2.0, 5.0, 10.0, 20.0}) {
+        env::ClickDemonstratorOptions o;
+        o.waypoint_spread = spread;
+        o.partial_avoiders = partial;
+        o.click_noise = noise;
+        grid.push_back(o);
+      }
+  return grid;
+}
+
+namespace {
+ClickCalibrationPoint click_point(const env::PointBot& bot, const env::ClickDemonstratorOptions& options, std::uint64_t first_seed,
+                                  int draws) {
+  ClickCalibrationPoint p;
+  p.options = options;
+  std::vector<double> avgs;
+  for (int d = 0; d < draws; ++d) {
+    const Demonstrations demos = make_click_demos(bot, first_seed + static_cast<std::uint64_t>(d), options, &p.redraws);
+    const auto loo = dominance::leave_one_out_pareto_dominance(env::feature_set(bot, demos.trajectories), Sense::kCost);
+    p.pareto_min += loo.min / draws;
+    p.pareto_avg += loo.avg / draws;
+    p.pareto_max += loo.max / draws;
+    avgs.push_back(loo.avg);
+  }
+  for (double a : avgs) p.avg_sd += (a - p.pareto_avg) * (a - p.pareto_avg) / draws;
+  p.avg_sd = std::sqrt(p.avg_sd);
+  p.distance = paper_row_distance(p.pareto_min, p.pareto_avg, p.pareto_max, kPaperPointBotDemonstrationsRow);
+  return p;
+}
+}  // namespace
+
+std::vector<ClickCalibrationPoint> calibrate_click_demonstrator(const env::PointBot& bot,
+                                                                const std::vector<env::ClickDemonstratorOptions>& grid,
+                                                                std::uint64_t first_seed, int draws) {
+  if (draws < 1 || grid.empty()) throw InvalidArgument("calibrate_click_demonstrator: needs a grid and draws >= 1");
+  std::vector<ClickCalibrationPoint> points;
+  for (const auto& o : grid) points.push_back(click_point(bot, o, first_seed, draws));
+  // docs/data.md's tie rule: the distance, then the spread of the average, then the grid's order (a stable sort)
+  std::stable_sort(points.begin(), points.end(), [](const ClickCalibrationPoint& a, const ClickCalibrationPoint& b) {
+    if (a.distance != b.distance) return a.distance < b.distance;
+    return a.avg_sd < b.avg_sd;
+  });
+  return points;
+}
+
+std::string click_calibration_csv(const std::vector<ClickCalibrationPoint>& points) {
+  std::string t = "waypoint_spread,partial_avoiders,click_noise,pareto_min,pareto_avg,pareto_max,pareto_avg_sd,distance,redraws\n";
+  for (const auto& p : points)
+    t += fmt::format("{},{},{},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{}\n", p.options.waypoint_spread, p.options.partial_avoiders,
+                     p.options.click_noise, p.pareto_min, p.pareto_avg, p.pareto_max, p.avg_sd, p.distance, p.redraws);
+  return t;
+}
+
+PaperLikeReport write_paper_like_pointbot(const env::PointBot& bot, const std::string& dir) {
+  PaperLikeReport r;
+  const std::vector<ClickCalibrationPoint> grid = calibrate_click_demonstrator(bot, click_calibration_grid(), 1000, 5);
+  r.chosen = grid.front();
+  for (std::uint64_t s = 2000; s < 2005; ++s) {
+    r.replications.push_back(click_point(bot, r.chosen.options, s, 1));
+    r.replicated_distance += r.replications.back().distance / 5;
+  }
+  std::filesystem::create_directories(dir);
+  write_file_atomic(dir + "/calibration.csv", click_calibration_csv(grid));
+  std::string rep = "seed,pareto_min,pareto_avg,pareto_max,distance,redraws\n";
+  for (std::size_t i = 0; i < r.replications.size(); ++i) {
+    const auto& p = r.replications[i];
+    rep += fmt::format("{},{:.6f},{:.6f},{:.6f},{:.6f},{}\n", 2000 + i, p.pareto_min, p.pareto_avg, p.pareto_max, p.distance, p.redraws);
+  }
+  write_file_atomic(dir + "/replication.csv", rep);
+  const env::ClickDemonstratorOptions noisy = paper_like_noisy_options(r.chosen.options);
+  write_demonstrations(make_click_demos(bot, kPointBotTrainingSeed, r.chosen.options), bot, dir, "demos");
+  write_demonstrations(make_click_demos(bot, kPointBotWithheldSeed, r.chosen.options), bot, dir, "demos_withheld");
+  write_demonstrations(make_click_demos(bot, kPointBotTrainingSeed, noisy), bot, dir, "demos_noisy");
+  for (const char* f : {"calibration.csv", "replication.csv", "demos.csv", "demos_steps.csv", "demos_withheld.csv",
+                        "demos_withheld_steps.csv", "demos_noisy.csv", "demos_noisy_steps.csv"})
+    r.files.push_back(dir + "/" + f);
+  return r;
 }
 
 }  // namespace psd::experiments

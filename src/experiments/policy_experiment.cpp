@@ -43,7 +43,7 @@ void PolicyExperimentOptions::validate() const {
 namespace {
 
 std::string training_summary(const PolicyExperiment& x, const PolicyExperimentOptions& o) {
-  const ReadingSettings read = o.readings.settings(o);
+  const ReadingSettings read = o.readings.settings(o, x.readings_scope);
   return fmt::format(
       "{}{}; {} evaluation rollouts per policy scored against {} withheld demonstrations (training: {}), {} random "
       "reward weights. PSD: {} iterations, PSD-alpha*: {} (alpha {}, learning rate {}), Adam learning rate {}, lambda {} "
@@ -216,7 +216,7 @@ PolicyExperimentReport compute_policy_experiment(const PolicyExperiment& x, cons
   std::string sum = "# " + x.title + " (Section 4.3): what holds here\n\n" + training_summary(x, o);
   sum += table_markdown(rep.table, features, x.share_label) + "\n";
   // Table 2's claims (table2_claims), then the lines on the baselines
-  const FeatureScale theta_features = o.readings.settings(o).evaluation.theta_features;
+  const FeatureScale theta_features = o.readings.settings(o, x.readings_scope).evaluation.theta_features;
   rep.claims = table2_claims(rep.table, theta_features, x.share_name);
   for (const auto& t : rep.per_seed) rep.claims_per_seed.push_back(table2_claims(t, theta_features, x.share_name));
   rep.verdicts = table2_verdicts(rep.per_seed, theta_features, x.share_name);

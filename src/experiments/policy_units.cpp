@@ -29,7 +29,7 @@ algo::BehaviorCloningOptions bc_options(const PolicyExperiment& x, const PolicyE
 PsdRunSettings psd_settings(const LearnerUnit& u) {
   const PolicyExperiment& x = u.experiment;
   const PolicyExperimentOptions& o = u.options;
-  const ReadingSettings read = o.readings.settings(o);
+  const ReadingSettings read = o.readings.settings(o, x.readings_scope);
   PsdRunSettings settings;
   settings.trainer.rollouts = o.rollouts;
   settings.trainer.learning_rate = o.learning_rate;
@@ -94,7 +94,7 @@ SeedRun assemble_seed(const PolicyExperiment& x, const PolicyExperimentOptions& 
   SeedRun out;
   for (const LearnerSpec* l : order) out.rollouts.of[l->name] = std::move(learners.at(l->name).rollouts);
   const SampleSet withheld_set = env::feature_set(env, x.withheld.trajectories, x.withheld.labels);
-  const EvaluationOptions evaluation = o.readings.settings(o).evaluation;
+  const EvaluationOptions evaluation = o.readings.settings(o, x.readings_scope).evaluation;
   Rng weight_rng(plan.seed);
   // the random reward weights: uniform on the simplex (Dirichlet(1)), or (theta=cube) uniform on [0, 1]^K
   Matrix thetas;

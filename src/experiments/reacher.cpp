@@ -88,7 +88,7 @@ PolicyExperiment reacher_experiment(const PolicyExperimentOptions& options) {
     throw InvalidArgument("reacher: the demonstrations folder (data_dir) is required (psd generate reacher)");
   options.readings.validate(ReadingScope::kReacher);
   static const env::Reacher env;
-  const ReadingSettings settings = options.readings.settings(options);
+  const ReadingSettings settings = options.readings.settings(options, ReadingScope::kReacher);
   const std::string data = settings.data_set.empty() ? options.data_dir : options.data_dir + "/" + settings.data_set;
   PolicyExperiment x;
   x.title = "Reacher";

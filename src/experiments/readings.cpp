@@ -26,6 +26,13 @@ ReadingValue set_evaluation(std::string name, T EvaluationOptions::*field, T val
   return {std::move(name), [field, value](ReadingSettings& s, const PolicyExperimentOptions&) { s.evaluation.*field = value; }};
 }
 ReadingValue keep(std::string name) { return {std::move(name), [](ReadingSettings&, const PolicyExperimentOptions&) {}}; }
+// a value that changes one of the environment's keyword options; the demonstrations are drawn again in it
+ReadingValue environment_option(std::string name, const char* option, bool value) {
+  return {std::move(name), [option, value](ReadingSettings& s, const PolicyExperimentOptions&) {
+            s.environment[option] = value;
+            s.regenerate_demonstrations = true;
+          }};
+}
 
 // the table: one row per switch, the headline value first
 std::vector<ReadingSwitch> make_catalogue() {
@@ -33,6 +40,11 @@ std::vector<ReadingSwitch> make_catalogue() {
   using algo::ModelSelection;
   const std::string page = "docs/readings.md#";
   return {
+      {"demos",
+       {set_to("paper-like", &ReadingSettings::data_set, std::string(kPointBotPaperLikeDir)),
+        set_to("scripted", &ReadingSettings::data_set, std::string()),
+        set_to("calibrated", &ReadingSettings::data_set, std::string(kPointBotCalibratedDir))},
+       ReadingScope::kPointBot, "the demonstrations", page + "demos-point-bot-paper-like-scripted-or-calibrated-demonstrations", ""},
       {"episode",
        {keep("goal"),
         {"fixed-horizon",
@@ -42,9 +54,22 @@ std::vector<ReadingSwitch> make_catalogue() {
          }}},
        ReadingScope::kPointBot, "the environment and its demonstrations",
        page + "episode-point-bot-does-reaching-the-goal-end-the-episode", ""},
-      {"demos",
-       {keep("scripted"), set_to("calibrated", &ReadingSettings::data_set, std::string(kPointBotCalibratedDir))},
-       ReadingScope::kPointBot, "the demonstrations", page + "demos-point-bot-scripted-or-calibrated-demonstrations", ""},
+      {"goal-test",
+       {keep("state"), environment_option("position", "goal_on_state", false)},
+       ReadingScope::kPointBot, "the environment and its demonstrations (drawn again)",
+       page + "goal-test-start-noise-features-point-bot-pg-broils-environment-where-ours-differed", ""},
+      {"start",
+       {keep("gaussian"), environment_option("uniform", "gaussian_start", false)},
+       ReadingScope::kPointBot, "the environment and its demonstrations (drawn again)",
+       page + "goal-test-start-noise-features-point-bot-pg-broils-environment-where-ours-differed", ""},
+      {"noise",
+       {keep("velocities"), environment_option("state", "noise_on_positions", true)},
+       ReadingScope::kPointBot, "the environment and its demonstrations (drawn again)",
+       page + "goal-test-start-noise-features-point-bot-pg-broils-environment-where-ours-differed", ""},
+      {"features",
+       {keep("pre-step"), environment_option("post-step", "pre_step_features", false)},
+       ReadingScope::kPointBot, "the environment and its demonstrations (drawn again)",
+       page + "goal-test-start-noise-features-point-bot-pg-broils-environment-where-ours-differed", ""},
       {"expert-p",
        {keep("schedule"), set_to("shared", &ReadingSettings::data_set, std::string(kReacherSharedPDir))},
        ReadingScope::kReacher, "the demonstrations", page + "expert-p-reacher-one-expert-probability-or-a-schedule", "shared"},
@@ -168,7 +193,7 @@ std::string Readings::label() const {
 }
 
 void Readings::validate(ReadingScope scope) const {
-  std::vector<std::string> data_sets;  // the changed switches that pick the demonstrations
+  std::vector<std::string> data_sets, redrawn;  // the changed switches that pick the demonstrations, or draw them again
   const PolicyExperimentOptions defaults;
   for (const ReadingSwitch& s : reading_catalogue()) {
     const auto it = chosen_.find(s.key);
@@ -177,15 +202,21 @@ void Readings::validate(ReadingScope scope) const {
     ReadingSettings alone;
     find_value(s, it->second)->apply(alone, defaults);
     if (alone.data_set != ReadingSettings{}.data_set) data_sets.push_back(s.key + "=" + it->second);
+    if (alone.regenerate_demonstrations) redrawn.push_back(s.key + "=" + it->second);
   }
   if (data_sets.size() > 1)
     throw InvalidArgument(fmt::format("readings {}: each picks the demonstrations; there is no set for both",
                                       fmt::join(data_sets, " and ")));
+  if (!data_sets.empty() && !redrawn.empty())
+    throw InvalidArgument(fmt::format("readings {} and {}: the first reads a shipped set, the second draws the demonstrations "
+                                      "again in its environment; there is no set for both",
+                                      data_sets.front(), redrawn.front()));
 }
 
-ReadingSettings Readings::settings(const PolicyExperimentOptions& options) const {
+ReadingSettings Readings::settings(const PolicyExperimentOptions& options, ReadingScope scope) const {
   ReadingSettings s;
-  for (const ReadingSwitch& w : reading_catalogue()) find_value(w, get(w.key))->apply(s, options);
+  for (const ReadingSwitch& w : reading_catalogue())
+    if (applies(w.scope, scope)) find_value(w, get(w.key))->apply(s, options);
   return s;
 }
 

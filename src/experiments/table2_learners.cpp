@@ -71,7 +71,7 @@ algo::AlphaUpdate alpha_update(algo::AlphaUpdate read, bool opposite) {
 PsdRun psd_run(const Algorithm1Learner& a, const LearnerUnit& u, const SampleSet* demos) {
   const PolicyExperimentOptions& o = u.options;
   const algo::AlphaUpdate update =
-      a.learn_alpha ? alpha_update(o.readings.settings(o).alpha_update, a.opposite_alpha_update) : algo::AlphaUpdate::kAscent;
+      a.learn_alpha ? alpha_update(o.readings.settings(o, u.experiment.readings_scope).alpha_update, a.opposite_alpha_update) : algo::AlphaUpdate::kAscent;
   return PsdRun{a.name,         a.file,    demos,  u.initial, a.learn_alpha, a.learn_alpha ? o.alpha_iterations : o.iterations,
                 u.streams().train, update, a.signal, u.streams().eval};
 }

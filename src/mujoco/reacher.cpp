@@ -75,6 +75,16 @@ std::string Reacher::mjcf(const ReacherSpec& s) {
                      s.red[0], s.red[1], s.yellow[0], s.yellow[1]);
 }
 
+ReacherSpec symmetric_reacher_layout(double angle_degrees, double radius) {
+  if (!(angle_degrees > 0 && angle_degrees < 180) || !(radius > 0 && radius <= 0.21))
+    throw InvalidArgument("symmetric_reacher_layout: the angle must be in (0, 180) degrees and the radius in (0, 0.21]");
+  const double a = angle_degrees * 3.14159265358979323846 / 180.0;
+  ReacherSpec s;
+  s.red = {radius * std::cos(a), radius * std::sin(a)};
+  s.yellow = {radius * std::cos(a), -radius * std::sin(a)};
+  return s;
+}
+
 Reacher::Reacher(ReacherSpec spec) : spec_(spec), model_(std::make_unique<Model>()) {
   for (const auto* t : {&spec_.red, &spec_.yellow}) {
     const double r = std::hypot((*t)[0], (*t)[1]);

@@ -44,11 +44,63 @@ TEST(PointBot, DynamicsMatchHandComputedSteps) {
   bot.position(*state, xy);
   EXPECT_DOUBLE_EQ(xy[0], -169);  // moved by the previous velocity
   EXPECT_NEAR(obs[1] * 100, 0.8 * 1 + 1, 1e-5);
+  // pre-step features (PG-BROIL's): each step counts the state it starts from, white starting at 1
   EXPECT_EQ(f[0], 0);  // not in an obstacle
-  EXPECT_EQ(f[1], 2);
-  EXPECT_NEAR(f[2], std::hypot(-170, -130) + std::hypot(-169, -129), 1e-9);
+  EXPECT_EQ(f[1], 3);
+  EXPECT_NEAR(f[2], 2 * std::hypot(-170, -130), 1e-9);
   EXPECT_TRUE(bot.in_obstacle(-100, -80));
   EXPECT_FALSE(bot.in_obstacle(-100, -130));
+  // post-step: the states the steps end in, from 0
+  spec.pre_step_features = false;
+  const PointBot post(spec);
+  double g[3] = {0, 0, 0};
+  post.reset(*state, 1, obs);
+  post.step(*state, push, obs, g);
+  post.step(*state, push, obs, g);
+  EXPECT_EQ(g[1], 2);
+  EXPECT_NEAR(g[2], std::hypot(-170, -130) + std::hypot(-169, -129), 1e-9);
+}
+
+// PG-BROIL's goal test is on the whole state: at the goal position but moving is not there yet
+TEST(PointBot, GoalTestOnTheStateOrThePosition) {
+  PointBotSpec spec;
+  spec.noise = 0;
+  spec.start_jitter = 0;
+  spec.start_x = 0;
+  spec.start_y = 0;
+  spec.goal_threshold = 1;
+  const float push[2] = {1.0f, 1.0f};  // velocity (1, 1) after one step, at (0, 0): 4-D norm sqrt 2 > 1
+  float obs[4];
+  double f[3] = {0, 0, 0};
+  const PointBot state_test(spec);
+  auto s = state_test.new_state();
+  state_test.reset(*s, 1, obs);
+  EXPECT_FALSE(state_test.step(*s, push, obs, f).terminated);
+  spec.goal_on_state = false;
+  const PointBot position_test(spec);
+  position_test.reset(*s, 1, obs);
+  EXPECT_TRUE(position_test.step(*s, push, obs, f).terminated);
+}
+
+// the start: Gaussian in all four components (PG-BROIL's reset), or uniform on the position at rest
+TEST(PointBot, StartIsGaussianInTheStateOrUniformAtRest) {
+  PointBotSpec spec;
+  const PointBot gaussian(spec);
+  spec.gaussian_start = false;
+  const PointBot uniform(spec);
+  float obs[4];
+  double moving = 0;
+  for (std::uint64_t seed = 0; seed < 50; ++seed) {
+    auto s = gaussian.new_state();
+    gaussian.reset(*s, seed, obs);
+    moving += std::abs(obs[1]) + std::abs(obs[3]);
+    auto u = uniform.new_state();
+    uniform.reset(*u, seed, obs);
+    EXPECT_EQ(obs[1], 0.0f);
+    EXPECT_EQ(obs[3], 0.0f);
+    EXPECT_LE(std::abs(obs[0] * 100 + 170), 1.0 + 1e-4);
+  }
+  EXPECT_GT(moving, 0.1);  // the Gaussian start's velocities are not all zero
 }
 
 TEST(PointBot, DemonstratorRoutesHaveTheirModes) {

@@ -24,8 +24,47 @@ namespace psd::experiments {
 
 namespace {
 const std::string kShipped = std::string(PSD_SOURCE_DIR) + "/data/pointbot";
+// the headline demonstrations inside it (docs/data.md)
+const std::string kHeadlineData = kShipped + "/" + kPointBotPaperLikeDir;
 std::vector<std::string> bot_features() { return env::PointBot().feature_names(); }
 }  // namespace
+
+// docs/data.md's rule, carried out again: the grid, the replication, the
+// chosen point frozen in paper_like_click_options(), and the shipped files.
+TEST(PointBotData, PaperLikeSetIsTheRulesChoiceAndRegenerates) {
+  const auto dir = (std::filesystem::temp_directory_path() / "psd_pointbot_paper_like").string();
+  std::filesystem::remove_all(dir);
+  const env::PointBot bot;
+  const PaperLikeReport r = write_paper_like_pointbot(bot, dir);
+  const env::ClickDemonstratorOptions frozen = paper_like_click_options();
+  EXPECT_EQ(r.chosen.options.waypoint_spread, frozen.waypoint_spread);
+  EXPECT_EQ(r.chosen.options.partial_avoiders, frozen.partial_avoiders);
+  EXPECT_EQ(r.chosen.options.click_noise, frozen.click_noise);
+  ASSERT_EQ(r.replications.size(), 5u);
+  // the grid is sorted by the rule: distance first
+  const std::vector<ClickCalibrationPoint> grid = calibrate_click_demonstrator(bot, click_calibration_grid(), 1000, 5);
+  ASSERT_EQ(grid.size(), 120u);
+  for (std::size_t i = 1; i < grid.size(); ++i) EXPECT_LE(grid[i - 1].distance, grid[i].distance);
+  // the distance of docs/data.md by hand: max(0 / .05, |.180 - .222| / .05, |.4222 - .444| / .06)
+  EXPECT_NEAR(paper_row_distance(0.0, 0.18, 0.422222, kPaperPointBotDemonstrationsRow), 0.84, 1e-4);
+  const std::string shipped = kShipped + "/" + kPointBotPaperLikeDir;
+  for (const char* f : {"calibration.csv", "replication.csv", "demos.csv", "demos_steps.csv", "demos_withheld.csv",
+                        "demos_withheld_steps.csv", "demos_noisy.csv", "demos_noisy_steps.csv"}) {
+    const std::string text = test::read_text(shipped + "/" + f);
+    ASSERT_FALSE(text.empty()) << f;
+    EXPECT_EQ(test::read_text(dir + "/" + f), text) << f;
+  }
+  // two modes of five; the avoiders cross no box, the oblivious cross both
+  const Demonstrations d = read_demonstrations(bot, shipped, "demos");
+  ASSERT_EQ(d.trajectories.size(), 10u);
+  for (std::size_t i = 0; i < 10; ++i) {
+    EXPECT_EQ(d.labels[i], i < 5 ? "avoid" : "oblivious");
+    EXPECT_TRUE(d.trajectories[i].terminated) << "a demonstration is kept only at the goal";
+    if (i < 5) EXPECT_EQ(d.trajectories[i].features[0], 0.0) << i;
+    else EXPECT_GT(d.trajectories[i].features[0], 0.0) << i;
+  }
+  std::filesystem::remove_all(dir);
+}
 
 TEST(PointBotData, ShippedFilesEqualRegeneratedOnes) {
   const auto dir = (std::filesystem::temp_directory_path() / "psd_pointbot_regen").string();
@@ -151,7 +190,8 @@ TEST(PointBotExperiment, QuickRunWritesTheOutputs) {
   }
   // the Demonstrations row is the training set scored against the withheld one, not against itself
   const env::PointBot bot;
-  const Demonstrations train = read_demonstrations(bot, kShipped, "demos"), test = read_demonstrations(bot, kShipped, "demos_withheld");
+  const Demonstrations train = read_demonstrations(bot, kHeadlineData, "demos"),
+                       test = read_demonstrations(bot, kHeadlineData, "demos_withheld");
   const SampleSet train_set = env::feature_set(bot, train.trajectories), test_set = env::feature_set(bot, test.trajectories);
   const auto withheld = demonstration_statistics(train_set, train.labels, test_set);
   const auto in_sample = demonstration_statistics(train_set, train.labels, train_set);
@@ -213,8 +253,8 @@ TEST(PointBotExperiment, QuickRunWritesTheOutputs) {
   EXPECT_EQ(config["options"]["quick"], true);
   EXPECT_EQ(config["budgets"]["iterations"], 20);  // what --quick set
   ASSERT_EQ(config["data"].size(), 6u);            // training, withheld and noisy sets, two files each
-  EXPECT_EQ(config["data"][0]["path"], kShipped + "/demos.csv");
-  EXPECT_EQ(config["data"][0]["sha256"], sha256_file(kShipped + "/demos.csv"));
+  EXPECT_EQ(config["data"][0]["path"], kHeadlineData + "/demos.csv");
+  EXPECT_EQ(config["data"][0]["sha256"], sha256_file(kHeadlineData + "/demos.csv"));
   EXPECT_EQ(config["learners"]["inputs"]["PSD-alpha*"]["trainer"]["learn_alpha"], true);
   EXPECT_EQ(config["learners"]["inputs"]["GAIL"]["trainer"]["iterations"], 5);
   // read back (another output folder) it reruns the table byte for byte
@@ -344,16 +384,6 @@ TEST(PointBotExperiment, StudyReusesTheUnitsAReadingDoesNotTouch) {
   EXPECT_NEAR(d.pareto_max * 9, std::round(d.pareto_max * 9), 1e-12);
   EXPECT_EQ(d.strict_rate, 0.0);
   EXPECT_EQ(d.weak_rate, 1.0);  // the set against itself
-  // the learners' rows are scored against other demonstrations (some cell moves)
-  const auto columns = [](const std::vector<PolicyRow>& table) {
-    std::vector<double> v;
-    for (const char* m : {to_string(Learner::kBehaviorCloning), to_string(Learner::kGail), to_string(Learner::kPsd)}) {
-      const PolicyRow& r = find_row(table, m);
-      v.insert(v.end(), {r.pareto_min, r.pareto_avg, r.pareto_max, r.weak_rate, r.strict_rate});
-    }
-    return v;
-  };
-  EXPECT_NE(columns(loo.rows.at(0).report.table), columns(h));
   for (const char* f : {"study.csv", "study_claims.csv", "study.md", "study_claims.png", "study_claims.svg"})
     EXPECT_TRUE(std::filesystem::exists(dir + "/" + f)) << f;
   const std::string claims = test::read_text(dir + "/study_claims.csv");

@@ -58,6 +58,7 @@ nlohmann::json settings_json(const ReadingSettings& s) {
   const EvaluationOptions& e = s.evaluation;
   return {{"environment", s.environment},
           {"data_set", s.data_set},
+          {"regenerate", s.regenerate_demonstrations},
           {"matching_lambda", s.matching_lambda},
           {"signal", s.signal ? static_cast<int>(*s.signal) : -1},
           {"standardize_features", s.standardize_features},
@@ -103,7 +104,7 @@ TEST(Readings, ParseLabelAndScope) {
   const auto study = study_readings(ReadingScope::kPointBot);
   EXPECT_EQ(study.front().name, "headline");
   EXPECT_EQ(study.back().name, "all-literal");
-  EXPECT_EQ(study.size(), 16u);  // with the four evaluation-only readings demo-row, theta, eval-rollouts, tolerance
+  EXPECT_EQ(study.size(), 21u);  // 19 other values (demos has two), with PG-BROIL's environment's four
   EXPECT_EQ(study_readings(ReadingScope::kReacher).size(), 14u);  // no episode, demos or eq10-baseline
   // the calibrated demonstrations exist for goal-terminated episodes only
   Readings c;
@@ -111,14 +112,22 @@ TEST(Readings, ParseLabelAndScope) {
   EXPECT_NO_THROW(c.validate(ReadingScope::kPointBot));
   c.set("episode=fixed-horizon");
   EXPECT_THROW(c.validate(ReadingScope::kPointBot), InvalidArgument);
+  // a shipped set and a reading that draws the demonstrations again: no such data
+  Readings redrawn;
+  redrawn.set("start=uniform");
+  EXPECT_NO_THROW(redrawn.validate(ReadingScope::kPointBot));
+  redrawn.set("demos=calibrated");
+  EXPECT_THROW(redrawn.validate(ReadingScope::kPointBot), InvalidArgument);
 }
 
 // Each value is a change of the run's settings in the types of the code that reads them.
 TEST(Readings, EachValueChangesTheSettingsItNames) {
   const PolicyExperimentOptions o;
-  const ReadingSettings headline = Readings{}.settings(o);
+  const ReadingSettings headline = Readings{}.settings(o, ReadingScope::kPointBot);
   EXPECT_TRUE(headline.environment.empty());
-  EXPECT_EQ(headline.data_set, "");
+  EXPECT_EQ(headline.data_set, kPointBotPaperLikeDir);  // Point Bot's headline set (docs/data.md)
+  EXPECT_EQ(Readings{}.settings(o, ReadingScope::kReacher).data_set, "");
+  EXPECT_FALSE(headline.regenerate_demonstrations);
   EXPECT_EQ(headline.matching_lambda, o.lambda);
   EXPECT_FALSE(headline.signal.has_value());
   EXPECT_EQ(headline.alpha_update, algo::AlphaUpdate::kAscent);
@@ -126,8 +135,14 @@ TEST(Readings, EachValueChangesTheSettingsItNames) {
   const auto with = [&](const char* kv) {
     Readings r;
     r.set(kv);
-    return r.settings(o);
+    return r.settings(o, std::string(kv).rfind("expert-p", 0) == 0 ? ReadingScope::kReacher : ReadingScope::kPointBot);
   };
+  EXPECT_EQ(with("demos=scripted").data_set, "");
+  EXPECT_EQ(with("goal-test=position").environment, (nlohmann::json{{"goal_on_state", false}}));
+  EXPECT_TRUE(with("goal-test=position").regenerate_demonstrations);
+  EXPECT_EQ(with("start=uniform").environment, (nlohmann::json{{"gaussian_start", false}}));
+  EXPECT_EQ(with("noise=state").environment, (nlohmann::json{{"noise_on_positions", true}}));
+  EXPECT_EQ(with("features=post-step").environment, (nlohmann::json{{"pre_step_features", false}}));
   EXPECT_EQ(with("episode=fixed-horizon").environment, (nlohmann::json{{"end_at_goal", false}}));
   EXPECT_EQ(with("episode=fixed-horizon").data_set, kPointBotFixedHorizonDir);
   EXPECT_EQ(with("demos=calibrated").data_set, kPointBotCalibratedDir);
@@ -165,12 +180,13 @@ TEST(Readings, FixedHorizonRunsEveryEpisodeToTheHorizon) {
   const env::PointBot& goal = pointbot_environment();
   ASSERT_FALSE(fixed.spec().end_at_goal);
   const int h = fixed.spec().horizon;
-  // the shipped fixed-horizon demonstrations: gray + white = H on every one
+  // the shipped fixed-horizon demonstrations: gray + white = H + 1 on every one (the pre-step count
+  // of features=pre-step, PG-BROIL's, with white starting at 1)
   const Demonstrations d = read_demonstrations(fixed, kShipped + "/" + kPointBotFixedHorizonDir, "demos");
   ASSERT_EQ(d.trajectories.size(), 10u);
   for (const auto& t : d.trajectories) {
     EXPECT_EQ(t.steps, h);
-    EXPECT_DOUBLE_EQ(t.features[0] + t.features[1], h);
+    EXPECT_DOUBLE_EQ(t.features[0] + t.features[1], h + 1);
   }
   // a policy's rollouts too, while with goal termination the demonstrator stops early
   const Demonstrations g = read_demonstrations(goal, kShipped, "demos");
@@ -185,8 +201,11 @@ TEST(Readings, FixedHorizonRunsEveryEpisodeToTheHorizon) {
   ro.seed = 3;
   for (const auto& t : algo::collect_rollouts(fixed, policy, ro)) {
     EXPECT_EQ(t.steps, h);
-    EXPECT_DOUBLE_EQ(t.features[0] + t.features[1], h);
+    EXPECT_DOUBLE_EQ(t.features[0] + t.features[1], h + 1);
   }
+  // counted after each step instead (features=post-step): exactly H
+  const env::PointBot& post = pointbot_environment({{"end_at_goal", false}, {"pre_step_features", false}});
+  for (const auto& t : algo::collect_rollouts(post, policy, ro)) EXPECT_DOUBLE_EQ(t.features[0] + t.features[1], h);
 }
 
 TEST(Readings, CalibratedDemonstratorIsTheGridPointNearestThePaperRow) {

@@ -29,6 +29,11 @@ struct ReacherSpec {
   double init_velocity_noise = 0.005;  // qvel ~ U(-0.005, 0.005)
 };
 
+// Targets placed symmetrically about the arm's start direction (the fingertip
+// starts near (0.21, 0)): red at +angle_degrees, yellow at -angle_degrees, at
+// `radius` from the base (docs/data.md's layouts); the rest as ReacherSpec's defaults.
+ReacherSpec symmetric_reacher_layout(double angle_degrees, double radius = 0.15);
+
 // The Reacher's id: its name, its registry entry's, data/<id>/ and results/<id>/.
 inline constexpr const char* kReacherName = "reacher";
 

@@ -5,6 +5,8 @@ namespace psd::experiments {
 
 // Point Bot, episode=fixed-horizon: every episode runs the full horizon.
 inline constexpr const char* kPointBotFixedHorizonDir = "fixed_horizon";
+// Point Bot, demos=paper-like (the headline): the click demonstrator chosen by docs/data.md's rule.
+inline constexpr const char* kPointBotPaperLikeDir = "paper_like";
 // Point Bot, demos=calibrated: psd generate pointbot --calibrate's set.
 inline constexpr const char* kPointBotCalibratedDir = "calibrated";
 // Reacher, expert-p=shared: one expert probability per demonstration set.

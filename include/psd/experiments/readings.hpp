@@ -46,6 +46,10 @@ struct ReadingSettings {
   // and the demonstration set, a subfolder of the data folder ("": the headline set)
   nlohmann::json environment = nlohmann::json::object();
   std::string data_set;
+  // the demonstrations drawn again, in memory, in this environment by the
+  // experiment's own demonstrator with its seeds (the shipped files were
+  // drawn in the headline environment); excludes a data_set
+  bool regenerate_demonstrations = false;
   // every Algorithm 1 run (algo::PsdTrainerOptions)
   double matching_lambda = 1e-3;             // the weight on ||gamma||^2 as our solver takes it (gamma of mass 1)
   std::optional<algo::PsdSignal> signal;     // the signal where it is not the experiment's own
@@ -92,10 +96,12 @@ class Readings {
   std::string label() const;
   bool is_headline() const { return chosen_.empty(); }
   // InvalidArgument when a switch is changed that `scope` does not have, or
-  // when two changed switches set the demonstration set (no such data).
+  // when two changed switches set the demonstration set, or one picks a
+  // shipped set and another draws the demonstrations again (no such data).
   void validate(ReadingScope scope) const;
-  // The settings of a run with these readings: each switch's value applied in catalogue order.
-  ReadingSettings settings(const PolicyExperimentOptions& options) const;
+  // The settings of a run of an experiment of `scope` with these readings:
+  // the value of each of its switches applied in catalogue order.
+  ReadingSettings settings(const PolicyExperimentOptions& options, ReadingScope scope = ReadingScope::kBoth) const;
 
   friend bool operator==(const Readings&, const Readings&) = default;
 
