@@ -79,7 +79,7 @@ Runner add_generate(CLI::App& app) {
                "(docs/readings.md, demos=calibrated)");
   app.add_flag("--paper-like", args->paper_like,
                "pointbot: also paper_like/, the click demonstrator calibrated by docs/data.md's rule, with calibration.csv "
-               "and replication.csv");
+               "and replication.csv; reacher: also paper_like_calibration.csv, docs/data.md's layout check and grid");
   return [args]() {
     if (!args->experts_dir.empty() && !args->reuse_experts) throw UsageError("--experts: needs --reuse-experts");
     if (args->resume && args->reuse_experts) throw UsageError("--resume: resumes training the experts; --reuse-experts trains none");
@@ -133,6 +133,17 @@ Runner add_generate(CLI::App& app) {
                                  best.options.p_max, best.options.p_min, to_string(best.options.mixing),
                                  best.options.sampled_expert ? "sampled" : "mean", best.mean.pareto_min, best.mean.pareto_avg,
                                  best.mean.pareto_max, dir);
+      }
+      if (args->paper_like) {
+        const auto layout = experiments::paper_like_reacher_layout(env, experts[0], experts[1]);
+        write_file_atomic(dir + "/paper_like_calibration.csv", experiments::paper_like_reacher_csv(layout));
+        const auto& best = layout.grid.front();
+        std::cout << fmt::format("paper-like: cross-mode dominance of the experts {:.4f} / {:.4f} ({}); nearest shared p {}, {}, "
+                                 "{} expert actions: Pareto {:.3f} / {:.3f} / {:.3f} (d = {:.2f}); wrote {}/paper_like_calibration.csv\n",
+                                 layout.red_dominates_yellow, layout.yellow_dominates_red,
+                                 layout.eligible() ? "eligible" : "not eligible", best.options.p_max, to_string(best.options.mixing),
+                                 best.options.sampled_expert ? "sampled" : "mean", best.mean.pareto_min, best.mean.pareto_avg,
+                                 best.mean.pareto_max, best.distance, dir);
       }
       experiments::write_demonstrations(experiments::make_reacher_demos(env, experts[0], experts[1], args->seed, args->reacher),
                                         env, dir, "demos");

@@ -114,6 +114,9 @@ OracleInfoGailResult train_infogail_oracle(const env::Environment& env, const st
                                            const std::vector<std::string>& labels, const OracleInfoGailOptions& options,
                                            const std::function<void(int, const GailIterationLog&)>& on_iteration) {
   options.validate();
+  if (options.initial && (options.initial->observation_size() != env.observation_size() ||
+                          options.initial->action_size() != env.action_size()))
+    throw InvalidArgument("OracleInfoGailOptions.initial: a policy of another shape than the environment's");
   const ModeSplit split = split_by_mode(demos, labels);
   const std::size_t modes = split.modes.size();
   std::vector<std::optional<GailResult>> trained(modes);
@@ -122,7 +125,8 @@ OracleInfoGailResult train_infogail_oracle(const env::Environment& env, const st
   run_in_parallel(modes, options.jobs, [&](std::size_t m) {
     BehaviorCloningOptions bc = options.bc;
     bc.seed = Rng::child(options.seed, 2 * m).next_u64();
-    const GaussianMlp init = behavior_cloning(split.demos[m], env.observation_size(), env.action_size(), bc).policy;
+    const GaussianMlp init = options.initial ? *options.initial
+                                             : behavior_cloning(split.demos[m], env.observation_size(), env.action_size(), bc).policy;
     GailOptions g = options.gail;
     g.seed = Rng::child(options.seed, 2 * m + 1).next_u64();
     if (!options.checkpoint_dir.empty()) {

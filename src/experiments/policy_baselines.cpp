@@ -58,6 +58,7 @@ algo::GailOptions adversarial_options(const BaselineSettings& settings, bool rai
 algo::OracleInfoGailOptions infogail_options(const BaselineSettings& settings) {
   algo::OracleInfoGailOptions info;
   info.bc = settings.bc;
+  info.initial = settings.infogail_initial;
   info.gail = gail_run_options(settings, "", settings.infogail_stream, 0.0);
   info.gail.checkpoint_path.clear();
   info.gail.resume_from.clear();

@@ -3,6 +3,7 @@
 // GAIL, RAIL and InfoGAIL* — trained with checkpoints, their training logs
 // and their curves.
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -18,7 +19,8 @@ namespace psd::experiments {
 struct BaselineSettings {
   algo::GailOptions gail;           // shared by the runs; seed, checkpoints and the CVaR weight are set per run
   double rail_cvar_weight = 0.5;    // RAIL's weight of CVaR_alpha (alpha: gail.cvar_alpha)
-  algo::BehaviorCloningOptions bc;  // InfoGAIL*'s per-mode initialisation
+  algo::BehaviorCloningOptions bc;  // InfoGAIL*'s per-mode initialisation (infogail-init=per-mode)
+  std::optional<algo::GaussianMlp> infogail_initial;  // InfoGAIL*'s start for every mode (the headline: the seed's BC)
   std::uint64_t seed = 0;           // GAIL, RAIL and InfoGAIL* train with Rng::child(seed, their stream)
   std::uint64_t gail_stream = 0, rail_stream = 0, infogail_stream = 0;  // set by each learner's row (its train stream)
   std::string checkpoint_dir;       // gail.json, rail.json, infogail_<mode>.json

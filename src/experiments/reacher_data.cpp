@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <tuple>
 
 #include "psd/core/error.hpp"
 #include "psd/core/parallel.hpp"
@@ -97,6 +98,7 @@ std::vector<ReacherCalibrationPoint> calibrate_reacher_demos(const env::Reacher&
   run_in_parallel(grid.size(), 0, [&](std::size_t g) {
     ReacherCalibrationPoint& point = out[g];
     point.options = grid[g];
+    std::vector<double> avgs;
     for (int r = 0; r < pairs; ++r) {
       const std::uint64_t s = seed + 2ULL * static_cast<std::uint64_t>(r);
       const Demonstrations train = make_reacher_demos(env, red, yellow, s, grid[g]);
@@ -109,6 +111,7 @@ std::vector<ReacherCalibrationPoint> calibrate_reacher_demos(const env::Reacher&
         std::fill(point.mean.correlation.begin(), point.mean.correlation.end(), 0.0);
         std::fill(point.mean.undominated.begin(), point.mean.undominated.end(), 0.0);
       }
+      avgs.push_back(st.pareto_avg);
       point.mean.pareto_min += st.pareto_min / pairs;
       point.mean.pareto_avg += st.pareto_avg / pairs;
       point.mean.pareto_max += st.pareto_max / pairs;
@@ -117,6 +120,8 @@ std::vector<ReacherCalibrationPoint> calibrate_reacher_demos(const env::Reacher&
         point.mean.undominated[m] += st.undominated[m] / pairs;
       }
     }
+    for (double a : avgs) point.avg_sd += (a - point.mean.pareto_avg) * (a - point.mean.pareto_avg) / pairs;
+    point.avg_sd = std::sqrt(point.avg_sd);
     point.distance = std::abs(point.mean.pareto_min - kPaperDemonstrationsRow[0]) +
                      std::abs(point.mean.pareto_avg - kPaperDemonstrationsRow[1]) +
                      std::abs(point.mean.pareto_max - kPaperDemonstrationsRow[2]);
@@ -128,6 +133,57 @@ std::vector<ReacherCalibrationPoint> calibrate_reacher_demos(const env::Reacher&
     return a.distance < b.distance;
   });
   return out;
+}
+
+PaperLikeReacherLayout paper_like_reacher_layout(const env::Reacher& env, const algo::SacActor& red, const algo::SacActor& yellow) {
+  PaperLikeReacherLayout out;
+  // the experts alone: 100 demonstrations each
+  ReacherDemoOptions experts;
+  experts.p_max = experts.p_min = 1.0;
+  experts.per_target = 100;
+  const Demonstrations e = make_reacher_demos(env, red, yellow, 0, experts);
+  std::vector<Vector> r, y;
+  for (std::size_t i = 0; i < e.trajectories.size(); ++i)
+    (e.labels[i] == "red" ? r : y).push_back(e.trajectories[i].features);
+  const auto dominates = [](const Vector& a, const Vector& b) { return (a.array() <= b.array()).all(); };
+  for (const Vector& a : r)
+    for (const Vector& b : y) {
+      out.red_dominates_yellow += dominates(a, b) ? 1.0 : 0.0;
+      out.yellow_dominates_red += dominates(b, a) ? 1.0 : 0.0;
+    }
+  const double pairs = static_cast<double>(r.size() * y.size());
+  out.red_dominates_yellow /= pairs;
+  out.yellow_dominates_red /= pairs;
+  std::vector<std::pair<double, double>> shared;
+  for (double p : {0.5, 0.6, 0.7, 0.8, 0.85, 0.9, 0.95}) shared.emplace_back(p, p);
+  out.grid = calibrate_reacher_demos(env, red, yellow, shared, 1000, 5);
+  for (auto& g : out.grid)
+    g.distance = std::max({std::abs(g.mean.pareto_min - kPaperDemonstrationsRow[0]) / 0.05,
+                           std::abs(g.mean.pareto_avg - kPaperDemonstrationsRow[1]) / 0.05,
+                           std::abs(g.mean.pareto_max - kPaperDemonstrationsRow[2]) / 0.06});
+  // docs/data.md's order: the grid's (p, mixing, action) as calibrate_reacher_demos built it, then the rule
+  std::vector<ReacherCalibrationPoint> ordered = out.grid;
+  std::sort(ordered.begin(), ordered.end(), [](const auto& a, const auto& b) {
+    return std::tuple(a.options.p_max, a.options.mixing, a.options.sampled_expert) <
+           std::tuple(b.options.p_max, b.options.mixing, b.options.sampled_expert);
+  });
+  std::stable_sort(ordered.begin(), ordered.end(), [](const auto& a, const auto& b) {
+    if (a.distance != b.distance) return a.distance < b.distance;
+    return a.avg_sd < b.avg_sd;
+  });
+  out.grid = std::move(ordered);
+  return out;
+}
+
+std::string paper_like_reacher_csv(const PaperLikeReacherLayout& layout) {
+  std::string t = fmt::format("# cross-mode dominance of the experts: red over yellow {:.4f}, yellow over red {:.4f}\n",
+                              layout.red_dominates_yellow, layout.yellow_dominates_red);
+  t += "p,mixing,sampled_expert,pareto_min,pareto_avg,pareto_max,pareto_avg_sd,distance\n";
+  for (const auto& g : layout.grid)
+    t += fmt::format("{},{},{},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f}\n", g.options.p_max, to_string(g.options.mixing),
+                     g.options.sampled_expert ? 1 : 0, g.mean.pareto_min, g.mean.pareto_avg, g.mean.pareto_max, g.avg_sd,
+                     g.distance);
+  return t;
 }
 
 std::vector<std::pair<double, double>> reacher_calibration_schedules() {

@@ -133,12 +133,21 @@ LearnerSpec infogail_learner() {
     b.infogail_stream = u.streams().train;
     return b;
   };
-  s.inputs = [settings](const LearnerUnit& u) {
-    const algo::OracleInfoGailOptions info = infogail_options(settings(u));
-    return nlohmann::json{{"trainer", {{"bc", info.bc}, {"gail", gail_inputs(info.gail)}, {"seed", info.seed}}}};
+  // infogail-init: every mode from the seed's behaviour cloning (the headline) or per mode
+  const auto per_mode = [](const LearnerUnit& u) {
+    return u.options.readings.settings(u.options, u.experiment.readings_scope).infogail_per_mode_init;
   };
-  s.train = [settings](const LearnerUnit& u) {
-    const InfoGailRun r = train_infogail(*u.experiment.env, u.demos().trajectories, u.demos().labels, settings(u));
+  s.inputs = [settings, per_mode](const LearnerUnit& u) {
+    const algo::OracleInfoGailOptions info = infogail_options(settings(u));
+    nlohmann::json trainer{{"gail", gail_inputs(info.gail)}, {"seed", info.seed}};
+    if (per_mode(u)) trainer["bc"] = info.bc;
+    trainer["start"] = per_mode(u) ? "behaviour cloning per mode" : "the seed's behaviour cloning";
+    return nlohmann::json{{"trainer", trainer}};
+  };
+  s.train = [settings, per_mode](const LearnerUnit& u) {
+    BaselineSettings b = settings(u);
+    if (!per_mode(u)) b.infogail_initial = *u.initial;
+    const InfoGailRun r = train_infogail(*u.experiment.env, u.demos().trajectories, u.demos().labels, b);
     LearnerResult out;
     out.rollouts = mixture_evaluation_rollouts(*u.experiment.env, r.result.mixture, u.options.eval_rollouts, u.evaluation_seed());
     out.files = infogail_files(*u.experiment.env, r);
@@ -222,10 +231,19 @@ std::vector<LearnerSpec> table2_learners() {
   subdominance.signal = algo::PsdSignal::kAverageSubdominance;
   Algorithm1Learner noisy = psd(Learner::kPsdNoisy, "psd_noisy", 5);
   noisy.data = LearnerData::kNoisy;
+  // subdominance minimisation with alpha learned as PSD-alpha*'s (an extra row, docs/learners.md)
+  Algorithm1Learner subdominance_alpha;
+  subdominance_alpha.name = kSubdominanceAlphaName;
+  subdominance_alpha.file = "subdominance_alpha";
+  subdominance_alpha.row = 9;
+  subdominance_alpha.extra = true;
+  subdominance_alpha.learn_alpha = true;
+  subdominance_alpha.signal = algo::PsdSignal::kAverageSubdominance;
   return {algorithm1_learner(plain),
           algorithm1_learner(alpha),
           algorithm1_learner(descent),
           algorithm1_learner(subdominance),
+          algorithm1_learner(subdominance_alpha),
           algorithm1_learner(noisy),
           adversarial_learner(Learner::kGail, "gail", 2, false),
           adversarial_learner(Learner::kRail, "rail", 3, true),

@@ -44,14 +44,13 @@ LearnerSpec long_behavior_cloning() {
   return s;
 }
 
-// docs/learners.md, a variant of Algorithm 1: subdominance minimisation with a learned alpha
-LearnerSpec subdominance_with_learned_alpha() {
+// docs/learners.md, a variant of Algorithm 1: PSD with eq. (11)'s signal instead of the experiment's
+LearnerSpec psd_with_eq11() {
   Algorithm1Learner a;
-  a.name = "Subdominance minimisation (learned alpha)";
-  a.file = "subdominance_alpha";
+  a.name = "PSD (eq. 11 signal)";
+  a.file = "psd_eq11";
   a.row = 10;
-  a.learn_alpha = true;
-  a.signal = algo::PsdSignal::kAverageSubdominance;
+  a.signal = algo::PsdSignal::kWeightedBestMatch;
   return algorithm1_learner(a);
 }
 
@@ -72,8 +71,9 @@ TEST(Learners, Table2sRowsAreThePapersLearners) {
   std::vector<std::string> names;
   for (const LearnerSpec& l : table) names.push_back(l.name);
   EXPECT_EQ(names, (std::vector<std::string>{"PSD", "PSD-alpha*", "PSD-alpha* (ablation: alpha descent)",
-                                             "Subdominance minimisation", "PSD (noisy demos)", "GAIL", "RAIL", "InfoGAIL*",
-                                             "Behavior Cloning", "Behavior Cloning (noisy demos)"}));
+                                             "Subdominance minimisation", "Subdominance minimisation (learned alpha)",
+                                             "PSD (noisy demos)", "GAIL", "RAIL", "InfoGAIL*", "Behavior Cloning",
+                                             "Behavior Cloning (noisy demos)"}));
   // a table with two rows of one name, or two rows drawing from one stream, is refused
   std::vector<LearnerSpec> twice = table;
   twice.push_back(table.front());
@@ -108,12 +108,12 @@ TEST(Learners, ALearnerOfYourOwnIsOneRow) {
   PolicyExperiment x = examples::two_goals_entry().experiment({});
   const PolicyExperimentReport before = compute_policy_experiment(x, quick_options(dir + "/before"));
   x.learners.push_back(long_behavior_cloning());
-  x.learners.push_back(subdominance_with_learned_alpha());
+  x.learners.push_back(psd_with_eq11());
   const PolicyExperimentReport after = run_policy_experiment(x, quick_options(dir + "/after"));
 
   ASSERT_EQ(after.table.size(), before.table.size() + 2);
   EXPECT_EQ(after.table[after.table.size() - 2].method, "Behavior Cloning (4x iterations)");
-  EXPECT_EQ(after.table.back().method, "Subdominance minimisation (learned alpha)");
+  EXPECT_EQ(after.table.back().method, "PSD (eq. 11 signal)");
   // the rows already there keep their numbers: a new learner draws from streams of its own
   for (std::size_t r = 0; r < before.table.size(); ++r) {
     EXPECT_EQ(after.table[r].method, before.table[r].method);
@@ -121,17 +121,17 @@ TEST(Learners, ALearnerOfYourOwnIsOneRow) {
     EXPECT_EQ(after.table[r].strict_rate, before.table[r].strict_rate) << before.table[r].method;
   }
   // its files, its evaluation and its resolved inputs in config.json
-  for (const char* f : {"bc_long.json", "subdominance_alpha.json", "progress_subdominance_alpha.csv"})
+  for (const char* f : {"bc_long.json", "psd_eq11.json", "progress_psd_eq11.csv"})
     EXPECT_TRUE(std::filesystem::exists(dir + "/after/" + f)) << f;
   EXPECT_EQ(after.figure_rollouts.at("Behavior Cloning (4x iterations)").size(),
             static_cast<std::size_t>(x.quick.eval_rollouts));
   const nlohmann::json config = read_run_config(dir + "/after/config.json");
   const nlohmann::json& inputs = config["learners"]["inputs"];
   EXPECT_EQ(inputs["Behavior Cloning (4x iterations)"]["trainer"]["iterations"], 4 * x.quick.bc_iterations);
-  const nlohmann::json& sub = inputs["Subdominance minimisation (learned alpha)"]["trainer"];
-  EXPECT_EQ(sub["learn_alpha"], true);
-  EXPECT_EQ(sub["signal"], inputs["Subdominance minimisation"]["trainer"]["signal"]);
-  EXPECT_NE(sub["seed"], inputs["Subdominance minimisation"]["trainer"]["seed"]);
+  const nlohmann::json& eq11 = inputs["PSD (eq. 11 signal)"]["trainer"];
+  EXPECT_EQ(eq11["signal"], "weighted-best-match");
+  EXPECT_NE(inputs["PSD"]["trainer"]["signal"], "weighted-best-match");
+  EXPECT_NE(eq11["seed"], inputs["PSD"]["trainer"]["seed"]);
   std::filesystem::remove_all(dir);
 }
 

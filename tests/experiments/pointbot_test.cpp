@@ -172,9 +172,11 @@ TEST(PointBotExperiment, QuickRunWritesTheOutputs) {
                         "progress_infogail_oblivious.csv", "gail.json", "rail.json", "infogail.json", "seed_1/psd.json",
                         "seed_1/progress_psd_alpha.csv"})
     EXPECT_TRUE(std::filesystem::exists(dir + "/" + f) && std::filesystem::file_size(dir + "/" + f) > 0) << f;
-  // every row of the paper's Table 2, in its order, then subdominance minimisation and the descent ablation
+  // every row of the paper's Table 2, in its order, then subdominance minimisation and the extras: the
+  // descent ablation and subdominance minimisation with a learned alpha
   const std::vector<std::string> methods{"Demonstrations", "Behavior Cloning", "GAIL", "RAIL", "InfoGAIL*", "PSD", "PSD-alpha*",
-                                         "Subdominance minimisation", "PSD-alpha* (ablation: alpha descent)"};
+                                         "Subdominance minimisation", "PSD-alpha* (ablation: alpha descent)",
+                                         "Subdominance minimisation (learned alpha)"};
   ASSERT_EQ(rep.table.size(), methods.size());
   for (std::size_t r = 0; r < methods.size(); ++r) EXPECT_EQ(rep.table[r].method, methods[r]);
   EXPECT_DOUBLE_EQ(rep.table[4].paper_avg, 0.227);  // InfoGAIL*'s row carries the paper's values
@@ -207,7 +209,7 @@ TEST(PointBotExperiment, QuickRunWritesTheOutputs) {
             "first_order_white_steps_sd,first_order_goal_distance_sd,seeds,paper_pareto_min,paper_pareto_avg,paper_pareto_max,"
             "paper_stochastic,reading");
   EXPECT_NE(t.find(",headline\n"), std::string::npos);  // the headline reading, on every row
-  EXPECT_EQ(std::count(t.begin(), t.end(), '\n'), 10);
+  EXPECT_EQ(std::count(t.begin(), t.end(), '\n'), 11);  // the header and ten rows
   {  // every row has the header's number of fields (no method name may carry a comma)
     std::istringstream lines(t);
     std::string line;
@@ -366,15 +368,15 @@ TEST(PointBotExperiment, StudyReusesTheUnitsAReadingDoesNotTouch) {
   };
   s.only = {"headline"};
   const StudyReport headline = run_study(s, run_pointbot);
-  // BC and noisy BC, five Algorithm 1 runs, GAIL, RAIL, InfoGAIL*, the two BCs' evaluations
-  EXPECT_EQ(units(), 12);
+  // BC and noisy BC, six Algorithm 1 runs, GAIL, RAIL, InfoGAIL*, the two BCs' evaluations
+  EXPECT_EQ(units(), 13);
   s.only = {"scoring=training-loo"};
   const StudyReport loo = run_study(s, run_pointbot);
   // evaluation only (and no extras): no new unit
-  EXPECT_EQ(units(), 12);
+  EXPECT_EQ(units(), 13);
   s.only = {"lambda=reciprocal"};
   const StudyReport lambda = run_study(s, run_pointbot);
-  EXPECT_EQ(units(), 14);  // PSD and PSD-alpha* again; subdominance minimisation reads no lambda
+  EXPECT_EQ(units(), 15);  // PSD and PSD-alpha* again; subdominance minimisation reads no lambda
   const auto& h = headline.rows.at(0).report.table;
   const auto& l = lambda.rows.at(0).report.table;
   for (const char* m : {to_string(Learner::kBehaviorCloning), to_string(Learner::kGail), to_string(Learner::kSubdominance)})

@@ -3,6 +3,8 @@
 
 #include "test_util.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 
 #include "psd/experiments/reacher.hpp"
@@ -94,6 +96,31 @@ TEST(ReacherData, CalibrationPointsCarryTheStatisticsOfTheirDrawsAndTheRuleOrder
   EXPECT_NEAR(p.distance, st.pareto_min + std::abs(st.pareto_avg - 0.144) + std::abs(st.pareto_max - 0.333), 1e-12);
 }
 
+// docs/data.md's Reacher rule on the shipped layout's experts: the layout check and the shared-p grid
+TEST(ReacherData, PaperLikeLayoutCheckAndGridFollowTheRule) {
+  const env::Reacher env;
+  const auto red = algo::SacActor::load(kShipped + "/expert_red.json");
+  const auto yellow = algo::SacActor::load(kShipped + "/expert_yellow.json");
+  const experiments::PaperLikeReacherLayout layout = experiments::paper_like_reacher_layout(env, red, yellow);
+  EXPECT_GE(layout.red_dominates_yellow, 0.0);
+  EXPECT_LE(layout.red_dominates_yellow, 1.0);
+  EXPECT_EQ(layout.eligible(), layout.red_dominates_yellow == 0 && layout.yellow_dominates_red == 0);
+  ASSERT_EQ(layout.grid.size(), 28u);  // 7 shared p x 2 mixings x 2 action kinds
+  for (std::size_t i = 0; i < layout.grid.size(); ++i) {
+    const auto& g = layout.grid[i];
+    EXPECT_EQ(g.options.p_max, g.options.p_min) << "one expert probability per set";
+    EXPECT_LT(g.options.p_max, 1.0) << "no demonstration is the expert itself";
+    const double d = std::max({std::abs(g.mean.pareto_min) / 0.05, std::abs(g.mean.pareto_avg - 0.144) / 0.05,
+                               std::abs(g.mean.pareto_max - 0.333) / 0.06});
+    EXPECT_NEAR(g.distance, d, 1e-12);
+    if (i > 0) {
+      EXPECT_LE(layout.grid[i - 1].distance, g.distance);
+    }
+  }
+  const std::string csv = experiments::paper_like_reacher_csv(layout);
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 30);  // the cross-mode line, the header, 28 points
+}
+
 TEST(ReacherExperiment, QuickRunWritesTheOutputs) {
   const auto dir = (std::filesystem::temp_directory_path() / "psd_reacher_quick").string();
   std::filesystem::remove_all(dir);
@@ -101,10 +128,11 @@ TEST(ReacherExperiment, QuickRunWritesTheOutputs) {
   o.out_dir = dir;
   o.data_dir = kShipped;
   o.quick = true;
+  o.seeds = 1;  // (it was set after the run, which then trained the default ten seeds)
   const auto rep = experiments::run_reacher(o);
-  o.seeds = 1;
   const std::vector<std::string> methods{"Demonstrations", "Behavior Cloning", "GAIL", "RAIL", "InfoGAIL*", "PSD",
-                                         "PSD-alpha*", "Subdominance minimisation", "PSD-alpha* (ablation: alpha descent)"};
+                                         "PSD-alpha*", "Subdominance minimisation", "PSD-alpha* (ablation: alpha descent)",
+                                         "Subdominance minimisation (learned alpha)"};
   ASSERT_EQ(rep.table.size(), methods.size());
   for (std::size_t r = 0; r < methods.size(); ++r) EXPECT_EQ(rep.table[r].method, methods[r]);
   EXPECT_DOUBLE_EQ(rep.table[4].paper_min, 0.409);  // InfoGAIL*'s Reacher row of the paper

@@ -1,11 +1,14 @@
 #pragma once
 // InfoGAIL* — the paper's oracle variant of InfoGAIL (Li et al. 2017): the
 // mode of every demonstration is given (its label), one GAIL policy is
-// trained per mode, each from behaviour cloning on that mode's
-// demonstrations, and the imitator is the mixture that picks mode m with
-// probability (demonstrations of m) / (all demonstrations) per episode.
+// trained per mode, each from a given initial policy (Section 4.3: the
+// behaviour cloning policy of all demonstrations) or from behaviour cloning
+// on that mode's demonstrations, and the imitator is the mixture that picks
+// mode m with probability (demonstrations of m) / (all demonstrations) per
+// episode.
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -44,13 +47,17 @@ struct ModeSplit {
 ModeSplit split_by_mode(const std::vector<env::Trajectory>& demos, const std::vector<std::string>& labels);
 
 struct OracleInfoGailOptions {
-  BehaviorCloningOptions bc;  // the per-mode initialisation
+  // every mode's GAIL starts from this policy (the paper's start: behaviour
+  // cloning of all demonstrations); empty: behaviour cloning on the mode's
+  // demonstrations with `bc`
+  std::optional<GaussianMlp> initial;
+  BehaviorCloningOptions bc;  // the per-mode initialisation (without `initial`)
   GailOptions gail;           // per mode; its seed, checkpoint_path and resume_from are set per mode
   std::uint64_t seed = 0;     // mode m trains with Rng::child(seed, m)
   int jobs = 1;               // modes trained at once
   std::string checkpoint_dir; // when set: <dir>/infogail_<mode>.json per mode
   bool resume = false;        // continue from those checkpoints when they exist
-  void validate() const;
+  void validate() const;  // InvalidArgument naming the field; an initial policy of another shape is refused by train_infogail_oracle
 };
 
 struct OracleInfoGailResult {

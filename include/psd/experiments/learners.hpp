@@ -102,9 +102,13 @@ struct LearnerSpec {
   std::function<LearnerResult(const LearnerUnit&)> train;
 };
 
+// The extra row of subdominance minimisation with a learned alpha.
+inline constexpr const char* kSubdominanceAlphaName = "Subdominance minimisation (learned alpha)";
+
 // Table 2's learners in unit order (the order of their files and of the
 // training-curve panels): PSD, PSD-alpha*, its descent ablation (extra),
-// subdominance minimisation, PSD on the noisy set, GAIL, RAIL, InfoGAIL*,
+// subdominance minimisation, the same with alpha learned (extra), PSD on
+// the noisy set, GAIL, RAIL, InfoGAIL*,
 // behaviour cloning (its evaluation: it is every seed's first unit) and
 // behaviour cloning on the noisy set.
 std::vector<LearnerSpec> table2_learners();

@@ -67,6 +67,7 @@ struct ReacherCalibrationPoint {
   ReacherDemoOptions options;
   DemonstrationStatistics mean;  // pareto_* and per-mode correlation / undominated shares, averaged
   double distance = 0;           // |min - 0| + |avg - 0.144| + |max - 0.333|: to the paper's Demonstrations row
+  double avg_sd = 0;             // population sd of the average over the pairs (docs/data.md's tie rule)
   // within each mode the features correlate positively: a worse demonstration is worse in both
   bool eligible() const {
     for (double c : mean.correlation)
@@ -84,6 +85,23 @@ std::vector<ReacherCalibrationPoint> calibrate_reacher_demos(const env::Reacher&
                                                              std::uint64_t seed, int pairs);
 
 std::string to_string(ReacherMixing m);  // "per-step" | "per-trajectory"
+
+// docs/data.md's Reacher rule for one layout (its experts given).
+// Cross-mode dominance: 100 demonstrations of each expert alone (p = 1, per
+// step, sampled actions, seed 0); the share of (red, yellow) pairs in which
+// one Pareto-dominates the other, each way. The grid: one shared p in
+// {0.5, 0.6, 0.7, 0.8, 0.85, 0.9, 0.95} x mixing x the expert's sampled or
+// mean action, 5 (training, withheld) pairs from seeds (1000, 1001), ...,
+// sorted by docs/data.md's distance, then the spread of the average, then
+// the grid's order.
+struct PaperLikeReacherLayout {
+  double red_dominates_yellow = 0, yellow_dominates_red = 0;  // shares of the 100 x 100 pairs
+  bool eligible() const { return red_dominates_yellow == 0 && yellow_dominates_red == 0; }
+  std::vector<ReacherCalibrationPoint> grid;  // sorted; ReacherCalibrationPoint::distance is docs/data.md's d
+};
+PaperLikeReacherLayout paper_like_reacher_layout(const env::Reacher& env, const algo::SacActor& red, const algo::SacActor& yellow);
+// paper_like_calibration.csv of a layout: the cross-mode shares, then one row per grid point
+std::string paper_like_reacher_csv(const PaperLikeReacherLayout& layout);
 
 // calibration.csv: one row per grid point
 std::string calibration_csv(const std::vector<ReacherCalibrationPoint>& points);

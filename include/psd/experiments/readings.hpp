@@ -56,6 +56,9 @@ struct ReadingSettings {
   bool standardize_features = false;         // train on f_k * K / sigma_k (algo::standardized_feature_scale)
   algo::AlphaUpdate alpha_update = algo::AlphaUpdate::kAscent;  // PSD-alpha*'s; its ablation row takes the other
   algo::ModelSelection alpha_selection = algo::ModelSelection::kCurrentAlpha;  // PSD-alpha*'s kept policy (C.2)
+  // the baselines: InfoGAIL*'s modes start from the seed's behaviour cloning of all demonstrations
+  // (Section 4.3), or from behaviour cloning on each mode's demonstrations
+  bool infogail_per_mode_init = false;
   EvaluationOptions evaluation;
 };
 
