@@ -43,7 +43,8 @@ struct EvaluationOptions {
 // What the readings set, for one run.
 struct ReadingSettings {
   // the data: the environment's keyword options (EnvironmentEntry::make)
-  // and the demonstration set, a subfolder of the data folder ("": the headline set)
+  // and the demonstration set, a subfolder of the data folder ("": the folder itself; Point Bot's headline
+  // is paper_like/, docs/data.md)
   nlohmann::json environment = nlohmann::json::object();
   std::string data_set;
   // the demonstrations drawn again, in memory, in this environment by the
