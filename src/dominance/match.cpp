@@ -91,7 +91,8 @@ MatchResult match(const SampleSet& imitator, const SampleSet& demos, const Match
     return out;
   }
   const auto start = std::chrono::steady_clock::now();
-  const Matrix cost = subdominance_matrix(imitator, demos, alpha, options.margin, options.sense);
+  out.cost = subdominance_matrix(imitator, demos, alpha, options.margin, options.sense);
+  const Matrix& cost = out.cost;
   ot::TransportResult r;
   if (options.solver == MatchSolver::kSinkhorn) {
     ot::SinkhornOptions o;

@@ -80,6 +80,7 @@ struct MatchResult {
   double value = 0;      // <gamma, C>, eq. (8)'s objective at the plan
   double objective = 0;  // value plus the regularisation term (== value for kExact)
   Plan plan;             // kExact: sparse (at most N + M - 1 entries); the regularised solvers: dense N x M
+  Matrix cost;           // the regularised solvers: the N x M subdominance cost they solved on; kExact: empty (none stored)
   Vector row_dual, col_dual;  // kExact: f, g with f_i + g_j <= C_ij (zero-weight rows and columns: the largest such value)
   double marginal_error = 0;  // max |plan marginal - given marginal| (kExact: rounding of the masses)
   ot::Status status = ot::Status::kOptimal;

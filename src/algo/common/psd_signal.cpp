@@ -63,8 +63,8 @@ PsdStep psd_step(const SampleSet& rollouts, const SampleSet& demos, const PsdSte
   options.validate(demos.num_features());
   const Vector alpha = options.alpha.size() ? options.alpha : Vector::Ones(demos.num_features());
   PsdStep step;
-  step.cost = dominance::subdominance_matrix(rollouts, demos, alpha, options.margin, Sense::kCost);
   if (options.signal == PsdSignal::kAverageSubdominance) {
+    step.cost = dominance::subdominance_matrix(rollouts, demos, alpha, options.margin, Sense::kCost);
     // subdominance minimisation: every rollout against every demonstration
     Matrix independent = rollouts.weights() * demos.weights().transpose();
     step.match.value = step.match.objective = (independent.array() * step.cost.array()).sum();
@@ -77,6 +77,7 @@ PsdStep psd_step(const SampleSet& rollouts, const SampleSet& demos, const PsdSte
     m.margin = options.margin;
     m.sense = Sense::kCost;
     step.match = dominance::match(rollouts, demos, m);
+    step.cost = std::move(step.match.cost);  // the cost the matching solved on, computed once
   }
   step.signal = psd_signal(step.match.plan.dense_storage(), step.cost, options.signal);
   return step;

@@ -46,13 +46,13 @@ struct PsdStepOptions {
 
 struct PsdStep {
   Matrix cost;                    // N x M subdominance of rollout i against demonstration j (cost sense)
-  dominance::MatchResult match;   // dominance::match's: dense plan gamma (N x M), value <gamma, C>, objective value + lambda ||gamma||^2
+  dominance::MatchResult match;   // dominance::match's: dense plan gamma (N x M), value <gamma, C>, objective value + lambda ||gamma||^2 (its cost moved to `cost`)
   Vector signal;                  // N per-rollout signals a_i of eq. (10) / (11); they sum to zero
 };
 
 // rollouts and demos: cost-sense features with the same names; their weights
-// are the matching's marginals. O(N M K) for the cost (twice: once for the
-// signal, once inside dominance::match) plus one quadratic OT.
+// are the matching's marginals. O(N M K) for the cost (dominance::match's,
+// reused for the signal) plus one quadratic OT.
 PsdStep psd_step(const SampleSet& rollouts, const SampleSet& demos, const PsdStepOptions& options);
 
 // Euclidean projection onto {sum alpha = 1, alpha_k >= floor}.
