@@ -24,18 +24,22 @@ __all__ = ["to_torch", "from_torch", "train", "TrainResult"]
 
 
 def to_torch(policy: GaussianMlpPolicy) -> Any:
-    """A torch.nn.Module (float32) computing policy's mean; forward(obs) -> (mean, log_std)."""
+    """A torch.nn.Module (float32) computing policy's mean; forward(obs) -> (mean, log_std).
+    With policy_std "state" the log std is the second half of the last layer's
+    outputs, clamped to [-20, 2] as psd clamps it."""
     import torch
 
     spec = json.loads(policy.to_json())
     sizes: List[int] = spec["layer_sizes"]
+    state_std = spec.get("std", "global") == "state"
 
     class GaussianMlpModule(torch.nn.Module):
         def __init__(self) -> None:
             super().__init__()
             self.layers = torch.nn.ModuleList(
                 [torch.nn.Linear(sizes[i], sizes[i + 1]) for i in range(len(sizes) - 1)])
-            self.log_std = torch.nn.Parameter(torch.tensor(spec["log_std"], dtype=torch.float32))
+            if not state_std:
+                self.log_std = torch.nn.Parameter(torch.tensor(spec["log_std"], dtype=torch.float32))
 
         def forward(self, obs: "torch.Tensor") -> Any:
             x = obs
@@ -43,6 +47,9 @@ def to_torch(policy: GaussianMlpPolicy) -> Any:
                 x = layer(x)
                 if i + 1 < len(self.layers):
                     x = torch.tanh(x)
+            if state_std:
+                half = x.shape[-1] // 2
+                return x[..., :half], torch.clamp(x[..., half:], -20.0, 2.0)
             return x, self.log_std
 
     module = GaussianMlpModule()

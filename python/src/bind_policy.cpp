@@ -292,22 +292,26 @@ and demonstrations read from files .label.)doc")
 
   py::class_<Policy>(m, "GaussianMlpPolicy", R"doc(The Gaussian MLP policy of psd train and psd reproduce.
 
-tanh hidden layers, a linear mean head and a state-independent log standard
-deviation per action (float32). Files are the CLI's psd-gaussian-mlp-1 JSON:
+tanh hidden layers, a linear mean head and a log standard deviation per
+action: one parameter each (policy_std="global") or a second head of the
+network (policy_std="state"; clamped to [-20, 2]) (float32). Files are the CLI's psd-gaussian-mlp-1 JSON:
 GaussianMlpPolicy.load(path) reads what `psd train --out` writes, and
 save(path) writes what `psd rollout --policy` reads.)doc")
-      .def(py::init([](int observation_size, int action_size, std::vector<int> hidden, std::uint64_t seed, float initial_std) {
+      .def(py::init([](int observation_size, int action_size, std::vector<int> hidden, std::uint64_t seed, float initial_std,
+                       const std::string& policy_std) {
              if (observation_size < 1 || action_size < 1)
                throw InvalidArgument("GaussianMlpPolicy: observation_size and action_size must be >= 1");
              for (int h : hidden)
                if (h < 1) throw InvalidArgument("GaussianMlpPolicy: hidden sizes must be >= 1");
              if (!(initial_std > 0)) throw InvalidArgument("GaussianMlpPolicy: initial_std must be > 0");
              Rng rng(seed);
-             return Policy{algo::GaussianMlp(observation_size, action_size, std::move(hidden), rng, initial_std), Rng(seed)};
+             const algo::PolicyStd kind = algo::parse_policy_std(policy_std);
+             return Policy{algo::GaussianMlp(observation_size, action_size, std::move(hidden), rng, initial_std, kind), Rng(seed)};
            }),
            py::arg("observation_size"), py::arg("action_size"), py::arg("hidden") = std::vector<int>{64, 64, 64, 64},
-           py::arg("seed") = 0, py::arg("initial_std") = 0.5f,
-           "A freshly initialised policy (PyTorch's nn.Linear initialisation, log std = log(initial_std)).")
+           py::arg("seed") = 0, py::arg("initial_std") = 0.5f, py::arg("policy_std") = "global",
+           "A freshly initialised policy (PyTorch's nn.Linear initialisation, log std = log(initial_std); with "
+           "policy_std=\"state\" that is the log-std head's bias).")
       .def_static(
           "load",
           [](const py::object& path_object) {
@@ -330,7 +334,18 @@ save(path) writes what `psd rollout --policy` reads.)doc")
       .def_property_readonly("observation_size", [](const Policy& p) { return p.net.observation_size(); })
       .def_property_readonly("action_size", [](const Policy& p) { return p.net.action_size(); })
       .def_property_readonly("layer_sizes", [](const Policy& p) { return p.net.layer_sizes(); })
-      .def_property_readonly("log_std", [](const Policy& p) { return VectorF(p.net.log_std()); })
+      .def_property_readonly("policy_std", [](const Policy& p) { return algo::to_string(p.net.policy_std()); })
+      .def_property_readonly(
+          "log_std", [](const Policy& p) { return VectorF(p.net.log_std()); },
+          "The log standard deviations (ValueError for policy_std \"state\": see log_stds).")
+      .def(
+          "log_stds",
+          [](const Policy& p, const py::object& obs) {
+            bool vector = false;
+            const MatrixF o = rows_of(obs, p.net.observation_size(), "observations", &vector);
+            return float_array(p.net.log_stds(o), vector);
+          },
+          py::arg("observations"), "Log standard deviations for a batch of observations (B x obs -> B x act).")
       .def_property(
           "parameters", [](const Policy& p) { return p.net.parameters(); },
           [](Policy& p, const VectorF& values) {
@@ -338,7 +353,8 @@ save(path) writes what `psd rollout --policy` reads.)doc")
               throw InvalidArgument(fmt::format("parameters: expected {} values, got {}", p.net.parameters().size(), values.size()));
             p.net.parameters() = values;
           },
-          "All parameters, flat (float32): per layer W (row-major, out x in) then b; log std last.")
+          "All parameters, flat (float32): per layer W (row-major, out x in) then b; log std last (policy_std "
+          "\"global\").")
       .def(
           "mean",
           [](const Policy& p, const py::object& obs) {
@@ -356,9 +372,9 @@ save(path) writes what `psd rollout --policy` reads.)doc")
             if (!deterministic) {
               Rng local(seed.value_or(0));
               Rng& rng = seed ? local : p.rng;
-              const VectorF ls = p.net.log_std();
+              const MatrixF ls = p.net.log_stds(o);
               for (Eigen::Index i = 0; i < a.rows(); ++i)
-                for (Eigen::Index k = 0; k < a.cols(); ++k) a(i, k) += std::exp(ls[k]) * static_cast<float>(rng.normal());
+                for (Eigen::Index k = 0; k < a.cols(); ++k) a(i, k) += std::exp(ls(i, k)) * static_cast<float>(rng.normal());
             }
             return float_array(a, vector);
           },

@@ -29,7 +29,7 @@ BehaviorCloningResult behavior_cloning(const std::vector<env::Trajectory>& demos
   VectorF unused;
   stack_steps(demos, std::vector<double>(demos.size(), 1.0), observation_size, action_size, obs, act, unused);
   Rng rng(options.seed);
-  GaussianMlp policy(observation_size, action_size, options.hidden, rng, options.initial_std);
+  GaussianMlp policy(observation_size, action_size, options.hidden, rng, options.initial_std, options.policy_std);
   Adam adam(policy.num_parameters(), options.learning_rate);
   const auto n = obs.rows();
   MatrixF bo(options.batch_size, observation_size), ba(options.batch_size, action_size);

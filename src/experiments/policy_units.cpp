@@ -22,6 +22,7 @@ namespace psd::experiments {
 algo::BehaviorCloningOptions bc_options(const PolicyExperiment& x, const PolicyExperimentOptions& o, std::uint64_t seed) {
   algo::BehaviorCloningOptions bc;
   bc.seed = seed;
+  bc.policy_std = o.readings.settings(o, x.readings_scope).policy_std;
   if (o.quick) bc.iterations = x.quick.bc_iterations;
   return bc;
 }

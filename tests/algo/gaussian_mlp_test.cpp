@@ -1,6 +1,7 @@
 #include "psd/algo/common/gaussian_mlp.hpp"
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <cmath>
 #include <string>
@@ -87,6 +88,95 @@ TEST(GaussianMlp, WeightedLogProbGradientMatchesCentralDifferences) {
     ++checked;
   }
   EXPECT_GT(checked, 400);
+}
+
+TEST(GaussianMlp, StateStdGradientMatchesCentralDifferences) {
+  // the same check with the log std as a second head of the network
+  Rng rng(6);
+  GaussianMlp policy(3, 2, {16, 16}, rng, 0.7f, PolicyStd::kState);
+  EXPECT_EQ(policy.layer_sizes().back(), 4);
+  EXPECT_EQ(policy.action_size(), 2);
+  const int b = 23;
+  MatrixF obs(b, 3), act(b, 2);
+  VectorF w(b);
+  for (int r = 0; r < b; ++r) {
+    for (int c = 0; c < 3; ++c) obs(r, c) = static_cast<float>(2 * rng.uniform() - 1);
+    for (int c = 0; c < 2; ++c) act(r, c) = static_cast<float>(rng.normal());
+    w[r] = static_cast<float>(rng.normal());
+  }
+  VectorF grad = VectorF::Zero(policy.num_parameters());
+  const double total = policy.weighted_log_prob(obs, act, w, &grad);
+  // the total is the weighted sum of log_probs, and both agree with the Gaussian density written out
+  VectorF logp;
+  policy.log_probs(obs, act, logp);
+  const MatrixF mu = policy.mean(obs), ls = policy.log_stds(obs);
+  double by_hand = 0;
+  for (int r = 0; r < b; ++r) {
+    double row = 0;
+    for (int k = 0; k < 2; ++k) {
+      const double z = (act(r, k) - mu(r, k)) / std::exp(static_cast<double>(ls(r, k)));
+      row += -0.5 * z * z - ls(r, k) - 0.5 * std::log(2 * M_PI);
+    }
+    EXPECT_NEAR(logp[r], row, 1e-4 * std::max(1.0, std::abs(row)));
+    by_hand += w[r] * row;
+  }
+  EXPECT_NEAR(total, by_hand, 1e-3 * std::max(1.0, std::abs(by_hand)));
+  // the std depends on the observation
+  EXPECT_NE(ls(0, 0), ls(1, 0));
+  const float h = 2e-3f;
+  for (int p = 0; p < policy.num_parameters(); ++p) {
+    GaussianMlp plus = policy, minus = policy;
+    plus.parameters()[p] += h;
+    minus.parameters()[p] -= h;
+    const double numeric = (plus.weighted_log_prob(obs, act, w, nullptr) - minus.weighted_log_prob(obs, act, w, nullptr)) / (2 * h);
+    EXPECT_NEAR(grad[p], numeric, 5e-3 * std::max(1.0, std::abs(numeric))) << "parameter " << p;
+  }
+}
+
+TEST(GaussianMlp, StateStdStartsAtTheInitialStdOnAverageAndRoundTrips) {
+  Rng rng(2);
+  GaussianMlp p(4, 2, {64, 64}, rng, 0.5f, PolicyStd::kState);
+  MatrixF obs = MatrixF::Zero(1, 4);  // zero input: the hidden layers give tanh(0) = 0, so the heads give their biases
+  EXPECT_NEAR(p.log_stds(obs)(0, 0), std::log(0.5f), 1e-6);
+  EXPECT_NEAR(p.log_stds(obs)(0, 1), std::log(0.5f), 1e-6);
+  EXPECT_THROW(p.log_std(), InvalidArgument);
+  const GaussianMlp q = GaussianMlp::from_json(p.to_json());
+  EXPECT_EQ(q.policy_std(), PolicyStd::kState);
+  EXPECT_EQ(p.parameters(), q.parameters());
+  float o[4] = {0.3f, -0.1f, 0.2f, 0.9f}, a[2], c[2];
+  Rng r1(4), r2(4);
+  p.sample(o, a, r1);
+  q.sample(o, c, r2);
+  EXPECT_EQ(a[0], c[0]);
+  EXPECT_EQ(a[1], c[1]);
+  // a state file with an odd output layer, or with a log_std beside it, is refused
+  nlohmann::json j = nlohmann::json::parse(p.to_json());
+  j["log_std"] = {0.0, 0.0};
+  EXPECT_THROW(GaussianMlp::from_json(j.dump()), InvalidArgument);
+  j.erase("log_std");
+  j["std"] = "sometimes";
+  EXPECT_THROW(GaussianMlp::from_json(j.dump()), InvalidArgument);
+  // a global file reads as before
+  Rng rng2(2);
+  GaussianMlp g(4, 2, {8}, rng2);
+  EXPECT_EQ(GaussianMlp::from_json(g.to_json()).policy_std(), PolicyStd::kGlobal);
+}
+
+TEST(GaussianMlp, RowwiseMeansAndStdsAreTheBatchedOnes) {
+  Rng rng(8);
+  GaussianMlp p(3, 2, {16, 16}, rng, 0.5f, PolicyStd::kState);
+  MatrixF obs(5, 3);
+  for (int r = 0; r < 5; ++r)
+    for (int c = 0; c < 3; ++c) obs(r, c) = static_cast<float>(rng.normal());
+  MatrixF mean, stdev;
+  MlpWorkspace ws;
+  p.mean_std_into(obs, mean, stdev, ws);
+  const MatrixF mu = p.mean(obs), ls = p.log_stds(obs);
+  for (int r = 0; r < 5; ++r)
+    for (int k = 0; k < 2; ++k) {
+      EXPECT_NEAR(mean(r, k), mu(r, k), 1e-5);
+      EXPECT_NEAR(std::log(stdev(r, k)), ls(r, k), 1e-5);
+    }
 }
 
 TEST(GaussianMlp, ReinforceStepMovesTheMeanTowardsLowCostActions) {

@@ -65,6 +65,7 @@ nlohmann::json settings_json(const ReadingSettings& s) {
           {"alpha_update", static_cast<int>(s.alpha_update)},
           {"alpha_selection", static_cast<int>(s.alpha_selection)},
           {"infogail_per_mode_init", s.infogail_per_mode_init},
+          {"policy_std", static_cast<int>(s.policy_std)},
           {"evaluation",
            {static_cast<int>(e.scoring), static_cast<int>(e.demo_row), static_cast<int>(e.theta), static_cast<int>(e.theta_features),
             e.scored_rollouts, e.pareto_tolerance}}};
@@ -105,8 +106,8 @@ TEST(Readings, ParseLabelAndScope) {
   const auto study = study_readings(ReadingScope::kPointBot);
   EXPECT_EQ(study.front().name, "headline");
   EXPECT_EQ(study.back().name, "all-literal");
-  EXPECT_EQ(study.size(), 22u);  // 20 other values (demos has two), with PG-BROIL's environment's four
-  EXPECT_EQ(study_readings(ReadingScope::kReacher).size(), 15u);  // none of Point Bot's own
+  EXPECT_EQ(study.size(), 23u);  // 21 other values (demos has two), with PG-BROIL's environment's four
+  EXPECT_EQ(study_readings(ReadingScope::kReacher).size(), 16u);  // none of Point Bot's own
   // the calibrated demonstrations exist for goal-terminated episodes only
   Readings c;
   c.set("demos=calibrated");
@@ -154,6 +155,8 @@ TEST(Readings, EachValueChangesTheSettingsItNames) {
   EXPECT_EQ(with("tolerance=1e-6").evaluation.pareto_tolerance, 1e-6);
   EXPECT_TRUE(with("infogail-init=per-mode").infogail_per_mode_init);
   EXPECT_FALSE(headline.infogail_per_mode_init);
+  EXPECT_EQ(headline.policy_std, algo::PolicyStd::kState);  // Appendix C: the network gives the std
+  EXPECT_EQ(with("policy-std=global").policy_std, algo::PolicyStd::kGlobal);
   EXPECT_EQ(headline.evaluation.pareto_tolerance, 0.0);
   EXPECT_TRUE(with("train-features=standardized").standardize_features);
   EXPECT_EQ(with("scoring=training-loo").evaluation.scoring, Scoring::kTrainingLeaveOneOut);

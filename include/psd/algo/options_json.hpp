@@ -53,6 +53,8 @@ inline constexpr std::pair<AlphaUpdate, const char*> kUpdates[] = {{AlphaUpdate:
                                                                    {AlphaUpdate::kDescent, "descent"}};
 inline constexpr std::pair<ModelSelection, const char*> kSelections[] = {{ModelSelection::kReferenceAlpha, "uniform"},
                                                                          {ModelSelection::kCurrentAlpha, "current"}};
+inline constexpr std::pair<PolicyStd, const char*> kPolicyStds[] = {{PolicyStd::kGlobal, "global"},
+                                                                    {PolicyStd::kState, "state"}};
 inline constexpr std::pair<GailCost, const char*> kCosts[] = {{GailCost::kLogD, "log-d"}, {GailCost::kLogit, "logit"}};
 }  // namespace options_json_detail
 
@@ -66,6 +68,10 @@ inline void to_json(nlohmann::json& j, ModelSelection e) { options_json_detail::
 inline void from_json(const nlohmann::json& j, ModelSelection& e) {
   options_json_detail::read(j, e, options_json_detail::kSelections, "selection");
 }
+inline void to_json(nlohmann::json& j, PolicyStd e) { options_json_detail::write(j, e, options_json_detail::kPolicyStds); }
+inline void from_json(const nlohmann::json& j, PolicyStd& e) {
+  options_json_detail::read(j, e, options_json_detail::kPolicyStds, "policy_std");
+}
 inline void to_json(nlohmann::json& j, GailCost e) { options_json_detail::write(j, e, options_json_detail::kCosts); }
 inline void from_json(const nlohmann::json& j, GailCost& e) { options_json_detail::read(j, e, options_json_detail::kCosts, "cost"); }
 
@@ -73,7 +79,7 @@ NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(PsdTrainerOptions, iterations, r
                                                 learn_alpha, alpha_learning_rate, alpha_floor, alpha_update, selection,
                                                 feature_scale, seed, checkpoint_every)
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(BehaviorCloningOptions, iterations, batch_size, learning_rate, hidden,
-                                                initial_std, seed)
+                                                initial_std, policy_std, seed)
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(PpoOptions, policy_learning_rate, value_learning_rate, clip_ratio, gamma,
                                                 gae_lambda, policy_epochs, target_kl, value_epochs, value_warmup_epochs,
                                                 value_hidden)

@@ -60,6 +60,9 @@ struct ReadingSettings {
   // the baselines: InfoGAIL*'s modes start from the seed's behaviour cloning of all demonstrations
   // (Section 4.3), or from behaviour cloning on each mode's demonstrations
   bool infogail_per_mode_init = false;
+  // every policy learner's network (behaviour cloning, and all that start from it): a standard deviation
+  // that depends on the observation (Appendix C), or one parameter per action dimension
+  algo::PolicyStd policy_std = algo::PolicyStd::kState;
   EvaluationOptions evaluation;
 };
 

@@ -8,8 +8,8 @@
 
 namespace psd::algo {
 
-void noisy_action(const float* mean, const VectorF& sigma, Rng& noise, bool deterministic, float* action) {
-  for (Eigen::Index k = 0; k < sigma.size(); ++k)
+void noisy_action(const float* mean, const float* sigma, int size, Rng& noise, bool deterministic, float* action) {
+  for (int k = 0; k < size; ++k)
     action[k] = mean[k] + (deterministic ? 0.0f : sigma[k] * static_cast<float>(noise.normal()));
 }
 
@@ -40,12 +40,10 @@ void run_block(const env::Environment& env, const GaussianMlp& policy, const Rol
       tr.positions.assign(xy, xy + 2);
     }
   }
-  const Eigen::Map<const VectorF> log_std = policy.log_std();
-  const VectorF sigma = log_std.array().exp();
   std::vector<int> live(n);
   for (int i = 0; i < n; ++i) live[i] = i;
   // buffers reused by every step: nothing is allocated inside the step loop
-  MatrixF batch(n, no), mu(n, na);
+  MatrixF batch(n, no), mu(n, na), sigma(n, na);
   MlpWorkspace ws;
   std::vector<float> action(na);
   std::vector<int> still;
@@ -53,12 +51,13 @@ void run_block(const env::Environment& env, const GaussianMlp& policy, const Rol
   for (int t = 0; t < env.max_steps() && !live.empty(); ++t) {
     const auto rows = static_cast<Eigen::Index>(live.size());
     for (Eigen::Index r = 0; r < rows; ++r) batch.row(r) = obs.row(live[static_cast<std::size_t>(r)]);
-    policy.mean_into(batch.topRows(rows), mu, ws);
+    policy.mean_std_into(batch.topRows(rows), mu, sigma, ws);
     still.clear();
     for (std::size_t r = 0; r < live.size(); ++r) {
       const int i = live[r];
       env::Trajectory& tr = out[static_cast<std::size_t>(first + i)];
-      noisy_action(&mu(static_cast<Eigen::Index>(r), 0), sigma, noise[i], options.deterministic, action.data());
+      const auto row = static_cast<Eigen::Index>(r);
+      noisy_action(&mu(row, 0), &sigma(row, 0), na, noise[i], options.deterministic, action.data());
       tr.observations.insert(tr.observations.end(), obs.row(i).data(), obs.row(i).data() + no);
       tr.actions.insert(tr.actions.end(), action.begin(), action.end());
       const env::StepOutcome o = env.step(*states[i], action.data(), obs.row(i).data(), tr.features.data());
@@ -76,12 +75,12 @@ void run_block(const env::Environment& env, const GaussianMlp& policy, const Rol
 
 EpisodeActor::EpisodeActor(const GaussianMlp& policy, std::uint64_t seed, std::uint64_t episode, bool deterministic)
     : policy_(policy), noise_(Rng::child(seed, 2 * episode + 1)), deterministic_(deterministic),
-      sigma_(policy.log_std().array().exp()), observation_(1, policy.observation_size()) {}
+      observation_(1, policy.observation_size()) {}
 
 void EpisodeActor::act(const float* observation, float* action) {
   observation_ = Eigen::Map<const MatrixF>(observation, 1, policy_.observation_size());
-  policy_.mean_into(observation_, mean_, workspace_);
-  noisy_action(mean_.data(), sigma_, noise_, deterministic_, action);
+  policy_.mean_std_into(observation_, mean_, sigma_, workspace_);
+  noisy_action(mean_.data(), sigma_.data(), policy_.action_size(), noise_, deterministic_, action);
 }
 
 std::vector<env::Trajectory> collect_rollouts(const env::Environment& env, const GaussianMlp& policy,

@@ -31,8 +31,9 @@ std::vector<env::Trajectory> collect_rollouts(const env::Environment& env, const
                                          const RolloutBatchOptions& options);
 
 // An action of a rollout: mean + sigma * N(0, 1) from `noise` per action
-// dimension (the mean itself when deterministic); sigma = exp(log_std).
-void noisy_action(const float* mean, const VectorF& sigma, Rng& noise, bool deterministic, float* action);
+// dimension, `size` of them (the mean itself when deterministic); sigma the
+// standard deviations (GaussianMlp::mean_std_into).
+void noisy_action(const float* mean, const float* sigma, int size, Rng& noise, bool deterministic, float* action);
 
 // The actions of episode `episode` of a rollout batch seeded `seed`, one
 // observation at a time, bit for bit those collect_rollouts takes (the mean
@@ -50,8 +51,7 @@ class EpisodeActor {
   GaussianMlp policy_;
   Rng noise_;
   bool deterministic_;
-  VectorF sigma_;
-  MatrixF observation_, mean_;
+  MatrixF observation_, mean_, sigma_;
   MlpWorkspace workspace_;
 };
 

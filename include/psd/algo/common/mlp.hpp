@@ -24,6 +24,7 @@ struct MlpWorkspace {
   std::vector<std::vector<float>> activations;  // per layer, rows x width
   std::vector<float> grad_out, grad_hidden;
   VectorF row_a, row_z;  // forward_rowwise's two row buffers (aligned by Eigen)
+  std::vector<float> head;  // GaussianMlp's row-wise outputs with a state-dependent std
 };
 
 // {inputs, hidden..., outputs}
