@@ -67,7 +67,11 @@ Runner add_generate(CLI::App& app) {
          "reacher: expert or random per step or per demonstration")
       ->check(CLI::IsMember({"per-step", "per-trajectory"}))
       ->default_str(experiments::to_string(experiments::ReacherDemoOptions{}.mixing));
-  app.add_flag("--sampled-expert", args->reacher.sampled_expert, "reacher: sample the expert's Gaussian instead of its mean action");
+  app.add_option_function<std::string>(
+         "--expert-action", [args](const std::string& v) { args->reacher.sampled_expert = v == "sampled"; },
+         "reacher: the expert's action, a sample of its Gaussian or its mean (tanh of the mean)")
+      ->check(CLI::IsMember({"sampled", "mean"}))
+      ->default_str(experiments::ReacherDemoOptions{}.sampled_expert ? "sampled" : "mean");
   app.add_option("--layout", args->layout,
                  "reacher: the targets at +-ANGLE degrees from the arm's start direction, radius 0.15 (docs/data.md's "
                  "layouts; default: the shipped layout)")
@@ -79,7 +83,8 @@ Runner add_generate(CLI::App& app) {
                "(docs/readings.md, demos=calibrated)");
   app.add_flag("--paper-like", args->paper_like,
                "pointbot: also paper_like/, the click demonstrator calibrated by docs/data.md's rule, with calibration.csv "
-               "and replication.csv; reacher: also paper_like_calibration.csv, docs/data.md's layout check and grid");
+               "and replication.csv; reacher (with --layout): instead of the scheduled set, paper_like/ with its experts, "
+               "docs/data.md's layout check and grid (calibration.csv), replication.csv and the rule's demonstrations");
   return [args]() {
     if (!args->experts_dir.empty() && !args->reuse_experts) throw UsageError("--experts: needs --reuse-experts");
     if (args->resume && args->reuse_experts) throw UsageError("--resume: resumes training the experts; --reuse-experts trains none");
@@ -87,13 +92,17 @@ Runner add_generate(CLI::App& app) {
     if (args->data_set == env::kReacherName) {
 #ifdef PSD_WITH_REACHER
       args->reacher.validate();  // before any expert trains
+      if (args->paper_like && args->layout <= 0)
+        throw UsageError("--paper-like: reacher needs --layout (docs/data.md's symmetric targets)");
       const std::string dir = args->out.empty() ? std::string("data/") + env::kReacherName : args->out;
-      std::filesystem::create_directories(dir);
+      // --paper-like writes nothing into <out> itself: its set, experts and checks go to <out>/paper_like
+      const std::string into = args->paper_like ? dir + "/" + experiments::kReacherPaperLikeDir : dir;
+      std::filesystem::create_directories(into);
       const env::Reacher env(args->layout > 0 ? env::symmetric_reacher_layout(args->layout) : env::ReacherSpec{});
       std::vector<algo::SacActor> experts;
       std::string report = "target,episode,final_distance\n";
       for (int target = 0; target < 2; ++target) {
-        const std::string path = dir + (target == 0 ? "/expert_red.json" : "/expert_yellow.json");
+        const std::string path = into + (target == 0 ? "/expert_red.json" : "/expert_yellow.json");
         if (args->reuse_experts) {
           const std::string from = args->experts_dir.empty() ? dir : args->experts_dir;
           experts.push_back(algo::SacActor::load(from + (target == 0 ? "/expert_red.json" : "/expert_yellow.json")));
@@ -101,8 +110,8 @@ Runner add_generate(CLI::App& app) {
           ProgressLine progress(std::string("SAC expert ") + (target == 0 ? "red" : "yellow"));
           experiments::ExpertCheckpoints checkpoints;
           if (args->checkpoint_every > 0 || args->resume) {
-            std::filesystem::create_directories(dir + "/checkpoints");
-            checkpoints.path = dir + (target == 0 ? "/checkpoints/sac_red.json" : "/checkpoints/sac_yellow.json");
+            std::filesystem::create_directories(into + "/checkpoints");
+            checkpoints.path = into + (target == 0 ? "/checkpoints/sac_red.json" : "/checkpoints/sac_yellow.json");
             checkpoints.every = args->checkpoint_every;
             checkpoints.resume = args->resume && std::filesystem::exists(checkpoints.path);
           }
@@ -121,7 +130,7 @@ Runner add_generate(CLI::App& app) {
         std::cout << fmt::format("expert {}: final distance median {:.4f}, 90% {:.4f}, max {:.4f} (100 episodes)\n",
                                  target == 0 ? "red" : "yellow", sorted[50], sorted[90], sorted.back());
       }
-      write_file_atomic(dir + "/expert_final_distances.csv", report);
+      write_file_atomic(into + "/expert_final_distances.csv", report);
       if (args->calibrate) {
         const auto grid = experiments::calibrate_reacher_demos(env, experts[0], experts[1],
                                                                experiments::reacher_calibration_schedules(), 1000, 5);
@@ -135,15 +144,19 @@ Runner add_generate(CLI::App& app) {
                                  best.mean.pareto_max, dir);
       }
       if (args->paper_like) {
-        const auto layout = experiments::paper_like_reacher_layout(env, experts[0], experts[1]);
-        write_file_atomic(dir + "/paper_like_calibration.csv", experiments::paper_like_reacher_csv(layout));
-        const auto& best = layout.grid.front();
-        std::cout << fmt::format("paper-like: cross-mode dominance of the experts {:.4f} / {:.4f} ({}); nearest shared p {}, {}, "
-                                 "{} expert actions: Pareto {:.3f} / {:.3f} / {:.3f} (d = {:.2f}); wrote {}/paper_like_calibration.csv\n",
-                                 layout.red_dominates_yellow, layout.yellow_dominates_red,
-                                 layout.eligible() ? "eligible" : "not eligible", best.options.p_max, to_string(best.options.mixing),
-                                 best.options.sampled_expert ? "sampled" : "mean", best.mean.pareto_min, best.mean.pareto_avg,
-                                 best.mean.pareto_max, best.distance, dir);
+        // the set beside the experts it was drawn from
+        experts[0].save(into + "/expert_red.json");
+        experts[1].save(into + "/expert_yellow.json");
+        const auto r = experiments::write_paper_like_reacher(env, experts[0], experts[1], into);
+        const auto& best = r.chosen;
+        std::cout << fmt::format("paper-like: cross-mode dominance of the experts {:.4f} / {:.4f}; nearest shared p {}, {}, "
+                                 "{} expert actions: Pareto {:.3f} / {:.3f} / {:.3f} (d = {:.2f}); replicated over 5 pairs: "
+                                 "mean d = {:.2f}\nwrote {}\n",
+                                 r.layout.red_dominates_yellow, r.layout.yellow_dominates_red, best.options.p_max,
+                                 to_string(best.options.mixing), best.options.sampled_expert ? "sampled" : "mean",
+                                 best.mean.pareto_min, best.mean.pareto_avg, best.mean.pareto_max, best.distance,
+                                 r.replicated_distance, fmt::join(r.files, ", "));
+        return 0;
       }
       experiments::write_demonstrations(experiments::make_reacher_demos(env, experts[0], experts[1], args->seed, args->reacher),
                                         env, dir, "demos");

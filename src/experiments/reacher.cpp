@@ -4,6 +4,9 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <map>
+#include <memory>
+#include <mutex>
 
 #include "psd/core/error.hpp"
 #include "psd/experiments/data_sets.hpp"
@@ -81,18 +84,40 @@ plot::Panel path_panel(const env::Reacher& env, const std::string& title, const 
 }
 
 
+std::unique_ptr<env::Reacher> make_reacher(const nlohmann::json& options) {
+  if (!options.is_object()) throw InvalidArgument("Reacher: options must be a JSON object, got " + options.dump());
+  env::ReacherSpec spec;
+  for (const auto& [key, value] : options.items()) {
+    if (key != "layout") throw InvalidArgument("Reacher: unknown option '" + key + "' (options: layout)");
+    if (!value.is_number() || !(value.get<double>() > 0 && value.get<double>() < 180))
+      throw InvalidArgument("Reacher: layout must be an angle in degrees in (0, 180), got " + value.dump());
+    spec = env::symmetric_reacher_layout(value.get<double>());
+  }
+  return std::make_unique<env::Reacher>(spec);
+}
+
 }  // namespace
+
+const env::Reacher& reacher_environment(const nlohmann::json& options) {
+  static std::mutex mutex;
+  static std::map<std::string, std::unique_ptr<env::Reacher>> made;
+  const std::lock_guard<std::mutex> lock(mutex);
+  const nlohmann::json given = options.is_null() ? nlohmann::json::object() : options;
+  std::unique_ptr<env::Reacher>& r = made[given.dump()];
+  if (!r) r = make_reacher(given);
+  return *r;
+}
 
 PolicyExperiment reacher_experiment(const PolicyExperimentOptions& options) {
   if (options.data_dir.empty())
     throw InvalidArgument("reacher: the demonstrations folder (data_dir) is required (psd generate reacher)");
   options.readings.validate(ReadingScope::kReacher);
-  static const env::Reacher env;
   const ReadingSettings settings = options.readings.settings(options, ReadingScope::kReacher);
+  const env::Reacher& env = reacher_environment(settings.environment);
   const std::string data = settings.data_set.empty() ? options.data_dir : options.data_dir + "/" + settings.data_set;
   PolicyExperiment x;
   x.title = "Reacher";
-  x.variant = settings.data_set;
+  x.variant = settings.environment.empty() ? settings.data_set : settings.environment.dump() + ";" + settings.data_set;
   x.readings_scope = ReadingScope::kReacher;
   x.env = &env;
   x.demos = read_demonstrations(env, data, "demos");
@@ -111,8 +136,8 @@ PolicyExperiment reacher_experiment(const PolicyExperimentOptions& options) {
   x.share_column = "red_target_fraction";
   x.share_label = "red-target rollouts";
   x.share_name = "red-target share";
-  x.share = [](const std::vector<env::Trajectory>& t) { return red_share(env, t); };
-  x.figures = [demos = x.demos.trajectories](const std::string& dir, const PolicyExperimentRollouts& r) {
+  x.share = [&env](const std::vector<env::Trajectory>& t) { return red_share(env, t); };
+  x.figures = [&env, demos = x.demos.trajectories](const std::string& dir, const PolicyExperimentRollouts& r) {
     plot::save_figure(dir + "/figure_reacher",
                       {path_panel(env, "(a) demonstrations", demos), path_panel(env, "(b) behaviour cloning", r.at(Learner::kBehaviorCloning)),
                        path_panel(env, "(c) GAIL", r.at(Learner::kGail)), path_panel(env, "(d) InfoGAIL*", r.at(Learner::kInfoGail)),
@@ -135,10 +160,7 @@ EnvironmentEntry reacher_entry() {
   e.id = env::kReacherName;
   e.title = "Reacher";
   e.help = "Table 2's Reacher rows and Figure 8's Reacher panels (Section 4.3)";
-  e.make = [](const nlohmann::json& options) -> std::unique_ptr<env::Environment> {
-    if (!options.empty()) throw InvalidArgument("Reacher: takes no options, got " + options.dump());
-    return std::make_unique<env::Reacher>();
-  };
+  e.make = [](const nlohmann::json& options) -> std::unique_ptr<env::Environment> { return make_reacher(options); };
   e.defaults = reacher_options;
   e.experiment = reacher_experiment;
   e.readings = ReadingScope::kReacher;

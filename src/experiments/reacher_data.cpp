@@ -4,9 +4,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <tuple>
 
 #include "psd/core/error.hpp"
+#include "psd/core/file.hpp"
 #include "psd/core/parallel.hpp"
 #include "psd/core/rng.hpp"
 
@@ -84,6 +86,42 @@ Demonstrations make_reacher_demos(const env::Reacher& env, const algo::SacActor&
   return out;
 }
 
+ReacherCalibrationPoint reacher_calibration_point(const env::Reacher& env, const algo::SacActor& red,
+                                                  const algo::SacActor& yellow, const ReacherDemoOptions& options,
+                                                  std::uint64_t seed, int pairs) {
+  if (pairs < 1) throw InvalidArgument("reacher_calibration_point: pairs must be >= 1");
+  ReacherCalibrationPoint point;
+  point.options = options;
+  std::vector<double> avgs;
+  for (int r = 0; r < pairs; ++r) {
+    const std::uint64_t s = seed + 2ULL * static_cast<std::uint64_t>(r);
+    const Demonstrations train = make_reacher_demos(env, red, yellow, s, options);
+    const Demonstrations test = make_reacher_demos(env, red, yellow, s + 1, options);
+    const DemonstrationStatistics st =
+        demonstration_statistics(env::feature_set(env, train.trajectories), train.labels, env::feature_set(env, test.trajectories));
+    if (r == 0) {
+      point.mean = st;
+      point.mean.pareto_min = point.mean.pareto_avg = point.mean.pareto_max = 0;
+      std::fill(point.mean.correlation.begin(), point.mean.correlation.end(), 0.0);
+      std::fill(point.mean.undominated.begin(), point.mean.undominated.end(), 0.0);
+    }
+    avgs.push_back(st.pareto_avg);
+    point.mean.pareto_min += st.pareto_min / pairs;
+    point.mean.pareto_avg += st.pareto_avg / pairs;
+    point.mean.pareto_max += st.pareto_max / pairs;
+    for (std::size_t m = 0; m < st.modes.size(); ++m) {
+      point.mean.correlation[m] += st.correlation[m] / pairs;
+      point.mean.undominated[m] += st.undominated[m] / pairs;
+    }
+  }
+  for (double a : avgs) point.avg_sd += (a - point.mean.pareto_avg) * (a - point.mean.pareto_avg) / pairs;
+  point.avg_sd = std::sqrt(point.avg_sd);
+  point.distance = std::abs(point.mean.pareto_min - kPaperDemonstrationsRow[0]) +
+                   std::abs(point.mean.pareto_avg - kPaperDemonstrationsRow[1]) +
+                   std::abs(point.mean.pareto_max - kPaperDemonstrationsRow[2]);
+  return point;
+}
+
 std::vector<ReacherCalibrationPoint> calibrate_reacher_demos(const env::Reacher& env, const algo::SacActor& red,
                                                              const algo::SacActor& yellow,
                                                              const std::vector<std::pair<double, double>>& schedules,
@@ -95,37 +133,7 @@ std::vector<ReacherCalibrationPoint> calibrate_reacher_demos(const env::Reacher&
       for (bool sampled : {false, true}) grid.push_back({p_max, p_min, mixing, sampled});
   std::vector<ReacherCalibrationPoint> out(grid.size());
   // the grid points are independent: one per task of the shared queue
-  run_in_parallel(grid.size(), 0, [&](std::size_t g) {
-    ReacherCalibrationPoint& point = out[g];
-    point.options = grid[g];
-    std::vector<double> avgs;
-    for (int r = 0; r < pairs; ++r) {
-      const std::uint64_t s = seed + 2ULL * static_cast<std::uint64_t>(r);
-      const Demonstrations train = make_reacher_demos(env, red, yellow, s, grid[g]);
-      const Demonstrations test = make_reacher_demos(env, red, yellow, s + 1, grid[g]);
-      const DemonstrationStatistics st =
-          demonstration_statistics(env::feature_set(env, train.trajectories), train.labels, env::feature_set(env, test.trajectories));
-      if (r == 0) {
-        point.mean = st;
-        point.mean.pareto_min = point.mean.pareto_avg = point.mean.pareto_max = 0;
-        std::fill(point.mean.correlation.begin(), point.mean.correlation.end(), 0.0);
-        std::fill(point.mean.undominated.begin(), point.mean.undominated.end(), 0.0);
-      }
-      avgs.push_back(st.pareto_avg);
-      point.mean.pareto_min += st.pareto_min / pairs;
-      point.mean.pareto_avg += st.pareto_avg / pairs;
-      point.mean.pareto_max += st.pareto_max / pairs;
-      for (std::size_t m = 0; m < st.modes.size(); ++m) {
-        point.mean.correlation[m] += st.correlation[m] / pairs;
-        point.mean.undominated[m] += st.undominated[m] / pairs;
-      }
-    }
-    for (double a : avgs) point.avg_sd += (a - point.mean.pareto_avg) * (a - point.mean.pareto_avg) / pairs;
-    point.avg_sd = std::sqrt(point.avg_sd);
-    point.distance = std::abs(point.mean.pareto_min - kPaperDemonstrationsRow[0]) +
-                     std::abs(point.mean.pareto_avg - kPaperDemonstrationsRow[1]) +
-                     std::abs(point.mean.pareto_max - kPaperDemonstrationsRow[2]);
-  });
+  run_in_parallel(grid.size(), 0, [&](std::size_t g) { out[g] = reacher_calibration_point(env, red, yellow, grid[g], seed, pairs); });
   // the rule, declared before looking: degradation must worsen both features within each mode (positive
   // correlation), then the nearest Demonstrations row to the paper's
   std::stable_sort(out.begin(), out.end(), [](const auto& a, const auto& b) {
@@ -133,6 +141,12 @@ std::vector<ReacherCalibrationPoint> calibrate_reacher_demos(const env::Reacher&
     return a.distance < b.distance;
   });
   return out;
+}
+
+double paper_row_distance(const DemonstrationStatistics& s) {
+  return std::max({std::abs(s.pareto_min - kPaperDemonstrationsRow[0]) / 0.05,
+                   std::abs(s.pareto_avg - kPaperDemonstrationsRow[1]) / 0.05,
+                   std::abs(s.pareto_max - kPaperDemonstrationsRow[2]) / 0.06});
 }
 
 PaperLikeReacherLayout paper_like_reacher_layout(const env::Reacher& env, const algo::SacActor& red, const algo::SacActor& yellow) {
@@ -157,10 +171,7 @@ PaperLikeReacherLayout paper_like_reacher_layout(const env::Reacher& env, const 
   std::vector<std::pair<double, double>> shared;
   for (double p : {0.5, 0.6, 0.7, 0.8, 0.85, 0.9, 0.95}) shared.emplace_back(p, p);
   out.grid = calibrate_reacher_demos(env, red, yellow, shared, 1000, 5);
-  for (auto& g : out.grid)
-    g.distance = std::max({std::abs(g.mean.pareto_min - kPaperDemonstrationsRow[0]) / 0.05,
-                           std::abs(g.mean.pareto_avg - kPaperDemonstrationsRow[1]) / 0.05,
-                           std::abs(g.mean.pareto_max - kPaperDemonstrationsRow[2]) / 0.06});
+  for (auto& g : out.grid) g.distance = paper_row_distance(g.mean);
   // docs/data.md's order: the grid's (p, mixing, action) as calibrate_reacher_demos built it, then the rule
   std::vector<ReacherCalibrationPoint> ordered = out.grid;
   std::sort(ordered.begin(), ordered.end(), [](const auto& a, const auto& b) {
@@ -184,6 +195,38 @@ std::string paper_like_reacher_csv(const PaperLikeReacherLayout& layout) {
                      g.options.sampled_expert ? 1 : 0, g.mean.pareto_min, g.mean.pareto_avg, g.mean.pareto_max, g.avg_sd,
                      g.distance);
   return t;
+}
+
+PaperLikeReacherReport write_paper_like_reacher(const env::Reacher& env, const algo::SacActor& red, const algo::SacActor& yellow,
+                                                const std::string& dir) {
+  PaperLikeReacherReport r;
+  r.layout = paper_like_reacher_layout(env, red, yellow);
+  if (!r.layout.eligible())
+    throw InvalidArgument(fmt::format("paper-like reacher: the experts dominate each other's rollouts ({:.4f} / {:.4f}); "
+                                      "docs/data.md's rule excludes this layout",
+                                      r.layout.red_dominates_yellow, r.layout.yellow_dominates_red));
+  r.chosen = r.layout.grid.front();
+  for (int i = 0; i < 5; ++i) {
+    ReacherCalibrationPoint p = reacher_calibration_point(env, red, yellow, r.chosen.options, 2000 + 2ULL * i, 1);
+    p.distance = paper_row_distance(p.mean);
+    r.replicated_distance += p.distance / 5;
+    r.replications.push_back(std::move(p));
+  }
+  std::filesystem::create_directories(dir);
+  write_file_atomic(dir + "/calibration.csv", paper_like_reacher_csv(r.layout));
+  std::string rep = "training_seed,withheld_seed,pareto_min,pareto_avg,pareto_max,distance\n";
+  for (std::size_t i = 0; i < r.replications.size(); ++i) {
+    const auto& p = r.replications[i];
+    rep += fmt::format("{},{},{:.6f},{:.6f},{:.6f},{:.6f}\n", 2000 + 2 * i, 2001 + 2 * i, p.mean.pareto_min, p.mean.pareto_avg,
+                       p.mean.pareto_max, p.distance);
+  }
+  write_file_atomic(dir + "/replication.csv", rep);
+  write_demonstrations(make_reacher_demos(env, red, yellow, kReacherTrainingSeed, r.chosen.options), env, dir, "demos");
+  write_demonstrations(make_reacher_demos(env, red, yellow, kReacherWithheldSeed, r.chosen.options), env, dir, "demos_withheld");
+  for (const char* f : {"calibration.csv", "replication.csv", "demos.csv", "demos_steps.csv", "demos_withheld.csv",
+                        "demos_withheld_steps.csv"})
+    r.files.push_back(dir + "/" + f);
+  return r;
 }
 
 std::vector<std::pair<double, double>> reacher_calibration_schedules() {

@@ -70,9 +70,16 @@ std::vector<ReadingSwitch> make_catalogue() {
        {keep("pre-step"), environment_option("post-step", "pre_step_features", false)},
        ReadingScope::kPointBot, "the environment and its demonstrations (drawn again)",
        page + "goal-test-start-noise-features-point-bot-pg-broils-environment-where-ours-differed", ""},
-      {"expert-p",
-       {keep("schedule"), set_to("shared", &ReadingSettings::data_set, std::string(kReacherSharedPDir))},
-       ReadingScope::kReacher, "the demonstrations", page + "expert-p-reacher-one-expert-probability-or-a-schedule", "shared"},
+      {"targets",
+       {{"symmetric",
+         [](ReadingSettings& s, const PolicyExperimentOptions&) {
+           s.environment["layout"] = kReacherPaperLikeLayout;
+           s.data_set = kReacherPaperLikeDir;
+         }},
+        set_to("same-side", &ReadingSettings::data_set, std::string()),
+        set_to("same-side-shared-p", &ReadingSettings::data_set, std::string(kReacherSharedPDir))},
+       ReadingScope::kReacher, "the environment's targets and the demonstrations",
+       page + "targets-reacher-where-the-targets-are-and-the-demonstrations-drawn-for-them", ""},
       {"scoring",
        {keep("withheld"), set_evaluation("training-loo", &EvaluationOptions::scoring, Scoring::kTrainingLeaveOneOut)},
        ReadingScope::kBoth, "the evaluation only", page + "scoring-which-demonstrations-score-the-learners", ""},

@@ -9,6 +9,7 @@
 
 #include "psd/experiments/reacher.hpp"
 #include "psd/experiments/data_sets.hpp"
+#include "psd/core/file.hpp"
 #include "psd/io/csv.hpp"
 #include "psd/experiments/reacher_data.hpp"
 
@@ -119,6 +120,41 @@ TEST(ReacherData, PaperLikeLayoutCheckAndGridFollowTheRule) {
   }
   const std::string csv = experiments::paper_like_reacher_csv(layout);
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 30);  // the cross-mode line, the header, 28 points
+}
+
+TEST(ReacherData, PaperLikeSetIsTheRulesChoiceAndRegenerates) {
+  // data/reacher/paper_like/: docs/data.md's rule on the +-60 degree layout's
+  // experts, written again here byte for byte
+  const std::string shipped = kShipped + "/" + experiments::kReacherPaperLikeDir;
+  const env::Reacher& env = experiments::reacher_environment({{"layout", experiments::kReacherPaperLikeLayout}});
+  EXPECT_NEAR(env.spec().red[1], -env.spec().yellow[1], 1e-12);  // symmetric about the start direction
+  EXPECT_NEAR(env.spec().red[0], env.spec().yellow[0], 1e-12);
+  const auto red = algo::SacActor::load(shipped + "/expert_red.json");
+  const auto yellow = algo::SacActor::load(shipped + "/expert_yellow.json");
+  const auto dir = (std::filesystem::temp_directory_path() / "psd_reacher_paper_like").string();
+  std::filesystem::remove_all(dir);
+  const experiments::PaperLikeReacherReport r = experiments::write_paper_like_reacher(env, red, yellow, dir);
+  EXPECT_TRUE(r.layout.eligible());
+  EXPECT_EQ(r.chosen.options.p_max, r.chosen.options.p_min);
+  EXPECT_LT(r.chosen.options.p_max, 1.0);
+  for (const std::string f : {"calibration.csv", "replication.csv", "demos.csv", "demos_steps.csv", "demos_withheld.csv",
+                              "demos_withheld_steps.csv"})
+    EXPECT_EQ(read_file(dir + "/" + f), read_file(shipped + "/" + f)) << f;
+  // the grid is the layout's committed one
+  EXPECT_EQ(read_file(dir + "/calibration.csv"), read_file(shipped + "/layouts/calibration_60.csv"));
+  // the headline decision of docs/data.md: the replicated mean d below the same-side set's 2.78
+  ASSERT_EQ(r.replications.size(), 5u);
+  double mean = 0;
+  for (const auto& p : r.replications) mean += experiments::paper_row_distance(p.mean) / 5;
+  EXPECT_NEAR(r.replicated_distance, mean, 1e-12);
+  const auto row = [&](const std::string& d) {
+    const SampleSet train = io::read_sample_set_csv(d + "/demos.csv"), test = io::read_sample_set_csv(d + "/demos_withheld.csv");
+    return experiments::demonstration_statistics(train, std::vector<std::string>(static_cast<std::size_t>(train.size()), "x"), test);
+  };
+  EXPECT_LT(r.replicated_distance, experiments::paper_row_distance(row(kShipped)));
+  // the shipped draw's row by the same arithmetic
+  const auto st = row(shipped);
+  EXPECT_LE(experiments::paper_row_distance(st), 1.0);
 }
 
 TEST(ReacherExperiment, QuickRunWritesTheOutputs) {

@@ -101,13 +101,13 @@ TEST(Readings, ParseLabelAndScope) {
   // the all-literal combinations of docs/readings.md
   // (eq. (10) as printed and C.2's model selection are headlines; episode=goal: docs/readings.md)
   EXPECT_EQ(all_literal_readings(ReadingScope::kPointBot).label(), "alpha-update=descent");
-  EXPECT_EQ(all_literal_readings(ReadingScope::kReacher).label(), "expert-p=shared;alpha-update=descent");
+  EXPECT_EQ(all_literal_readings(ReadingScope::kReacher).label(), "alpha-update=descent");
   // the study: headline, every other value alone, all-literal
   const auto study = study_readings(ReadingScope::kPointBot);
   EXPECT_EQ(study.front().name, "headline");
   EXPECT_EQ(study.back().name, "all-literal");
   EXPECT_EQ(study.size(), 23u);  // 21 other values (demos has two), with PG-BROIL's environment's four
-  EXPECT_EQ(study_readings(ReadingScope::kReacher).size(), 16u);  // none of Point Bot's own
+  EXPECT_EQ(study_readings(ReadingScope::kReacher).size(), 17u);  // none of Point Bot's own; targets has two others
   // the calibrated demonstrations exist for goal-terminated episodes only
   Readings c;
   c.set("demos=calibrated");
@@ -128,7 +128,7 @@ TEST(Readings, EachValueChangesTheSettingsItNames) {
   const ReadingSettings headline = Readings{}.settings(o, ReadingScope::kPointBot);
   EXPECT_TRUE(headline.environment.empty());
   EXPECT_EQ(headline.data_set, kPointBotPaperLikeDir);  // Point Bot's headline set (docs/data.md)
-  EXPECT_EQ(Readings{}.settings(o, ReadingScope::kReacher).data_set, "");
+  EXPECT_EQ(Readings{}.settings(o, ReadingScope::kReacher).data_set, kReacherPaperLikeDir);  // targets=symmetric
   EXPECT_FALSE(headline.regenerate_demonstrations);
   EXPECT_EQ(headline.matching_lambda, o.lambda);
   EXPECT_FALSE(headline.signal.has_value());
@@ -137,7 +137,7 @@ TEST(Readings, EachValueChangesTheSettingsItNames) {
   const auto with = [&](const char* kv) {
     Readings r;
     r.set(kv);
-    return r.settings(o, std::string(kv).rfind("expert-p", 0) == 0 ? ReadingScope::kReacher : ReadingScope::kPointBot);
+    return r.settings(o, std::string(kv).rfind("targets", 0) == 0 ? ReadingScope::kReacher : ReadingScope::kPointBot);
   };
   EXPECT_EQ(with("demos=scripted").data_set, "");
   EXPECT_EQ(with("goal-test=position").environment, (nlohmann::json{{"goal_on_state", false}}));
@@ -148,7 +148,15 @@ TEST(Readings, EachValueChangesTheSettingsItNames) {
   EXPECT_EQ(with("episode=fixed-horizon").environment, (nlohmann::json{{"end_at_goal", false}}));
   EXPECT_EQ(with("episode=fixed-horizon").data_set, kPointBotFixedHorizonDir);
   EXPECT_EQ(with("demos=calibrated").data_set, kPointBotCalibratedDir);
-  EXPECT_EQ(with("expert-p=shared").data_set, kReacherSharedPDir);
+  EXPECT_EQ(with("targets=same-side-shared-p").data_set, kReacherSharedPDir);
+  EXPECT_EQ(with("targets=same-side").data_set, "");
+  EXPECT_EQ(with("targets=same-side").environment, nlohmann::json::object());
+  {
+    Readings r;
+    const ReadingSettings reacher = r.settings(PolicyExperimentOptions{}, ReadingScope::kReacher);
+    EXPECT_EQ(reacher.data_set, kReacherPaperLikeDir);  // the headline: docs/data.md's set for the +-60 degree targets
+    EXPECT_EQ(reacher.environment, (nlohmann::json{{"layout", kReacherPaperLikeLayout}}));
+  }
   EXPECT_EQ(with("eq10-baseline=mean").signal, algo::PsdSignal::kDemoNormalization);  // our correction; the headline is the experiment's (printed) eq. (10)
   EXPECT_EQ(with("alpha-update=descent").alpha_update, algo::AlphaUpdate::kDescent);
   EXPECT_EQ(with("alpha-selection=uniform").alpha_selection, algo::ModelSelection::kReferenceAlpha);

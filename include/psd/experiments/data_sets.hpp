@@ -9,7 +9,13 @@ inline constexpr const char* kPointBotFixedHorizonDir = "fixed_horizon";
 inline constexpr const char* kPointBotPaperLikeDir = "paper_like";
 // Point Bot, demos=calibrated: psd generate pointbot --calibrate's set.
 inline constexpr const char* kPointBotCalibratedDir = "calibrated";
-// Reacher, expert-p=shared: one expert probability per demonstration set.
+// Reacher, targets=same-side-shared-p: the same-side targets, one expert
+// probability per demonstration set.
 inline constexpr const char* kReacherSharedPDir = "shared_p";
+// Reacher, targets=symmetric (the headline): docs/data.md's paper-like set,
+// drawn for the targets at +-kReacherPaperLikeLayout degrees by its own
+// experts (beside it), one shared expert probability.
+inline constexpr const char* kReacherPaperLikeDir = "paper_like";
+inline constexpr double kReacherPaperLikeLayout = 60;
 
 }  // namespace psd::experiments

@@ -3,6 +3,9 @@
 // PSD-alpha* and subdominance minimisation on the two-target MuJoCo Reacher
 // (Section 4.3): Table 2's Reacher rows and the Reacher panels of Figure 8,
 // by the policy-experiment runner.
+#include <nlohmann/json.hpp>
+
+#include "psd/env/reacher.hpp"
 #include "psd/experiments/policy_experiment.hpp"
 #include "psd/experiments/registry.hpp"
 
@@ -15,14 +18,21 @@ namespace psd::experiments {
 PolicyExperimentOptions reacher_options();
 
 // data_dir (required): folder with demos.csv, demos_withheld.csv and their
-// _steps.csv (psd generate reacher); expert-p=shared reads data_dir/shared_p.
+// _steps.csv (psd generate reacher); the headline (targets=symmetric) reads
+// data_dir/paper_like, targets=same-side-shared-p data_dir/shared_p.
 // reacher_experiment: the experiment's description under options.readings,
 // its demonstrations read (for compute_policy_experiment); run_reacher runs it.
 PolicyExperiment reacher_experiment(const PolicyExperimentOptions& options);
 PolicyExperimentReport run_reacher(const PolicyExperimentOptions& options);
 
-// The Reacher's registry entry (registry.hpp): the environment (no options)
-// and this experiment, which needs the shipped demonstrations.
+// The Reacher for keyword options (the registry entry's make): {} is the
+// same-side layout (env::ReacherSpec's targets), {"layout": theta} the targets
+// at +-theta degrees (env::symmetric_reacher_layout, 0 < theta < 180).
+// InvalidArgument naming an unknown key or a bad value. One object per
+// options, for the program's life.
+const env::Reacher& reacher_environment(const nlohmann::json& options = nlohmann::json::object());
+// The Reacher's registry entry (registry.hpp): the environment (keyword
+// options as above) and this experiment, which needs the shipped demonstrations.
 EnvironmentEntry reacher_entry();
 
 }  // namespace psd::experiments

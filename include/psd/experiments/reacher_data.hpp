@@ -76,6 +76,12 @@ struct ReacherCalibrationPoint {
   }
 };
 
+// One grid point: `options` evaluated over `pairs` (training, withheld) draws
+// with seeds (seed, seed + 1), (seed + 2, seed + 3), ...; distance: the L1
+// distance to the paper's row (calibrate_reacher_demos' rule).
+ReacherCalibrationPoint reacher_calibration_point(const env::Reacher& env, const algo::SacActor& red,
+                                                  const algo::SacActor& yellow, const ReacherDemoOptions& options,
+                                                  std::uint64_t seed, int pairs);
 // Every combination of the (p_max, p_min) schedules, mixings and expert
 // action kinds given, evaluated as above; sorted eligible first, then by
 // distance: the front is the calibrated choice.
@@ -100,6 +106,26 @@ struct PaperLikeReacherLayout {
   std::vector<ReacherCalibrationPoint> grid;  // sorted; ReacherCalibrationPoint::distance is docs/data.md's d
 };
 PaperLikeReacherLayout paper_like_reacher_layout(const env::Reacher& env, const algo::SacActor& red, const algo::SacActor& yellow);
+// docs/data.md's distance d of a Demonstrations row to the paper's:
+// max(|min - 0| / .05, |avg - .144| / .05, |max - .333| / .06)
+double paper_row_distance(const DemonstrationStatistics& s);
+// The seeds of the shipped paper-like sets (docs/data.md)
+inline constexpr std::uint64_t kReacherTrainingSeed = 7;
+inline constexpr std::uint64_t kReacherWithheldSeed = 8;
+// docs/data.md's paper-like set for a layout's experts, written into dir:
+// the layout check and grid (calibration.csv), the rule's choice replicated
+// over 5 pairs with seeds (2000, 2001), ..., (2008, 2009) (replication.csv),
+// and the demonstrations (training seed 7, withheld 8). InvalidArgument when
+// the layout is not eligible.
+struct PaperLikeReacherReport {
+  PaperLikeReacherLayout layout;
+  ReacherCalibrationPoint chosen;
+  std::vector<ReacherCalibrationPoint> replications;  // distance: d of each pair
+  double replicated_distance = 0;                     // their mean
+  std::vector<std::string> files;
+};
+PaperLikeReacherReport write_paper_like_reacher(const env::Reacher& env, const algo::SacActor& red, const algo::SacActor& yellow,
+                                                const std::string& dir);
 // paper_like_calibration.csv of a layout: the cross-mode shares, then one row per grid point
 std::string paper_like_reacher_csv(const PaperLikeReacherLayout& layout);
 
