@@ -259,6 +259,9 @@ std::vector<ClaimVerdict> table2_verdicts(const std::vector<std::vector<PolicyRo
                                                                                    : Verdict::kUndecided;
     out.push_back(v);
   }
+  // docs/statistics.md: below 5 paired seeds no test reaches alpha = 0.05
+  if (per_seed.size() < static_cast<std::size_t>(kMinVerdictSeeds))
+    for (ClaimVerdict& v : out) v.verdict = Verdict::kUndecided;
   return out;
 }
 

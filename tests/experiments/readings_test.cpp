@@ -445,6 +445,17 @@ TEST(Table2Verdicts, IntervalsDecideAndTiesAreUndecided) {
   for (std::size_t c = 0; c < a.size(); ++c) EXPECT_EQ(a[c].ci_low, b[c].ci_low);
   EXPECT_NE(verdicts_csv(a).find("psd-avg-above-baselines,fails,"), std::string::npos);
   EXPECT_THROW(table2_verdicts({}, FeatureScale::kRaw, "s"), InvalidArgument);
+  // below 5 seeds nothing is decided (docs/statistics.md), though the estimates are given; at 5 the rule decides
+  std::vector<std::vector<PolicyRow>> four = seeds_of(none), five;
+  four.resize(4);
+  five = seeds_of(none);
+  five.resize(5);
+  const auto v4 = table2_verdicts(four, FeatureScale::kRaw, "s");
+  for (const auto& c : v4) EXPECT_EQ(c.verdict, Verdict::kUndecided) << c.name;
+  EXPECT_EQ(v4[0].seeds, 4);
+  EXPECT_NEAR(v4[0].estimate, 0.04, 0.01);
+  EXPECT_EQ(verdict_of(table2_verdicts(five, FeatureScale::kRaw, "s"), "psd-min-above-baselines"), Verdict::kHolds);
+  EXPECT_EQ(verdict_of(table2_verdicts({seeds_of(none)[0]}, FeatureScale::kRaw, "s"), "psd-avg-above-baselines"), Verdict::kUndecided);
 }
 
 TEST(UnitCache, ReusesAUnitAndRecomputesWhenItsKeyChanges) {

@@ -47,8 +47,10 @@ struct ClaimVerdict {
 // against each competitor, percentile bootstrap of their mean (10 000
 // resamples), one-sided hypotheses at alpha = 0.05 with Holm's correction
 // over a claim's competitors, margins 0.01 (Pareto dominance), 0.02 (strict
-// rate) and the claim's 0.1 (mode share). InvalidArgument when a row is
-// missing or per_seed is empty.
+// rate) and the claim's 0.1 (mode share). With fewer than kMinVerdictSeeds
+// seeds every verdict is undecided (the estimates and intervals are still
+// given). InvalidArgument when a row is missing or per_seed is empty.
+inline constexpr int kMinVerdictSeeds = 5;
 std::vector<ClaimVerdict> table2_verdicts(const std::vector<std::vector<PolicyRow>>& per_seed, FeatureScale theta_features,
                                           const std::string& share_name);
 
