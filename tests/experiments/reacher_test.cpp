@@ -44,7 +44,7 @@ TEST(ReacherData, RegeneratingFromTheShippedExpertsReproducesTheFeatures) {
 }
 
 TEST(ReacherData, SharedExpertProbabilityVariant) {
-  // expert-p=shared (docs/readings.md): one p for every demonstration; the
+  // targets=same-side-shared-p (docs/readings.md): one p for every demonstration; the
   // share of expert steps per demonstration has mean p, while the schedule's
   // falls from p_max to p_min
   const env::Reacher env;
