@@ -151,6 +151,7 @@ EnvironmentEntry pointbot_entry() {
   e.defaults = pointbot_options;
   e.experiment = pointbot_experiment;
   e.readings = ReadingScope::kPointBot;
+  e.generate = generate_pointbot_data;
   return e;
 }
 

@@ -10,6 +10,7 @@
 #include "psd/core/error.hpp"
 #include "psd/core/file.hpp"
 #include "psd/dominance/pareto.hpp"
+#include "psd/experiments/pointbot.hpp"
 
 namespace psd::experiments {
 
@@ -173,6 +174,47 @@ PaperLikeReport write_paper_like_pointbot(const env::PointBot& bot, const std::s
   write_demonstrations(make_click_demos(bot, kPointBotTrainingSeed, noisy), bot, dir, "demos_noisy");
   for (const char* f : {"calibration.csv", "replication.csv", "demos.csv", "demos_steps.csv", "demos_withheld.csv",
                         "demos_withheld_steps.csv", "demos_noisy.csv", "demos_noisy_steps.csv"})
+    r.files.push_back(dir + "/" + f);
+  return r;
+}
+
+GenerateReport generate_pointbot_data(const GenerateOptions& o) {
+  o.validate();
+  GenerateReport r;
+  const std::string dir = !o.out.empty() ? o.out
+                          : std::string("data/") + env::kPointBotName + (o.end_at_goal ? "" : std::string("/") + kPointBotFixedHorizonDir);
+  const env::PointBot& bot = pointbot_environment({{"end_at_goal", o.end_at_goal}});
+  if (o.paper_like) {
+    const PaperLikeReport p = write_paper_like_pointbot(bot, dir + "/" + kPointBotPaperLikeDir);
+    const auto& c = p.chosen;
+    r.messages.push_back(fmt::format("paper-like: spread {}, partial avoiders {}, click noise {}: leave-one-out Pareto {:.3f} / {:.3f} / "
+                                     "{:.3f} over 5 draws (d = {:.2f}); replicated on 5 sets: d = {:.2f} on average (the paper's "
+                                     "row .000 / .222 / .444); wrote {}/{}/",
+                                     c.options.waypoint_spread, c.options.partial_avoiders, c.options.click_noise, c.pareto_min,
+                                     c.pareto_avg, c.pareto_max, c.distance, p.replicated_distance, dir, kPointBotPaperLikeDir));
+    r.files.insert(r.files.end(), p.files.begin(), p.files.end());
+  }
+  if (o.calibrate) {
+    const auto grid = calibrate_pointbot_demos(bot, pointbot_calibration_noise(), pointbot_calibration_jitter(), 1000, 5);
+    std::filesystem::create_directories(dir);
+    write_file_atomic(dir + "/calibration.csv", pointbot_calibration_csv(grid));
+    const auto& best = grid.front();
+    const std::string cal = dir + "/" + kPointBotCalibratedDir;
+    write_demonstrations(make_pointbot_demos(bot, o.seed, best.options), bot, cal, "demos");
+    write_demonstrations(make_pointbot_demos(bot, o.seed + 1, best.options), bot, cal, "demos_withheld");
+    write_demonstrations(make_pointbot_demos(bot, o.seed, true), bot, cal, "demos_noisy");
+    r.messages.push_back(fmt::format("calibration: action noise {}, waypoint jitter {}: leave-one-out Pareto {:.3f} / {:.3f} / {:.3f} "
+                                     "(the paper's row .000 / .222 / .444); wrote {}/calibration.csv and {}/",
+                                     best.options.action_noise, best.options.waypoint_jitter, best.pareto_min, best.pareto_avg,
+                                     best.pareto_max, dir, cal));
+    r.files.push_back(dir + "/calibration.csv");
+  }
+  write_demonstrations(make_pointbot_demos(bot, o.seed, false), bot, dir, "demos");
+  write_demonstrations(make_pointbot_demos(bot, o.seed + 1, false), bot, dir, "demos_withheld");
+  write_demonstrations(make_pointbot_demos(bot, o.seed, true), bot, dir, "demos_noisy");
+  r.messages.push_back("wrote " + dir + "/demos.csv, demos_withheld.csv (seed + 1), demos_noisy.csv and their _steps.csv");
+  for (const char* f : {"demos.csv", "demos_steps.csv", "demos_withheld.csv", "demos_withheld_steps.csv", "demos_noisy.csv",
+                        "demos_noisy_steps.csv"})
     r.files.push_back(dir + "/" + f);
   return r;
 }

@@ -10,6 +10,7 @@
 
 #include "psd/core/error.hpp"
 #include "psd/experiments/data_sets.hpp"
+#include "psd/experiments/reacher_data.hpp"
 #include "psd/env/reacher.hpp"
 #include "psd/plot/figure.hpp"
 
@@ -165,6 +166,7 @@ EnvironmentEntry reacher_entry() {
   e.experiment = reacher_experiment;
   e.readings = ReadingScope::kReacher;
   e.needs_data_files = true;
+  e.generate = generate_reacher_data;
   return e;
 }
 

@@ -11,6 +11,7 @@
 #include "psd/core/file.hpp"
 #include "psd/core/parallel.hpp"
 #include "psd/core/rng.hpp"
+#include "psd/experiments/data_sets.hpp"
 
 namespace psd::experiments {
 
@@ -245,6 +246,98 @@ std::string calibration_csv(const std::vector<ReacherCalibrationPoint>& points) 
                      p.mean.pareto_avg, p.mean.pareto_max, p.mean.correlation.at(0), p.mean.correlation.at(1),
                      p.mean.undominated.at(0), p.mean.undominated.at(1), p.distance, p.eligible() ? 1 : 0);
   return t;
+}
+
+GenerateReport generate_reacher_data(const GenerateOptions& o) {
+  o.validate();
+  ReacherDemoOptions demos;
+  demos.p_max = o.p_max;
+  demos.p_min = o.p_min;
+  demos.mixing = o.per_step ? ReacherMixing::kPerStep : ReacherMixing::kPerTrajectory;
+  demos.sampled_expert = o.sampled_expert;
+  demos.validate();  // before any expert trains
+  if (o.paper_like && o.layout <= 0) throw InvalidArgument("--paper-like: reacher needs --layout (docs/data.md's symmetric targets)");
+  GenerateReport r;
+  const std::string dir = o.out.empty() ? std::string("data/") + env::kReacherName : o.out;
+  // --paper-like writes nothing into <out> itself: its set, experts and checks go to <out>/paper_like
+  const std::string into = o.paper_like ? dir + "/" + kReacherPaperLikeDir : dir;
+  std::filesystem::create_directories(into);
+  const env::Reacher env(o.layout > 0 ? env::symmetric_reacher_layout(o.layout) : env::ReacherSpec{});
+  std::vector<algo::SacActor> experts;
+  std::string report = "target,episode,final_distance\n";
+  for (int target = 0; target < 2; ++target) {
+    const char* name = target == 0 ? "red" : "yellow";
+    const std::string file = std::string("/expert_") + name + ".json";
+    if (o.reuse_experts) {
+      experts.push_back(algo::SacActor::load((o.experts_dir.empty() ? into : o.experts_dir) + file));
+    } else {
+      ExpertCheckpoints checkpoints;
+      if (o.checkpoint_every > 0 || o.resume) {
+        std::filesystem::create_directories(into + "/checkpoints");
+        checkpoints.path = into + "/checkpoints/sac_" + name + ".json";
+        checkpoints.every = o.checkpoint_every;
+        checkpoints.resume = o.resume && std::filesystem::exists(checkpoints.path);
+      }
+      const std::string what = std::string("SAC expert ") + name;
+      auto trained = train_reacher_expert(env, target, o.seed + static_cast<std::uint64_t>(target), o.expert_steps,
+                                          [&](const algo::SacProgress& p) {
+                                            if (o.on_progress)
+                                              o.on_progress(what, p.step, o.expert_steps,
+                                                            fmt::format("return {:.2f}  alpha {:.3f}", p.last_return, p.alpha));
+                                          },
+                                          checkpoints);
+      if (o.on_progress) o.on_progress(what, o.expert_steps, o.expert_steps, "");
+      trained.actor.save(into + file);
+      r.files.push_back(into + file);
+      experts.push_back(std::move(trained.actor));
+    }
+    const auto d = expert_final_distances(env, experts.back(), target, 100, 99);
+    for (std::size_t e = 0; e < d.size(); ++e) report += fmt::format("{},{},{:.6f}\n", name, e, d[e]);
+    std::vector<double> sorted = d;
+    std::sort(sorted.begin(), sorted.end());
+    r.messages.push_back(fmt::format("expert {}: final distance median {:.4f}, 90% {:.4f}, max {:.4f} (100 episodes)", name,
+                                     sorted[50], sorted[90], sorted.back()));
+  }
+  write_file_atomic(into + "/expert_final_distances.csv", report);
+  r.files.push_back(into + "/expert_final_distances.csv");
+  if (o.calibrate) {
+    const auto grid = calibrate_reacher_demos(env, experts[0], experts[1], reacher_calibration_schedules(), 1000, 5);
+    write_file_atomic(dir + "/calibration.csv", calibration_csv(grid));
+    const auto& best = grid.front();
+    r.messages.push_back(fmt::format("calibration: {} nearest to the paper's Demonstrations row (0, .144, .333): p {}..{}, {}, {} "
+                                     "expert actions: Pareto {:.3f} / {:.3f} / {:.3f}; wrote {}/calibration.csv",
+                                     best.eligible() ? "the eligible point (positive within-mode correlations)"
+                                                     : "no eligible point; the point",
+                                     best.options.p_max, best.options.p_min, to_string(best.options.mixing),
+                                     best.options.sampled_expert ? "sampled" : "mean", best.mean.pareto_min, best.mean.pareto_avg,
+                                     best.mean.pareto_max, dir));
+    r.files.push_back(dir + "/calibration.csv");
+  }
+  if (o.paper_like) {
+    // the set beside the experts it was drawn from
+    if (o.reuse_experts) {
+      experts[0].save(into + "/expert_red.json");
+      experts[1].save(into + "/expert_yellow.json");
+    }
+    const PaperLikeReacherReport p = write_paper_like_reacher(env, experts[0], experts[1], into);
+    const auto& best = p.chosen;
+    r.messages.push_back(fmt::format(
+        "paper-like: cross-mode dominance of the experts {:.4f} / {:.4f}; nearest shared p {}, {}, {} expert actions: Pareto "
+        "{:.3f} / {:.3f} / {:.3f} (d = {:.2f}); replicated over 5 pairs: mean d = {:.2f}",
+        p.layout.red_dominates_yellow, p.layout.yellow_dominates_red, best.options.p_max, to_string(best.options.mixing),
+        best.options.sampled_expert ? "sampled" : "mean", best.mean.pareto_min, best.mean.pareto_avg, best.mean.pareto_max,
+        best.distance, p.replicated_distance));
+    r.files.insert(r.files.end(), p.files.begin(), p.files.end());
+    r.messages.push_back(fmt::format("wrote {}", fmt::join(r.files, ", ")));
+    return r;
+  }
+  write_demonstrations(make_reacher_demos(env, experts[0], experts[1], o.seed, demos), env, dir, "demos");
+  write_demonstrations(make_reacher_demos(env, experts[0], experts[1], o.seed + 1, demos), env, dir, "demos_withheld");
+  for (const char* f : {"demos.csv", "demos_steps.csv", "demos_withheld.csv", "demos_withheld_steps.csv"})
+    r.files.push_back(dir + "/" + f);
+  r.messages.push_back("wrote " + dir + (o.experts_dir.empty() ? "/expert_red.json, expert_yellow.json, " : "/") +
+                       "expert_final_distances.csv, demos.csv, demos_withheld.csv (seed + 1) and their _steps.csv");
+  return r;
 }
 
 }  // namespace psd::experiments

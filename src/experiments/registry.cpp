@@ -54,6 +54,23 @@ std::vector<std::string> environment_ids() {
   return ids;
 }
 
+void GenerateOptions::validate() const {
+  if (!experts_dir.empty() && !reuse_experts) throw InvalidArgument("--experts: needs --reuse-experts");
+  if (reuse_experts && resume) throw InvalidArgument("--resume: resumes training the experts; --reuse-experts trains none");
+  if (paper_like && !end_at_goal) throw InvalidArgument("--paper-like: for --episode goal only (the demonstrator stops at the goal)");
+  if (calibrate && !end_at_goal) throw InvalidArgument("--calibrate: for --episode goal only");
+  if (!(layout >= 0 && layout < 180)) throw InvalidArgument("--layout: an angle in degrees in (0, 180)");
+  if (expert_steps < 1 || checkpoint_every < 0) throw InvalidArgument("--expert-steps: >= 1; --checkpoint-every: >= 0");
+  if (!(p_min >= 0 && p_min <= 1 && p_max >= 0 && p_max <= 1)) throw InvalidArgument("--p-max, --p-min: in [0, 1]");
+}
+
+GenerateReport generate_environment_data(std::string_view id, const GenerateOptions& options) {
+  const EnvironmentEntry& e = find_environment(id);
+  if (!e.generate) throw InvalidArgument(fmt::format("{}: has no data generator", id));
+  options.validate();
+  return e.generate(options);
+}
+
 std::unique_ptr<env::Environment> make_environment(std::string_view id, const nlohmann::json& options) {
   if (!options.is_null() && !options.is_object())
     throw InvalidArgument(fmt::format("{}: the options must be a JSON object, got {}", id, options.dump()));

@@ -8,6 +8,7 @@
 #include <filesystem>
 
 #include "psd/core/error.hpp"
+#include "psd/core/file.hpp"
 #include "psd/experiments/builtin_environments.hpp"
 #include "psd/experiments/run_config.hpp"
 #include "test_util.hpp"
@@ -39,6 +40,41 @@ TEST(Registry, TheBuiltInEnvironmentsAreThereByTheirIds) {
   }
   EXPECT_THROW(register_environment(find_environment("pointbot")), InvalidArgument);  // a duplicate id
   EXPECT_THROW(register_environment(EnvironmentEntry{}), InvalidArgument);             // no id
+}
+
+TEST(Registry, GenerateWritesTheShippedDataAndRefusesOptionsNoGeneratorTakes) {
+  register_builtin_environments();
+  const auto dir = (std::filesystem::temp_directory_path() / "psd_generate_pointbot").string();
+  std::filesystem::remove_all(dir);
+  GenerateOptions o;
+  o.out = dir;
+  const GenerateReport r = generate_environment_data("pointbot", o);
+  ASSERT_EQ(r.files.size(), 6u);
+  const std::string shipped = std::string(PSD_SOURCE_DIR) + "/data/pointbot";
+  for (const char* f : {"demos.csv", "demos_steps.csv", "demos_withheld.csv", "demos_noisy.csv"})
+    EXPECT_EQ(read_file(dir + "/" + f), read_file(shipped + "/" + f)) << f;
+  EXPECT_FALSE(r.messages.empty());
+  // combinations no generator takes, refused before anything is written
+  const auto refused = [&](GenerateOptions bad, const std::string& word) {
+    bad.out = dir + "/refused";
+    try {
+      generate_environment_data("pointbot", bad);
+      ADD_FAILURE() << word << " was accepted";
+    } catch (const InvalidArgument& e) {
+      EXPECT_NE(std::string(e.what()).find(word), std::string::npos) << e.what();
+    }
+    EXPECT_FALSE(std::filesystem::exists(dir + "/refused"));
+  };
+  GenerateOptions b;
+  b.paper_like = true;
+  b.end_at_goal = false;
+  refused(b, "--paper-like");
+  b = {};
+  b.experts_dir = "x";
+  refused(b, "--experts");
+  b = {};
+  b.p_max = 2;
+  refused(b, "--p-max");
 }
 
 TEST(Registry, AnEnvironmentOfYourOwnRunsThroughTheExperiment) {

@@ -11,6 +11,7 @@
 #include "psd/env/pointbot_demonstrator.hpp"
 #include "psd/experiments/data_sets.hpp"
 #include "psd/experiments/demonstrations.hpp"
+#include "psd/experiments/registry.hpp"
 
 namespace psd::experiments {
 
@@ -93,5 +94,11 @@ env::ClickDemonstratorOptions paper_like_click_options();
 // The noisy set's demonstrator for Figure 12: click noise x 3, spread + 15 (docs/data.md).
 env::ClickDemonstratorOptions paper_like_noisy_options(env::ClickDemonstratorOptions options);
 
+
+// `psd generate pointbot` (the registry entry's generate): the scripted set
+// (demos, demos_withheld with seed + 1, demos_noisy) into options.out, and with
+// options.calibrate the calibration grid and calibrated/, with
+// options.paper_like write_paper_like_pointbot's paper_like/.
+GenerateReport generate_pointbot_data(const GenerateOptions& options);
 
 }  // namespace psd::experiments

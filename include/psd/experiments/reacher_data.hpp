@@ -12,6 +12,7 @@
 #include "psd/env/reacher.hpp"
 #include "psd/experiments/demonstration_statistics.hpp"
 #include "psd/experiments/demonstrations.hpp"
+#include "psd/experiments/registry.hpp"
 
 namespace psd::experiments {
 
@@ -134,5 +135,13 @@ std::string calibration_csv(const std::vector<ReacherCalibrationPoint>& points);
 
 // The grid of psd generate reacher --calibrate: (p_max, p_min) schedules.
 std::vector<std::pair<double, double>> reacher_calibration_schedules();
+
+// `psd generate reacher` (the registry entry's generate): one SAC expert per
+// target trained into options.out (or read from options.experts_dir), their
+// final distances, and the scheduled demonstrations (seed, withheld seed + 1);
+// options.calibrate adds the generator's grid (calibration.csv); with
+// options.paper_like (needs options.layout) the experts, checks and
+// write_paper_like_reacher's set go to out/paper_like instead.
+GenerateReport generate_reacher_data(const GenerateOptions& options);
 
 }  // namespace psd::experiments

@@ -7,6 +7,7 @@
 // docs/environments.md shows how to add one.
 #include <nlohmann/json.hpp>
 
+#include <cstdint>
 #include <functional>
 #include <memory>
 #include <string>
@@ -18,6 +19,37 @@
 #include "psd/experiments/readings.hpp"
 
 namespace psd::experiments {
+
+// What `psd generate <id>` asks of an environment's data generator: the
+// shipped data set regenerated into `out` (and, by flag, its calibration
+// grids and paper-like set). Fields an environment does not use are ignored
+// by it; validate() refuses the combinations none takes.
+struct GenerateOptions {
+  std::string out;                 // the data folder; empty: data/<id> in the working folder (Point Bot fixed-horizon: data/pointbot/fixed_horizon)
+  std::uint64_t seed = 7;          // the demonstrator's (and the SAC experts') seed; the withheld set takes seed + 1
+  bool calibrate = false;          // also the generator's calibration grid (docs/reacher.md, docs/readings.md)
+  bool paper_like = false;         // docs/data.md's paper-like set, in out/paper_like
+  bool end_at_goal = true;         // Point Bot: episodes end at the goal (false: out is the fixed-horizon set)
+  // the Reacher
+  double layout = 0;               // targets at +-layout degrees (0: the same-side layout)
+  int expert_steps = 30000;        // SAC environment steps per expert
+  int checkpoint_every = 5000;     // SAC steps between checkpoints in <set>/checkpoints (0: none)
+  bool resume = false;             // continue each expert from its checkpoint
+  bool reuse_experts = false;      // read the experts instead of training them
+  std::string experts_dir;         // the folder they are read from (empty: the output folder)
+  double p_max = 1.0, p_min = 0.7;  // the expert probability schedule (ReacherDemoOptions)
+  bool per_step = true;             // mixing per step (false: per trajectory)
+  bool sampled_expert = true;       // the expert's sampled action (false: its mean)
+  // progress of long steps: (what, done, total, detail); done == total at the end of each
+  std::function<void(const std::string&, long, long, const std::string&)> on_progress;
+  void validate() const;  // InvalidArgument naming the option
+};
+
+// What a generator wrote: a line per result for the user, and the files.
+struct GenerateReport {
+  std::vector<std::string> messages;
+  std::vector<std::string> files;
+};
 
 struct EnvironmentEntry {
   std::string id;     // "pointbot": the name on the command line, of data/<id>/ and of results/<id>/
@@ -33,6 +65,8 @@ struct EnvironmentEntry {
   ReadingScope readings = ReadingScope::kBoth;  // the readings it has
   // no demonstrations are made in memory: the run needs data/<id>/demos.csv (or --data)
   bool needs_data_files = false;
+  // `psd generate <id>`: the shipped data regenerated (empty: none)
+  std::function<GenerateReport(const GenerateOptions&)> generate;
 };
 
 // Adds an entry; InvalidArgument for an empty id, a duplicate id or a
@@ -45,6 +79,9 @@ const EnvironmentEntry& find_environment(std::string_view id);
 // The ids, in registration order.
 std::vector<std::string> environment_ids();
 
+// find_environment(id).generate(options), after options.validate();
+// InvalidArgument when the environment has no generator.
+GenerateReport generate_environment_data(std::string_view id, const GenerateOptions& options);
 // find_environment(id).make(options).
 std::unique_ptr<env::Environment> make_environment(std::string_view id, const nlohmann::json& options = {});
 
