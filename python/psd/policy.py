@@ -178,7 +178,7 @@ def _train_on_python_env(env: Any, demos: Sequence[Any], features: Callable[[Any
             out.append(Trajectory(obs_array[:-1], act_array, f, bool(terminated)))
         return out
 
-    raw: Dict[str, Any] = _train_external(n_obs, n_act, names, max_steps, demo_trajectories, labels, policy, args, callback,
+    raw: Dict[str, Any] = _train_external(n_obs, n_act, names, demo_trajectories, labels, policy, args, callback,
                                           collect)
     return raw
 

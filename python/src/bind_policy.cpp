@@ -171,18 +171,18 @@ experiments::TrainOptions train_options(const TrainArgs& a) {
 // experiments::train_on_demonstrations with the GIL released, a Python
 // callback (its exception comes back once training has stopped) and the
 // result as a dict for psd.TrainResult.
-py::dict train_from_python(const env::Environment& env, const experiments::Demonstrations& d,
+py::dict train_from_python(const env::Spaces& spaces, const experiments::Demonstrations& d,
                            const std::optional<Policy>& policy, const experiments::TrainOptions& o,
                            const py::object& callback, const algo::RolloutFunction& rollouts_of) {
   std::optional<algo::GaussianMlp> init;
   if (policy) init = policy->net;
-  const std::vector<std::string> columns = algo::progress_columns(env.feature_names());
+  const std::vector<std::string> columns = algo::progress_columns(spaces.feature_names);
   std::exception_ptr callback_error;
   std::optional<algo::PsdTrainResult> trained;
   {
     py::gil_scoped_release release;
     trained = experiments::train_on_demonstrations(
-        env, d, init, o,
+        spaces, d, init, o,
         [&](const algo::IterationLog& l) {
           if (callback.is_none()) return algo::IterationControl::kContinue;
           py::gil_scoped_acquire acquire;
@@ -214,33 +214,6 @@ py::dict train_from_python(const env::Environment& env, const experiments::Demon
   out["log"] = log;
   return out;
 }
-
-// The sizes and feature names of an environment stepped in Python: what
-// Algorithm 1 reads from it (the steps themselves come from psd.train's
-// rollout loop).
-class PythonEnvironment : public env::Environment {
- public:
-  PythonEnvironment(int observation_size, int action_size, std::vector<std::string> feature_names, int max_steps)
-      : observation_size_(observation_size), action_size_(action_size), names_(std::move(feature_names)), max_steps_(max_steps) {
-    if (observation_size < 1 || action_size < 1) throw InvalidArgument("train: observation and action sizes must be >= 1");
-    if (names_.empty()) throw InvalidArgument("train: the features function gave no features");
-  }
-  std::string name() const override { return "python"; }
-  int observation_size() const override { return observation_size_; }
-  int action_size() const override { return action_size_; }
-  int max_steps() const override { return max_steps_; }
-  std::vector<std::string> feature_names() const override { return names_; }
-  std::unique_ptr<env::EnvState> new_state() const override { throw InvalidArgument("a Python environment steps in Python"); }
-  void reset(env::EnvState&, std::uint64_t, float*) const override { throw InvalidArgument("a Python environment steps in Python"); }
-  env::StepOutcome step(env::EnvState&, const float*, float*, double*) const override {
-    throw InvalidArgument("a Python environment steps in Python");
-  }
-
- private:
-  int observation_size_, action_size_;
-  std::vector<std::string> names_;
-  int max_steps_;
-};
 
 }  // namespace
 
@@ -473,7 +446,11 @@ save(path) writes what `psd rollout --policy` reads.)doc")
                                                                                             : py::str("demo"));
               }
             }
-            return train_from_python(*e.env, d, policy, o, callback, {});
+            const env::Environment& environment = *e.env;
+            return train_from_python(env::spaces_of(environment), d, policy, o, callback,
+                                     [&environment](const algo::GaussianMlp& p, const algo::RolloutBatchOptions& ro) {
+                                       return algo::collect_rollouts(environment, p, ro);
+                                     });
           },
           py::arg("demos"), py::arg("policy"), py::arg("args"), py::arg("callback"));
 
@@ -512,11 +489,12 @@ save(path) writes what `psd rollout --policy` reads.)doc")
 
   m.def(
       "_train_external",
-      [](int observation_size, int action_size, std::vector<std::string> feature_names, int max_steps,
+      [](int observation_size, int action_size, std::vector<std::string> feature_names,
          const std::vector<env::Trajectory>& demos, const std::vector<std::string>& labels, const std::optional<Policy>& policy,
          const TrainArgs& args, const py::object& callback, const py::object& collect) {
         const experiments::TrainOptions o = train_options(args);
-        const PythonEnvironment env(observation_size, action_size, std::move(feature_names), max_steps);
+        // the caller's environment steps in Python: psd knows it by its spaces alone
+        const env::Spaces spaces{observation_size, action_size, std::move(feature_names)};
         const experiments::Demonstrations d{demos, {}, labels, {}};
         // the rollouts: psd.train's Python loop over the caller's environment, under the GIL
         const algo::RolloutFunction rollouts_of = [&](const algo::GaussianMlp& p, const algo::RolloutBatchOptions& ro) {
@@ -524,9 +502,9 @@ save(path) writes what `psd rollout --policy` reads.)doc")
           const py::object out = collect(Policy{p, Rng(0)}, ro.seed, ro.episodes);
           return out.cast<std::vector<env::Trajectory>>();
         };
-        return train_from_python(env, d, policy, o, callback, rollouts_of);
+        return train_from_python(spaces, d, policy, o, callback, rollouts_of);
       },
-      py::arg("observation_size"), py::arg("action_size"), py::arg("feature_names"), py::arg("max_steps"), py::arg("demos"),
+      py::arg("observation_size"), py::arg("action_size"), py::arg("feature_names"), py::arg("demos"),
       py::arg("labels"), py::arg("policy"), py::arg("args"), py::arg("callback"), py::arg("collect"));
 }
 

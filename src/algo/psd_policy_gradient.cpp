@@ -184,8 +184,22 @@ void read_checkpoint(const std::string& path, int total_iterations, GaussianMlp&
 PsdTrainResult train_psd(const env::Environment& env, const SampleSet& demos, const GaussianMlp& initial,
                          const PsdTrainerOptions& options, const IterationCallback& on_iteration,
                          const RolloutFunction& rollouts_of) {
+  if (rollouts_of) return train_psd(env::spaces_of(env), demos, initial, options, on_iteration, rollouts_of);
+  return train_psd(env::spaces_of(env), demos, initial, options, on_iteration,
+                   [&env](const GaussianMlp& p, const RolloutBatchOptions& ro) { return collect_rollouts(env, p, ro); });
+}
+
+PsdTrainResult train_psd(const env::Spaces& spaces, const SampleSet& demos, const GaussianMlp& initial,
+                         const PsdTrainerOptions& options, const IterationCallback& on_iteration,
+                         const RolloutFunction& rollouts_of) {
   options.validate();
-  const auto k = static_cast<int>(env.feature_names().size());
+  spaces.validate();
+  if (!rollouts_of) throw InvalidArgument("train_psd: an environment given by its spaces needs the rollout function");
+  if (initial.observation_size() != spaces.observation_size || initial.action_size() != spaces.action_size)
+    throw InvalidArgument(fmt::format("train_psd: the policy maps {} observations to {} actions; the environment has {} and {}",
+                                      initial.observation_size(), initial.action_size(), spaces.observation_size,
+                                      spaces.action_size));
+  const auto k = static_cast<int>(spaces.feature_names.size());
   if (demos.num_features() != k) throw InvalidArgument("train_psd: the demonstrations have another number of features");
   const Vector scale = options.feature_scale.size() ? options.feature_scale : Vector::Ones(k);
   if (scale.size() != k || (scale.array() <= 0).any()) throw InvalidArgument("train_psd: feature_scale needs K entries > 0");
@@ -198,7 +212,7 @@ PsdTrainResult train_psd(const env::Environment& env, const SampleSet& demos, co
   if (!options.resume_from.empty()) read_checkpoint(options.resume_from, options.iterations, policy, st);
 
   PsdTrainResult result{policy, policy, st.best_alpha, st.best_iteration, st.best_objective, {}};
-  const int no = env.observation_size(), na = env.action_size();
+  const int no = spaces.observation_size, na = spaces.action_size;
   const distributed::Communicator& comm = options.communicator;
   const int n = options.rollouts;
   // this rank's rollouts [first, last) of each iteration
@@ -210,7 +224,7 @@ PsdTrainResult train_psd(const env::Environment& env, const SampleSet& demos, co
   Matrix features(n, k);
   MlpWorkspace workspace;
   // the demonstrations under the environment's feature names (the subdominance needs equal names)
-  const SampleSet demo_set(demos.features(), demos.weights(), env.feature_names());
+  const SampleSet demo_set(demos.features(), demos.weights(), spaces.feature_names);
   const auto step = [&](int it) {
     st.iteration = it;
     IterationLog log;
@@ -223,7 +237,7 @@ PsdTrainResult train_psd(const env::Environment& env, const SampleSet& demos, co
     ro.record_positions = false;
     for (int i = first; i < last; ++i) ro.episodes.push_back(static_cast<std::uint64_t>(i));
     const std::vector<env::Trajectory> rollouts =
-        ro.episodes.empty() ? std::vector<env::Trajectory>{} : rollouts_of ? rollouts_of(policy, ro) : collect_rollouts(env, policy, ro);
+        ro.episodes.empty() ? std::vector<env::Trajectory>{} : rollouts_of(policy, ro);
     if (rollouts.size() != ro.episodes.size())
       throw InvalidArgument(fmt::format("train_psd: the rollout function returned {} episodes for {}", rollouts.size(),
                                         ro.episodes.size()));
@@ -242,7 +256,7 @@ PsdTrainResult train_psd(const env::Environment& env, const SampleSet& demos, co
       log.communication_seconds += since(tc);
     };
     collective([&] { comm.allreduce_sum(features.data(), static_cast<std::size_t>(features.size())); });
-    const SampleSet samples = env::feature_set(env, features);
+    const SampleSet samples = env::feature_set(spaces.feature_names, features);
     log.rollout_seconds = since(t0);
     // 2. on the root: matching with the subdominance cost (eq. 8), quadratically
     // regularised, the signals, model selection and the alpha step; the signals

@@ -34,15 +34,27 @@ Trajectory rollout(const env::Environment& env, std::uint64_t seed, const ActFun
   return tr;
 }
 
-SampleSet feature_set(const env::Environment& env, const std::vector<Trajectory>& trajectories,
-                      std::vector<std::string> labels) {
-  if (trajectories.empty()) throw InvalidArgument("feature_set: no trajectories");
-  Matrix f(static_cast<Eigen::Index>(trajectories.size()), trajectories[0].features.size());
-  for (std::size_t i = 0; i < trajectories.size(); ++i) f.row(static_cast<Eigen::Index>(i)) = trajectories[i].features.transpose();
-  return feature_set(env, f, std::move(labels));
+void Spaces::validate() const {
+  if (observation_size < 1 || action_size < 1) throw InvalidArgument("the observation and action sizes must be >= 1");
+  if (feature_names.empty()) throw InvalidArgument("the environment has no features");
 }
 
-SampleSet feature_set(const env::Environment& env, const Matrix& f, std::vector<std::string> labels) {
+Spaces spaces_of(const Environment& env) { return {env.observation_size(), env.action_size(), env.feature_names()}; }
+
+namespace {
+Matrix stacked_features(const std::vector<Trajectory>& trajectories) {
+  if (trajectories.empty()) throw InvalidArgument("feature_set: no trajectories");
+  Matrix f(static_cast<Eigen::Index>(trajectories.size()), trajectories[0].features.size());
+  for (std::size_t i = 0; i < trajectories.size(); ++i) {
+    if (trajectories[i].features.size() != f.cols())
+      throw InvalidArgument(fmt::format("feature_set: trajectory {} has {} features, trajectory 0 has {}", i,
+                                        trajectories[i].features.size(), f.cols()));
+    f.row(static_cast<Eigen::Index>(i)) = trajectories[i].features.transpose();
+  }
+  return f;
+}
+
+SampleSet finite_feature_set(const std::vector<std::string>& names, const Matrix& f, std::vector<std::string> labels) {
   if (f.rows() == 0) throw InvalidArgument("feature_set: no trajectories");
   // features of simulated trajectories: NaN or inf means the policy (or the
   // simulation) diverged, not that the user's input was wrong
@@ -51,7 +63,26 @@ SampleSet feature_set(const env::Environment& env, const Matrix& f, std::vector<
       throw NumericalError(fmt::format("trajectory {} of {} has non-finite features: the policy or the simulation diverged "
                                        "(lower the learning rate, or resume from an earlier checkpoint)",
                                        i, f.rows()));
-  return SampleSet(f, {}, env.feature_names(), std::move(labels));
+  return SampleSet(f, {}, names, std::move(labels));
+}
+}  // namespace
+
+SampleSet feature_set(const env::Environment& env, const std::vector<Trajectory>& trajectories,
+                      std::vector<std::string> labels) {
+  return finite_feature_set(env.feature_names(), stacked_features(trajectories), std::move(labels));
+}
+
+SampleSet feature_set(const std::vector<std::string>& feature_names, const std::vector<Trajectory>& trajectories,
+                      std::vector<std::string> labels) {
+  return finite_feature_set(feature_names, stacked_features(trajectories), std::move(labels));
+}
+
+SampleSet feature_set(const std::vector<std::string>& feature_names, const Matrix& f, std::vector<std::string> labels) {
+  return finite_feature_set(feature_names, f, std::move(labels));
+}
+
+SampleSet feature_set(const env::Environment& env, const Matrix& f, std::vector<std::string> labels) {
+  return finite_feature_set(env.feature_names(), f, std::move(labels));
 }
 
 }  // namespace psd::env

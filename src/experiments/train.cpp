@@ -25,12 +25,17 @@ void TrainRunOptions::validate() const {
 
 algo::GaussianMlp initial_policy(const env::Environment& env, const Demonstrations& demos,
                                  const std::optional<algo::GaussianMlp>& initial, const TrainOptions& options) {
+  return initial_policy(env::spaces_of(env), env.name(), demos, initial, options);
+}
+
+algo::GaussianMlp initial_policy(const env::Spaces& spaces, const std::string& name, const Demonstrations& demos,
+                                 const std::optional<algo::GaussianMlp>& initial, const TrainOptions& options) {
   options.validate();
   if (initial) {
-    if (initial->observation_size() != env.observation_size() || initial->action_size() != env.action_size())
+    if (initial->observation_size() != spaces.observation_size || initial->action_size() != spaces.action_size)
       throw InvalidArgument("initial policy: it maps " + std::to_string(initial->observation_size()) + " observations to " +
-                            std::to_string(initial->action_size()) + " actions; " + env.name() + " has " +
-                            std::to_string(env.observation_size()) + " and " + std::to_string(env.action_size()));
+                            std::to_string(initial->action_size()) + " actions; " + name + " has " +
+                            std::to_string(spaces.observation_size) + " and " + std::to_string(spaces.action_size));
     return *initial;
   }
   // behaviour cloning once, on the root; the other ranks get its policy
@@ -40,7 +45,7 @@ algo::GaussianMlp initial_policy(const env::Environment& env, const Demonstratio
     algo::BehaviorCloningOptions bc;
     bc.iterations = options.bc_iterations;
     bc.seed = options.trainer.seed;
-    json = algo::behavior_cloning(demos.trajectories, env.observation_size(), env.action_size(), bc).policy.to_json();
+    json = algo::behavior_cloning(demos.trajectories, spaces.observation_size, spaces.action_size, bc).policy.to_json();
   }
   comm.broadcast(json);
   return algo::GaussianMlp::from_json(json);
@@ -55,6 +60,18 @@ algo::PsdTrainResult train_on_demonstrations(const env::Environment& env, const 
   const SampleSet demo_set = env::feature_set(env, demos.trajectories, demos.labels);
   const algo::GaussianMlp start = initial_policy(env, demos, initial, options);
   return algo::train_psd(env, demo_set, start, options.trainer, on_iteration, rollouts_of);
+}
+
+algo::PsdTrainResult train_on_demonstrations(const env::Spaces& spaces, const Demonstrations& demos,
+                                             const std::optional<algo::GaussianMlp>& initial, const TrainOptions& options,
+                                             const algo::IterationCallback& on_iteration,
+                                             const algo::RolloutFunction& rollouts_of) {
+  options.validate();
+  spaces.validate();
+  if (demos.trajectories.empty()) throw InvalidArgument("train: no demonstrations");
+  const SampleSet demo_set = env::feature_set(spaces.feature_names, demos.trajectories, demos.labels);
+  const algo::GaussianMlp start = initial_policy(spaces, "the environment", demos, initial, options);
+  return algo::train_psd(spaces, demo_set, start, options.trainer, on_iteration, rollouts_of);
 }
 
 }  // namespace psd::experiments

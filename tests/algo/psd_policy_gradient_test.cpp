@@ -169,6 +169,30 @@ TEST(PsdTrainer, SmokeRunLowersTheMatchedObjective) {
   EXPECT_LE(r.best_objective, r.log.front().objective);
 }
 
+TEST(PsdTrainer, AnEnvironmentKnownByItsSpacesTakesTheRolloutsItIsHanded) {
+  // an environment stepped elsewhere: its spaces and a rollout function give the run of the environment itself
+  const Fixture fx = make_fixture();
+  PsdTrainerOptions o;
+  o.iterations = 5;
+  o.seed = 4;
+  int calls = 0;
+  const RolloutFunction handed = [&](const GaussianMlp& p, const RolloutBatchOptions& ro) {
+    ++calls;
+    return collect_rollouts(fx.bot, p, ro);
+  };
+  const PsdTrainResult by_env = train_psd(fx.bot, fx.demo_set, fx.init, o);
+  const PsdTrainResult by_spaces = train_psd(env::spaces_of(fx.bot), fx.demo_set, fx.init, o, {}, handed);
+  EXPECT_EQ(calls, 5);
+  EXPECT_EQ(by_env.final_policy.parameters(), by_spaces.final_policy.parameters());
+  EXPECT_THROW(train_psd(env::spaces_of(fx.bot), fx.demo_set, fx.init, o, {}, {}), InvalidArgument);  // nothing to step
+  env::Spaces wrong = env::spaces_of(fx.bot);
+  wrong.observation_size = 5;
+  EXPECT_THROW(train_psd(wrong, fx.demo_set, fx.init, o, {}, handed), InvalidArgument);  // the policy does not fit
+  wrong = env::spaces_of(fx.bot);
+  wrong.feature_names.clear();
+  EXPECT_THROW(train_psd(wrong, fx.demo_set, fx.init, o, {}, handed), InvalidArgument);
+}
+
 TEST(PsdTrainer, AlphaStarSelectsByTheObjectiveAtTheReferenceAlpha) {
   const Fixture fx = make_fixture();
   PsdTrainerOptions o;

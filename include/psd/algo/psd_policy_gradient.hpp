@@ -122,6 +122,11 @@ using RolloutFunction = std::function<std::vector<env::Trajectory>(const Gaussia
 PsdTrainResult train_psd(const env::Environment& env, const SampleSet& demos, const GaussianMlp& initial,
                          const PsdTrainerOptions& options, const IterationCallback& on_iteration = {},
                          const RolloutFunction& rollouts_of = {});
+// The same for an environment stepped elsewhere, known by its spaces alone:
+// rollouts_of is required (InvalidArgument otherwise).
+PsdTrainResult train_psd(const env::Spaces& spaces, const SampleSet& demos, const GaussianMlp& initial,
+                         const PsdTrainerOptions& options, const IterationCallback& on_iteration,
+                         const RolloutFunction& rollouts_of);
 
 // The log as CSV, one row per iteration (the progress_<learner>.csv files):
 // objectives, Pareto dominance, marginal error, mean features and alpha

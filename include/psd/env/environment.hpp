@@ -46,4 +46,16 @@ class Environment {
   virtual bool position(const EnvState& /*state*/, double* /*xy*/) const { return false; }
 };
 
+// What a learner reads of an environment that it does not step itself: the
+// sizes of its spaces and the names of its episode features. An environment
+// stepped elsewhere (psd.train's Python loop over a Gymnasium-style
+// environment) is described by these alone, its rollouts handed in.
+struct Spaces {
+  int observation_size = 0;
+  int action_size = 0;
+  std::vector<std::string> feature_names;
+  void validate() const;  // InvalidArgument: sizes >= 1 and at least one feature
+};
+Spaces spaces_of(const Environment& env);
+
 }  // namespace psd::env

@@ -33,5 +33,9 @@ SampleSet feature_set(const env::Environment& env, const std::vector<Trajectory>
                       std::vector<std::string> labels = {});
 // The same from trajectories' features already stacked, one row each.
 SampleSet feature_set(const env::Environment& env, const Matrix& features, std::vector<std::string> labels = {});
+// The same under feature names of one's own (an environment's Spaces).
+SampleSet feature_set(const std::vector<std::string>& feature_names, const std::vector<Trajectory>& trajectories,
+                      std::vector<std::string> labels = {});
+SampleSet feature_set(const std::vector<std::string>& feature_names, const Matrix& features, std::vector<std::string> labels = {});
 
 }  // namespace psd::env

@@ -44,6 +44,9 @@ struct TrainRunOptions {
 // trainer.seed, on the root, broadcast to the other ranks).
 algo::GaussianMlp initial_policy(const env::Environment& env, const Demonstrations& demos,
                                  const std::optional<algo::GaussianMlp>& initial, const TrainOptions& options);
+// The same for an environment known by its spaces (`name` in messages).
+algo::GaussianMlp initial_policy(const env::Spaces& spaces, const std::string& name, const Demonstrations& demos,
+                                 const std::optional<algo::GaussianMlp>& initial, const TrainOptions& options);
 
 // Algorithm 1 from initial_policy() against the demonstrations' features
 // (env::feature_set with their labels). on_iteration: as for algo::train_psd
@@ -53,5 +56,11 @@ algo::PsdTrainResult train_on_demonstrations(const env::Environment& env, const 
                                              const std::optional<algo::GaussianMlp>& initial, const TrainOptions& options,
                                              const algo::IterationCallback& on_iteration = {},
                                              const algo::RolloutFunction& rollouts_of = {});
+// The same for an environment stepped elsewhere (psd.train's Python loop),
+// known by its spaces: rollouts_of is required.
+algo::PsdTrainResult train_on_demonstrations(const env::Spaces& spaces, const Demonstrations& demos,
+                                             const std::optional<algo::GaussianMlp>& initial, const TrainOptions& options,
+                                             const algo::IterationCallback& on_iteration,
+                                             const algo::RolloutFunction& rollouts_of);
 
 }  // namespace psd::experiments
