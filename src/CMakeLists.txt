@@ -34,6 +34,7 @@ add_library(psd_core
   core/simplex.cpp
   core/parallel.cpp
   core/file.cpp
+  core/interrupt.cpp
 )
 target_include_directories(psd_core PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(psd_core PUBLIC Eigen3::Eigen fmt::fmt Threads::Threads PRIVATE $<BUILD_INTERFACE:psd_warnings>)

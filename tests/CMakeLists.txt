@@ -7,7 +7,7 @@ function(psd_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
-psd_test(core_test core/sample_set_test.cpp core/rng_test.cpp core/file_test.cpp core/sha256_test.cpp core/parallel_test.cpp
+psd_test(core_test core/sample_set_test.cpp core/interrupt_test.cpp core/rng_test.cpp core/file_test.cpp core/sha256_test.cpp core/parallel_test.cpp
          core/distributed_test.cpp)
 psd_test(ot_test ot/exact_test.cpp ot/regularized_test.cpp ot/sorted_1d_test.cpp)
 psd_test(dominance_test dominance/subdominance_test.cpp dominance/pareto_test.cpp dominance/stochastic_test.cpp

@@ -58,7 +58,7 @@ void bind_dominance(py::module_& m) {
         o.pss.seed = seed;
         nlohmann::json report;
         {
-          py::gil_scoped_release release;
+          ReleasedGil release;
           report = io::to_json(dominance::evaluate(p.imitator, demos, o));
         }
         return to_python(report);
@@ -87,7 +87,7 @@ Same input, same numbers as the CLI.)doc");
         const Sense s = parse_sense(sense);
         Matrix cost;
         {
-          py::gil_scoped_release release;
+          ReleasedGil release;
           cost = dominance::subdominance_matrix(p.imitator, p.demos, a, margin, s);
         }
         return to_numpy(std::move(cost));
@@ -125,7 +125,7 @@ than f(demo_j) in every feature), and its min, demonstration-weighted avg and ma
         const Sense s = parse_sense(sense);
         dominance::DominanceRate r;
         {
-          py::gil_scoped_release release;
+          ReleasedGil release;
           r = dominance::dominance_rate(p.imitator, p.demos, t, s, workers);
         }
         return py::make_tuple(r.rate, r.strict_rate);
@@ -169,7 +169,7 @@ level pairs. weights: None (uniform) or N values >= 0.)doc");
         const Sense s = parse_sense(sense);
         dominance::PssResult r;
         {
-          py::gil_scoped_release release;
+          ReleasedGil release;
           r = dominance::pluralistic_subdominance(p.imitator, p.demos, s, o);
         }
         py::dict d;
@@ -218,7 +218,7 @@ Returns a dict with n, k, epsilon, confidence.)doc");
             dominance::certificate_epsilon(p.demos.size(), p.demos.num_features(), optional_double(epsilon), optional_double(confidence));
         nlohmann::json report;
         {
-          py::gil_scoped_release release;
+          ReleasedGil release;
           report = io::to_json(dominance::certify_generalization(p.imitator, p.demos, e, parse_sense(sense)));
         }
         return to_python(report);

@@ -41,7 +41,7 @@ void bind_learning(py::module_& m) {
         o.prune = prune;
         const Sense s = parse_sense(sense);
         algo::FullyRealizableResult r = [&] {
-          py::gil_scoped_release release;
+          ReleasedGil release;
           return algo::fit_fully_realizable(candidates, demos, s, o);
         }();
         Vector weights = Vector::Zero(candidates.size());
@@ -96,7 +96,7 @@ objective, optimality_gap (certified) and converged.)doc");
         algo::PsdStep step;
         Vector gradient;
         {
-          py::gil_scoped_release release;
+          ReleasedGil release;
           step = algo::psd_step(rollouts, demos, o);
           gradient = dominance::subdominance_gradient(rollouts, demos, step.match.plan, o.alpha, o.margin, Sense::kCost).alpha;
         }

@@ -180,7 +180,7 @@ py::dict train_from_python(const env::Spaces& spaces, const experiments::Demonst
   std::exception_ptr callback_error;
   std::optional<algo::PsdTrainResult> trained;
   {
-    py::gil_scoped_release release;
+    ReleasedGil release;
     trained = experiments::train_on_demonstrations(
         spaces, d, init, o,
         [&](const algo::IterationLog& l) {
@@ -390,7 +390,7 @@ save(path) writes what `psd rollout --policy` reads.)doc")
             o.deterministic = deterministic;
             std::vector<env::Trajectory> t;
             {
-              py::gil_scoped_release release;
+              ReleasedGil release;
               t = algo::collect_rollouts(*e.env, policy.net, o);
             }
             py::list out;

@@ -63,7 +63,7 @@ py::dict test_dict(const stats::TestResult& t) {
 template <class F>
 auto run(bool python, const F& f) {
   if (python) return f();
-  py::gil_scoped_release release;
+  ReleasedGil release;
   return f();
 }
 

@@ -45,7 +45,7 @@ EmdSolution solve_emd(const Vector& a, const Vector& b, const MatrixRef& cost, l
   options.max_iterations = max_iterations;
   EmdSolution s;
   {
-    py::gil_scoped_release release;
+    ReleasedGil release;
     s.result = ot::solve_exact(a, b, cost, options);
   }
   s.u = s.result.row_dual;
@@ -126,7 +126,7 @@ void bind_transport(py::module_& m) {
         o.margin = margin;
         o.sense = parse_sense(sense);
         MatchAnswer answer{{}, p.imitator.size(), p.demos.size(), dense};
-        py::gil_scoped_release release;
+        ReleasedGil release;
         answer.result = dominance::match(p.imitator, p.demos, o);
         return answer;
       },
@@ -151,7 +151,7 @@ with dense=True; N x M array otherwise), .status, .marginal_error,
         const dominance::Plan plan(x.size(), y.size(), dominance::SparsePlan{std::move(rows), std::move(cols), std::move(mass)});
         dominance::SubdominanceGradient g;
         {
-          py::gil_scoped_release release;
+          ReleasedGil release;
           g = dominance::subdominance_gradient(x, y, plan, alpha, margin, Sense::kCost);
         }
         return py::make_tuple(to_numpy(std::move(g.imitator)), to_numpy(std::move(g.demos)), to_numpy(std::move(g.alpha)));
@@ -232,7 +232,7 @@ return_matrix). A 2-D b (M x nb) gives a list with one result per column.)doc");
         o.max_iterations = static_cast<long>(limit);
         ot::TransportResult r;
         {
-          py::gil_scoped_release release;
+          ReleasedGil release;
           r = ot::solve_sinkhorn(a, b, cost, o);
         }
         if (r.status != ot::Status::kOptimal)

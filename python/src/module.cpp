@@ -7,6 +7,19 @@
 
 namespace py = pybind11;
 
+namespace psd::python {
+
+ReleasedGil::ReleasedGil()
+    : check_([] {
+        py::gil_scoped_acquire acquire;
+        // runs the Python-level handlers: the default SIGINT handler raises KeyboardInterrupt
+        if (PyErr_CheckSignals() == 0) return false;
+        PyErr_Clear();
+        return true;
+      }) {}
+
+}  // namespace psd::python
+
 PYBIND11_MODULE(_psd, m) {
   m.doc() = "C++ core of the psd package (see help(psd)).";
   psd::experiments::register_builtin_environments();  // psd.envs.make looks them up by id
@@ -34,6 +47,8 @@ PYBIND11_MODULE(_psd, m) {
       py::object error = type(py::str(e.what()));
       error.attr("file") = e.file();
       PyErr_SetObject(output_error.ptr(), error.ptr());
+    } catch (const psd::Interrupted&) {
+      PyErr_SetNone(PyExc_KeyboardInterrupt);  // Ctrl-C during a long call (ReleasedGil)
     }
     // psd::InvalidArgument derives from std::invalid_argument: pybind11 raises ValueError
   });

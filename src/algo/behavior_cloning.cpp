@@ -6,6 +6,7 @@
 
 #include "psd/algo/common/batched_rollout.hpp"
 #include "psd/core/error.hpp"
+#include "psd/core/interrupt.hpp"
 
 namespace psd::algo {
 
@@ -37,6 +38,7 @@ BehaviorCloningResult behavior_cloning(const std::vector<env::Trajectory>& demos
   VectorF grad(policy.num_parameters());
   MlpWorkspace workspace;
   for (int it = 0; it < options.iterations; ++it) {
+    check_interrupt();
     for (int r = 0; r < options.batch_size; ++r) {
       const auto pick = static_cast<Eigen::Index>(rng.uniform_int(static_cast<std::uint64_t>(n)));
       bo.row(r) = obs.row(pick);

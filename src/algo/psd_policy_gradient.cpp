@@ -17,6 +17,7 @@
 #include "psd/dominance/pareto.hpp"
 #include "psd/dominance/subdominance.hpp"
 #include "psd/ot/quadratic.hpp"
+#include "psd/core/interrupt.hpp"
 
 namespace psd::algo {
 
@@ -226,6 +227,7 @@ PsdTrainResult train_psd(const env::Spaces& spaces, const SampleSet& demos, cons
   // the demonstrations under the environment's feature names (the subdominance needs equal names)
   const SampleSet demo_set(demos.features(), demos.weights(), spaces.feature_names);
   const auto step = [&](int it) {
+    check_interrupt();  // Ctrl-C from Python; the checkpoints written so far stay (psd/core/interrupt.hpp)
     st.iteration = it;
     IterationLog log;
     log.iteration = it;

@@ -17,6 +17,7 @@
 
 #include "network_simplex.hpp"
 #include "psd/core/error.hpp"
+#include "psd/core/interrupt.hpp"
 
 namespace psd::ot::detail {
 
@@ -323,6 +324,7 @@ SimplexStats TransportSimplex<Cost>::run(long max_steps, int block_size) {
     }
     pivot(k, l);
     ++stats.pivots;
+    if ((stats.pivots & 1023) == 0) check_interrupt();  // Ctrl-C from Python (psd/core/interrupt.hpp)
   }
   return stats;
 }

@@ -25,6 +25,7 @@
 #include "exact_glue.hpp"
 #include "psd/core/error.hpp"
 #include "psd/ot/exact.hpp"
+#include "psd/core/interrupt.hpp"
 
 namespace psd::ot {
 
@@ -223,6 +224,7 @@ ReducedSolution solve_on_reduced_cost(const Vector& a, const Vector& b, const Ma
   // its entries stay >= 0 and its marginals hold, that plan, usually exact to
   // rounding, is the result. Otherwise the duals take the damped step.
   for (long it = 0; it < options.max_iterations; ++it) {
+    check_interrupt();
     const double error = point.marginal_error();
     const ActiveSet act = newton_direction(a, b, cost, lambda, point, s_f, s_g);
     if (act.covers_support && polished_plan(cost, lambda, point, act, s_f, s_g, 1e-3 * options.tolerance * scale, polished)) {

@@ -18,6 +18,7 @@
 #include <cmath>
 
 #include "psd/core/error.hpp"
+#include "psd/core/interrupt.hpp"
 #include "sinkhorn_newton.hpp"
 
 namespace psd::ot {
@@ -55,6 +56,7 @@ double log_domain_sweeps(const Vector& a, const Vector& b, const MatrixRef& cost
   };
   double err = INFINITY;
   for (long it = 0; it < budget; ++it) {
+    check_interrupt();
     for (Eigen::Index i = 0; i < n; ++i) f[i] = a[i] > 0 ? eps * (std::log(a[i]) - row_lse(i)) : -INFINITY;
     for (Eigen::Index j = 0; j < m; ++j) g[j] = b[j] > 0 ? eps * (std::log(b[j]) - col_lse(j)) : -INFINITY;
     ++iterations;

@@ -5,6 +5,7 @@
 #include <algorithm>
 
 #include "psd/core/error.hpp"
+#include "psd/core/interrupt.hpp"
 
 namespace psd::algo {
 
@@ -49,6 +50,7 @@ void run_block(const env::Environment& env, const GaussianMlp& policy, const Rol
   std::vector<int> still;
   still.reserve(n);
   for (int t = 0; t < env.max_steps() && !live.empty(); ++t) {
+    check_interrupt();
     const auto rows = static_cast<Eigen::Index>(live.size());
     for (Eigen::Index r = 0; r < rows; ++r) batch.row(r) = obs.row(live[static_cast<std::size_t>(r)]);
     policy.mean_std_into(batch.topRows(rows), mu, sigma, ws);
