@@ -55,6 +55,19 @@ Runner add_train(CLI::App& app) {
       ->check(CLI::ExistingFile);
   app.add_option("--bc-iterations", args->run.train.bc_iterations, "Behaviour-cloning Adam steps when there is no --init")
       ->check(kPositive)->capture_default_str();
+  app.add_option("--hidden", args->run.train.hidden, "Hidden layer sizes of behaviour cloning's tanh policy (C: 64,64,64,64)")
+      ->delimiter(',')
+      ->check(kPositive)
+      ->capture_default_str();
+  app.add_option("--initial-std", args->run.train.initial_std, "Behaviour cloning's initial standard deviation of the actions")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  app.add_option_function<std::string>(
+         "--policy-std", [args](const std::string& v) { args->run.train.policy_std = algo::parse_policy_std(v); },
+         "The policy's standard deviation: global (one parameter per action dimension) or state (a head of the network, "
+         "as Appendix C describes it; docs/readings.md, policy-std)")
+      ->check(CLI::IsMember({"global", "state"}))
+      ->default_str(algo::to_string(args->run.train.policy_std));
   app.add_option("--iterations", t.iterations, "Algorithm 1 iterations (C.2: 2000)")->check(kPositive)->capture_default_str();
   app.add_option("--rollouts", t.rollouts, "Rollouts per iteration, shared among the MPI ranks (C.2: 30)")
       ->check(kPositive)->capture_default_str();

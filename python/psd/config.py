@@ -28,6 +28,10 @@ class TrainConfig:
     iteration's own), feature_scale (per-feature factor of alpha; empty: the
     raw features), seed, checkpoint_every (iterations between checkpoints),
     bc_iterations (behaviour cloning's Adam steps when no policy is given),
+    the policy behaviour cloning makes: hidden (its tanh layers, Appendix C:
+    (64, 64, 64, 64)), initial_std (0.5) and policy_std ("global": one log
+    std per action dimension; "state": a head of the network, as Appendix C
+    describes it),
     and for `psd train` the environment (env), the demonstrations' CSV
     (demos; empty: the shipped set) and the initial policy file (init).
 
@@ -52,6 +56,9 @@ class TrainConfig:
     seed: int = 0
     checkpoint_every: int = 100
     bc_iterations: int = 3000
+    hidden: Tuple[int, ...] = (64, 64, 64, 64)
+    initial_std: float = 0.5
+    policy_std: str = "global"
     env: str = PointBot.id
     demos: str = ""
     init: str = ""
@@ -68,7 +75,8 @@ class TrainConfig:
             "feature_scale": list(self.feature_scale), "seed": self.seed, "checkpoint_every": self.checkpoint_every,
         }
         return {"env": self.env, "demos": self.demos, "init": self.init,
-                "train": {"trainer": trainer, "bc_iterations": self.bc_iterations}}
+                "train": {"trainer": trainer, "bc_iterations": self.bc_iterations, "hidden": list(self.hidden),
+                          "initial_std": self.initial_std, "policy_std": self.policy_std}}
 
     def checked_options(self) -> Dict[str, Any]:
         """options(), read and written back by the library (ValueError naming the key when a value is refused)."""
@@ -110,4 +118,6 @@ class TrainConfig:
                    alpha_learning_rate=t["alpha_learning_rate"], alpha_floor=t["alpha_floor"],
                    selection=t["selection"], feature_scale=tuple(t["feature_scale"]), seed=t["seed"],
                    checkpoint_every=t["checkpoint_every"], bc_iterations=o["train"]["bc_iterations"],
+                   hidden=tuple(o["train"]["hidden"]), initial_std=o["train"]["initial_std"],
+                   policy_std=o["train"]["policy_std"],
                    env=o["env"], demos=o["demos"], init=o["init"])

@@ -11,6 +11,8 @@ are called.
 from __future__ import annotations
 
 import json
+import sys
+import time
 import os
 from typing import Any, Callable, Dict, List, Optional, Sequence, Tuple, Union
 
@@ -183,6 +185,25 @@ def _train_on_python_env(env: Any, demos: Sequence[Any], features: Callable[[Any
     return raw
 
 
+def _with_progress(callback: Optional[Callable[[int, Dict[str, float]], Optional[bool]]],
+                   iterations: int) -> Callable[[int, Dict[str, float]], Optional[bool]]:
+    """callback, after a progress line on standard error (at most one per second, and the last)."""
+    start = time.monotonic()
+    last = [-1.0]
+
+    def report(iteration: int, row: Dict[str, float]) -> Optional[bool]:
+        now = time.monotonic() - start
+        done = iteration + 1
+        if now - last[0] >= 1.0 or done == iterations:
+            last[0] = now
+            eta = now / done * (iterations - done)
+            print(f"psd.train: iteration {done}/{iterations}  objective {row['train/objective']:.4f}  "
+                  f"elapsed {now:.1f}s  ETA {eta:.1f}s", file=sys.stderr, flush=True)
+        return None if callback is None else callback(iteration, row)
+
+    return report
+
+
 def train(env: Any, demos: Union[str, "os.PathLike[str]", Sequence[Any]], *,
           config: Optional[TrainConfig] = None, policy: Optional[GaussianMlpPolicy] = None,
           bc_iterations: Optional[int] = None, iterations: Optional[int] = None, rollouts: Optional[int] = None,
@@ -193,7 +214,8 @@ def train(env: Any, demos: Union[str, "os.PathLike[str]", Sequence[Any]], *,
           resume: bool = False,
           callback: Optional[Callable[[int, Dict[str, float]], Optional[bool]]] = None,
           features: Optional[Callable[[Any], Any]] = None, feature_names: Optional[Sequence[str]] = None,
-          max_episode_steps: Optional[int] = None) -> TrainResult:
+          max_episode_steps: Optional[int] = None, hidden: Optional[Sequence[int]] = None,
+          initial_std: Optional[float] = None, policy_std: Optional[str] = None, progress: bool = False) -> TrainResult:
     """Policy-model PSD, Algorithm 1: `psd train` from Python.
 
     env: psd.envs.PointBot() or psd.envs.Reacher(), or any object with
@@ -209,8 +231,13 @@ def train(env: Any, demos: Union[str, "os.PathLike[str]", Sequence[Any]], *,
     weighted-best-match: eq. 11; average-subdominance), alpha ("fixed", or
     "learned": PSD-alpha*), alpha_update (ascent), learning_rate (3e-5),
     alpha_learning_rate (5e-4), reg (lambda, 1e-3), margin (beta, 1e-3),
-    seed (0), checkpoint_every (100). The same settings give the policy
-    `psd train` writes, bit for bit.
+    seed (0), checkpoint_every (100), and behaviour cloning's policy:
+    hidden ((64, 64, 64, 64), Appendix C), initial_std (0.5), policy_std
+    ("global", or "state": the standard deviation a head of the network).
+    The same settings give the policy `psd train` writes, bit for bit.
+    progress=True prints a line per second on standard error: iteration,
+    objective, elapsed time and ETA. Ctrl-C stops the run with
+    KeyboardInterrupt (with a checkpoint path, resume=True continues it).
 
     For your own environment the episodes are stepped in Python, everything
     else runs in C++ as for the built-in ones (behaviour cloning, the
@@ -232,8 +259,11 @@ def train(env: Any, demos: Union[str, "os.PathLike[str]", Sequence[Any]], *,
     given = {"bc_iterations": bc_iterations, "iterations": iterations, "rollouts": rollouts, "signal": signal,
              "alpha": alpha, "alpha_update": alpha_update, "learning_rate": learning_rate,
              "alpha_learning_rate": alpha_learning_rate, "reg": reg, "margin": margin, "seed": seed,
-             "checkpoint_every": checkpoint_every}
+             "checkpoint_every": checkpoint_every, "hidden": None if hidden is None else tuple(hidden),
+             "initial_std": initial_std, "policy_std": policy_std}
     run = (config or TrainConfig()).replace(**{k: v for k, v in given.items() if v is not None})
+    if progress:
+        callback = _with_progress(callback, run.iterations)
     args = _TrainArgs(json.dumps(run.options()), None if checkpoint is None else os.fspath(checkpoint), resume)
     core = getattr(env, "_core", None)
     if core is not None:

@@ -49,7 +49,8 @@ void to_json(nlohmann::json& j, const LavaWorldOptions& o) {
 }
 
 void to_json(nlohmann::json& j, const TrainOptions& o) {
-  j = {{"trainer", o.trainer}, {"bc_iterations", o.bc_iterations}};
+  j = {{"trainer", o.trainer},         {"bc_iterations", o.bc_iterations}, {"hidden", o.hidden},
+       {"initial_std", o.initial_std}, {"policy_std", o.policy_std}};
 }
 
 void to_json(nlohmann::json& j, const TrainRunOptions& o) {
@@ -160,6 +161,9 @@ TrainOptions options_from_json(const nlohmann::json& j, const TrainOptions& base
     r.seed = t.seed;
     r.checkpoint_every = t.checkpoint_every;
     o.bc_iterations = m.at("bc_iterations").get<int>();
+    o.hidden = m.at("hidden").get<std::vector<int>>();
+    o.initial_std = m.at("initial_std").get<float>();
+    o.policy_std = m.at("policy_std").get<algo::PolicyStd>();
     return 0;
   });
   o.validate();

@@ -1,6 +1,7 @@
 // One Algorithm 1 run from behaviour cloning or a given policy (psd train, psd.train).
 #include "psd/experiments/train.hpp"
 
+#include <cmath>
 #include <filesystem>
 
 #include "psd/core/error.hpp"
@@ -10,6 +11,10 @@ namespace psd::experiments {
 void TrainOptions::validate() const {
   trainer.validate();
   if (bc_iterations < 1) throw InvalidArgument("TrainOptions.bc_iterations must be >= 1, got " + std::to_string(bc_iterations));
+  for (int h : hidden)
+    if (h < 1) throw InvalidArgument("TrainOptions.hidden: every layer size must be >= 1, got " + std::to_string(h));
+  if (!(initial_std > 0) || !std::isfinite(initial_std))
+    throw InvalidArgument("TrainOptions.initial_std must be a finite number > 0, got " + std::to_string(initial_std));
 }
 
 void TrainOptions::checkpoint_at(const std::string& path, bool resume) {
@@ -44,6 +49,9 @@ algo::GaussianMlp initial_policy(const env::Spaces& spaces, const std::string& n
   if (comm.is_root()) {
     algo::BehaviorCloningOptions bc;
     bc.iterations = options.bc_iterations;
+    bc.hidden = options.hidden;
+    bc.initial_std = options.initial_std;
+    bc.policy_std = options.policy_std;
     bc.seed = options.trainer.seed;
     json = algo::behavior_cloning(demos.trajectories, spaces.observation_size, spaces.action_size, bc).policy.to_json();
   }

@@ -379,3 +379,20 @@ def test_policies_predict_as_stable_baselines3_does():
     np.testing.assert_array_equal(action, policy.act(obs, deterministic=True))
     batch, _ = policy.predict(np.stack([obs, obs]), deterministic=True)
     assert batch.shape == (2, 2)
+
+
+def test_the_network_and_its_std_are_keywords_and_progress_is_printed(capsys):
+    result = psd.train(psd.envs.PointBot(), POINTBOT_DEMOS, iterations=3, bc_iterations=20, rollouts=4,
+                       hidden=(8, 8), initial_std=0.3, policy_std="state", progress=True)
+    assert result.policy.layer_sizes == [4, 8, 8, 4]  # the means, then the log stds
+    assert result.policy.policy_std == "state"
+    err = capsys.readouterr().err
+    assert "iteration 3/3" in err and "ETA" in err
+    # the config round-trips them, and the library refuses what it cannot build
+    config = psd.TrainConfig(hidden=(16,), initial_std=0.2, policy_std="state")
+    again = psd.TrainConfig.from_json(config.to_json())
+    assert again.hidden == (16,) and again.policy_std == "state" and abs(again.initial_std - 0.2) < 1e-6
+    with pytest.raises(ValueError, match="policy_std"):
+        psd.train(psd.envs.PointBot(), POINTBOT_DEMOS, iterations=1, bc_iterations=5, policy_std="sometimes")
+    with pytest.raises(ValueError, match="hidden"):
+        psd.train(psd.envs.PointBot(), POINTBOT_DEMOS, iterations=1, bc_iterations=5, hidden=(0,))

@@ -5,6 +5,7 @@
 // either.
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "psd/algo/behavior_cloning.hpp"
 #include "psd/algo/psd_policy_gradient.hpp"
@@ -20,6 +21,11 @@ struct TrainOptions {
   // behaviour cloning's Adam steps when no initial policy is given; it is
   // seeded with trainer.seed and runs on the root (every rank gets its policy)
   int bc_iterations = algo::BehaviorCloningOptions{}.iterations;
+  // the policy behaviour cloning makes (algo::BehaviorCloningOptions, GaussianMlp): the paper's 4 x 64 tanh
+  // network, its initial standard deviation, and where the standard deviation comes from
+  std::vector<int> hidden = algo::BehaviorCloningOptions{}.hidden;
+  float initial_std = algo::BehaviorCloningOptions{}.initial_std;
+  algo::PolicyStd policy_std = algo::PolicyStd::kGlobal;
   void validate() const;  // InvalidArgument naming the field
   // Checkpoints written to `path` (empty: none); with `resume`, the run
   // continues from that file when it exists and starts afresh when it does
