@@ -64,7 +64,11 @@ def to_torch(policy: GaussianMlpPolicy) -> Any:
 
 def from_torch(module: Any, log_std: Optional[Any] = None) -> GaussianMlpPolicy:
     """A psd policy from a module's nn.Linear layers (in order; tanh between them,
-    as psd's policies have) and a log std (default: the module's log_std)."""
+    as psd's policies have) and a log std (default: the module's log_std), for
+    policy_std "global". ValueError for anything a psd policy cannot compute
+    exactly: another activation (as a module or inside forward()), a layer
+    without bias, non-finite values; the module is called once to check that
+    its forward pass is the policy built."""
     import torch
 
     linears = [m for m in module.modules() if isinstance(m, torch.nn.Linear)]
@@ -81,6 +85,15 @@ def from_torch(module: Any, log_std: Optional[Any] = None) -> GaussianMlpPolicy:
             raise ValueError(f"from_torch: layer sizes do not chain ({a.out_features} -> {b.in_features})")
     if len(log_std_values) != sizes[-1]:
         raise ValueError(f"from_torch: log_std has {len(log_std_values)} entries for {sizes[-1]} actions")
+    # psd's policies are exactly nn.Linear layers with tanh between them: anything else is refused, never approximated
+    allowed = (torch.nn.Linear, torch.nn.Tanh, torch.nn.Identity)
+    others = sorted({type(m).__name__ for m in module.modules()
+                     if m is not module and not list(m.children()) and not isinstance(m, allowed)})
+    if others:
+        raise ValueError(f"from_torch: psd's policies are nn.Linear layers with tanh between them; the module also has "
+                         f"{', '.join(others)}")
+    if any(m.bias is None for m in linears):
+        raise ValueError("from_torch: every nn.Linear needs a bias (psd's layers have one)")
     spec = {
         "format": "psd-gaussian-mlp-1",
         "layer_sizes": sizes,
@@ -88,7 +101,28 @@ def from_torch(module: Any, log_std: Optional[Any] = None) -> GaussianMlpPolicy:
         "biases": [m.bias.detach().cpu().float().reshape(-1).tolist() for m in linears],
         "log_std": log_std_values,
     }
-    return GaussianMlpPolicy.from_json(json.dumps(spec))
+    values = [v for key in ("weights", "biases") for layer in spec[key] for v in layer] + log_std_values
+    if not all(np.isfinite(values)):
+        raise ValueError("from_torch: the module's parameters or log_std are not all finite")
+    policy = GaussianMlpPolicy.from_json(json.dumps(spec))
+    # the module's own forward pass must be the one psd computes (an activation applied in forward(), a
+    # reordered or skipped layer would otherwise give another policy without a word)
+    probe = torch.linspace(-1.0, 1.0, 16 * sizes[0], dtype=torch.float32).reshape(16, sizes[0])
+    try:
+        with torch.no_grad():
+            out = module(probe.to(next(module.parameters()).device))
+    except Exception as e:  # noqa: BLE001 - any failure means the module cannot be checked
+        raise ValueError(f"from_torch: calling the module on a batch of {sizes[0]}-wide observations failed ({e}); "
+                         "psd checks that its forward pass is the policy it builds") from e
+    mean = out[0] if isinstance(out, (tuple, list)) else out
+    if not torch.is_tensor(mean) or tuple(mean.shape) != (16, sizes[-1]):
+        raise ValueError(f"from_torch: the module's forward gave {type(mean).__name__} "
+                         f"{tuple(mean.shape) if torch.is_tensor(mean) else ''}, not a batch of {sizes[-1]} means")
+    gap = float(np.max(np.abs(mean.detach().cpu().float().numpy() - policy.mean(probe.numpy()))))
+    if not gap <= 1e-4 * max(1.0, float(mean.abs().max())):
+        raise ValueError(f"from_torch: the module's forward pass differs from nn.Linear layers with tanh between them "
+                         f"by {gap:.3g} (another activation in forward(), or layers used in another order)")
+    return policy
 
 
 class TrainResult:

@@ -298,8 +298,14 @@ save(path) writes what `psd rollout --policy` reads.)doc")
           },
           py::arg("path"), "Reads a psd-gaussian-mlp-1 JSON file (psd.InputError naming it when malformed).")
       .def(
-          "save", [](const Policy& p, const py::object& path) { write_file_atomic(path_string(path), p.net.to_json()); },
-          py::arg("path"), "Writes the policy as psd-gaussian-mlp-1 JSON (whole or not at all).")
+          "save",
+          [](const Policy& p, const py::object& path) {
+            // JSON has no NaN: it would be written as null, which load() refuses
+            if (!p.net.parameters().allFinite())
+              throw InvalidArgument("save: the policy's parameters are not all finite (NaN or inf); nothing was written");
+            write_file_atomic(path_string(path), p.net.to_json());
+          },
+          py::arg("path"), "Writes the policy as psd-gaussian-mlp-1 JSON (whole or not at all; ValueError for non-finite parameters).")
       .def_static(
           "from_json", [](const std::string& text) { return Policy{algo::GaussianMlp::from_json(text), Rng(0)}; },
           py::arg("text"))

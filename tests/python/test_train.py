@@ -396,3 +396,44 @@ def test_the_network_and_its_std_are_keywords_and_progress_is_printed(capsys):
         psd.train(psd.envs.PointBot(), POINTBOT_DEMOS, iterations=1, bc_iterations=5, policy_std="sometimes")
     with pytest.raises(ValueError, match="hidden"):
         psd.train(psd.envs.PointBot(), POINTBOT_DEMOS, iterations=1, bc_iterations=5, hidden=(0,))
+
+
+def test_from_torch_refuses_what_a_psd_policy_cannot_compute():
+    torch = pytest.importorskip("torch")
+    torch.manual_seed(0)
+    relu = torch.nn.Sequential(torch.nn.Linear(4, 8), torch.nn.ReLU(), torch.nn.Linear(8, 2))
+    with pytest.raises(ValueError, match="ReLU"):
+        psd.from_torch(relu, log_std=torch.zeros(2))
+    tanh = torch.nn.Sequential(torch.nn.Linear(4, 8), torch.nn.Tanh(), torch.nn.Linear(8, 2))
+    policy = psd.from_torch(tanh, log_std=torch.zeros(2))  # exactly representable: accepted, and the same means
+    x = torch.randn(5, 4)
+    np.testing.assert_allclose(policy.mean(x.numpy()), tanh(x).detach().numpy(), rtol=1e-5, atol=1e-6)
+
+    class HiddenRelu(torch.nn.Module):  # the activation is in forward(), invisible among the modules
+        def __init__(self):
+            super().__init__()
+            self.a, self.b = torch.nn.Linear(4, 8), torch.nn.Linear(8, 2)
+            self.log_std = torch.nn.Parameter(torch.zeros(2))
+
+        def forward(self, obs):
+            return self.b(torch.relu(self.a(obs))), self.log_std
+
+    with pytest.raises(ValueError, match="differs from nn.Linear layers with tanh"):
+        psd.from_torch(HiddenRelu())
+    no_bias = torch.nn.Sequential(torch.nn.Linear(4, 2, bias=False))
+    with pytest.raises(ValueError, match="bias"):
+        psd.from_torch(no_bias, log_std=torch.zeros(2))
+    with torch.no_grad():
+        tanh[0].weight[0, 0] = float("nan")
+    with pytest.raises(ValueError, match="not all finite"):
+        psd.from_torch(tanh, log_std=torch.zeros(2))
+
+
+def test_save_refuses_non_finite_parameters(tmp_path):
+    policy = psd.GaussianMlpPolicy(4, 2, hidden=[8], seed=1)
+    values = policy.parameters
+    values[3] = np.nan
+    policy.parameters = values
+    with pytest.raises(ValueError, match="not all finite"):
+        policy.save(tmp_path / "p.json")
+    assert not (tmp_path / "p.json").exists()
