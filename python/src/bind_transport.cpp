@@ -40,7 +40,19 @@ struct EmdSolution {
   Vector u, v;  // duals, centred as POT's center_dual when asked
 };
 
-EmdSolution solve_emd(const Vector& a, const Vector& b, const MatrixRef& cost, long max_iterations, bool center_dual) {
+// POT's rule for ot.emd's histograms: sums equal to numpy's assert_almost_equal
+// (|sum a - sum b| < 1.5e-7), then b rescaled to a's sum, so that float32
+// histograms (a softmax's output) match as they do in POT
+Vector pot_rescaled(const Vector& a, const Vector& b) {
+  const double sa = a.sum(), sb = b.sum();
+  if (!(std::abs(sa - sb) < 1.5e-7))
+    throw InvalidArgument(fmt::format("emd: a and b must have the same sum (within POT's 1.5e-7): a sums to {:.10g}, b to {:.10g}",
+                                      sa, sb));
+  return sa == sb || !(sb > 0) ? b : Vector(b * (sa / sb));
+}
+
+EmdSolution solve_emd(const Vector& a, const Vector& b_given, const MatrixRef& cost, long max_iterations, bool center_dual) {
+  const Vector b = pot_rescaled(a, b_given);
   ot::ExactOptions options;
   options.max_iterations = max_iterations;
   EmdSolution s;
@@ -177,7 +189,7 @@ with dense=True; N x M array otherwise), .status, .marginal_error,
       py::arg("center_dual") = true, py::arg("numThreads") = 1,
       R"doc(Exact optimal transport, eq. (3), with POT's interface: ot.emd(a, b, M).
 
-a (N,), b (M,): histograms with equal sums (an empty list means uniform);
+a (N,), b (M,): histograms with equal sums, as POT takes them: within 1.5e-7, b then rescaled to a's sum, so float32 histograms match (an empty list means uniform);
 M: N x M cost. Returns the optimal plan G (N x M); with log=True, (G, log)
 with log['cost'], log['u'], log['v'] (duals, centred so that a.u = b.v when
 center_dual), log['warning'] and log['result_code'] (1 optimal, 3 iteration

@@ -198,3 +198,19 @@ def test_the_gil_is_released_during_a_solve():
     assert steps_while(lambda: psd.pareto_dominance(X, Y)) == 0  # the control: holds the GIL
     assert steps_while(lambda: psd.emd2([], [], M, numItermax=10**8)) > 0
     assert steps_while(lambda: psd.match(X[:500], Y[:500])) > 0
+
+
+def test_float32_histograms_are_matched_within_pots_tolerance():
+    # a float32 softmax sums to 1 in float32 but not in float64: POT accepts sums within 1.5e-7 and rescales b
+    rng = np.random.default_rng(3)
+    x, y = rng.normal(size=50).astype(np.float32), rng.normal(size=40).astype(np.float32)
+    a, b = np.exp(x) / np.exp(x).sum(), np.exp(y) / np.exp(y).sum()
+    assert a.dtype == np.float32 and float(a.astype(np.float64).sum()) != float(b.astype(np.float64).sum())
+    cost = rng.random((50, 40))
+    plan = psd.emd(a, b, cost)
+    np.testing.assert_allclose(plan.sum(1), a.astype(np.float64), atol=1e-12)
+    b64 = b.astype(np.float64)
+    np.testing.assert_allclose(plan.sum(0), b64 * a.astype(np.float64).sum() / b64.sum(), atol=1e-12)
+    assert psd.emd2(a, b, cost) == pytest.approx(float((plan * cost).sum()), rel=1e-12)
+    with pytest.raises(ValueError, match="same sum"):
+        psd.emd(a, b * 1.01, cost)
