@@ -22,7 +22,8 @@ import numpy.typing as npt
 
 from ._psd import GaussianMlpPolicy, Trajectory, _EnvCore, _environment_ids
 
-__all__ = ["Box", "PointBot", "Reacher", "Environment", "make", "names", "read_steps_csv", "write_steps_csv"]
+__all__ = ["Box", "PointBot", "Reacher", "Environment", "EnvSpec", "make", "names", "register", "registry", "spec",
+           "read_steps_csv", "write_steps_csv"]
 
 
 class Box:
@@ -122,15 +123,76 @@ def names() -> List[str]:
     return list(_environment_ids())
 
 
-def make(name: str, **options: Any) -> Environment:
-    """The registered environment `name` with its keyword options (Point Bot:
-    end_at_goal, goal_on_state, gaussian_start, noise_on_positions,
-    pre_step_features, horizon, noise), as the CLI's --env looks it up.
-    ValueError naming the registered ids for an unknown name."""
+class EnvSpec:
+    """An id's entry, as gymnasium.envs.registration.EnvSpec: id, entry_point
+    (a callable, or "module:attribute"), kwargs (the defaults make() passes)
+    and max_episode_steps (psd.train's episode limit for the environment)."""
+
+    def __init__(self, id: str, entry_point: Any, kwargs: Optional[Dict[str, Any]] = None,
+                 max_episode_steps: Optional[int] = None) -> None:
+        self.id = id
+        self.entry_point = entry_point
+        self.kwargs: Dict[str, Any] = dict(kwargs or {})
+        self.max_episode_steps = max_episode_steps
+
+    def make(self, **kwargs: Any) -> Any:
+        entry = self.entry_point
+        if isinstance(entry, str):
+            module_name, _, attribute = entry.partition(":")
+            if not attribute:
+                raise ValueError(f"make({self.id!r}): entry_point {entry!r} is not 'module:attribute'")
+            import importlib
+            entry = getattr(importlib.import_module(module_name), attribute)
+        if not callable(entry):
+            raise ValueError(f"make({self.id!r}): entry_point {entry!r} is not callable")
+        env = entry(**{**self.kwargs, **kwargs})
+        try:
+            env.spec = self
+        except AttributeError:
+            pass
+        return env
+
+    def __repr__(self) -> str:
+        return f"EnvSpec(id={self.id!r}, entry_point={self.entry_point!r}, kwargs={self.kwargs!r})"
+
+
+# Gymnasium-style ids ("namespace/Name-vN") -> their entries; psd's own under "psd/"
+registry: Dict[str, EnvSpec] = {}
+
+
+def register(id: str, entry_point: Any, max_episode_steps: Optional[int] = None, **kwargs: Any) -> None:
+    """Registers `id` (gymnasium.register's arguments: entry_point is a callable
+    or "module:attribute", kwargs the defaults make() passes). ValueError for an
+    id that is already registered."""
+    if not isinstance(id, str) or not id:
+        raise ValueError(f"register: id must be a non-empty string, got {id!r}")
+    if id in registry:
+        raise ValueError(f"register: {id!r} is already registered")
+    registry[id] = EnvSpec(id, entry_point, kwargs, max_episode_steps)
+
+
+def spec(id: str) -> EnvSpec:
+    """The EnvSpec of a registered id (ValueError naming the ids otherwise)."""
+    if id not in registry:
+        raise ValueError(f"no environment {id!r} (registered: {', '.join(sorted(registry))})")
+    return registry[id]
+
+
+def make(name: str, **options: Any) -> Any:
+    """An environment by its Gymnasium-style id ("psd/PointBot-v0",
+    "psd/Reacher-v0", or one of yours: register) or by the library's name
+    ("pointbot", "reacher", as the CLI's --env looks it up), with keyword
+    options over the entry's (Point Bot: end_at_goal, goal_on_state,
+    gaussian_start, noise_on_positions, pre_step_features, horizon, noise;
+    Reacher: layout). ValueError naming the registered ids for an unknown one."""
+    if name in registry:
+        return registry[name].make(**options)
     if name == PointBot.id:
         return PointBot(**options)
     if name == Reacher.id:
         return Reacher(**options)
+    if "/" in name:
+        raise ValueError(f"no environment {name!r} (registered: {', '.join(sorted(registry))})")
     return Environment(name, 1.0, **options)
 
 
@@ -150,12 +212,13 @@ class PointBot(Environment):
 class Reacher(Environment):
     """The two-target MuJoCo Reacher (Section 4.3): torques in [-1, 1]^2; features the
     distances to the red and the yellow target summed over the episode (costs).
-    Needs a psd built with MuJoCo."""
+    Options: layout (targets at +-layout degrees, the headline data's 60; default:
+    the same-side targets). Needs a psd built with MuJoCo."""
 
     id = "reacher"
 
     def __init__(self, **spec: Any) -> None:
-        super().__init__(self.id, 1.0, **spec)  # it takes none: the library refuses any, naming them
+        super().__init__(self.id, 1.0, **spec)  # layout (degrees, docs/data.md); the library refuses others, naming them
 
 
 def read_steps_csv(path: Any, env: Environment) -> List[Trajectory]:
@@ -168,3 +231,20 @@ def write_steps_csv(path: Any, trajectories: Sequence[Trajectory], env: Environm
                     labels: Optional[Sequence[str]] = None) -> None:
     """Writes <stem>.csv (features, labels) and <stem>_steps.csv, what psd train --demos reads."""
     env.write_steps_csv(trajectories, path, labels)
+
+
+def _register_builtin() -> None:
+    register("psd/PointBot-v0", PointBot, max_episode_steps=100)
+    if Reacher.id in names():
+        register("psd/Reacher-v0", Reacher, max_episode_steps=50)
+    # Gymnasium's own registry too, when it is installed (gymnasium.make("psd/PointBot-v0"))
+    try:
+        import gymnasium  # type: ignore[import]  # optional: Debian has none
+    except ImportError:
+        return
+    for entry in registry.values():
+        gymnasium.register(id=entry.id, entry_point=f"psd.envs:{entry.entry_point.__name__}",
+                           max_episode_steps=entry.max_episode_steps)
+
+
+_register_builtin()

@@ -115,9 +115,9 @@ def from_torch(module: Any, log_std: Optional[Any] = None) -> GaussianMlpPolicy:
         raise ValueError(f"from_torch: calling the module on a batch of {sizes[0]}-wide observations failed ({e}); "
                          "psd checks that its forward pass is the policy it builds") from e
     mean = out[0] if isinstance(out, (tuple, list)) else out
-    if not torch.is_tensor(mean) or tuple(mean.shape) != (16, sizes[-1]):
+    if not isinstance(mean, torch.Tensor) or tuple(mean.shape) != (16, sizes[-1]):
         raise ValueError(f"from_torch: the module's forward gave {type(mean).__name__} "
-                         f"{tuple(mean.shape) if torch.is_tensor(mean) else ''}, not a batch of {sizes[-1]} means")
+                         f"{tuple(mean.shape) if isinstance(mean, torch.Tensor) else ''}, not a batch of {sizes[-1]} means")
     gap = float(np.max(np.abs(mean.detach().cpu().float().numpy() - policy.mean(probe.numpy()))))
     if not gap <= 1e-4 * max(1.0, float(mean.abs().max())):
         raise ValueError(f"from_torch: the module's forward pass differs from nn.Linear layers with tanh between them "

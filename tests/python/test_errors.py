@@ -122,7 +122,7 @@ def test_the_cli_and_python_give_the_same_message(tmp_path, cli, two_modes, args
     (lambda d, i: psd.signal(np.ones((3, 2)), np.ones((2, 3))), "columns"),
     (lambda d, i: psd.signal(np.ones((3, 2)), np.ones((2, 2)), signal="best"), "signal"),
     (lambda d, i: psd.emd([0.5, 0.5], [1.0], np.ones((2, 2))), "marginals"),
-    (lambda d, i: psd.emd([0.5, 0.5], [0.2, 0.2], np.ones((2, 2))), "totals differ"),
+    (lambda d, i: psd.emd([0.5, 0.5], [0.2, 0.2], np.ones((2, 2))), "same sum"),
     (lambda d, i: psd.emd([0.5, 0.5], [0.5, 0.5], [[1.0, np.inf], [0.0, 1.0]]), "NaN or inf"),
 ])
 def test_invalid_arguments_raise_value_error(two_modes, call, message):

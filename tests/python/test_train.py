@@ -437,3 +437,47 @@ def test_save_refuses_non_finite_parameters(tmp_path):
     with pytest.raises(ValueError, match="not all finite"):
         policy.save(tmp_path / "p.json")
     assert not (tmp_path / "p.json").exists()
+
+
+def test_gymnasium_style_ids_register_and_make(tmp_path):
+    env = psd.envs.make("psd/PointBot-v0", horizon=7)
+    assert isinstance(env, psd.envs.PointBot) and env.spec.id == "psd/PointBot-v0"
+    obs, _ = env.reset(seed=0)
+    assert obs.shape == env.observation_space.shape
+    with pytest.raises(ValueError, match="registered: .*psd/PointBot-v0"):
+        psd.envs.make("psd/Nowhere-v0")
+
+    class Line:
+        def __init__(self, length=3):
+            self.length = length
+
+    psd.envs.register("mine/Line-v0", Line, length=5)
+    try:
+        assert psd.envs.make("mine/Line-v0").length == 5
+        assert psd.envs.make("mine/Line-v0", length=2).length == 2
+        assert psd.envs.spec("mine/Line-v0").kwargs == {"length": 5}
+        with pytest.raises(ValueError, match="already registered"):
+            psd.envs.register("mine/Line-v0", Line)
+    finally:
+        del psd.envs.registry["mine/Line-v0"]
+    psd.envs.register("mine/Point-v1", "psd.envs:PointBot", horizon=9)  # Gymnasium's "module:attribute" form
+    try:
+        assert psd.envs.make("mine/Point-v1")._core.max_steps == 9
+    finally:
+        del psd.envs.registry["mine/Point-v1"]
+
+
+def test_psd_environments_join_gymnasiums_registry_when_it_is_installed(tmp_path):
+    # Debian has no gymnasium: a stub package stands in for it and records the registrations
+    stub = tmp_path / "gymnasium"
+    stub.mkdir()
+    (stub / "__init__.py").write_text("registered = []\n"
+                                      "def register(id, entry_point=None, **kwargs):\n"
+                                      "    registered.append((id, entry_point, kwargs.get('max_episode_steps')))\n")
+    import subprocess
+    import sys
+    import os
+    env = dict(os.environ, PYTHONPATH=os.pathsep.join([str(tmp_path), os.environ.get("PYTHONPATH", "")]))
+    out = subprocess.run([sys.executable, "-c", "import psd, gymnasium; print(gymnasium.registered)"],
+                         capture_output=True, text=True, env=env, check=True).stdout
+    assert "('psd/PointBot-v0', 'psd.envs:PointBot', 100)" in out
