@@ -24,7 +24,8 @@ Evaluating an imitator
 
 Learning
     fit(candidates, demos)               the fully realizable imitator, eq. (9)
-    train(env, demos, ...)               Algorithm 1 on a built-in env (psd train)
+    train(env, demos, ...)               Algorithm 1 on a built-in env or yours (psd train)
+    behavior_cloning(env, demos, ...)    the behaviour cloning psd.train starts from
     signal(rollout_f, demo_f)            Algorithm 1's per-rollout signal
                                          (eq. 10 / 11) for your own REINFORCE step
     GaussianMlpPolicy                    the CLI's policies: load/save, mean, act,
@@ -79,7 +80,7 @@ from .envs import read_steps_csv, write_steps_csv
 from .demonstrations import from_trajectories
 from . import stats
 from .config import TrainConfig
-from .policy import TrainResult, from_torch, to_torch, train
+from .policy import TrainResult, behavior_cloning, from_torch, to_torch, train
 
 __version__ = "0.1.0"
 
@@ -114,6 +115,7 @@ __all__ = [
     "from_trajectories",
     "to_torch",
     "train",
+    "behavior_cloning",
     "write_csv",
     "write_steps_csv",
 ]

@@ -19,10 +19,10 @@ from typing import Any, Callable, Dict, List, Optional, Sequence, Tuple, Union
 import numpy as np
 import numpy.typing as npt
 
-from ._psd import GaussianMlpPolicy, Trajectory, _episode_seed, _EpisodeActor, _train_external, _TrainArgs
+from ._psd import GaussianMlpPolicy, Trajectory, _behavior_cloning, _episode_seed, _EpisodeActor, _train_external, _TrainArgs
 from .config import TrainConfig
 
-__all__ = ["to_torch", "from_torch", "train", "TrainResult"]
+__all__ = ["to_torch", "from_torch", "train", "TrainResult", "behavior_cloning"]
 
 
 def to_torch(policy: GaussianMlpPolicy) -> Any:
@@ -314,3 +314,49 @@ def train(env: Any, demos: Union[str, "os.PathLike[str]", Sequence[Any]], *,
                          "as trajectories")
     return TrainResult(_train_on_python_env(env, list(demos), features_fn, feature_names, max_episode_steps, policy,
                                             args, callback))
+
+
+def behavior_cloning(env: Any, demos: Union[str, "os.PathLike[str]", Sequence[Any]], *, iterations: int = 3000,
+                     batch_size: int = 256, learning_rate: float = 1e-3, hidden: Sequence[int] = (64, 64, 64, 64),
+                     initial_std: float = 0.5, policy_std: str = "global", seed: int = 0) -> GaussianMlpPolicy:
+    """Behaviour cloning (maximum likelihood of the demonstrated actions under a
+    Gaussian MLP policy), the start of psd.train and of Section 4.3's learners.
+
+    env: a built-in environment (psd.envs.PointBot(), ...) or any object with
+    Gymnasium's observation_space and action_space. demos: a <stem>.csv path
+    (built-in environments) or trajectories, as psd.train takes them. The
+    defaults are psd train's: 3000 Adam steps of 256 pairs drawn with
+    replacement, learning rate 1e-3, Appendix C's 4 x 64 tanh network, initial
+    std 0.5, policy_std "global" (or "state": a head of the network). The same
+    arguments give the same policy; Ctrl-C stops it with KeyboardInterrupt."""
+    core = getattr(env, "_core", None)
+    if core is not None:
+        n_obs, n_act = core.observation_size, core.action_size
+    elif hasattr(env, "observation_space") and hasattr(env, "action_space"):
+        n_obs = int(np.prod(env.observation_space.shape))
+        n_act = int(np.prod(env.action_space.shape))
+    else:
+        raise ValueError("behavior_cloning: env needs Gymnasium's observation_space and action_space")
+    if isinstance(demos, (str, os.PathLike)):
+        if core is None:
+            raise ValueError("behavior_cloning: demonstration files need a built-in environment; give trajectories")
+        trajectories = list(env.read_steps_csv(demos))
+    else:
+        trajectories = []
+        for d in demos:
+            if isinstance(d, Trajectory):
+                trajectories.append(d)
+            else:
+                obs, acts = _steps_of(d)
+                trajectories.append(Trajectory(obs, acts, np.zeros(1)))
+    if not trajectories:
+        raise ValueError("behavior_cloning: no demonstrations")
+    for name, value in (("iterations", iterations), ("batch_size", batch_size), ("seed", seed)):
+        if isinstance(value, bool) or not isinstance(value, (int, np.integer)):
+            raise TypeError(f"behavior_cloning: {name} must be an integer, got {value!r}")
+    if seed < 0:
+        raise ValueError(f"behavior_cloning: seed must be >= 0, got {seed}")
+    options = {"iterations": int(iterations), "batch_size": int(batch_size), "learning_rate": float(learning_rate),
+               "hidden": [int(h) for h in hidden], "initial_std": float(initial_std), "policy_std": policy_std,
+               "seed": int(seed)}
+    return _behavior_cloning(trajectories, n_obs, n_act, json.dumps(options))

@@ -13,7 +13,9 @@
 
 #include "bindings.hpp"
 #include "convert.hpp"
+#include "psd/algo/behavior_cloning.hpp"
 #include "psd/algo/common/batched_rollout.hpp"
+#include "psd/algo/options_json.hpp"
 #include "psd/algo/common/gaussian_mlp.hpp"
 #include "psd/algo/common/psd_signal.hpp"
 #include "psd/core/error.hpp"
@@ -489,6 +491,23 @@ save(path) writes what `psd rollout --policy` reads.)doc")
             return out;
           },
           py::arg("observation"));
+  m.def(
+      "_behavior_cloning",
+      [](const std::vector<env::Trajectory>& demos, int observation_size, int action_size, const std::string& options_json) {
+        algo::BehaviorCloningOptions o;
+        try {
+          o = nlohmann::json::parse(options_json).get<algo::BehaviorCloningOptions>();
+        } catch (const nlohmann::json::exception& e) {
+          throw InvalidArgument(std::string("behavior_cloning: ") + e.what());
+        }
+        if (observation_size < 1 || action_size < 1)
+          throw InvalidArgument("behavior_cloning: the observation and action sizes must be >= 1");
+        for (int h : o.hidden)
+          if (h < 1) throw InvalidArgument("behavior_cloning: hidden sizes must be >= 1, got " + std::to_string(h));
+        ReleasedGil release;
+        return Policy{algo::behavior_cloning(demos, observation_size, action_size, o).policy, Rng(0)};
+      },
+      py::arg("demos"), py::arg("observation_size"), py::arg("action_size"), py::arg("options"));
   m.def(
       "_episode_seed", [](std::uint64_t seed, std::uint64_t episode) { return Rng::child(seed, 2 * episode).next_u64(); },
       py::arg("seed"), py::arg("episode"), "The reset seed of episode `episode` of a rollout batch seeded `seed`.");

@@ -481,3 +481,25 @@ def test_psd_environments_join_gymnasiums_registry_when_it_is_installed(tmp_path
     out = subprocess.run([sys.executable, "-c", "import psd, gymnasium; print(gymnasium.registered)"],
                          capture_output=True, text=True, env=env, check=True).stdout
     assert "('psd/PointBot-v0', 'psd.envs:PointBot', 100)" in out
+
+
+def test_behavior_cloning_on_its_own():
+    env = psd.envs.PointBot()
+    demos = env.read_steps_csv(POINTBOT_DEMOS)
+    obs = np.concatenate([t.observations for t in demos])
+    acts = np.concatenate([t.actions for t in demos])
+    untrained = psd.GaussianMlpPolicy(4, 2, seed=1)
+    policy = psd.behavior_cloning(env, POINTBOT_DEMOS, iterations=300, seed=1)
+    # the same arguments, the same policy; more likely demonstrated actions than at the start
+    assert policy.to_json() == psd.behavior_cloning(env, demos, iterations=300, seed=1).to_json()
+    assert policy.log_prob(obs, acts).mean() > untrained.log_prob(obs, acts).mean() + 1.0
+    # from plain (obs, acts) trajectories of one's own environment, and with the std as a head
+    plain = [{"obs": np.vstack([t.observations, t.observations[-1:]]), "acts": t.actions} for t in demos]
+    state = psd.behavior_cloning(HiddenPointBot(), plain, iterations=50, hidden=(16,), policy_std="state")
+    assert state.layer_sizes == [4, 16, 4] and state.policy_std == "state"
+    with pytest.raises(ValueError, match="hidden"):
+        psd.behavior_cloning(env, demos, hidden=(0,))
+    with pytest.raises(TypeError, match="iterations"):
+        psd.behavior_cloning(env, demos, iterations=2.5)
+    with pytest.raises(ValueError, match="no demonstrations"):
+        psd.behavior_cloning(env, [])
