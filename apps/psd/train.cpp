@@ -148,7 +148,7 @@ Runner add_train(CLI::App& app) {
       if (!jsonl) live << algo::progress_csv_header(names) << std::flush;
     }
     ProgressLine progress("train");
-    const algo::PsdTrainResult r = experiments::train_on_demonstrations(*env, d, init, train, [&](const algo::IterationLog& l) {
+    const algo::PsdTrainResult r = experiments::train_on_demonstrations(*env, d, init, train, [&](const algo::IterationLog& l, const algo::GaussianMlp&) {
       progress.update(l.iteration + 1, o.iterations,
                       fmt::format("objective {:.4f}  best {:.4f}  Pareto min {:.2f}", l.objective, l.best_objective, l.pareto_min));
       if (live.is_open()) live << row(l) << std::flush;

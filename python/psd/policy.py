@@ -10,6 +10,7 @@ are called.
 
 from __future__ import annotations
 
+import inspect
 import json
 import sys
 import time
@@ -168,7 +169,7 @@ def _steps_of(trajectory: Any) -> Tuple[npt.NDArray[Any], npt.NDArray[Any]]:
 def _train_on_python_env(env: Any, demos: Sequence[Any], features: Callable[[Any], Any],
                          feature_names: Optional[Sequence[str]], max_episode_steps: Optional[int],
                          policy: Optional[GaussianMlpPolicy], args: _TrainArgs,
-                         callback: Optional[Callable[[int, Dict[str, float]], Optional[bool]]]) -> Dict[str, Any]:
+                         callback: Optional[Callable[..., Optional[bool]]]) -> Dict[str, Any]:
     n_obs = int(np.prod(env.observation_space.shape))
     n_act = int(np.prod(env.action_space.shape))
     spec = getattr(env, "spec", None)
@@ -219,13 +220,32 @@ def _train_on_python_env(env: Any, demos: Sequence[Any], features: Callable[[Any
     return raw
 
 
-def _with_progress(callback: Optional[Callable[[int, Dict[str, float]], Optional[bool]]],
-                   iterations: int) -> Callable[[int, Dict[str, float]], Optional[bool]]:
+Callback = Callable[..., Optional[bool]]
+
+
+def _three_arguments(callback: Optional[Callback]) -> Optional[Callback]:
+    """The user's callback as (iteration, row, policy): one that takes two is called with two."""
+    if callback is None:
+        return None
+    if not callable(callback):
+        raise TypeError(f"train: callback must be callable, got {type(callback).__name__}")
+    user: Callback = callback
+    try:
+        parameters = inspect.signature(user).parameters.values()
+    except (TypeError, ValueError):  # a builtin without a signature: the documented two arguments
+        return lambda iteration, row, policy: user(iteration, row)
+    positional = [p for p in parameters if p.kind in (p.POSITIONAL_ONLY, p.POSITIONAL_OR_KEYWORD)]
+    if any(p.kind == p.VAR_POSITIONAL for p in parameters) or len(positional) >= 3:
+        return user
+    return lambda iteration, row, policy: user(iteration, row)
+
+
+def _with_progress(callback: Optional[Callback], iterations: int) -> Callback:
     """callback, after a progress line on standard error (at most one per second, and the last)."""
     start = time.monotonic()
     last = [-1.0]
 
-    def report(iteration: int, row: Dict[str, float]) -> Optional[bool]:
+    def report(iteration: int, row: Dict[str, float], policy: GaussianMlpPolicy) -> Optional[bool]:
         now = time.monotonic() - start
         done = iteration + 1
         if now - last[0] >= 1.0 or done == iterations:
@@ -233,7 +253,7 @@ def _with_progress(callback: Optional[Callable[[int, Dict[str, float]], Optional
             eta = now / done * (iterations - done)
             print(f"psd.train: iteration {done}/{iterations}  objective {row['train/objective']:.4f}  "
                   f"elapsed {now:.1f}s  ETA {eta:.1f}s", file=sys.stderr, flush=True)
-        return None if callback is None else callback(iteration, row)
+        return None if callback is None else callback(iteration, row, policy)
 
     return report
 
@@ -246,7 +266,7 @@ def train(env: Any, demos: Union[str, "os.PathLike[str]", Sequence[Any]], *,
           margin: Optional[float] = None, seed: Optional[int] = None,
           checkpoint: Optional[Union[str, "os.PathLike[str]"]] = None, checkpoint_every: Optional[int] = None,
           resume: bool = False,
-          callback: Optional[Callable[[int, Dict[str, float]], Optional[bool]]] = None,
+          callback: Optional[Callable[..., Optional[bool]]] = None,
           features: Optional[Callable[[Any], Any]] = None, feature_names: Optional[Sequence[str]] = None,
           max_episode_steps: Optional[int] = None, hidden: Optional[Sequence[int]] = None,
           initial_std: Optional[float] = None, policy_std: Optional[str] = None, progress: bool = False) -> TrainResult:
@@ -284,7 +304,9 @@ def train(env: Any, demos: Union[str, "os.PathLike[str]", Sequence[Any]], *,
     (default env.spec.max_episode_steps, else 1000) are an error.
 
     policy=None starts from behaviour cloning (bc_iterations Adam steps,
-    seeded by seed), as the CLI does. callback(iteration, log_row) may
+    seeded by seed), as the CLI does. callback(iteration, log_row) or
+    callback(iteration, log_row, policy) (the policy after that iteration's
+    update, a copy) sees each iteration; it may
     return False to stop after that iteration (with a checkpoint path, the
     run is checkpointed there and resume=True continues it).
     """
@@ -296,6 +318,7 @@ def train(env: Any, demos: Union[str, "os.PathLike[str]", Sequence[Any]], *,
              "checkpoint_every": checkpoint_every, "hidden": None if hidden is None else tuple(hidden),
              "initial_std": initial_std, "policy_std": policy_std}
     run = (config or TrainConfig()).replace(**{k: v for k, v in given.items() if v is not None})
+    callback = _three_arguments(callback)
     if progress:
         callback = _with_progress(callback, run.iterations)
     args = _TrainArgs(json.dumps(run.options()), None if checkpoint is None else os.fspath(checkpoint), resume)

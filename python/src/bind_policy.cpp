@@ -185,11 +185,12 @@ py::dict train_from_python(const env::Spaces& spaces, const experiments::Demonst
     ReleasedGil release;
     trained = experiments::train_on_demonstrations(
         spaces, d, init, o,
-        [&](const algo::IterationLog& l) {
+        [&](const algo::IterationLog& l, const algo::GaussianMlp& current) {
           if (callback.is_none()) return algo::IterationControl::kContinue;
           py::gil_scoped_acquire acquire;
           try {
-            const py::object answer = callback(l.iteration, log_row(l, columns));
+            // psd.train hands in a callback of three arguments (it wraps one of two)
+            const py::object answer = callback(l.iteration, log_row(l, columns), Policy{current, Rng(0)});
             // None or True: go on; False: stop; anything else is a mistake, not a stop
             if (!answer.is_none() && !py::isinstance<py::bool_>(answer))
               throw py::type_error("psd.train: the callback must return None, True or False (False stops the run); it returned " +

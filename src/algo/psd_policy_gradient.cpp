@@ -340,7 +340,7 @@ PsdTrainResult train_psd(const env::Spaces& spaces, const SampleSet& demos, cons
   // the root reports each iteration; its answer (go on or stop) reaches every rank
   const auto report = [&](const IterationLog& l) {
     bool go_on = true;
-    if (comm.is_root() && on_iteration) go_on = on_iteration(l) != IterationControl::kStop;
+    if (comm.is_root() && on_iteration) go_on = on_iteration(l, policy) != IterationControl::kStop;
     if (comm.size() > 1) {
       std::vector<double> flag{go_on ? 1.0 : 0.0};
       comm.broadcast(flag);

@@ -35,7 +35,7 @@ std::vector<algo::PsdTrainResult> train_psd_runs(const env::Environment& env, co
     if (settings.resume && std::filesystem::exists(t.checkpoint_path)) t.resume_from = t.checkpoint_path;
     LiveLog live(settings.live_log_dir.empty() ? "" : settings.live_log_dir + "/progress_" + runs[r].file + ".csv",
                  algo::progress_csv_header(env.feature_names()));
-    trained[r] = algo::train_psd(env, *runs[r].demos, *runs[r].init, t, [&](const algo::IterationLog& l) {
+    trained[r] = algo::train_psd(env, *runs[r].demos, *runs[r].init, t, [&](const algo::IterationLog& l, const algo::GaussianMlp&) {
       live.append(algo::progress_csv_row(l));
       std::lock_guard<std::mutex> lock(mutex);
       if (settings.on_progress)

@@ -261,7 +261,7 @@ TEST(PsdTrainer, ACheckpointWriteThatFailsHalfWayLeavesThePreviousCheckpoint) {
   // next checkpoint (iteration 4) fails part way through its file
   std::string good;
   std::unique_ptr<test::FileSizeLimit> full;
-  const auto fill_disk = [&](const IterationLog& l) {
+  const auto fill_disk = [&](const IterationLog& l, const GaussianMlp&) {
     if (l.iteration != 2) return IterationControl::kContinue;  // iteration 2 is the third; the checkpoint after two exists
     good = test::read_text(ckpt);
     full = std::make_unique<test::FileSizeLimit>(good.size() / 2);
@@ -293,7 +293,7 @@ TEST(PsdTrainer, ACallbackStopsTheRunWhereItAsksAndTheRunResumesFromThere) {
   PsdTrainerOptions stopped = o;
   stopped.checkpoint_path = ckpt;
   int calls = 0;
-  const PsdTrainResult part = train_psd(fx.bot, fx.demo_set, fx.init, stopped, [&](const IterationLog& l) {
+  const PsdTrainResult part = train_psd(fx.bot, fx.demo_set, fx.init, stopped, [&](const IterationLog& l, const GaussianMlp&) {
     ++calls;
     return l.iteration == 2 ? IterationControl::kStop : IterationControl::kContinue;
   });

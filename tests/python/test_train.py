@@ -503,3 +503,22 @@ def test_behavior_cloning_on_its_own():
         psd.behavior_cloning(env, demos, iterations=2.5)
     with pytest.raises(ValueError, match="no demonstrations"):
         psd.behavior_cloning(env, [])
+
+
+def test_the_callback_may_take_the_policy_and_only_false_stops():
+    seen = []
+
+    def watch(iteration, row, policy):
+        seen.append((iteration, policy.to_json()))
+
+    result = psd.train(psd.envs.PointBot(), POINTBOT_DEMOS, iterations=3, bc_iterations=20, rollouts=4, callback=watch)
+    assert [i for i, _ in seen] == [0, 1, 2]
+    assert seen[-1][1] == result.final_policy.to_json()  # the policy after the iteration's update
+    assert seen[0][1] != seen[-1][1]
+    stopped = psd.train(psd.envs.PointBot(), POINTBOT_DEMOS, iterations=5, bc_iterations=20, rollouts=4,
+                        callback=lambda i, row: i < 1)
+    assert len(stopped.log) == 2
+    with pytest.raises(TypeError, match="callback"):
+        psd.train(psd.envs.PointBot(), POINTBOT_DEMOS, iterations=2, bc_iterations=20, rollouts=4, callback=lambda i, r: 0)
+    with pytest.raises(TypeError, match="callback must be callable"):
+        psd.train(psd.envs.PointBot(), POINTBOT_DEMOS, iterations=2, bc_iterations=20, rollouts=4, callback=3)

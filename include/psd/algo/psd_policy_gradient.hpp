@@ -103,8 +103,9 @@ struct PsdTrainResult {
 // What an iteration callback asks for: go on, or stop after this iteration
 // (the result is then that of the iterations done; with a checkpoint path the
 // run is checkpointed there, so that resume_from continues it).
+// The callback sees the iteration's log and the policy after its update.
 enum class IterationControl { kContinue, kStop };
-using IterationCallback = std::function<IterationControl(const IterationLog&)>;
+using IterationCallback = std::function<IterationControl(const IterationLog&, const GaussianMlp& policy)>;
 
 // demos: the demonstration features (cost sense, the env's feature names).
 // With several ranks, the result of the root is the run's; the other ranks
