@@ -24,7 +24,7 @@ average = np.column_stack([rng.normal(7.5, 0.5, 40), rng.normal(2.5, 0.2, 40)])
 
 thetas = psd.SampleSet(np.eye(2), names=names).features  # reward weights: time only, risk only
 for name, imitator in [("plural", plural), ("average", average)]:
-    report = psd.evaluate(demos, psd.SampleSet(imitator, names=names), weights=thetas, seed=0)
+    report = psd.evaluate(imitator=psd.SampleSet(imitator, names=names), demos=demos, weights=thetas, seed=0)
     pareto = report["pareto"]
     print(f"{name:>8}: Pareto dominance min {pareto['min']:.2f} avg {pareto['avg']:.2f}   "
           f"stochastic dominance rate {report['stochastic_dominance']['rate']:.2f}   "

@@ -12,7 +12,7 @@ Conventions
     rollouts) and columns are demonstrations.
 
 Evaluating an imitator
-    evaluate(demos, imitator, ...)       the `psd evaluate --json` report
+    evaluate(imitator=, demos=, ...)     the `psd evaluate --json` report
     pareto_dominance(imitator, demos)    Pareto dominance (Sec. 4.1)
     dominance_rate(imitator, demos, th)  stochastic dominance, Def. 2.4
     risk_profile(values, weights)        VaR / CVaR / RVaR, Theorem 2.5
@@ -20,7 +20,7 @@ Evaluating an imitator
     match(imitator, demos)               matched subdominance, eq. (8)
     pss(imitator, demos)                 pluralistic subdominance, Def. 3.2
     bound(n, k, epsilon=...)             the confidence of Theorem 3.8
-    certify(demos, imitator, epsilon=..) Theorem 3.8 as a certificate
+    certify(imitator=, demos=, ...)      Theorem 3.8 as a certificate
 
 Learning
     fit(candidates, demos)               the fully realizable imitator, eq. (9)
@@ -58,11 +58,9 @@ from ._psd import (
     OutputError,
     SampleSet,
     bound,
-    certify,
     dominance_rate,
     emd,
     emd2,
-    evaluate,
     fit,
     match,
     pareto_dominance,
@@ -76,6 +74,7 @@ from ._psd import (
     write_csv,
 )
 from . import envs
+from .evaluation import certify, evaluate
 from .envs import read_steps_csv, write_steps_csv
 from .demonstrations import from_trajectories
 from . import stats

@@ -37,6 +37,7 @@ cp -r "$tmp/cut" "$tmp/bad"
 # the resume reads those checkpoints: one cut in half fails the whole job
 # with exit 2 and a message naming it, wherever its unit runs, and no table
 for f in "$tmp"/bad/checkpoints/*.json "$tmp"/bad/seed_1/checkpoints/*.json; do
+  [ -e "$f" ] || continue  # a seed may have none yet when the stop came early (a loaded machine)
   head -c "$(($(stat -c %s "$f") / 2))" "$f" >"$f.half" && mv "$f.half" "$f"
 done
 set +e

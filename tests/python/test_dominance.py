@@ -22,15 +22,15 @@ def test_evaluate_is_bit_identical_to_the_cli(cli, two_modes, imitator, extra):
         args += ["--margin", kwargs["margin"], "--alpha", ",".join(map(str, kwargs["alpha"])),
                  "--levels", ",".join(map(str, kwargs["levels"]))]
     expected = cli.json(*args)
-    got = psd.evaluate(two_modes / "demos.csv", two_modes / imitator, **kwargs)
+    got = psd.evaluate(imitator=two_modes / imitator, demos=two_modes / "demos.csv", **kwargs)
     assert got == expected  # same keys, same doubles
 
 
 def test_evaluate_from_arrays_equals_from_files(two_modes):
     demos = psd.read_csv(two_modes / "demos.csv")
     imitator = psd.read_csv(two_modes / "imitator_average.csv")
-    from_files = psd.evaluate(two_modes / "demos.csv", two_modes / "imitator_average.csv")
-    from_arrays = psd.evaluate(demos.features, imitator.reordered(demos.names).features)
+    from_files = psd.evaluate(imitator=two_modes / "imitator_average.csv", demos=two_modes / "demos.csv")
+    from_arrays = psd.evaluate(imitator=imitator.reordered(demos.names).features, demos=demos.features)
     for key in ("pareto", "stochastic_dominance", "matched_subdominance", "pluralistic_subdominance"):
         assert from_arrays[key] == from_files[key]
     assert "per_weight" not in from_files
@@ -105,10 +105,10 @@ def test_certify_one_dimensional_example():
     demos = np.array([[1.0], [2.0], [3.0]])
     strong = psd.SampleSet(np.array([[3.0], [2.0]]), np.array([0.6, 0.4]))
     weak = psd.SampleSet(np.array([[3.0], [2.0]]), np.array([0.5, 0.5]))
-    r = psd.certify(demos, strong, epsilon=0.2, sense="reward")
+    r = psd.certify(imitator=strong, demos=demos, epsilon=0.2, sense="reward")
     assert r["certified"] is True and r["matched_value"] == 0
     assert r["confidence"] == pytest.approx(max(0.0, 1 - 3 * np.exp(-2 * 3 * 0.04)))
-    w = psd.certify(demos, weak, epsilon=0.2, sense="reward")
+    w = psd.certify(imitator=weak, demos=demos, epsilon=0.2, sense="reward")
     assert w["certified"] is False
     assert w["matched_value"] == pytest.approx(1 / 3 + 0.2 - 0.5)
 
@@ -117,13 +117,31 @@ def test_certify_three_features_and_arguments():
     rng = np.random.default_rng(3)
     demos = rng.random((30, 3))
     best = demos.max(axis=0, keepdims=True)
-    r = psd.certify(demos, best, confidence=0.5, sense="reward")
+    r = psd.certify(imitator=best, demos=demos, confidence=0.5, sense="reward")
     assert r["certified"] is True and r["k"] == 3 and r["n_demos"] == 30
     assert r["confidence"] == pytest.approx(0.5)
-    assert psd.certify(demos, demos, epsilon=0.1, sense="reward")["certified"] is False
+    assert psd.certify(imitator=demos, demos=demos, epsilon=0.1, sense="reward")["certified"] is False
     with pytest.raises(ValueError):
-        psd.certify(demos, best, sense="reward")
+        psd.certify(imitator=best, demos=demos, sense="reward")
     with pytest.raises(ValueError):
-        psd.certify(demos, best, epsilon=0.0)
+        psd.certify(imitator=best, demos=demos, epsilon=0.0)
     with pytest.raises(ValueError):
-        psd.certify(demos, best, confidence=1.0)
+        psd.certify(imitator=best, demos=demos, confidence=1.0)
+
+
+def test_evaluate_and_certify_take_the_imitator_first_and_warn_on_positional_calls(two_modes):
+    import warnings
+    demos, imitator = two_modes / "demos.csv", two_modes / "imitator_average.csv"
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")  # keywords: no warning
+        by_keyword = psd.evaluate(imitator=imitator, demos=demos)
+        certified = psd.certify(imitator=imitator, demos=demos, epsilon=0.3)
+    with pytest.warns(FutureWarning, match=r"\(imitator, demos\)"):
+        by_position = psd.evaluate(imitator, demos)
+    assert by_position == by_keyword
+    with pytest.warns(FutureWarning):
+        assert psd.certify(imitator, demos, epsilon=0.3) == certified
+    with pytest.raises(TypeError, match="both"):
+        psd.evaluate(imitator, imitator=imitator, demos=demos)
+    with pytest.raises(TypeError, match="needs imitator= and demos="):
+        psd.evaluate(imitator=imitator)

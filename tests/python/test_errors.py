@@ -16,7 +16,7 @@ def write(path, text):
 def test_input_error_matches_the_cli(tmp_path, cli, two_modes, content):
     bad = write(tmp_path / "bad.csv", content)
     with pytest.raises(psd.InputError) as info:
-        psd.evaluate(bad, two_modes / "imitator.csv")
+        psd.evaluate(imitator=two_modes / "imitator.csv", demos=bad)
     run = cli("evaluate", "--demos", bad, "--imitator", two_modes / "imitator.csv", check=False)
     assert run.returncode == 2
     assert run.stderr.strip() == CLI_PREFIX + str(info.value)
@@ -38,27 +38,27 @@ def test_missing_file_names_it(tmp_path):
 def test_weights_file_errors_are_input_errors(tmp_path, two_modes):
     bad = write(tmp_path / "w.csv", "time,risk\n1,-1\n")
     with pytest.raises(psd.InputError, match="w.csv:2"):
-        psd.evaluate(two_modes / "demos.csv", two_modes / "imitator.csv", weights=bad)
+        psd.evaluate(imitator=two_modes / "imitator.csv", demos=two_modes / "demos.csv", weights=bad)
 
 
 @pytest.mark.parametrize("args, call", [
     # the bad inputs of tests/cli/cli_test.sh that psd.evaluate and psd.match also take
     (["evaluate", "--demos", "{ex}/demos.csv", "--imitator", "{tmp}/other.csv"],
-     lambda ex, tmp: psd.evaluate(f"{ex}/demos.csv", f"{tmp}/other.csv")),
+     lambda ex, tmp: psd.evaluate(imitator=f"{tmp}/other.csv", demos=f"{ex}/demos.csv")),
     (["evaluate", "--demos", "{tmp}/nope.csv", "--imitator", "{ex}/imitator.csv"],
-     lambda ex, tmp: psd.evaluate(f"{tmp}/nope.csv", f"{ex}/imitator.csv")),
+     lambda ex, tmp: psd.evaluate(imitator=f"{ex}/imitator.csv", demos=f"{tmp}/nope.csv")),
     (["evaluate", "--demos", "{ex}/demos.csv", "--imitator", "{ex}/imitator.csv", "--alpha", "1,0"],
-     lambda ex, tmp: psd.evaluate(f"{ex}/demos.csv", f"{ex}/imitator.csv", alpha=[1.0, 0.0])),
+     lambda ex, tmp: psd.evaluate(imitator=f"{ex}/imitator.csv", demos=f"{ex}/demos.csv", alpha=[1.0, 0.0])),
     (["evaluate", "--demos", "{ex}/demos.csv", "--imitator", "{ex}/imitator.csv", "--alpha", "1"],
-     lambda ex, tmp: psd.evaluate(f"{ex}/demos.csv", f"{ex}/imitator.csv", alpha=[1.0])),
+     lambda ex, tmp: psd.evaluate(imitator=f"{ex}/imitator.csv", demos=f"{ex}/demos.csv", alpha=[1.0])),
     (["evaluate", "--demos", "{ex}/demos.csv", "--imitator", "{ex}/imitator.csv", "--sense", "best"],
-     lambda ex, tmp: psd.evaluate(f"{ex}/demos.csv", f"{ex}/imitator.csv", sense="best")),
+     lambda ex, tmp: psd.evaluate(imitator=f"{ex}/imitator.csv", demos=f"{ex}/demos.csv", sense="best")),
     (["evaluate", "--demos", "{ex}/demos.csv", "--imitator", "{ex}/imitator.csv", "--margin", "-1"],
-     lambda ex, tmp: psd.evaluate(f"{ex}/demos.csv", f"{ex}/imitator.csv", margin=-1.0)),
+     lambda ex, tmp: psd.evaluate(imitator=f"{ex}/imitator.csv", demos=f"{ex}/demos.csv", margin=-1.0)),
     (["evaluate", "--demos", "{ex}/demos.csv", "--imitator", "{ex}/imitator.csv", "--levels", "0.5,0.2"],
-     lambda ex, tmp: psd.evaluate(f"{ex}/demos.csv", f"{ex}/imitator.csv", levels=[0.5, 0.2])),
+     lambda ex, tmp: psd.evaluate(imitator=f"{ex}/imitator.csv", demos=f"{ex}/demos.csv", levels=[0.5, 0.2])),
     (["evaluate", "--demos", "{ex}/demos.csv", "--imitator", "{ex}/imitator.csv", "--random-weights", "0"],
-     lambda ex, tmp: psd.evaluate(f"{ex}/demos.csv", f"{ex}/imitator.csv", n_weights=0)),
+     lambda ex, tmp: psd.evaluate(imitator=f"{ex}/imitator.csv", demos=f"{ex}/demos.csv", n_weights=0)),
     (["match", "--demos", "{ex}/demos.csv", "--imitator", "{tmp}/other.csv", "--out", "{tmp}/m.csv"],
      lambda ex, tmp: psd.match(f"{tmp}/other.csv", f"{ex}/demos.csv")),
     (["match", "--demos", "{ex}/demos.csv", "--imitator", "{ex}/imitator.csv", "--solver", "magic", "--out", "{tmp}/m.csv"],
@@ -78,13 +78,13 @@ def test_weights_file_errors_are_input_errors(tmp_path, two_modes):
     (["bound", "--n", "100", "--k", "2", "--epsilon", "-0.1"], lambda ex, tmp: psd.bound(100, 2, epsilon=-0.1)),
     (["bound", "--n", "100", "--k", "2", "--confidence", "1"], lambda ex, tmp: psd.bound(100, 2, confidence=1.0)),
     (["certify", "--demos", "{ex}/demos.csv", "--imitator", "{ex}/imitator.csv"],
-     lambda ex, tmp: psd.certify(f"{ex}/demos.csv", f"{ex}/imitator.csv")),
+     lambda ex, tmp: psd.certify(imitator=f"{ex}/imitator.csv", demos=f"{ex}/demos.csv")),
     (["certify", "--demos", "{ex}/demos.csv", "--imitator", "{ex}/imitator.csv", "--epsilon", "0"],
-     lambda ex, tmp: psd.certify(f"{ex}/demos.csv", f"{ex}/imitator.csv", epsilon=0.0)),
+     lambda ex, tmp: psd.certify(imitator=f"{ex}/imitator.csv", demos=f"{ex}/demos.csv", epsilon=0.0)),
     (["certify", "--demos", "{ex}/demos.csv", "--imitator", "{ex}/imitator.csv", "--confidence", "1"],
-     lambda ex, tmp: psd.certify(f"{ex}/demos.csv", f"{ex}/imitator.csv", confidence=1.0)),
+     lambda ex, tmp: psd.certify(imitator=f"{ex}/imitator.csv", demos=f"{ex}/demos.csv", confidence=1.0)),
     (["certify", "--demos", "{ex}/demos.csv", "--imitator", "{ex}/imitator.csv", "--confidence", "0.999999"],
-     lambda ex, tmp: psd.certify(f"{ex}/demos.csv", f"{ex}/imitator.csv", confidence=0.999999)),
+     lambda ex, tmp: psd.certify(imitator=f"{ex}/imitator.csv", demos=f"{ex}/demos.csv", confidence=0.999999)),
 ])
 def test_the_cli_and_python_give_the_same_message(tmp_path, cli, two_modes, args, call):
     write(tmp_path / "other.csv", "time,speed\n1,2\n")
@@ -104,15 +104,15 @@ def test_the_cli_and_python_give_the_same_message(tmp_path, cli, two_modes, args
 
 
 @pytest.mark.parametrize("call, message", [
-    (lambda d, i: psd.evaluate(d, i, sense="better"), "sense"),
-    (lambda d, i: psd.evaluate(d, i, alpha=[1.0]), "alpha"),
-    (lambda d, i: psd.evaluate(d, i, alpha=[1.0, -1.0]), "alpha"),
-    (lambda d, i: psd.evaluate(d, i, margin=-1.0), "beta|margin"),
-    (lambda d, i: psd.evaluate(d, i, levels=[0.5, 0.2]), "levels"),
-    (lambda d, i: psd.evaluate(d, i, n_weights=0), "random_weights"),
-    (lambda d, i: psd.evaluate(d, i, weights=[[1.0, -2.0]]), ">= 0|theta"),
-    (lambda d, i: psd.evaluate(d, np.ones((2, 3))), "imitator has 3 features but demos has 2"),
-    (lambda d, i: psd.evaluate(d, psd.SampleSet([[1.0, 2.0]], names=["time", "speed"])),
+    (lambda d, i: psd.evaluate(imitator=i, demos=d, sense="better"), "sense"),
+    (lambda d, i: psd.evaluate(imitator=i, demos=d, alpha=[1.0]), "alpha"),
+    (lambda d, i: psd.evaluate(imitator=i, demos=d, alpha=[1.0, -1.0]), "alpha"),
+    (lambda d, i: psd.evaluate(imitator=i, demos=d, margin=-1.0), "beta|margin"),
+    (lambda d, i: psd.evaluate(imitator=i, demos=d, levels=[0.5, 0.2]), "levels"),
+    (lambda d, i: psd.evaluate(imitator=i, demos=d, n_weights=0), "random_weights"),
+    (lambda d, i: psd.evaluate(imitator=i, demos=d, weights=[[1.0, -2.0]]), ">= 0|theta"),
+    (lambda d, i: psd.evaluate(imitator=np.ones((2, 3)), demos=d), "imitator has 3 features but demos has 2"),
+    (lambda d, i: psd.evaluate(imitator=psd.SampleSet([[1.0, 2.0]], names=["time", "speed"]), demos=d),
      r"imitator: feature columns \[time,speed\] differ from demos's \[time,risk\]"),
     (lambda d, i: psd.match(i, d, solver="simplex"), "solver"),
     (lambda d, i: psd.match(i, d, reg=0.1), "reg"),
@@ -141,6 +141,6 @@ def test_renamed_keywords_warn_and_give_the_same_numbers(two_modes):
     # reg reaches the solver: the objective carries reg ||P||^2
     assert psd.fit(i, d, reg=10.0, full_output=True)["objective"] > psd.fit(i, d, reg=0.01, full_output=True)["objective"] + 1
     with pytest.warns(DeprecationWarning, match="threads is deprecated; use jobs"):
-        assert psd.evaluate(d, i, threads=1) == psd.evaluate(d, i, jobs=1)
+        assert psd.evaluate(imitator=i, demos=d, threads=1) == psd.evaluate(imitator=i, demos=d, jobs=1)
     with pytest.raises(ValueError, match="give reg only"):
         psd.signal([[1.0, 2.0]], [[1.0, 1.0]], reg=0.1, lam=0.1)

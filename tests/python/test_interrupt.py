@@ -17,6 +17,8 @@ CHILD = textwrap.dedent("""
     import numpy as np
     import psd
     what, checkpoint = sys.argv[1], sys.argv[2]
+    rng = np.random.default_rng(0)
+    imitator, demos = rng.random((20000, 3)), rng.random((20000, 3))  # an exact matching of many seconds
     print("started", flush=True)
     try:
         if what == "behavior-cloning":
@@ -25,8 +27,7 @@ CHILD = textwrap.dedent("""
             psd.train(psd.envs.PointBot(), sys.argv[3], iterations=10**7, bc_iterations=20, rollouts=4,
                       checkpoint=checkpoint, checkpoint_every=5)
         elif what == "match":
-            rng = np.random.default_rng(0)
-            psd.emd(np.full(4000, 1 / 4000), np.full(4000, 1 / 4000), rng.random((4000, 4000)), numItermax=10**12)
+            psd.match(imitator, demos)
     except KeyboardInterrupt:
         print("interrupted", flush=True)
         sys.exit(0)
