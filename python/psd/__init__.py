@@ -26,6 +26,7 @@ Learning
     fit(candidates, demos)               the fully realizable imitator, eq. (9)
     train(env, demos, ...)               Algorithm 1 on a built-in env or yours (psd train)
     behavior_cloning(env, demos, ...)    the behaviour cloning psd.train starts from
+    evaluate_policy(policy, env, demos)  rollouts scored with bootstrap intervals
     signal(rollout_f, demo_f)            Algorithm 1's per-rollout signal
                                          (eq. 10 / 11) for your own REINFORCE step
     GaussianMlpPolicy                    the CLI's policies: load/save, mean, act,
@@ -74,7 +75,7 @@ from ._psd import (
     write_csv,
 )
 from . import envs
-from .evaluation import certify, evaluate
+from .evaluation import PolicyEvaluation, certify, evaluate, evaluate_policy
 from .envs import read_steps_csv, write_steps_csv
 from .demonstrations import from_trajectories
 from . import stats
@@ -95,6 +96,8 @@ __all__ = [
     "emd",
     "emd2",
     "evaluate",
+    "evaluate_policy",
+    "PolicyEvaluation",
     "fit",
     "match",
     "pareto_dominance",

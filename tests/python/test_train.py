@@ -522,3 +522,28 @@ def test_the_callback_may_take_the_policy_and_only_false_stops():
         psd.train(psd.envs.PointBot(), POINTBOT_DEMOS, iterations=2, bc_iterations=20, rollouts=4, callback=lambda i, r: 0)
     with pytest.raises(TypeError, match="callback must be callable"):
         psd.train(psd.envs.PointBot(), POINTBOT_DEMOS, iterations=2, bc_iterations=20, rollouts=4, callback=3)
+
+
+def test_evaluate_policy_gives_each_metric_with_an_interval_over_episodes():
+    env = psd.envs.PointBot()
+    policy = psd.behavior_cloning(env, POINTBOT_DEMOS, iterations=200, seed=2)
+    withheld = SOURCE / "data" / "pointbot" / "demos_withheld.csv"
+    result = psd.evaluate_policy(policy, env, withheld, n_episodes=40, seed=3, n_weights=200, n_resamples=200)
+    # the estimates are the library's numbers on the episodes psd rollout gives
+    rollouts = psd.SampleSet.from_trajectories(env.rollout(policy, 40, seed=3), "pointbot")
+    demos = psd.SampleSet.from_trajectories(env.read_steps_csv(withheld), "pointbot")
+    direct = psd.pareto_dominance(rollouts, demos)
+    assert result["pareto_avg"] == pytest.approx(direct["avg"]) and result["pareto_min"] == pytest.approx(direct["min"])
+    assert result["mean_gray_steps"] == pytest.approx(rollouts.features[:, 0].mean())
+    for name, m in result.metrics.items():
+        assert m["ci_low"] <= m["estimate"] + 1e-12 and m["estimate"] <= m["ci_high"] + 1e-12, name
+    assert result.metrics["mean_white_steps"]["ci_low"] < result.metrics["mean_white_steps"]["ci_high"]
+    # the same seed, the same evaluation; to_dict is JSON
+    again = psd.evaluate_policy(policy, env, withheld, n_episodes=40, seed=3, n_weights=200, n_resamples=200)
+    assert json.dumps(again.to_dict()) == json.dumps(result.to_dict())
+    # one's own environment, stepped in Python, with its features function
+    mine = psd.evaluate_policy(policy, HiddenPointBot(), demos, n_episodes=5, seed=1, features=pointbot_features,
+                               n_weights=50, n_resamples=100)
+    assert set(mine.metrics) >= {"pareto_min", "pareto_avg", "pareto_max", "weak_rate", "strict_rate"}
+    with pytest.raises(ValueError, match="n_episodes"):
+        psd.evaluate_policy(policy, env, withheld, n_episodes=0)
