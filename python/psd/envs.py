@@ -20,9 +20,10 @@ from typing import Any, Dict, List, Optional, Sequence, Tuple
 import numpy as np
 import numpy.typing as npt
 
-from ._psd import GaussianMlpPolicy, Trajectory, _EnvCore, _environment_ids
+from ._psd import GaussianMlpPolicy, Trajectory, _EnvCore, _VecEnvCore, _environment_ids
 
-__all__ = ["Box", "PointBot", "Reacher", "Environment", "EnvSpec", "make", "names", "register", "registry", "spec",
+__all__ = ["Box", "PointBot", "Reacher", "Environment", "EnvSpec", "VectorEnv", "make", "make_vec", "names", "register",
+           "registry", "spec",
            "read_steps_csv", "write_steps_csv"]
 
 
@@ -231,6 +232,61 @@ def write_steps_csv(path: Any, trajectories: Sequence[Trajectory], env: Environm
                     labels: Optional[Sequence[str]] = None) -> None:
     """Writes <stem>.csv (features, labels) and <stem>_steps.csv, what psd train --demos reads."""
     env.write_steps_csv(trajectories, path, labels)
+
+
+class VectorEnv:
+    """n copies of a built-in environment stepped together in one C++ call, with
+    Gymnasium's vector interface: reset(seed=...) -> (obs (n x obs), infos),
+    step(actions (n x act)) -> (obs, rewards, terminated, truncated, infos),
+    num_envs, single_observation_space, single_action_space. A copy whose episode
+    ends starts the next at once (SB3's VecEnv convention): its row of obs is the
+    new episode's first observation, and infos["final_observation"],
+    infos["episode_features"] (the finished episodes' total features) and
+    infos["_final"] (which rows finished) describe the finished one. Copy i's
+    k-th episode is episode k * num_envs + i of a rollout batch seeded `seed`
+    (reset with psd._episode_seed(seed, k * num_envs + i)), so that the
+    episodes are those of env.rollout(policy, n, seed) in that order."""
+
+    def __init__(self, name: str, n: int, **spec: Any) -> None:
+        self._core = _VecEnvCore(name, n, **spec)
+        self.num_envs: int = self._core.num_envs
+        self.feature_names: List[str] = list(self._core.feature_names)
+        inf = np.full(self._core.observation_size, np.inf, dtype=np.float32)
+        one = np.ones(self._core.action_size, dtype=np.float32)
+        self.single_observation_space = Box(-inf, inf)
+        self.single_action_space = Box(-one, one)
+        self.observation_space = Box(np.tile(-inf, (n, 1)), np.tile(inf, (n, 1)))
+        self.action_space = Box(np.tile(-one, (n, 1)), np.tile(one, (n, 1)))
+
+    def reset(self, seed: Optional[int] = None, options: Optional[Dict[str, Any]] = None) -> Tuple[npt.NDArray[Any], Dict[str, Any]]:
+        base = 0 if seed is None else int(seed)
+        if base < 0:
+            raise ValueError(f"reset: seed must be >= 0, got {seed}")
+        return self._core.reset(base), {}
+
+    def step(self, actions: Any) -> Tuple[npt.NDArray[Any], npt.NDArray[Any], npt.NDArray[Any], npt.NDArray[Any], Dict[str, Any]]:
+        a = np.asarray(actions, dtype=np.float32)
+        if a.ndim != 2:
+            raise ValueError(f"actions: expected a {self.num_envs} x {self._core.action_size} array, got shape {a.shape}")
+        obs, terminated, truncated, features, final_obs, final_features = self._core.step(a)
+        done = np.logical_or(terminated, truncated)
+        infos = {"features": features, "final_observation": final_obs, "episode_features": final_features, "_final": done}
+        return obs, -features.sum(axis=1), np.asarray(terminated), np.asarray(truncated), infos
+
+    def close(self) -> None:
+        pass
+
+    def __repr__(self) -> str:
+        return f"psd.envs.VectorEnv({self.num_envs} x {self.feature_names})"
+
+
+def make_vec(name: str, n: int, **options: Any) -> VectorEnv:
+    """n copies of a built-in environment (by its Gymnasium-style id or the
+    library's name) stepped together in C++: see VectorEnv."""
+    library_name = {"psd/PointBot-v0": PointBot.id, "psd/Reacher-v0": Reacher.id}.get(name, name)
+    if isinstance(n, bool) or not isinstance(n, (int, np.integer)):
+        raise TypeError(f"make_vec: n must be an integer, got {n!r}")
+    return VectorEnv(library_name, int(n), **options)
 
 
 def _register_builtin() -> None:

@@ -108,6 +108,76 @@ struct EnvCore {
   }
 };
 
+// n copies of an environment stepped together in one call (psd.envs.VectorEnv):
+// each slot resets itself when its episode ends (SB3's VecEnv convention).
+// Slot i's k-th episode is episode k n + i of a rollout batch seeded `seed`
+// (its reset seed Rng::child(seed, 2 (k n + i)), as collect_rollouts and
+// psd._episode_seed have it).
+struct VecEnvCore {
+  std::shared_ptr<const env::Environment> env;
+  std::vector<std::unique_ptr<env::EnvState>> states;
+  std::uint64_t seed = 0;
+  std::vector<std::uint64_t> episodes;
+  MatrixF observations;
+  Matrix episode_features;
+
+  VecEnvCore(std::shared_ptr<const env::Environment> e, int n) : env(std::move(e)) {
+    if (n < 1) throw InvalidArgument("make_vec: n must be >= 1, got " + std::to_string(n));
+    states.resize(static_cast<std::size_t>(n));
+    episodes.assign(static_cast<std::size_t>(n), 0);
+    observations = MatrixF::Zero(n, env->observation_size());
+    episode_features = Matrix::Zero(n, static_cast<Eigen::Index>(env->feature_names().size()));
+  }
+  int size() const { return static_cast<int>(states.size()); }
+
+  void reset_slot(std::size_t i) {
+    states[i] = env->new_state();
+    const std::uint64_t episode = episodes[i] * states.size() + i;
+    env->reset(*states[i], Rng::child(seed, 2 * episode).next_u64(), observations.row(static_cast<Eigen::Index>(i)).data());
+    episode_features.row(static_cast<Eigen::Index>(i)).setZero();
+  }
+
+  MatrixF reset(std::uint64_t batch_seed) {
+    seed = batch_seed;
+    std::fill(episodes.begin(), episodes.end(), 0);
+    for (std::size_t i = 0; i < states.size(); ++i) reset_slot(i);
+    return observations;
+  }
+
+  py::tuple step(const MatrixF& actions) {
+    if (!states.front()) throw InvalidArgument("step: call reset() first");
+    if (actions.rows() != size() || actions.cols() != env->action_size())
+      throw InvalidArgument(fmt::format("actions: expected {} x {}, got {} x {}", size(), env->action_size(), actions.rows(),
+                                        actions.cols()));
+    if (!actions.allFinite()) throw InvalidArgument("actions: not all finite");
+    const auto n = static_cast<Eigen::Index>(size());
+    Matrix step_features(n, episode_features.cols()), final_features = Matrix::Zero(n, episode_features.cols());
+    MatrixF final_observations = MatrixF::Zero(n, env->observation_size());
+    std::vector<bool> terminated(static_cast<std::size_t>(n)), truncated(static_cast<std::size_t>(n));
+    {
+      ReleasedGil release;
+      for (Eigen::Index i = 0; i < n; ++i) {
+        const auto slot = static_cast<std::size_t>(i);
+        const Vector before = episode_features.row(i).transpose();
+        Vector f = before;
+        const env::StepOutcome o = env->step(*states[slot], actions.row(i).data(), observations.row(i).data(), f.data());
+        episode_features.row(i) = f.transpose();
+        step_features.row(i) = (f - before).transpose();
+        terminated[slot] = o.terminated;
+        truncated[slot] = o.truncated;
+        if (o.terminated || o.truncated) {  // the finished episode's last observation and features, then a new episode
+          final_observations.row(i) = observations.row(i);
+          final_features.row(i) = f.transpose();
+          ++episodes[slot];
+          reset_slot(slot);
+        }
+      }
+    }
+    return py::make_tuple(observations, py::cast(terminated), py::cast(truncated), step_features, final_observations,
+                          final_features);
+  }
+};
+
 // A registered environment (experiments/registry.hpp) with keyword options:
 // bools, whole numbers, numbers and strings, as a JSON object.
 std::shared_ptr<const env::Environment> make_env(const std::string& name, const py::kwargs& spec) {
@@ -376,6 +446,16 @@ save(path) writes what `psd rollout --policy` reads.)doc")
           },
           py::arg("observations"), py::arg("actions"), "log pi(action | observation) per row.");
 
+  py::class_<VecEnvCore>(m, "_VecEnvCore")
+      .def(py::init([](const std::string& name, int n, const py::kwargs& spec) { return VecEnvCore(make_env(name, spec), n); }),
+           py::arg("name"), py::arg("n"))
+      .def_property_readonly("num_envs", &VecEnvCore::size)
+      .def_property_readonly("observation_size", [](const VecEnvCore& v) { return v.env->observation_size(); })
+      .def_property_readonly("action_size", [](const VecEnvCore& v) { return v.env->action_size(); })
+      .def_property_readonly("max_steps", [](const VecEnvCore& v) { return v.env->max_steps(); })
+      .def_property_readonly("feature_names", [](const VecEnvCore& v) { return v.env->feature_names(); })
+      .def("reset", &VecEnvCore::reset, py::arg("seed"))
+      .def("step", &VecEnvCore::step, py::arg("actions"));
   py::class_<EnvCore>(m, "_EnvCore")
       .def(py::init([](const std::string& name, const py::kwargs& spec) { return EnvCore(make_env(name, spec)); }),
            py::arg("name"))

@@ -547,3 +547,29 @@ def test_evaluate_policy_gives_each_metric_with_an_interval_over_episodes():
     assert set(mine.metrics) >= {"pareto_min", "pareto_avg", "pareto_max", "weak_rate", "strict_rate"}
     with pytest.raises(ValueError, match="n_episodes"):
         psd.evaluate_policy(policy, env, withheld, n_episodes=0)
+
+
+def test_a_vector_env_steps_the_episodes_of_a_rollout_batch():
+    n, seed = 3, 11
+    policy = psd.behavior_cloning(psd.envs.PointBot(), POINTBOT_DEMOS, iterations=50, seed=0)
+    vec = psd.envs.make_vec("psd/PointBot-v0", n)
+    assert vec.num_envs == n and vec.single_observation_space.shape == (4,) and vec.observation_space.shape == (n, 4)
+    obs, _ = vec.reset(seed=seed)
+    # episode i of a batch seeded `seed` in each copy i, acted on with that episode's own noise stream
+    actors = [psd.policy._EpisodeActor(policy, seed, i) for i in range(n)]
+    finished = {}
+    for _ in range(psd.envs.PointBot()._core.max_steps):
+        actions = np.stack([actors[i].act(obs[i].astype(np.float64)) for i in range(n)])
+        obs, rewards, terminated, truncated, infos = vec.step(actions)
+        for i in np.flatnonzero(infos["_final"]):
+            finished.setdefault(int(i), infos["episode_features"][i].copy())
+        if len(finished) == n:
+            break
+    batch = psd.envs.PointBot().rollout(policy, n, seed=seed)
+    for i in range(n):
+        np.testing.assert_array_equal(finished[i], batch[i].features)
+    assert rewards.shape == (n,)
+    with pytest.raises(ValueError, match="actions"):
+        vec.step(np.zeros((n + 1, 2)))
+    with pytest.raises(ValueError, match="n must be"):
+        psd.envs.make_vec("psd/PointBot-v0", 0)
