@@ -230,8 +230,13 @@ return_matrix). A 2-D b (M x nb) gives a list with one result per column.)doc");
 
   m.def(
       "sinkhorn",
-      [](const py::object& a_arg, const py::object& b_arg, const MatrixRef& cost, double reg, const py::object& num_iter_max,
-         const py::object& stop_thr, bool log, const py::object& max_iterations, const py::object& stop_threshold) -> py::object {
+      [](const py::object& a_arg, const py::object& b_arg, const MatrixRef& cost, double reg, const std::string& method,
+         const py::object& num_iter_max, const py::object& stop_thr, bool log, const py::object& max_iterations,
+         const py::object& stop_threshold) -> py::object {
+        // POT's three methods solve the same entropic problem; ours is log-domain with epsilon scaling, which
+        // is what sinkhorn_log and sinkhorn_stabilized are for, so every one of them is this solver
+        if (method != "sinkhorn" && method != "sinkhorn_log" && method != "sinkhorn_stabilized")
+          throw InvalidArgument("sinkhorn: method must be 'sinkhorn', 'sinkhorn_log' or 'sinkhorn_stabilized', got '" + method + "'");
         const Vector a = histogram_or_uniform(a_arg, cost.rows(), "a");
         const Vector b = histogram_or_uniform(b_arg, cost.cols(), "b");
         ot::SinkhornOptions o;  // its defaults are the library's, as for psd match
@@ -260,7 +265,7 @@ return_matrix). A 2-D b (M x nb) gives a list with one result per column.)doc");
         d["status"] = ot::to_string(r.status);
         return py::make_tuple(to_numpy(std::move(r.plan)), d);
       },
-      py::arg("a"), py::arg("b"), py::arg("M"), py::arg("reg"), py::arg("numItermax") = py::none(),
+      py::arg("a"), py::arg("b"), py::arg("M"), py::arg("reg"), py::arg("method") = "sinkhorn", py::arg("numItermax") = py::none(),
       py::arg("stopThr") = py::none(), py::arg("log") = false, py::kw_only(), py::arg("max_iterations") = py::none(),
       py::arg("stop_threshold") = py::none(),
       R"doc(Entropic optimal transport (Cuturi 2013) with POT's keywords, as ot.sinkhorn(a, b, M, reg):
@@ -272,7 +277,9 @@ Returns the plan G (N x M); with log=True, (G, log) with 'value' (<G, M>),
 is <= stopThr (default 1e-9); numItermax (default 10000, the library's and
 psd match's) bounds the sweeps and Newton steps over all epsilon stages, with
 a warning when it is reached first. max_iterations and stop_threshold are
-deprecated spellings of numItermax and stopThr.)doc");
+deprecated spellings of numItermax and stopThr. method: POT's "sinkhorn",
+"sinkhorn_log" or "sinkhorn_stabilized", all the same log-domain solver
+with epsilon scaling (the same plan to stopThr).)doc");
 }
 
 }  // namespace psd::python

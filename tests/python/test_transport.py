@@ -214,3 +214,17 @@ def test_float32_histograms_are_matched_within_pots_tolerance():
     assert psd.emd2(a, b, cost) == pytest.approx(float((plan * cost).sum()), rel=1e-12)
     with pytest.raises(ValueError, match="same sum"):
         psd.emd(a, b * 1.01, cost)
+
+
+def test_sinkhorn_takes_pots_methods_in_pots_argument_order():
+    ot = pytest.importorskip("ot")
+    rng = np.random.default_rng(5)
+    a, b = np.full(20, 1 / 20), np.full(15, 1 / 15)
+    M = rng.random((20, 15))
+    plans = [psd.sinkhorn(a, b, M, 0.05, method) for method in ("sinkhorn", "sinkhorn_log", "sinkhorn_stabilized")]
+    for G in plans:
+        np.testing.assert_array_equal(G, plans[0])  # one solver
+    np.testing.assert_allclose(plans[0], ot.sinkhorn(a, b, M, 0.05, "sinkhorn_log", stopThr=1e-12, numItermax=100000),
+                               atol=1e-8)
+    with pytest.raises(ValueError, match="method"):
+        psd.sinkhorn(a, b, M, 0.05, "greenkhorn")
