@@ -62,6 +62,40 @@ void BM_ExactOT(benchmark::State& state) {
 }
 BENCHMARK(BM_ExactOT)->Args({30, 10})->Args({100, 100})->Args({1000, 1000})->Args({3000, 3000})->Unit(benchmark::kMillisecond);
 
+// Many small exact problems at once (ot::solve_exact_batch on psd's work
+// queue): range(0) problems of range(1) x range(2), uniform weights;
+// range(3) 0: uniform random costs, 1: subdominance costs of uniform K = 3
+// features with beta = 0.001 (Algorithm 1's matchings). range(4): workers.
+void BM_ExactOTBatch(benchmark::State& state) {
+  const int count = static_cast<int>(state.range(0)), n = static_cast<int>(state.range(1)), m = static_cast<int>(state.range(2));
+  psd::Rng rng(3);
+  psd::Matrix costs(static_cast<Eigen::Index>(count) * n, m);
+  for (int p = 0; p < count; ++p) {
+    if (state.range(3) == 0) {
+      for (int i = 0; i < n; ++i)
+        for (int j = 0; j < m; ++j) costs(p * n + i, j) = rng.uniform();
+    } else {
+      const auto imit = uniform_features(rng, n, 3), demos = uniform_features(rng, m, 3);
+      costs.middleRows(p * n, n) = psd::dominance::subdominance_matrix(imit, demos, psd::Vector::Ones(3), 1e-3, psd::Sense::kCost);
+    }
+  }
+  const psd::Matrix a = psd::Matrix::Constant(count, n, 1.0 / n), b = psd::Matrix::Constant(count, m, 1.0 / m);
+  double pivots = 0;
+  for (auto _ : state) {
+    const auto results = psd::ot::solve_exact_batch(a, b, costs, {}, static_cast<int>(state.range(4)));
+    pivots = 0;
+    for (const auto& r : results) pivots += static_cast<double>(r.iterations);
+    benchmark::DoNotOptimize(results.data());
+  }
+  state.counters["pivots/problem"] = pivots / count;
+  state.SetLabel(state.range(3) == 0 ? "uniform random costs" : "subdominance costs");
+}
+BENCHMARK(BM_ExactOTBatch)
+    ->ArgsProduct({{1000}, {30}, {10}, {0, 1}, {1, 2}})
+    ->ArgsProduct({{100}, {240}, {30}, {0, 1}, {1, 2}})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
 // the Sinkhorn instance of docs/performance.md: 1000 x 1000, K = 3 subdominance cost,
 // uniform marginals, marginals to 1e-9; reg = 10^-range(1)
 void BM_Sinkhorn(benchmark::State& state) {

@@ -3,11 +3,14 @@
 // exact_glue.hpp's, shared with the implicit-cost solve.
 #include "psd/ot/exact.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <limits>
 
 #include "exact_glue.hpp"
 #include "psd/core/error.hpp"
+#include "psd/core/interrupt.hpp"
+#include "psd/core/parallel.hpp"
 
 namespace psd::ot {
 
@@ -53,6 +56,38 @@ TransportResult solve_exact(const Vector& a, const Vector& b, const MatrixRef& c
   result.message = stats.optimal ? "network simplex: optimal" : "network simplex: pivot limit reached";
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
+}
+
+std::vector<TransportResult> solve_exact_batch(const MatrixRef& a, const MatrixRef& b, const MatrixRef& costs,
+                                               const ExactOptions& options, int jobs) {
+  options.validate();
+  const Eigen::Index count = a.rows(), n = a.cols(), m = b.cols();
+  if (b.rows() != count)
+    throw InvalidArgument("solve_exact_batch: a has " + std::to_string(count) + " problems (rows), b " + std::to_string(b.rows()));
+  if (costs.rows() != count * n || costs.cols() != m)
+    throw InvalidArgument("solve_exact_batch: " + std::to_string(count) + " problems of " + std::to_string(n) + " x " +
+                          std::to_string(m) + " need a (" + std::to_string(count * n) + ") x " + std::to_string(m) +
+                          " stack of costs, got " + std::to_string(costs.rows()) + " x " + std::to_string(costs.cols()));
+  if (jobs < 0) throw InvalidArgument("solve_exact_batch: jobs must be >= 0, got " + std::to_string(jobs));
+  std::vector<TransportResult> results(static_cast<std::size_t>(count));
+  // in chunks of about 250 000 cost entries, so that this thread (the only
+  // one that may ask check_interrupt) asks between them: a chunk takes tens
+  // of milliseconds
+  const Eigen::Index chunk = std::max<Eigen::Index>(1, 250'000 / std::max<Eigen::Index>(1, n * m));
+  for (Eigen::Index first = 0; first < count; first += chunk) {
+    check_interrupt();
+    const Eigen::Index size = std::min(chunk, count - first);
+    run_in_parallel(static_cast<std::size_t>(size), jobs, [&](std::size_t q) {
+      const Eigen::Index p = first + static_cast<Eigen::Index>(q);
+      try {
+        results[static_cast<std::size_t>(p)] =
+            solve_exact(a.row(p).transpose(), b.row(p).transpose(), costs.middleRows(p * n, n), options);
+      } catch (const InvalidArgument& e) {
+        throw InvalidArgument("problem " + std::to_string(p) + ": " + e.what());
+      }
+    });
+  }
+  return results;
 }
 
 }  // namespace psd::ot

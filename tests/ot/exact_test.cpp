@@ -106,6 +106,47 @@ TEST(ExactOT, LargerInstanceIsCertified) {
   expect_certified(solve_exact(a, b, c), a, b, c);
 }
 
+TEST(ExactOT, BatchSolvesEachProblemAsAloneWhateverTheWorkers) {
+  // 700 problems of 6 x 4 (three chunks of the interrupt check), different weights and costs each
+  Rng rng(31);
+  const int count = 700, n = 6, m = 4;
+  Matrix a(count, n), b(count, m), costs(count * n, m);
+  for (int p = 0; p < count; ++p) {
+    a.row(p) = test::random_weights(rng, n).transpose();
+    b.row(p) = test::random_weights(rng, m).transpose();
+    costs.middleRows(p * n, n) = random_cost(rng, n, m, p % 2 ? 3 : 0);  // ties in every other one
+  }
+  const std::vector<TransportResult> one = solve_exact_batch(a, b, costs, {}, 1);
+  const std::vector<TransportResult> two = solve_exact_batch(a, b, costs, {}, 2);
+  ASSERT_EQ(one.size(), static_cast<std::size_t>(count));
+  ASSERT_EQ(two.size(), static_cast<std::size_t>(count));
+  for (int p = 0; p < count; p += 7) {
+    const Vector ap = a.row(p).transpose(), bp = b.row(p).transpose();
+    const Matrix cp = costs.middleRows(p * n, n);
+    const TransportResult alone = solve_exact(ap, bp, cp);
+    EXPECT_EQ(one[p].plan, alone.plan) << "problem " << p;
+    EXPECT_EQ(two[p].plan, alone.plan) << "problem " << p;
+    EXPECT_EQ(two[p].value, alone.value);
+    expect_certified(two[p], ap, bp, cp);
+  }
+}
+
+TEST(ExactOT, BatchNamesTheProblemThatIsInvalid) {
+  const Matrix a = Matrix::Constant(3, 2, 0.5), costs = Matrix::Zero(6, 2);
+  Matrix b = Matrix::Constant(3, 2, 0.5);
+  b(2, 0) = 0.9;  // problem 2's marginals differ
+  try {
+    solve_exact_batch(a, b, costs);
+    FAIL() << "accepted unequal marginals";
+  } catch (const InvalidArgument& e) {
+    EXPECT_NE(std::string(e.what()).find("problem 2: "), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(solve_exact_batch(a, b.topRows(2), costs), InvalidArgument);  // 3 problems in a, 2 in b
+  EXPECT_THROW(solve_exact_batch(a, Matrix::Constant(3, 2, 0.5), costs.topRows(5)), InvalidArgument);
+  EXPECT_THROW(solve_exact_batch(a, Matrix::Constant(3, 2, 0.5), costs, {}, -1), InvalidArgument);
+  EXPECT_TRUE(solve_exact_batch(Matrix(0, 2), Matrix(0, 2), Matrix(0, 2)).empty());
+}
+
 TEST(ExactOT, PotentialRefreshesCountTowardsTheIterationLimit) {
   // with a negative eligibility tolerance every tree arc prices as eligible:
   // the refresh path used to loop without counting and never returned
