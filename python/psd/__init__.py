@@ -60,8 +60,6 @@ from ._psd import (
     SampleSet,
     bound,
     dominance_rate,
-    emd,
-    emd2,
     fit,
     match,
     pareto_dominance,
@@ -75,6 +73,7 @@ from ._psd import (
     write_csv,
 )
 from . import envs
+from .transport import EmdInputError, emd, emd2
 from .evaluation import PolicyEvaluation, certify, evaluate, evaluate_policy
 from .envs import read_steps_csv, write_steps_csv
 from .demonstrations import from_trajectories
@@ -95,6 +94,7 @@ __all__ = [
     "dominance_rate",
     "emd",
     "emd2",
+    "EmdInputError",
     "evaluate",
     "evaluate_policy",
     "PolicyEvaluation",

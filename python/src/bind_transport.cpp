@@ -2,6 +2,7 @@
 // psd.sinkhorn on a user's own cost matrix.
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <pybind11/eigen.h>
 #include <pybind11/stl.h>
@@ -35,11 +36,6 @@ int result_code(const ot::TransportResult& r) { return r.status == ot::Status::k
 
 const char* kIterationWarning = "numItermax reached before optimality. Try to increase numItermax.";
 
-struct EmdSolution {
-  ot::TransportResult result;
-  Vector u, v;  // duals, centred as POT's center_dual when asked
-};
-
 // POT's rule for ot.emd's histograms: sums equal to numpy's assert_almost_equal
 // (|sum a - sum b| < 1.5e-7), then b rescaled to a's sum, so that float32
 // histograms (a softmax's output) match as they do in POT
@@ -51,33 +47,140 @@ Vector pot_rescaled(const Vector& a, const Vector& b) {
   return sa == sb || !(sb > 0) ? b : Vector(b * (sa / sb));
 }
 
-EmdSolution solve_emd(const Vector& a, const Vector& b_given, const MatrixRef& cost, long max_iterations, bool center_dual) {
-  const Vector b = pot_rescaled(a, b_given);
-  ot::ExactOptions options;
-  options.max_iterations = max_iterations;
-  EmdSolution s;
-  {
-    ReleasedGil release;
-    s.result = ot::solve_exact(a, b, cost, options);
-  }
-  s.u = s.result.row_dual;
-  s.v = s.result.col_dual;
-  if (center_dual) {  // shift so that a.u = b.v (the duals are defined up to u + c, v - c)
-    const double c = (b.dot(s.v) - a.dot(s.u)) / (a.sum() + b.sum());
-    s.u.array() += c;
-    s.v.array() -= c;
-  }
-  return s;
+// shift the duals so that a.u = b.v (they are defined up to u + c, v - c), as POT's center_dual
+void center(ot::TransportResult& r, const Vector& a, const Vector& b) {
+  const double c = (b.dot(r.col_dual) - a.dot(r.row_dual)) / (a.sum() + b.sum());
+  r.row_dual.array() += c;
+  r.col_dual.array() -= c;
 }
 
-py::dict emd_log(EmdSolution& s, bool with_plan) {
+ot::ExactOptions emd_options(long max_iterations) {
+  ot::ExactOptions options;
+  options.max_iterations = max_iterations;
+  return options;
+}
+
+ot::TransportResult solve_emd(const Vector& a, const Vector& b_given, const MatrixRef& cost, long max_iterations, bool center_dual) {
+  const Vector b = pot_rescaled(a, b_given);
+  ot::TransportResult r;
+  {
+    ReleasedGil release;
+    r = ot::solve_exact(a, b, cost, emd_options(max_iterations));
+  }
+  if (center_dual) center(r, a, b);
+  return r;
+}
+
+py::dict emd_log(ot::TransportResult& r, bool with_plan) {
   py::dict log;
-  log["cost"] = s.result.value;
-  log["u"] = to_numpy(std::move(s.u));
-  log["v"] = to_numpy(std::move(s.v));
-  log["warning"] = s.result.status == ot::Status::kOptimal ? py::object(py::none()) : py::object(py::str(kIterationWarning));
-  log["result_code"] = result_code(s.result);
-  if (with_plan) log["G"] = to_numpy(std::move(s.result.plan));
+  log["cost"] = r.value;
+  log["u"] = to_numpy(std::move(r.row_dual));
+  log["v"] = to_numpy(std::move(r.col_dual));
+  log["warning"] = r.status == ot::Status::kOptimal ? py::object(py::none()) : py::object(py::str(kIterationWarning));
+  log["result_code"] = result_code(r);
+  if (with_plan) log["G"] = to_numpy(std::move(r.plan));
+  return log;
+}
+
+// The cost argument M of emd / emd2: an N x M matrix (read in place when
+// C-contiguous float64) or a B x N x M batch.
+struct CostArgument {
+  explicit CostArgument(const py::object& object) : array(to_double_array(object, "M")) {
+    if (array.ndim() != 2 && array.ndim() != 3)
+      throw InvalidArgument(fmt::format("M: expected an N x M cost or a B x N x M batch of costs, got {} dimension(s)", array.ndim()));
+  }
+  bool batch() const { return array.ndim() == 3; }
+  Eigen::Index problems() const { return batch() ? array.shape(0) : 1; }
+  Eigen::Index rows() const { return array.shape(array.ndim() - 2); }
+  Eigen::Index cols() const { return array.shape(array.ndim() - 1); }
+  // the N x M cost, or the (B N) x M stack of a batch
+  Eigen::Map<const Matrix> stacked() const { return {array.data(), problems() * rows(), cols()}; }
+  DoubleArray array;
+};
+
+// a batch's histograms, B x size: empty (uniform), one (N,) for every problem, or (B, N)
+Matrix batch_histograms(const py::object& h, Eigen::Index problems, Eigen::Index size, const CostArgument& cost,
+                        const char* argument) {
+  const DoubleArray array = to_double_array(h, argument);
+  if (array.size() == 0) return Matrix::Constant(problems, size, 1.0 / static_cast<double>(size));
+  if (array.ndim() == 1 && array.shape(0) == size)
+    return Eigen::Map<const Vector>(array.data(), size).transpose().replicate(problems, 1);
+  if (array.ndim() == 2 && array.shape(0) == problems && array.shape(1) == size)
+    return Eigen::Map<const Matrix>(array.data(), problems, size);
+  throw InvalidArgument(fmt::format("{}: for a batch of {} problems of {} x {} expected ({},) or ({}, {}), got shape {}", argument,
+                                    problems, cost.rows(), cost.cols(), size, problems, size,
+                                    py::str(py::handle(array).attr("shape")).cast<std::string>()));
+}
+
+// B problems: a and b (B x N, B x M) after POT's rescaling, solved on the thread pool
+struct EmdBatch {
+  Matrix a, b;
+  std::vector<ot::TransportResult> results;
+};
+
+int batch_jobs(const py::object& num_threads) {
+  if (num_threads.is_none() || (py::isinstance<py::str>(num_threads) && num_threads.cast<std::string>() == "max")) return 0;
+  if (!py::isinstance<py::int_>(num_threads) || num_threads.cast<long>() < 1)
+    throw InvalidArgument("numThreads must be an integer >= 1, 'max' or None, got " + py::repr(num_threads).cast<std::string>());
+  return static_cast<int>(std::min<long>(num_threads.cast<long>(), 1024));
+}
+
+EmdBatch solve_emd_batch(const py::object& a_arg, const py::object& b_arg, const CostArgument& cost, long max_iterations,
+                         bool center_dual, const py::object& num_threads) {
+  const Eigen::Index count = cost.problems(), n = cost.rows(), m = cost.cols();
+  EmdBatch batch{batch_histograms(a_arg, count, n, cost, "a"), batch_histograms(b_arg, count, m, cost, "b"), {}};
+  for (Eigen::Index p = 0; p < count; ++p) {
+    try {
+      batch.b.row(p) = pot_rescaled(batch.a.row(p).transpose(), batch.b.row(p).transpose()).transpose();
+    } catch (const InvalidArgument& e) {
+      throw InvalidArgument(fmt::format("problem {}: {}", p, e.what()));
+    }
+  }
+  const int jobs = batch_jobs(num_threads);
+  {
+    ReleasedGil release;
+    batch.results = ot::solve_exact_batch(batch.a, batch.b, cost.stacked(), emd_options(max_iterations), jobs);
+  }
+  if (center_dual)
+    for (Eigen::Index p = 0; p < count; ++p)
+      center(batch.results[static_cast<std::size_t>(p)], batch.a.row(p).transpose(), batch.b.row(p).transpose());
+  return batch;
+}
+
+bool all_optimal(const EmdBatch& batch) {
+  return std::all_of(batch.results.begin(), batch.results.end(), [](const auto& r) { return r.status == ot::Status::kOptimal; });
+}
+
+// B x N x M plans
+py::array_t<double> batch_plans(const EmdBatch& batch, Eigen::Index n, Eigen::Index m) {
+  py::array_t<double> plans({static_cast<py::ssize_t>(batch.results.size()), static_cast<py::ssize_t>(n), static_cast<py::ssize_t>(m)});
+  double* out = plans.mutable_data();
+  for (const auto& r : batch.results) {
+    Eigen::Map<Matrix>(out, n, m) = r.plan;
+    out += n * m;
+  }
+  return plans;
+}
+
+py::dict batch_log(const EmdBatch& batch, Eigen::Index n, Eigen::Index m, bool with_plan) {
+  const auto count = static_cast<Eigen::Index>(batch.results.size());
+  Vector cost(count);
+  Matrix u(count, n), v(count, m);
+  py::array_t<int> codes(static_cast<py::ssize_t>(count));
+  for (Eigen::Index p = 0; p < count; ++p) {
+    const auto& r = batch.results[static_cast<std::size_t>(p)];
+    cost[p] = r.value;
+    u.row(p) = r.row_dual.transpose();
+    v.row(p) = r.col_dual.transpose();
+    codes.mutable_at(p) = result_code(r);
+  }
+  py::dict log;
+  log["cost"] = to_numpy(std::move(cost));
+  log["u"] = to_numpy(std::move(u));
+  log["v"] = to_numpy(std::move(v));
+  log["warning"] = all_optimal(batch) ? py::object(py::none()) : py::object(py::str(kIterationWarning));
+  log["result_code"] = codes;
+  if (with_plan) log["G"] = batch_plans(batch, n, m);
   return log;
 }
 
@@ -175,40 +278,67 @@ with dense=True; N x M array otherwise), .status, .marginal_error,
 
   m.def(
       "emd",
-      [](const py::object& a_arg, const py::object& b_arg, const MatrixRef& cost, long num_iter_max, bool log,
-         bool center_dual, const py::object& /*num_threads*/) -> py::object {
+      [](const py::object& a_arg, const py::object& b_arg, const py::object& cost_arg, long num_iter_max, bool log,
+         bool center_dual, const py::object& num_threads) -> py::object {
+        const CostArgument cost(cost_arg);
+        if (cost.batch()) {
+          const EmdBatch batch = solve_emd_batch(a_arg, b_arg, cost, num_iter_max, center_dual, num_threads);
+          if (!all_optimal(batch)) warn(kIterationWarning);
+          py::array_t<double> plans = batch_plans(batch, cost.rows(), cost.cols());
+          if (!log) return plans;
+          return py::make_tuple(plans, batch_log(batch, cost.rows(), cost.cols(), false));
+        }
+        batch_jobs(num_threads);  // checked, though one problem is one sequential solve
         const Vector a = histogram_or_uniform(a_arg, cost.rows(), "a");
         const Vector b = histogram_or_uniform(b_arg, cost.cols(), "b");
-        EmdSolution s = solve_emd(a, b, cost, num_iter_max, center_dual);
-        if (s.result.status != ot::Status::kOptimal) warn(kIterationWarning);
-        if (!log) return to_numpy(std::move(s.result.plan));
-        py::dict d = emd_log(s, false);
-        return py::make_tuple(to_numpy(std::move(s.result.plan)), d);
+        ot::TransportResult r = solve_emd(a, b, cost.stacked(), num_iter_max, center_dual);
+        if (r.status != ot::Status::kOptimal) warn(kIterationWarning);
+        if (!log) return to_numpy(std::move(r.plan));
+        py::array_t<double> plan = to_numpy(std::move(r.plan));
+        return py::make_tuple(plan, emd_log(r, false));
       },
       py::arg("a"), py::arg("b"), py::arg("M"), py::arg("numItermax") = 100000, py::arg("log") = false,
-      py::arg("center_dual") = true, py::arg("numThreads") = 1,
+      py::arg("center_dual") = true, py::arg("numThreads") = py::none(),
       R"doc(Exact optimal transport, eq. (3), with POT's interface: ot.emd(a, b, M).
 
-a (N,), b (M,): histograms with equal sums, as POT takes them: within 1.5e-7, b then rescaled to a's sum, so float32 histograms match (an empty list means uniform);
-M: N x M cost. Returns the optimal plan G (N x M); with log=True, (G, log)
-with log['cost'], log['u'], log['v'] (duals, centred so that a.u = b.v when
-center_dual), log['warning'] and log['result_code'] (1 optimal, 3 iteration
-limit). numItermax bounds the network-simplex pivots (a warning when reached).
-numThreads is accepted for compatibility; psd's solver is sequential.
-A C-contiguous float64 M is read in place; anything else is converted once.
-The GIL is released during the solve.)doc");
+a (N,), b (M,): histograms with equal sums, as POT takes them: within 1.5e-7,
+b then rescaled to a's sum, so float32 histograms match (an empty list means
+uniform); M: N x M cost. Returns the optimal plan G (N x M); with log=True,
+(G, log) with log['cost'], log['u'], log['v'] (duals, centred so that
+a.u = b.v when center_dual), log['warning'] and log['result_code'] (1
+optimal, 3 iteration limit). numItermax bounds the network-simplex pivots
+(a warning when reached). A C-contiguous float64 M is read in place;
+anything else is converted once. The GIL is released during the solve.
+
+Batches: a B x N x M array M is B independent problems, solved on psd's
+thread pool (ot::solve_exact_batch) with numThreads workers (None or 'max':
+all cores; one problem alone is one sequential solve). a is (N,) for every
+problem or (B, N), likewise b; G is B x N x M and the log's entries gain the
+leading axis (cost (B,), u (B, N), v (B, M), result_code (B,)).
+Torch tensors in give a torch plan out (psd.emd in the psd package).)doc");
 
   m.def(
       "emd2",
-      [](const py::object& a_arg, const py::object& b_arg, const MatrixRef& cost, const py::object& /*processes*/,
-         long num_iter_max, bool log, bool return_matrix, bool center_dual, const py::object& /*num_threads*/) -> py::object {
+      [](const py::object& a_arg, const py::object& b_arg, const py::object& cost_arg, const py::object& /*processes*/,
+         long num_iter_max, bool log, bool return_matrix, bool center_dual, const py::object& num_threads) -> py::object {
+        const CostArgument cost(cost_arg);
+        if (cost.batch()) {
+          const EmdBatch batch = solve_emd_batch(a_arg, b_arg, cost, num_iter_max, center_dual, num_threads);
+          if (!all_optimal(batch)) warn(kIterationWarning);
+          Vector values(static_cast<Eigen::Index>(batch.results.size()));
+          for (std::size_t p = 0; p < batch.results.size(); ++p) values[static_cast<Eigen::Index>(p)] = batch.results[p].value;
+          py::array_t<double> out = to_numpy(std::move(values));
+          if (!log && !return_matrix) return out;
+          return py::make_tuple(out, batch_log(batch, cost.rows(), cost.cols(), return_matrix));
+        }
+        batch_jobs(num_threads);
         const Vector a = histogram_or_uniform(a_arg, cost.rows(), "a");
         const auto one = [&](const Vector& b) -> py::object {
-          EmdSolution s = solve_emd(a, b, cost, num_iter_max, center_dual);
-          if (s.result.status != ot::Status::kOptimal) warn(kIterationWarning);
-          if (!log && !return_matrix) return py::float_(s.result.value);
-          const double value = s.result.value;
-          return py::make_tuple(value, emd_log(s, return_matrix));
+          ot::TransportResult r = solve_emd(a, b, cost.stacked(), num_iter_max, center_dual);
+          if (r.status != ot::Status::kOptimal) warn(kIterationWarning);
+          if (!log && !return_matrix) return py::float_(r.value);
+          const double value = r.value;
+          return py::make_tuple(value, emd_log(r, return_matrix));
         };
         const py::array b_array = py::array::ensure(b_arg);
         if (b_array && b_array.ndim() == 2) {
@@ -221,12 +351,15 @@ The GIL is released during the solve.)doc");
         return one(histogram_or_uniform(b_arg, cost.cols(), "b"));
       },
       py::arg("a"), py::arg("b"), py::arg("M"), py::arg("processes") = 1, py::arg("numItermax") = 100000,
-      py::arg("log") = false, py::arg("return_matrix") = false, py::arg("center_dual") = true, py::arg("numThreads") = 1,
+      py::arg("log") = false, py::arg("return_matrix") = false, py::arg("center_dual") = true, py::arg("numThreads") = py::none(),
       R"doc(Exact optimal transport cost, eq. (3), with POT's interface: ot.emd2(a, b, M).
 
 Returns the optimal value <G, M> as a float; with log=True or
 return_matrix=True, (value, log) as in psd.emd (log['G'] holds the plan when
-return_matrix). A 2-D b (M x nb) gives a list with one result per column.)doc");
+return_matrix). A 2-D b (M x nb) with a 2-D M gives a list with one result
+per column, as POT's. A B x N x M batch M (see psd.emd) gives a (B,) array
+of values, solved on the thread pool. Torch tensors in give a differentiable
+torch value out (psd.emd2 in the psd package, through psd.torch.emd2).)doc");
 
   m.def(
       "sinkhorn",

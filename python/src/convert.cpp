@@ -8,16 +8,12 @@
 
 namespace psd::python {
 
-namespace {
-using DoubleArray = py::array_t<double, py::array::c_style | py::array::forcecast>;
-
-DoubleArray as_double_array(py::handle object, const char* argument) {
+DoubleArray to_double_array(py::handle object, const char* argument) {
   // a view when already C-contiguous float64, else a converted copy; empty (error cleared) when not numeric
   DoubleArray array = DoubleArray::ensure(object);
   if (!array) throw InvalidArgument(fmt::format("{}: expected an array of numbers", argument));
   return array;
 }
-}  // namespace
 
 bool is_path(py::handle object) {
   return py::isinstance<py::str>(object) || py::hasattr(object, "__fspath__");
@@ -62,7 +58,7 @@ SamplePair::SamplePair(py::handle imitator_object, py::handle demos_object, cons
 }
 
 Matrix to_matrix(py::handle object, const char* argument) {
-  const DoubleArray array = as_double_array(object, argument);
+  const DoubleArray array = to_double_array(object, argument);
   if (array.ndim() != 2)
     throw InvalidArgument(fmt::format("{}: expected a 2-D array (rows x columns), got {} dimension(s)", argument, array.ndim()));
   return Eigen::Map<const Matrix>(array.data(), array.shape(0), array.shape(1));
@@ -70,7 +66,7 @@ Matrix to_matrix(py::handle object, const char* argument) {
 
 Vector to_vector(py::handle object, const char* argument) {
   if (object.is_none()) return {};
-  const DoubleArray array = as_double_array(object, argument);
+  const DoubleArray array = to_double_array(object, argument);
   if (array.ndim() != 1) throw InvalidArgument(fmt::format("{}: expected a 1-D array, got {} dimension(s)", argument, array.ndim()));
   return Eigen::Map<const Vector>(array.data(), array.shape(0));
 }

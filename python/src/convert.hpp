@@ -35,6 +35,11 @@ struct SamplePair {
 bool is_path(py::handle object);
 std::string path_string(py::handle object);
 
+// A C-contiguous float64 array of any dimension: a view of `object` when it
+// is one already, else a converted copy; ValueError naming `argument` when
+// it is not numeric.
+using DoubleArray = py::array_t<double, py::array::c_style | py::array::forcecast>;
+DoubleArray to_double_array(py::handle object, const char* argument);
 // A 2-D float64 matrix copied from any array-like (float32, strided, lists);
 // ValueError naming `argument` unless it is 2-D.
 Matrix to_matrix(py::handle object, const char* argument);

@@ -228,3 +228,148 @@ def test_sinkhorn_takes_pots_methods_in_pots_argument_order():
                                atol=1e-8)
     with pytest.raises(ValueError, match="method"):
         psd.sinkhorn(a, b, M, 0.05, "greenkhorn")
+
+
+# POT's exact-OT behaviours (its test/test_ot.py, 0.8.2), checked here in our own words
+
+
+def test_emd_refuses_sizes_and_masses_with_the_error_pot_raises():
+    M = subdominance_cost(5, 5)
+    for a, b in ((np.full(6, 1 / 6), np.full(6, 1 / 6)), (np.array([100.0, 0, 0, 0, 1]), np.full(5, 0.2))):
+        for function in (psd.emd, psd.emd2):
+            with pytest.raises(AssertionError) as caught:  # POT's exception for the same mistakes
+                function(a, b, M)
+            assert isinstance(caught.value, ValueError) and isinstance(caught.value, psd.EmdInputError)
+    with pytest.raises(ValueError, match="^M: expected an N x M cost or a B x N x M batch"):
+        psd.emd([], [], np.zeros((2, 2, 2, 2)))
+
+
+def test_emd_of_a_cloud_with_itself_is_the_identity_and_costs_nothing():
+    x = np.random.default_rng(0).normal(size=(50, 2))
+    M = ot.dist(x, x)
+    for a in (np.full(50, 1 / 50), []):
+        G = psd.emd(a, a, M)
+        np.testing.assert_allclose(G, np.eye(50) / 50)
+        assert psd.emd2(a, a, M) == 0.0
+
+
+def test_one_dimensional_gaussians_far_apart_cost_the_distance_of_their_means():
+    # two discretised Gaussians whose supports do not interleave: all mass moves right, W1 = m2 - m1
+    x, y = np.arange(300.0), np.arange(360.0)
+    a = np.exp(-0.5 * ((x - 100) / 5) ** 2)
+    b = np.exp(-0.5 * ((y - 200) / 10) ** 2)
+    a, b = a / a.sum(), b / b.sum()
+    M = np.abs(x[:, None] - y[None, :])
+    G, log = psd.emd(a, b, M, log=True)
+    assert log["cost"] == pytest.approx(b @ y - a @ x, abs=1e-9)
+    # the transposed problem has the transposed plan's value
+    assert psd.emd2(b, a, np.ascontiguousarray(M.T)) == pytest.approx(log["cost"], rel=1e-12)
+    assert np.max(log["u"][:, None] + log["v"][None, :] - M) < 1e-8
+
+
+@pytest.mark.parametrize("dtype", ["float64", "float32"])
+def test_torch_tensors_in_give_pots_answer_as_tensors_of_the_histograms_dtype(dtype):
+    torch = pytest.importorskip("torch")
+    rng = np.random.default_rng(7)
+    M = rng.random((12, 9))  # continuous costs: one optimal plan
+    a, b = rng.dirichlet(np.ones(12)), rng.dirichlet(np.ones(9))
+    t = getattr(torch, dtype)
+    at, bt, Mt = (torch.tensor(v, dtype=t) for v in (a, b, M))
+    G = psd.emd(at, bt, Mt)
+    assert isinstance(G, torch.Tensor) and G.dtype == t and G.device == at.device
+    tolerance = 1e-12 if dtype == "float64" else 1e-6
+    np.testing.assert_allclose(G.numpy(), ot.emd(at.double().numpy(), bt.double().numpy(), Mt.double().numpy()),
+                               atol=tolerance)
+    value = psd.emd2(at, bt, Mt)
+    assert isinstance(value, torch.Tensor) and value.dtype == t and value.shape == ()
+    # (POT's own emd2 gives 0.0 on these float32 histograms, whose sums differ: it does not rescale b as its
+    # emd does; its emd's plan gives the value)
+    a64, b64, M64 = (v.double().numpy() for v in (at, bt, Mt))
+    assert value.item() == pytest.approx(float((ot.emd(a64, b64, M64) * M64).sum()), rel=1e-6)
+    G_log, log = psd.emd(at, bt, Mt, log=True)
+    assert log["u"].dtype == t and log["v"].dtype == t and torch.equal(G_log, G)
+
+
+def test_emd2_of_tensors_has_pots_gradients_mean_centred_duals_and_the_plan():
+    torch = pytest.importorskip("torch")
+    x = np.random.default_rng(1).normal(size=(40, 2))
+    y = np.random.default_rng(2).normal(size=(40, 2))
+    a, M = np.full(40, 1 / 40), ot.dist(x, y)
+    at, bt, Mt = (torch.tensor(v, requires_grad=True) for v in (a, a, M))
+    value, log = psd.emd2(at, bt, Mt, log=True)
+    value.backward()
+    np.testing.assert_allclose(at.grad.numpy(), (log["u"] - log["u"].mean()).numpy(), atol=1e-14)
+    np.testing.assert_allclose(bt.grad.numpy(), (log["v"] - log["v"].mean()).numpy(), atol=1e-14)
+    np.testing.assert_allclose(Mt.grad.numpy(), ot.emd(a, a, M), atol=1e-14)
+    # the gradients scale with the value (POT's bug #309)
+    a2, b2, M2 = (torch.tensor(v, requires_grad=True) for v in (a, a, M))
+    (10.0 * psd.emd2(a2, b2, M2)).backward()
+    for g1, g2 in ((at.grad, a2.grad), (bt.grad, b2.grad), (Mt.grad, M2.grad)):
+        np.testing.assert_allclose(10.0 * g1.numpy(), g2.numpy(), atol=1e-13)
+    # POT's own gradient in M agrees (one optimal plan; the duals of this degenerate problem are not unique)
+    M3 = torch.tensor(M, requires_grad=True)
+    ot.emd2(torch.tensor(a), torch.tensor(a), M3).backward()
+    np.testing.assert_allclose(Mt.grad.numpy(), M3.grad.numpy(), atol=1e-14)
+
+
+def batch_of_problems(count, n, m, seed):
+    rng = np.random.default_rng(seed)
+    costs = np.stack([subdominance_cost(n, m, seed=seed + p) if p % 2 else rng.random((n, m)) for p in range(count)])
+    return costs, rng.dirichlet(np.ones(n), size=count), rng.dirichlet(np.ones(m), size=count)
+
+
+def test_a_batch_is_each_problem_solved_alone_whatever_the_threads():
+    costs, a, b = batch_of_problems(40, 9, 7, seed=3)
+    plans = psd.emd(a, b, costs)
+    assert plans.shape == (40, 9, 7)
+    values, log = psd.emd2(a, b, costs, return_matrix=True)
+    assert values.shape == (40,) and log["G"].shape == (40, 9, 7) and log["u"].shape == (40, 9)
+    for p in range(40):
+        G, one = psd.emd(a[p], b[p], costs[p], log=True)
+        np.testing.assert_array_equal(plans[p], G)
+        assert values[p] == psd.emd2(a[p], b[p], costs[p])
+        np.testing.assert_array_equal(log["u"][p], one["u"])
+        np.testing.assert_array_equal(log["v"][p], one["v"])
+        assert values[p] == pytest.approx(ot.emd2(a[p], b[p], costs[p]), rel=1e-12, abs=1e-15)
+    np.testing.assert_array_equal(psd.emd(a, b, costs, numThreads=1), plans)
+    np.testing.assert_array_equal(psd.emd(a, b, costs, numThreads="max"), plans)
+    assert np.all(log["result_code"] == 1) and log["warning"] is None
+    # one histogram for every problem, or the empty one: uniform
+    shared = psd.emd2(a[0], [], costs)
+    for p in (0, 17, 39):
+        assert shared[p] == psd.emd2(a[0], [], costs[p])
+
+
+def test_a_batch_names_the_problem_and_the_shape_that_is_wrong():
+    costs, a, b = batch_of_problems(5, 4, 3, seed=4)
+    b[3] *= 2
+    with pytest.raises(ValueError, match="^problem 3: emd: a and b must have the same sum"):
+        psd.emd(a, b, costs)
+    with pytest.raises(ValueError, match=r"^a: for a batch of 5 problems of 4 x 3 expected \(4,\) or \(5, 4\)"):
+        psd.emd(a[:2], [], costs)
+    with pytest.raises(ValueError, match="^numThreads must be an integer >= 1"):
+        psd.emd2([], [], costs, numThreads=0)
+
+
+def test_a_batch_of_tensors_is_differentiable_problem_by_problem():
+    torch = pytest.importorskip("torch")
+    costs, a, b = batch_of_problems(4, 5, 4, seed=5)
+    Mt = torch.tensor(costs, requires_grad=True)
+    at = torch.tensor(a, requires_grad=True)
+    shared_b = torch.tensor(b[0], requires_grad=True)
+    values = psd.emd2(at, shared_b, Mt)
+    assert values.shape == (4,)
+    weights = torch.tensor([1.0, -2.0, 0.5, 3.0], dtype=torch.float64)
+    (values * weights).sum().backward()
+    assert shared_b.grad.shape == (4,)
+    expected_b = np.zeros(4)
+    for p in range(4):
+        G, log = psd.emd(a[p], b[0], costs[p], log=True)
+        np.testing.assert_allclose(Mt.grad[p].numpy(), weights[p].item() * G, atol=1e-13)
+        np.testing.assert_allclose(at.grad[p].numpy(), weights[p].item() * (log["u"] - log["u"].mean()), atol=1e-12)
+        expected_b += weights[p].item() * (log["v"] - log["v"].mean())
+    np.testing.assert_allclose(shared_b.grad.numpy(), expected_b, atol=1e-12)
+    # finite differences where the optimal plans are unique (continuous costs)
+    smooth = torch.tensor(np.random.default_rng(6).random((3, 5, 4)), requires_grad=True)
+    assert torch.autograd.gradcheck(lambda m: psd.emd2(at.detach()[:3], shared_b.detach(), m), (smooth,), eps=1e-7,
+                                    atol=1e-6)
