@@ -78,7 +78,8 @@ MatchResult match(const SampleSet& imitator, const SampleSet& demos, const Match
   out.solver = options.solver;
   if (options.solver == MatchSolver::kExact) {
     // arcs priced from the features, the plan kept sparse: no N x M storage
-    detail::SparseMatch r = detail::exact_sparse_match(imitator, demos, alpha, options.margin, options.sense, options.exact);
+    detail::SparseMatch r = detail::exact_sparse_match(imitator, demos, alpha, options.margin, options.sense, options.exact,
+                                                         options.dense_cost_bytes);
     out.value = out.objective = r.value;
     out.plan = Plan(imitator.size(), demos.size(), std::move(r.plan));
     out.row_dual = std::move(r.row_dual);

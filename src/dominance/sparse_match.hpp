@@ -1,10 +1,14 @@
 #pragma once
-// Internal: eq. (8) solved exactly without storing the N x M cost or plan,
-// for dominance::match's exact solver. The network simplex prices arcs from
-// the features (eq. 7 evaluated on the fly, bit for bit as
-// subdominance_matrix). Memory O((N + M) K); about K times the arithmetic of
-// a dense solve per priced arc (for N = M = 10,000 a dense cost and plan
-// would need 1.6 GB).
+// Internal: eq. (8) solved exactly without storing the plan, for
+// dominance::match's exact solver. When the N x M cost takes more than
+// dense_cost_bytes the network simplex prices arcs from the features (eq. 7
+// evaluated on the fly, bit for bit as subdominance_matrix): memory
+// O((N + M) K), about K times the arithmetic of a dense solve per priced arc
+// (for N = M = 10,000 a dense cost and plan would need 1.6 GB). Up to that
+// it prices from a dense copy of the same costs: the same pivots and plan,
+// faster, in N M doubles.
+#include <cstddef>
+
 #include "psd/core/sample_set.hpp"
 #include "psd/core/sense.hpp"
 #include "psd/dominance/match.hpp"
@@ -24,6 +28,6 @@ struct SparseMatch {
 };
 
 SparseMatch exact_sparse_match(const SampleSet& imitator, const SampleSet& demos, const Vector& alpha, double beta, Sense sense,
-                               const ot::ExactOptions& options);
+                               const ot::ExactOptions& options, std::size_t dense_cost_bytes);
 
 }  // namespace psd::dominance::detail

@@ -69,7 +69,7 @@ Matrix subdominance_matrix(const SampleSet& imitator, const SampleSet& demos, co
 namespace psd::dominance::detail {
 
 SparseMatch exact_sparse_match(const SampleSet& imitator, const SampleSet& demos, const Vector& alpha, double beta, Sense sense,
-                               const ot::ExactOptions& options) {
+                               const ot::ExactOptions& options, std::size_t dense_cost_bytes) {
   const auto start = std::chrono::steady_clock::now();
   require_same_features(imitator, demos);
   const int k = imitator.num_features();
@@ -91,8 +91,23 @@ SparseMatch exact_sparse_match(const SampleSet& imitator, const SampleSet& demos
   std::optional<SubdominanceLayout> full;
   if (n < imitator.size() || m < demos.size())
     full.emplace(imitator, dominance::all_indices(imitator.size()), demos, dominance::all_indices(demos.size()), alpha, sense);
-  const ot::detail::BasicSolution solution = ot::detail::solve_on_support(
-      support, imitator.weights(), demos.weights(), cost, max_cost, options, [&](int i, int j) { return full->cost(beta)(i, j); });
+  const auto off_support = [&](int i, int j) { return full->cost(beta)(i, j); };
+  // below the cap the simplex reads a dense copy of the same costs (bit for
+  // bit, so the same pivots and plan): pricing then loads one number per arc
+  // instead of evaluating K terms
+  const bool dense = static_cast<double>(n) * m * sizeof(double) <= static_cast<double>(dense_cost_bytes);
+  ot::detail::BasicSolution solution;
+  if (dense) {
+    Matrix c(n, m);
+    for (int r = 0; r < n; ++r) {
+      const double* row = cost.row(r, 0, m, c.row(r).data());
+      if (row != c.row(r).data()) std::copy(row, row + m, c.row(r).data());
+    }
+    solution = ot::detail::solve_on_support(support, imitator.weights(), demos.weights(), ot::detail::DenseCost{c.data(), m},
+                                            max_cost, options, off_support);
+  } else {
+    solution = ot::detail::solve_on_support(support, imitator.weights(), demos.weights(), cost, max_cost, options, off_support);
+  }
   const auto& stats = solution.stats;
 
   SparseMatch out;

@@ -67,6 +67,17 @@ TEST(MatchedSubdominance, SparseSolveFromFeaturesEqualsTheDenseSolve) {
     EXPECT_LE(static_cast<int>(sparse.plan.entries().mass.size()), n + m - 1);
     EXPECT_EQ(sparse.plan.dense(), dense.plan) << "trial " << trial;
     EXPECT_EQ(sparse.status, ot::Status::kOptimal);
+    // priced from the features instead of the dense copy (dense_cost_bytes 0): the same solve, bit for bit
+    MatchOptions from_features{MatchSolver::kExact, std::nullopt, {}, alpha, beta, sense};
+    from_features.dense_cost_bytes = 0;
+    const MatchResult implicit = match(imit, demos, from_features);
+    EXPECT_EQ(implicit.value, sparse.value);
+    EXPECT_EQ(implicit.iterations, sparse.iterations);
+    EXPECT_EQ(implicit.plan.entries().rows, sparse.plan.entries().rows);
+    EXPECT_EQ(implicit.plan.entries().cols, sparse.plan.entries().cols);
+    EXPECT_EQ(implicit.plan.entries().mass, sparse.plan.entries().mass);
+    EXPECT_EQ(implicit.row_dual, sparse.row_dual);
+    EXPECT_EQ(implicit.col_dual, sparse.col_dual);
     // the duals certify the value: a.f + b.g over the rows and columns with mass
     double dual = 0;
     for (int i = 0; i < n; ++i)

@@ -5,6 +5,7 @@
 // validation and one result (MatchResult with its Plan), so that every
 // caller gives the same numbers and the same errors. Eq. (7)'s subgradient
 // at a plan is subdominance_gradient, which psd.torch's backward calls.
+#include <cstddef>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -68,6 +69,10 @@ struct MatchOptions {
   Vector alpha;               // eq. (7)'s alpha, K entries > 0; empty: all ones
   double margin = 0;          // eq. (7)'s beta >= 0
   Sense sense = Sense::kCost;
+  // the exact solver prices arcs from a dense N x M copy of the cost when it
+  // takes at most this many bytes (the same pivots and plan, faster), else
+  // from the features in O((N + M) K) memory; default 64 MiB (2896^2 arcs)
+  std::size_t dense_cost_bytes = std::size_t{64} << 20;
   // InvalidArgument naming the option: reg given to the exact solver, reg <= 0,
   // alpha of another size than num_features or not > 0, margin < 0
   void validate(int num_features) const;
@@ -91,8 +96,9 @@ struct MatchResult {
 
 // Eq. (8) between the imitator (rows, weights a) and the demonstrations
 // (columns, weights b), whose features must have the same names in the same
-// order (io::aligned_imitator). Memory: O((N + M) K) for kExact, O(N M) for
-// the regularised solvers. Throws InvalidArgument from options.validate().
+// order (io::aligned_imitator). Memory: kExact N M doubles up to
+// options.dense_cost_bytes, O((N + M) K) above; O(N M) for the regularised
+// solvers. Throws InvalidArgument from options.validate().
 MatchResult match(const SampleSet& imitator, const SampleSet& demos, const MatchOptions& options);
 
 // The subgradient of sum_ij gamma_ij subdom_{alpha,beta}(imitator_i, demo_j)
