@@ -15,6 +15,13 @@ With --sinkhorn REG it compares psd.sinkhorn(a, b, M, REG) with POT's default
 ot.sinkhorn(a, b, M, REG) instead (both stopping at a marginal error of 1e-9,
 POT after at most its default 1000 iterations), and shows each one's final
 marginal error.
+
+With --batch it compares psd.emd on a B x N x M batch (one call, psd's
+thread pool) with a Python loop over ot.emd, for the shapes of Algorithm 1's
+matchings (1000 problems of 30 x 10, 100 of 240 x 30), on two kinds of
+costs: eq. (7)'s subdominance of uniform K = 3 features with margin 0.001
+(the matchings' costs), and uniform random costs (no ties). Every problem
+has uniform marginals; seed 0. A loop over psd.emd is timed too.
 """
 import argparse
 import statistics
@@ -55,9 +62,12 @@ def main():
     parser.add_argument("sizes", nargs="*", type=int, default=[1000, 3000])
     parser.add_argument("--repeats", type=int, default=5)
     parser.add_argument("--sinkhorn", type=float, metavar="REG", help="compare entropic OT at this regularisation")
+    parser.add_argument("--batch", action="store_true", help="compare batched psd.emd with a loop over ot.emd")
     args = parser.parse_args()
     if args.sinkhorn:
         return compare_sinkhorn(args)
+    if args.batch:
+        return compare_batch(args)
     print(f"numpy {np.__version__}, POT {ot.__version__}, psd {psd.__version__}")
     print("| N x N | psd.emd best / median (s) | ot.emd best / median (s) | ratio (best) | psd value | POT value | |diff| |")
     print("|---|---|---|---|---|---|---|")
@@ -69,6 +79,33 @@ def main():
         print(f"| {n} | {best['psd']:.3f} / {median['psd']:.3f} | {best['pot']:.3f} / {median['pot']:.3f} | "
               f"{best['psd'] / best['pot']:.2f} | {values['psd']:.12g} | {values['pot']:.12g} | "
               f"{abs(values['psd'] - values['pot']):.1e} |")
+
+
+def batch_instance(count, n, m, kind):
+    rng = np.random.default_rng(0)
+    if kind == "uniform":
+        return rng.random((count, n, m))
+    return np.stack([psd.subdominance_matrix(rng.random((n, 3)), rng.random((m, 3)), margin=1e-3) for _ in range(count)])
+
+
+def compare_batch(args):
+    print(f"numpy {np.__version__}, POT {ot.__version__}, psd {psd.__version__}; {args.repeats} repeats")
+    print("| problems | costs | loop over ot.emd best / median (ms) | psd.emd batch best / median (ms) | "
+          "speed-up (best) | loop over psd.emd best (ms) | max |value diff| |")
+    print("|---|---|---|---|---|---|---|")
+    for count, n, m in ((1000, 30, 10), (100, 240, 30)):
+        for kind in ("subdominance", "uniform"):
+            costs = batch_instance(count, n, m, kind)
+            a, b = np.full(n, 1.0 / n), np.full(m, 1.0 / m)
+            best, median, plans = alternate([
+                ("pot", lambda: [ot.emd(a, b, costs[p]) for p in range(count)]),
+                ("batch", lambda: psd.emd(a, b, costs)),
+                ("psd loop", lambda: [psd.emd(a, b, costs[p]) for p in range(count)])], args.repeats)
+            pot = np.array([(g * c).sum() for g, c in zip(plans["pot"], costs)])
+            ours = (plans["batch"] * costs).sum(axis=(1, 2))
+            print(f"| {count} of {n} x {m} | {kind} | {1e3 * best['pot']:.1f} / {1e3 * median['pot']:.1f} | "
+                  f"{1e3 * best['batch']:.1f} / {1e3 * median['batch']:.1f} | {best['pot'] / best['batch']:.1f}x | "
+                  f"{1e3 * best['psd loop']:.1f} | {np.abs(pot - ours).max():.1e} |")
 
 
 def marginal_error(plan, a):

@@ -6,7 +6,7 @@ Checking only (never a runtime dependency). Needs Debian's Python with POT:
 Usage: /usr/bin/python3 scripts/compare_pot.py build/bin/psd [N] [--m M] [--solver exact|sinkhorn|quadratic]
            [--reg R] [--margin BETA] [--out csv|npy] [--repeats 3]
 
-Writes an N-row and an M-row feature file (K = 3, uniform in [0,1), seed 0;
+Writes an N-row and an M-row feature file (K = 3, uniform in [0,1), seed 0 or --seed;
 M = N unless --m). Then times,
 the same way (a fresh process, wall clock, best of 3), the two commands a user
 would run on them, each reading both CSV files, solving the matched
@@ -33,6 +33,7 @@ plans' marginal errors.
 """
 import argparse
 import csv
+import resource
 import subprocess
 import sys
 import tempfile
@@ -95,12 +96,13 @@ parser.add_argument("--reg", type=float, help="sinkhorn's epsilon (default 0.01)
 parser.add_argument("--margin", type=float, default=0.0, help="beta of eq. (7)")
 parser.add_argument("--out", choices=["csv", "npy"], default="csv", help="psd's plan file (sinkhorn and quadratic; exact writes csv)")
 parser.add_argument("--repeats", type=int, default=3, help="runs of each command; the best is reported")
+parser.add_argument("--seed", type=int, default=0, help="numpy seed of the two feature files (imitator's first)")
 args = parser.parse_args()
 n = args.n
 m = args.m or n
 if args.reg is None:
     args.reg = 0.001 if args.solver == "quadratic" else 0.01
-rng = np.random.default_rng(0)
+rng = np.random.default_rng(args.seed)
 x, y = rng.random((n, 3)), rng.random((m, 3))
 
 with tempfile.TemporaryDirectory() as d:
@@ -116,6 +118,7 @@ with tempfile.TemporaryDirectory() as d:
     if args.solver != "exact":
         command += ["--solver", args.solver, "--reg", repr(args.reg)] + (["--dense"] if args.out == "npy" else [])
     psd_time, out = best_of(command + ["--out", plan_file], args.repeats)
+    psd_peak_mb = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss / 1024  # psd's runs only: POT's come after
     psd_value = float(out.split(":")[1].split()[0])
     pot_time, out = best_of([sys.executable, f"{d}/pot_match.py", d, args.solver, repr(args.reg), repr(args.margin)],
                             args.repeats)
@@ -137,4 +140,4 @@ print(f"{n} x {m}, {args.solver}: psd value {psd_value:.12g}, POT value {pot_val
       + ("" if plan_difference is None else f", largest plan difference {plan_difference:.2e}") + marginals)
 print(f"end to end (CSV in, plan out as {args.out if args.solver != 'exact' else 'csv'}, best of {args.repeats}): psd match "
       f"{psd_time * 1000:.0f} ms, numpy + POT {version} {pot_time * 1000:.0f} ms (ratio psd / POT {psd_time / pot_time:.2f}); "
-      f"{what} alone {pot_solve * 1000:.1f} ms")
+      f"{what} alone {pot_solve * 1000:.1f} ms; psd match peak RSS {psd_peak_mb:.0f} MB (seed {args.seed})")
