@@ -62,6 +62,26 @@ void BM_ExactOT(benchmark::State& state) {
 }
 BENCHMARK(BM_ExactOT)->Args({30, 10})->Args({100, 100})->Args({1000, 1000})->Args({3000, 3000})->Unit(benchmark::kMillisecond);
 
+// dominance::match's exact solver on N x N, uniform K = 3 features, beta = 0:
+// range(1) 1 prices from a dense copy of the cost (the default below 64 MiB),
+// 0 from the features (dense_cost_bytes = 0); the same pivots either way
+void BM_ExactMatch(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  psd::Rng rng(1);
+  const auto imit = uniform_features(rng, n, 3), demos = uniform_features(rng, n, 3);
+  psd::dominance::MatchOptions o;
+  if (state.range(1) == 0) o.dense_cost_bytes = 0;
+  long pivots = 0;
+  for (auto _ : state) {
+    const auto r = psd::dominance::match(imit, demos, o);
+    pivots = r.iterations;
+    benchmark::DoNotOptimize(r.value);
+  }
+  state.counters["pivots"] = static_cast<double>(pivots);
+  state.SetLabel(state.range(1) ? "dense copy" : "from the features");
+}
+BENCHMARK(BM_ExactMatch)->ArgsProduct({{1000}, {0, 1}})->Unit(benchmark::kMillisecond);
+
 // Many small exact problems at once (ot::solve_exact_batch on psd's work
 // queue): range(0) problems of range(1) x range(2), uniform weights;
 // range(3) 0: uniform random costs, 1: subdominance costs of uniform K = 3
