@@ -3,8 +3,9 @@
 
 import dataclasses
 import json
+import numbers
 import os
-from typing import Any, Dict, Mapping, Tuple, Union
+from typing import Any, Dict, Mapping, Sequence, Tuple, Union
 
 from ._psd import _train_run_options
 from .envs import PointBot
@@ -62,6 +63,31 @@ class TrainConfig:
     env: str = PointBot.id
     demos: str = ""
     init: str = ""
+
+    def __post_init__(self) -> None:
+        # the types here, the values by the library (checked_options), so that a
+        # mistake is reported when the config is made, naming its field
+        for field in dataclasses.fields(self):
+            value = getattr(self, field.name)
+            if field.type in (int, "int"):
+                if isinstance(value, bool) or not isinstance(value, numbers.Integral):
+                    raise TypeError(f"TrainConfig.{field.name}: expected an integer, got {type(value).__name__}")
+                setattr(self, field.name, int(value))
+            elif field.type in (float, "float"):
+                if isinstance(value, bool) or not isinstance(value, numbers.Real):
+                    raise TypeError(f"TrainConfig.{field.name}: expected a number, got {type(value).__name__}")
+                setattr(self, field.name, float(value))
+            elif field.type in (str, "str"):
+                if not isinstance(value, str):
+                    raise TypeError(f"TrainConfig.{field.name}: expected a string, got {type(value).__name__}")
+            else:  # feature_scale (numbers) and hidden (integers)
+                kind = numbers.Integral if field.name == "hidden" else numbers.Real
+                if isinstance(value, (str, bytes)) or not isinstance(value, Sequence) or \
+                        any(isinstance(v, bool) or not isinstance(v, kind) for v in value):
+                    raise TypeError(f"TrainConfig.{field.name}: expected a sequence of "
+                                    f"{'integers' if kind is numbers.Integral else 'numbers'}, got {value!r}")
+                setattr(self, field.name, tuple(int(v) if kind is numbers.Integral else float(v) for v in value))
+        self.checked_options()
 
     def options(self) -> Dict[str, Any]:
         """config.json's "options" object: what the library reads."""

@@ -169,6 +169,11 @@ def register(id: str, entry_point: Any, max_episode_steps: Optional[int] = None,
         raise ValueError(f"register: id must be a non-empty string, got {id!r}")
     if id in registry:
         raise ValueError(f"register: {id!r} is already registered")
+    if not (callable(entry_point) or (isinstance(entry_point, str) and entry_point.count(":") == 1)):
+        raise TypeError(f"register: entry_point must be a callable or 'module:attribute', got {entry_point!r}")
+    if max_episode_steps is not None and (isinstance(max_episode_steps, bool) or not isinstance(max_episode_steps, int)
+                                          or max_episode_steps < 1):
+        raise ValueError(f"register: max_episode_steps must be None or an integer >= 1, got {max_episode_steps!r}")
     registry[id] = EnvSpec(id, entry_point, kwargs, max_episode_steps)
 
 
@@ -225,13 +230,21 @@ class Reacher(Environment):
 def read_steps_csv(path: Any, env: Environment) -> List[Trajectory]:
     """Demonstrations of `env` from <stem>.csv beside its <stem>_steps.csv (the
     demo,t,o...,a... files the experiments ship and psd generate writes)."""
+    _require_environment(env, "read_steps_csv")
     return env.read_steps_csv(path)
 
 
 def write_steps_csv(path: Any, trajectories: Sequence[Trajectory], env: Environment,
                     labels: Optional[Sequence[str]] = None) -> None:
     """Writes <stem>.csv (features, labels) and <stem>_steps.csv, what psd train --demos reads."""
+    _require_environment(env, "write_steps_csv")
     env.write_steps_csv(trajectories, path, labels)
+
+
+def _require_environment(env: Any, function: str) -> None:
+    if not isinstance(env, Environment):
+        raise TypeError(f"{function}: env must be a built-in psd environment (psd.envs.make(...)), "
+                        f"got {type(env).__name__}")
 
 
 class VectorEnv:

@@ -32,6 +32,8 @@ def to_torch(policy: GaussianMlpPolicy) -> Any:
     outputs, clamped to [-20, 2] as psd clamps it."""
     import torch
 
+    if not isinstance(policy, GaussianMlpPolicy):
+        raise TypeError(f"to_torch: policy must be a psd.GaussianMlpPolicy, got {type(policy).__name__}")
     spec = json.loads(policy.to_json())
     sizes: List[int] = spec["layer_sizes"]
     state_std = spec.get("std", "global") == "state"
@@ -72,6 +74,8 @@ def from_torch(module: Any, log_std: Optional[Any] = None) -> GaussianMlpPolicy:
     its forward pass is the policy built."""
     import torch
 
+    if not isinstance(module, torch.nn.Module):
+        raise TypeError(f"from_torch: module must be a torch.nn.Module, got {type(module).__name__}")
     linears = [m for m in module.modules() if isinstance(m, torch.nn.Linear)]
     if not linears:
         raise ValueError("from_torch: the module has no nn.Linear layers")
@@ -132,6 +136,12 @@ class TrainResult:
     per iteration with the columns of psd train --log, unrounded)."""
 
     def __init__(self, raw: Dict[str, Any]) -> None:
+        if not isinstance(raw, dict):
+            raise TypeError(f"TrainResult is made by psd.train (from its result dict), not from {type(raw).__name__}")
+        missing = [k for k in ("policy", "final_policy", "best_iteration", "best_objective", "best_alpha", "log")
+                   if k not in raw]
+        if missing:
+            raise ValueError(f"TrainResult: the result dict lacks {', '.join(missing)}")
         self.policy: GaussianMlpPolicy = raw["policy"]
         self.final_policy: GaussianMlpPolicy = raw["final_policy"]
         self.best_iteration: int = raw["best_iteration"]

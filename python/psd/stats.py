@@ -19,6 +19,7 @@ from __future__ import annotations
 import dataclasses
 from typing import Any, Callable, List, Sequence, Union
 
+import numpy as np
 import numpy.typing as npt
 
 from . import _psd
@@ -113,4 +114,7 @@ def wilcoxon(differences: npt.ArrayLike) -> TestResult:
 
 def holm(p_values: Sequence[float]) -> List[float]:
     """Holm's step-down adjusted p-values, in the given order."""
-    return list(_psd._stats_holm(list(p_values)))
+    values = np.asarray(p_values, dtype=np.float64)
+    if values.ndim != 1:
+        raise ValueError(f"holm: p_values must be one-dimensional, got shape {values.shape}")
+    return list(_psd._stats_holm(values.tolist()))

@@ -10,9 +10,18 @@
 namespace psd::python {
 
 namespace {
-std::vector<std::string> strings_or_empty(const py::object& object) {
+std::vector<std::string> strings_or_empty(const py::object& object, const char* argument) {
   if (object.is_none()) return {};
-  return object.cast<std::vector<std::string>>();
+  const auto refuse = [&] {
+    return py::type_error(fmt::format("{}: expected None or a sequence of strings, got {}", argument,
+                                      py::str(py::type::of(object).attr("__name__")).cast<std::string>()));
+  };
+  if (py::isinstance<py::str>(object) || py::isinstance<py::bytes>(object)) throw refuse();
+  try {
+    return object.cast<std::vector<std::string>>();
+  } catch (const py::cast_error&) {
+    throw refuse();
+  }
 }
 }  // namespace
 
@@ -32,8 +41,8 @@ small next to the N x M matrices of the transport problems), and .features
 and .weights are read-only views of that copy, without a copy out.)doc")
       .def(py::init([](const py::object& features, const py::object& weights, const py::object& names,
                        const py::object& labels, const py::object& ids) {
-             return SampleSet(to_matrix(features, "features"), to_vector(weights, "weights"), strings_or_empty(names),
-                              strings_or_empty(labels), strings_or_empty(ids));
+             return SampleSet(to_matrix(features, "features"), to_vector(weights, "weights"), strings_or_empty(names, "names"),
+                              strings_or_empty(labels, "labels"), strings_or_empty(ids, "ids"));
            }),
            py::arg("features"), py::arg("weights") = py::none(), py::arg("names") = py::none(),
            py::arg("labels") = py::none(), py::arg("ids") = py::none())

@@ -144,3 +144,26 @@ def test_renamed_keywords_warn_and_give_the_same_numbers(two_modes):
         assert psd.evaluate(imitator=i, demos=d, threads=1) == psd.evaluate(imitator=i, demos=d, jobs=1)
     with pytest.raises(ValueError, match="give reg only"):
         psd.signal([[1.0, 2.0]], [[1.0, 1.0]], reg=0.1, lam=0.1)
+
+
+@pytest.mark.parametrize("call, error, message", [
+    (lambda: psd.SampleSet(np.ones((2, 2)), names="ab"), TypeError, "^names: expected None or a sequence of strings, got str"),
+    (lambda: psd.SampleSet(np.ones((2, 2)), labels=[1, 2]), TypeError, "^labels: expected None or a sequence of strings"),
+    (lambda: psd.TrainConfig(iterations="10"), TypeError, "^TrainConfig.iterations: expected an integer, got str"),
+    (lambda: psd.TrainConfig(iterations=True), TypeError, "^TrainConfig.iterations: expected an integer, got bool"),
+    (lambda: psd.TrainConfig(learning_rate=None), TypeError, "^TrainConfig.learning_rate: expected a number"),
+    (lambda: psd.TrainConfig(hidden=(64, 1.5)), TypeError, "^TrainConfig.hidden: expected a sequence of integers"),
+    (lambda: psd.TrainConfig(signal="best"), ValueError, "^signal: expected one of"),
+    (lambda: psd.TrainConfig(rollouts=0), ValueError, "rollouts"),
+    (lambda: psd.envs.register("mine/X-v0", 1.5), TypeError, "^register: entry_point must be a callable"),
+    (lambda: psd.envs.register("mine/X-v0", "module:Env", max_episode_steps=0), ValueError, "max_episode_steps"),
+    (lambda: psd.envs.read_steps_csv("demos.csv", "pointbot"), TypeError, "^read_steps_csv: env must be"),
+    (lambda: psd.envs.write_steps_csv("out", [], object()), TypeError, "^write_steps_csv: env must be"),
+    (lambda: psd.to_torch(np.ones(3)), TypeError, "^to_torch: policy must be a psd.GaussianMlpPolicy, got ndarray"),
+    (lambda: psd.from_torch([1, 2]), TypeError, "^from_torch: module must be a torch.nn.Module, got list"),
+    (lambda: psd.stats.holm([[0.1, 0.2]]), ValueError, "^holm: p_values must be one-dimensional"),
+    (lambda: psd.TrainResult([]), TypeError, "^TrainResult is made by psd.train"),
+])
+def test_wrong_types_and_values_name_the_argument(call, error, message):
+    with pytest.raises(error, match=message):
+        call()
