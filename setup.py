@@ -6,11 +6,13 @@ setuptools' build_temp, or, with PSD_CMAKE_BUILD_DIR set, that configured tree
 (only the target is brought up to date). CMake is told to use the Python
 that runs this build, so the module matches the interpreter it installs into.
 """
+import atexit
 import os
 import pathlib
 import shutil
 import subprocess
 import sys
+import tempfile
 
 from setuptools import Extension, setup
 from setuptools.command.build_ext import build_ext
@@ -47,9 +49,13 @@ class CMakeBuild(build_ext):
         shutil.copy2(built[0], target)
 
 
-# setuptools' own files (its build directories and the egg-info) go under
-# build/setuptools, beside CMake's tree, not into the sources
-STAGING = os.environ.get("PSD_SETUPTOOLS_DIR", str(SOURCE / "build" / "setuptools"))
+# setuptools' own files (its build directories, the egg-info and, without
+# PSD_CMAKE_BUILD_DIR, CMake's tree) go to a temporary folder (or
+# PSD_SETUPTOOLS_DIR), so that installing from a clone leaves the clone as it was
+STAGING = os.environ.get("PSD_SETUPTOOLS_DIR", "")
+if not STAGING:
+    STAGING = tempfile.mkdtemp(prefix="psd-setuptools-")
+    atexit.register(shutil.rmtree, STAGING, True)  # the wheel is already in pip's folder by then
 os.makedirs(STAGING, exist_ok=True)
 setup(ext_modules=[CMakeExtension("psd._psd")], cmdclass={"build_ext": CMakeBuild},
       options={"build": {"build_base": STAGING}, "egg_info": {"egg_base": STAGING}})

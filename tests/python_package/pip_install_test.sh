@@ -11,9 +11,18 @@ source_dir=$1 build_dir=$2 python=$3
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 "$python" -m venv --system-site-packages "$work/venv"
-# setuptools' staging directories in the temporary folder: the checkout stays clean
-PSD_CMAKE_BUILD_DIR=$build_dir PSD_SETUPTOOLS_DIR=$work/setuptools \
-  "$work/venv/bin/pip" install --no-build-isolation --no-index --no-deps -q "$source_dir"
+# installing from a clone leaves the clone as it was: a copy of the tracked
+# files (the clone a user has) is installed from, and nothing may appear in it
+clone=$work/clone
+mkdir -p "$clone"
+(cd "$source_dir" && git ls-files -z | xargs -0 cp --parents -t "$clone")
+listing() { (cd "$clone" && find . -printf '%p %s %T@\n' | sort); }
+before=$(listing)
+PSD_CMAKE_BUILD_DIR=$build_dir "$work/venv/bin/pip" install --no-build-isolation --no-index --no-deps -q "$clone"
+after=$(listing)
+if [[ "$before" != "$after" ]]; then
+  echo "pip install changed the clone:"; diff <(echo "$before") <(echo "$after") | head -20; exit 1
+fi
 installed=$("$work/venv/bin/pip" show -f psd)
 grep -q "psd/_psd" <<<"$installed" || { echo "pip did not install the extension: $installed"; exit 1; }
 cd "$work"
