@@ -262,6 +262,7 @@ class VectorEnv:
 
     def __init__(self, name: str, n: int, **spec: Any) -> None:
         self._core = _VecEnvCore(name, n, **spec)
+        self._name, self._spec = name, dict(spec)
         self.num_envs: int = self._core.num_envs
         self.feature_names: List[str] = list(self._core.feature_names)
         inf = np.full(self._core.observation_size, np.inf, dtype=np.float32)
@@ -285,6 +286,11 @@ class VectorEnv:
         done = np.logical_or(terminated, truncated)
         infos = {"features": features, "final_observation": final_obs, "episode_features": final_features, "_final": done}
         return obs, -features.sum(axis=1), np.asarray(terminated), np.asarray(truncated), infos
+
+    def built_in(self) -> Environment:
+        """One copy, as psd.envs.make gives it (what psd.train steps in C++)."""
+        env: Environment = make(self._name, **self._spec)
+        return env
 
     def close(self) -> None:
         pass

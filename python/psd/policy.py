@@ -180,8 +180,11 @@ def _train_on_python_env(env: Any, demos: Sequence[Any], features: Callable[[Any
                          feature_names: Optional[Sequence[str]], max_episode_steps: Optional[int],
                          policy: Optional[GaussianMlpPolicy], args: _TrainArgs,
                          callback: Optional[Callable[..., Optional[bool]]]) -> Dict[str, Any]:
-    n_obs = int(np.prod(env.observation_space.shape))
-    n_act = int(np.prod(env.action_space.shape))
+    vector = _is_vector_env(env)
+    observation_space = env.single_observation_space if vector else env.observation_space
+    action_space = env.single_action_space if vector else env.action_space
+    n_obs = int(np.prod(observation_space.shape))
+    n_act = int(np.prod(action_space.shape))
     spec = getattr(env, "spec", None)
     max_steps = int(max_episode_steps or getattr(spec, "max_episode_steps", None) or
                     getattr(env, "max_episode_steps", None) or 1000)
@@ -225,9 +228,114 @@ def _train_on_python_env(env: Any, demos: Sequence[Any], features: Callable[[Any
             out.append(Trajectory(obs_array[:-1], act_array, f, bool(terminated)))
         return out
 
+    def episode_of(record: Dict[str, Any], terminated: bool, truncated: bool) -> Trajectory:
+        obs_array, act_array = np.array(record["obs"]), np.array(record["acts"])
+        episode: Dict[str, Any] = {"obs": obs_array, "acts": act_array, "infos": record["infos"],
+                                   "rewards": np.array(record["rewards"]), "terminated": terminated,
+                                   "truncated": truncated}
+        f = np.asarray(features(episode), dtype=np.float64).reshape(-1)
+        return Trajectory(obs_array[:-1], act_array, f, terminated)
+
+    def collect_vector(current: GaussianMlpPolicy, seed: int, episodes: Sequence[int]) -> List[Trajectory]:
+        # num_envs episodes at a time, copy c reset with episode c's seed, each copy acting with that
+        # episode's noise: the episodes of the one-environment path, whatever num_envs. A copy whose episode
+        # has ended (and the spare copies of a last, short group) is stepped on with a neutral action and not
+        # read until the whole group is done, so either of Gymnasium's autoreset modes is right.
+        n = int(env.num_envs)
+        neutral = _neutral_action(action_space)
+        out: List[Trajectory] = []
+        for start in range(0, len(episodes), n):
+            group = list(episodes[start:start + n])
+            seeds = [_episode_seed(seed, i) for i in group]
+            obs, _ = env.reset(seed=seeds + seeds[-1:] * (n - len(group)))
+            obs = np.asarray(obs, dtype=np.float64).reshape(n, -1)
+            actors = [_EpisodeActor(current, seed, i) for i in group]
+            records: List[Dict[str, Any]] = [{"obs": [obs[c]], "acts": [], "infos": [], "rewards": []}
+                                             for c in range(len(group))]
+            done: List[Optional[Trajectory]] = [None] * len(group)
+            for _ in range(max_steps):
+                actions = np.tile(neutral, (n, 1))
+                for c, actor in enumerate(actors):
+                    if done[c] is None:
+                        actions[c] = np.asarray(actor.act(records[c]["obs"][-1]), dtype=np.float64).reshape(-1)
+                result = env.step(actions.reshape((n,) + tuple(action_space.shape)))
+                if len(result) != 5:
+                    raise ValueError("train: a vector env's step must return Gymnasium's (obs, rewards, terminated, "
+                                     f"truncated, infos), got {len(result)} values")
+                obs, rewards, terminated, truncated, infos = result
+                obs = np.asarray(obs, dtype=np.float64).reshape(n, -1)
+                for c in range(len(group)):
+                    if done[c] is not None:
+                        continue
+                    ended = bool(terminated[c]) or bool(truncated[c])
+                    final = _final_of(infos, c) if ended else None
+                    records[c]["acts"].append(actions[c].copy())
+                    records[c]["obs"].append(obs[c] if final is None or final[0] is None else
+                                             np.asarray(final[0], dtype=np.float64).ravel())
+                    records[c]["infos"].append(final[1] if final is not None and final[1] is not None
+                                               else _info_of(infos, c))
+                    records[c]["rewards"].append(float(rewards[c]))
+                    if ended:
+                        done[c] = episode_of(records[c], bool(terminated[c]), bool(truncated[c]))
+                if all(d is not None for d in done):
+                    break
+            else:
+                raise RuntimeError(f"train: an episode did not end within {max_steps} steps "
+                                   "(set max_episode_steps, or let the environment truncate)")
+            out.extend(d for d in done if d is not None)
+        return out
+
     raw: Dict[str, Any] = _train_external(n_obs, n_act, names, demo_trajectories, labels, policy, args, callback,
-                                          collect)
+                                          collect_vector if vector else collect)
     return raw
+
+
+def _is_vector_env(env: Any) -> bool:
+    """Gymnasium's vector interface: num_envs and the single spaces."""
+    return hasattr(env, "num_envs") and hasattr(env, "single_observation_space") and hasattr(env, "single_action_space")
+
+
+def _neutral_action(space: Any) -> npt.NDArray[Any]:
+    """The middle of a box (0 where it is unbounded): what a finished copy of a vector env is stepped with."""
+    shape = tuple(space.shape)
+    low = np.broadcast_to(np.asarray(getattr(space, "low", np.zeros(shape)), dtype=np.float64), shape).reshape(-1)
+    high = np.broadcast_to(np.asarray(getattr(space, "high", np.zeros(shape)), dtype=np.float64), shape).reshape(-1)
+    middle = np.where(np.isfinite(low) & np.isfinite(high), (low + high) / 2, 0.0)
+    return np.where(np.isfinite(low) & ~np.isfinite(high), low, np.where(~np.isfinite(low) & np.isfinite(high), high,
+                                                                          middle))
+
+
+def _final_of(infos: Any, c: int) -> Optional[Tuple[Any, Any]]:
+    """(final observation, final info) of copy c from a same-step autoreset (Gymnasium 0.29's
+    final_observation / final_info with their _ masks, or psd's _final), None without them."""
+    if not isinstance(infos, dict):
+        return None
+    mask = infos.get("_final_observation", infos.get("_final"))
+    if mask is None or not bool(np.asarray(mask)[c]):
+        return None
+    observation = infos["final_observation"][c] if "final_observation" in infos else None
+    info = infos["final_info"][c] if "final_info" in infos else None
+    return observation, info
+
+
+def _info_of(infos: Any, c: int) -> Dict[str, Any]:
+    """Copy c's entries of a vector env's infos dict (Gymnasium: arrays with _key masks)."""
+    if isinstance(infos, (list, tuple)):
+        return dict(infos[c])
+    if not isinstance(infos, dict):
+        return {}
+    out = {}
+    for key, value in infos.items():
+        if key.startswith("_") or key in ("final_observation", "final_info"):
+            continue
+        mask = infos.get("_" + key)
+        if mask is not None and not bool(np.asarray(mask)[c]):
+            continue
+        try:
+            out[key] = value[c]
+        except (TypeError, IndexError, KeyError):
+            out[key] = value
+    return out
 
 
 Callback = Callable[..., Optional[bool]]
@@ -303,6 +411,13 @@ def train(env: Any, demos: Union[str, "os.PathLike[str]", Sequence[Any]], *,
     objective, elapsed time and ETA. Ctrl-C stops the run with
     KeyboardInterrupt (with a checkpoint path, resume=True continues it).
 
+    A vector environment (Gymnasium's interface: num_envs,
+    single_observation_space, single_action_space, reset(seed=[...]) and a
+    step over num_envs actions) steps num_envs episodes per call, each copy
+    reset with its episode's seed: the same episodes, and so the same
+    result, as one copy of it gives. psd.envs.make_vec's trains as its
+    built-in environment does.
+
     For your own environment the episodes are stepped in Python, everything
     else runs in C++ as for the built-in ones (behaviour cloning, the
     matching, the signal, alpha, Adam, model selection, checkpoints), with
@@ -332,13 +447,17 @@ def train(env: Any, demos: Union[str, "os.PathLike[str]", Sequence[Any]], *,
     if progress:
         callback = _with_progress(callback, run.iterations)
     args = _TrainArgs(json.dumps(run.options()), None if checkpoint is None else os.fspath(checkpoint), resume)
+    built_in = getattr(env, "built_in", None)
+    if callable(built_in):  # psd.envs.make_vec's: its environment trains in C++ as psd.envs.make's does
+        env = built_in()
     core = getattr(env, "_core", None)
     if core is not None:
         demos_arg: Any = os.fspath(demos) if isinstance(demos, (str, os.PathLike)) else list(demos)
         return TrainResult(core.train(demos_arg, policy, args, callback))
-    if not (hasattr(env, "reset") and hasattr(env, "step") and hasattr(env, "observation_space")
-            and hasattr(env, "action_space")):
-        raise ValueError("train: env needs Gymnasium's reset, step, observation_space and action_space")
+    if not (hasattr(env, "reset") and hasattr(env, "step") and
+            ((hasattr(env, "observation_space") and hasattr(env, "action_space")) or _is_vector_env(env))):
+        raise ValueError("train: env needs Gymnasium's reset, step, observation_space and action_space "
+                         "(or a vector env's num_envs, single_observation_space and single_action_space)")
     features_fn = features or getattr(env, "features", None)
     if not callable(features_fn):
         raise ValueError("train: give features=callable(trajectory) (or an env with a features method)")

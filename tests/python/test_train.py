@@ -289,6 +289,69 @@ def test_train_on_your_own_environment_steps_it_in_python_and_gives_the_built_in
         psd.train(Endless(), demos, features=pointbot_features, **args)
 
 
+class UserVectorEnv:
+    """n HiddenPointBots behind Gymnasium's vector interface, autoresetting as Gymnasium 0.29 does (same
+    step: the new episode's first observation, the finished one's in final_observation / final_info) or,
+    with next_step, as Gymnasium 1.0 does (the final observation returned, the copy reset on the next step)."""
+
+    def __init__(self, n, next_step=False):
+        self.envs = [HiddenPointBot() for _ in range(n)]
+        self.num_envs, self.next_step = n, next_step
+        self.single_observation_space = self.envs[0].observation_space
+        self.single_action_space = self.envs[0].action_space
+        self.pending = [False] * n
+        self.calls = 0
+
+    def reset(self, seed=None, options=None):
+        seeds = seed if isinstance(seed, list) else [seed] * self.num_envs
+        self.pending = [False] * self.num_envs
+        return np.stack([e.reset(seed=s)[0] for e, s in zip(self.envs, seeds)]), {}
+
+    def step(self, actions):
+        self.calls += 1
+        obs, rewards, terminated, truncated = [], [], [], []
+        infos = {"episode_features": [None] * self.num_envs, "_episode_features": np.zeros(self.num_envs, bool),
+                 "final_observation": [None] * self.num_envs, "final_info": [None] * self.num_envs,
+                 "_final_observation": np.zeros(self.num_envs, bool)}
+        for c, env in enumerate(self.envs):
+            if self.next_step and self.pending[c]:
+                o, _ = env.reset()
+                self.pending[c] = False
+                obs.append(o), rewards.append(0.0), terminated.append(False), truncated.append(False)
+                continue
+            o, r, term, trunc, info = env.step(actions[c])
+            if "episode_features" in info:
+                infos["episode_features"][c], infos["_episode_features"][c] = info["episode_features"], True
+            if (term or trunc) and not self.next_step:
+                infos["final_observation"][c], infos["final_info"][c] = o, info
+                infos["_final_observation"][c] = True
+                o, _ = env.reset()
+            elif term or trunc:
+                self.pending[c] = True
+            obs.append(o), rewards.append(r), terminated.append(term), truncated.append(trunc)
+        return np.stack(obs), np.array(rewards), np.array(terminated), np.array(truncated), infos
+
+
+@pytest.mark.parametrize("n, next_step", [(4, False), (5, True), (1, False)])
+def test_train_on_your_own_vector_environment_steps_n_episodes_per_call_with_the_same_result(n, next_step):
+    demos = psd.envs.PointBot().read_steps_csv(POINTBOT_DEMOS)
+    args = dict(iterations=3, bc_iterations=50, rollouts=6, seed=5, learning_rate=1e-3)
+    one = psd.train(HiddenPointBot(), demos, features=pointbot_features, **args)
+    vec = UserVectorEnv(n, next_step)
+    mine = psd.train(vec, demos, features=pointbot_features, **args)
+    # the same episodes (each copy reset with its episode's seed, acting with its noise): the same policy
+    assert mine.policy.to_json() == one.policy.to_json()
+    assert [r["train/objective"] for r in mine.log] == [r["train/objective"] for r in one.log]
+    # about ceil(6 / n) groups of at most 100 steps per rollout batch, not 6 episodes one by one
+    assert vec.calls <= 4 * -(-6 // n) * 100
+
+
+def test_train_on_psds_vector_environment_is_the_built_in_run():
+    args = dict(iterations=3, bc_iterations=50, rollouts=6, seed=5, learning_rate=1e-3)
+    assert psd.train(psd.envs.make_vec("psd/PointBot-v0", 3), POINTBOT_DEMOS, **args).policy.to_json() == \
+        psd.train(psd.envs.PointBot(), POINTBOT_DEMOS, **args).policy.to_json()
+
+
 def test_a_train_config_is_the_json_psd_train_reads_and_writes(tmp_path, cli):
     config = psd.TrainConfig(iterations=4, bc_iterations=50, rollouts=10, seed=7, learning_rate=1e-3, reg=2e-3)
     # psd train --config with psd.TrainConfig's JSON trains psd.train's policy
