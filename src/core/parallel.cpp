@@ -1,5 +1,7 @@
 #include "psd/core/parallel.hpp"
 
+#include "psd/core/interrupt.hpp"
+
 #include <algorithm>
 #include <atomic>
 #include <exception>
@@ -25,11 +27,18 @@ void run_in_parallel(std::size_t count, int jobs, const std::function<void(std::
   std::mutex mutex;
   std::exception_ptr failure;
   std::size_t failed_index = count;
+  bool interrupted = false;
+  std::atomic<bool> stop{false};
   std::atomic<std::size_t> next{0};
   auto worker = [&] {
-    for (std::size_t i = next++; i < count; i = next++) {
+    for (std::size_t i = next++; i < count && !stop; i = next++) {
       try {
         task(i);
+      } catch (const Interrupted&) {
+        // Ctrl-C seen by the calling thread's check: no new tasks start
+        stop = true;
+        std::lock_guard<std::mutex> lock(mutex);
+        interrupted = true;
       } catch (...) {
         std::lock_guard<std::mutex> lock(mutex);
         if (i < failed_index) {
@@ -39,13 +48,13 @@ void run_in_parallel(std::size_t count, int jobs, const std::function<void(std::
       }
     }
   };
-  if (width <= 1) {
-    worker();
-  } else {
-    std::vector<std::thread> pool;
-    for (std::size_t w = 0; w < width; ++w) pool.emplace_back(worker);
-    for (auto& t : pool) t.join();
-  }
+  // the calling thread is one of the workers: it is the one whose
+  // check_interrupt() sees an installed check (psd/core/interrupt.hpp)
+  std::vector<std::thread> pool;
+  for (std::size_t w = 1; w < width; ++w) pool.emplace_back(worker);
+  worker();
+  for (auto& t : pool) t.join();
+  if (interrupted) throw Interrupted();
   if (failure) std::rethrow_exception(failure);
 }
 

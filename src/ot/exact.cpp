@@ -70,23 +70,17 @@ std::vector<TransportResult> solve_exact_batch(const MatrixRef& a, const MatrixR
                           " stack of costs, got " + std::to_string(costs.rows()) + " x " + std::to_string(costs.cols()));
   if (jobs < 0) throw InvalidArgument("solve_exact_batch: jobs must be >= 0, got " + std::to_string(jobs));
   std::vector<TransportResult> results(static_cast<std::size_t>(count));
-  // in chunks of about 250 000 cost entries, so that this thread (the only
-  // one that may ask check_interrupt) asks between them: a chunk takes tens
-  // of milliseconds
-  const Eigen::Index chunk = std::max<Eigen::Index>(1, 250'000 / std::max<Eigen::Index>(1, n * m));
-  for (Eigen::Index first = 0; first < count; first += chunk) {
+  // the calling thread is one of the workers (run_in_parallel): its solves
+  // ask check_interrupt every 1024 pivots, and it asks between problems
+  run_in_parallel(results.size(), jobs, [&](std::size_t p) {
     check_interrupt();
-    const Eigen::Index size = std::min(chunk, count - first);
-    run_in_parallel(static_cast<std::size_t>(size), jobs, [&](std::size_t q) {
-      const Eigen::Index p = first + static_cast<Eigen::Index>(q);
-      try {
-        results[static_cast<std::size_t>(p)] =
-            solve_exact(a.row(p).transpose(), b.row(p).transpose(), costs.middleRows(p * n, n), options);
-      } catch (const InvalidArgument& e) {
-        throw InvalidArgument("problem " + std::to_string(p) + ": " + e.what());
-      }
-    });
-  }
+    const auto i = static_cast<Eigen::Index>(p);
+    try {
+      results[p] = solve_exact(a.row(i).transpose(), b.row(i).transpose(), costs.middleRows(i * n, n), options);
+    } catch (const InvalidArgument& e) {
+      throw InvalidArgument("problem " + std::to_string(p) + ": " + e.what());
+    }
+  });
   return results;
 }
 

@@ -28,6 +28,12 @@ CHILD = textwrap.dedent("""
                       checkpoint=checkpoint, checkpoint_every=5)
         elif what == "match":
             psd.match(imitator, demos)
+        elif what == "emd-batch":
+            # 48 problems of 1000 x 1000, about 5 s on one worker; the interrupt is seen inside a solve
+            psd.emd([], [], rng.random((48, 1000, 1000)), numThreads=1)
+        elif what == "dominance-rate":
+            # two workers: the calling thread is one of them, and its tasks see the check
+            psd.dominance_rate(imitator, demos, rng.dirichlet(np.ones(3), size=2000), jobs=2)
     except KeyboardInterrupt:
         print("interrupted", flush=True)
         sys.exit(0)
@@ -59,7 +65,7 @@ def interrupt(tmp_path: Path, what: str) -> str:
     return out
 
 
-@pytest.mark.parametrize("what", ["behavior-cloning", "train", "match"])
+@pytest.mark.parametrize("what", ["behavior-cloning", "train", "match", "emd-batch", "dominance-rate"])
 def test_ctrl_c_raises_keyboard_interrupt(tmp_path, what):
     assert "interrupted" in interrupt(tmp_path, what)
 

@@ -2,8 +2,11 @@
 // psd's one work queue: independent tasks 0..count-1 taken from a shared
 // counter by up to `jobs` worker threads (0: this process's share of the
 // cores, resolve_jobs), so a long task never holds the others back as a wave
-// would. Every task runs even if another fails; then the exception of the
-// lowest failing index is rethrown in the caller's thread. Results are the
+// would. The calling thread is one of the workers, so a task it runs sees
+// the interrupt check installed on it (psd/core/interrupt.hpp). Every task
+// runs even if another fails; then the exception of the lowest failing index
+// is rethrown in the caller's thread. Interrupted is the exception: no task
+// starts after it, and it is rethrown, whatever else failed. Results are the
 // caller's: a task writes its own slot, so the outcome does not depend on the
 // thread count.
 #include <cstddef>

@@ -32,7 +32,9 @@ TransportResult solve_exact(const Vector& a, const Vector& b, const MatrixRef& c
 // psd's work queue (psd/core/parallel.hpp) with `jobs` workers (0: this
 // process's share of the cores), and results[p] is problem p's whatever the
 // worker count. An invalid problem throws InvalidArgument naming its index
-// (the lowest such). Time: the sum of the B solves divided by the workers.
+// (the lowest such); an installed interrupt check (psd/core/interrupt.hpp)
+// stops it with Interrupted, within the calling thread's solve and before
+// the next problem. Time: the sum of the B solves divided by the workers.
 std::vector<TransportResult> solve_exact_batch(const MatrixRef& a, const MatrixRef& b, const MatrixRef& costs,
                                                const ExactOptions& options = {}, int jobs = 0);
 
