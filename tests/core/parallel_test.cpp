@@ -2,10 +2,15 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
+#include <thread>
+
 #include <atomic>
 #include <stdexcept>
 #include <string>
 #include <vector>
+
+#include "psd/core/interrupt.hpp"
 
 namespace psd {
 
@@ -31,6 +36,29 @@ TEST(RunInParallel, EachTaskRunsOnceWhateverTheThreadCount) {
   std::vector<int> seen(100, 0);
   run_in_parallel(seen.size(), 2, [&](std::size_t i) { seen[i] += 1; });
   for (int s : seen) EXPECT_EQ(s, 1);
+}
+
+TEST(RunInParallel, TheCallingThreadSeesItsInterruptCheckAndNoTaskStartsAfterIt) {
+  // the check is the caller's (thread-local): the caller must be one of the
+  // workers for Ctrl-C to reach a pooled call, and the queue must stop
+  for (int jobs : {1, 2}) {
+    std::atomic<int> started{0};
+    std::atomic<bool> asked_on_caller{false};
+    const auto caller = std::this_thread::get_id();
+    ScopedInterruptCheck stop([&] {
+      asked_on_caller = std::this_thread::get_id() == caller;
+      return true;
+    });
+    EXPECT_THROW(run_in_parallel(1000, jobs,
+                                 [&](std::size_t) {
+                                   ++started;
+                                   std::this_thread::sleep_for(std::chrono::milliseconds(1));
+                                   check_interrupt();
+                                 }),
+                 Interrupted);
+    EXPECT_TRUE(asked_on_caller.load());
+    EXPECT_LT(started.load(), 100) << jobs << " jobs";  // the queue stopped, it did not run all 1000
+  }
 }
 
 }  // namespace psd
