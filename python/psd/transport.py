@@ -97,5 +97,12 @@ def emd2(a: Any, b: Any, M: Any, processes: int = 1, numItermax: int = 100000, l
     return value, info
 
 
-emd.__doc__ = _psd.emd.__doc__
-emd2.__doc__ = _psd.emd2.__doc__
+def _without_signature(doc: Any) -> str:
+    """pybind11's docstring less its first line, the C++ signature (help() shows the Python one)."""
+    text = str(doc or "")
+    first, _, rest = text.partition("\n")
+    return rest.lstrip("\n") if "(" in first and ")" in first else text
+
+
+emd.__doc__ = _without_signature(_psd.emd.__doc__)
+emd2.__doc__ = _without_signature(_psd.emd2.__doc__)
