@@ -57,12 +57,12 @@ class TestResult:
 
 
 def mean(x: npt.ArrayLike) -> float:
-    """The sample mean."""
+    """The sample mean of x (1-D, finite, at least one value), as psd::stats::mean."""
     return float(_psd._stats_mean(x))
 
 
 def median(x: npt.ArrayLike) -> float:
-    """The median."""
+    """The median of x (1-D, finite; the mean of the middle two for an even count), as psd::stats::median."""
     return float(_psd._stats_median(x))
 
 
