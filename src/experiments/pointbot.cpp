@@ -5,8 +5,8 @@
 
 #include <map>
 #include <memory>
-#include <mutex>
 
+#include "environment_cache.hpp"
 #include "pointbot_figures.hpp"
 #include "psd/core/error.hpp"
 #include "psd/experiments/pointbot_data.hpp"
@@ -77,14 +77,9 @@ std::unique_ptr<env::Environment> make_pointbot(const nlohmann::json& options) {
 }  // namespace
 
 const env::PointBot& pointbot_environment(const nlohmann::json& options) {
-  // one object per set of options, for the program's life (experiments hold pointers to them)
-  static std::mutex mutex;
-  static std::map<std::string, std::unique_ptr<env::PointBot>> made;
-  const std::lock_guard<std::mutex> lock(mutex);
-  const nlohmann::json given = options.is_null() ? nlohmann::json::object() : options;
-  std::unique_ptr<env::PointBot>& bot = made[given.dump()];
-  if (!bot) bot.reset(static_cast<env::PointBot*>(make_pointbot(given).release()));
-  return *bot;
+  return detail::cached_environment<env::PointBot>(options, [](const nlohmann::json& given) {
+    return std::unique_ptr<env::PointBot>(static_cast<env::PointBot*>(make_pointbot(given).release()));
+  });
 }
 
 PolicyExperiment pointbot_experiment(const PolicyExperimentOptions& options) {

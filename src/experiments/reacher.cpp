@@ -4,10 +4,9 @@
 #include <fmt/format.h>
 
 #include <cmath>
-#include <map>
 #include <memory>
-#include <mutex>
 
+#include "environment_cache.hpp"
 #include "psd/core/error.hpp"
 #include "psd/experiments/data_sets.hpp"
 #include "psd/experiments/reacher_data.hpp"
@@ -100,13 +99,7 @@ std::unique_ptr<env::Reacher> make_reacher(const nlohmann::json& options) {
 }  // namespace
 
 const env::Reacher& reacher_environment(const nlohmann::json& options) {
-  static std::mutex mutex;
-  static std::map<std::string, std::unique_ptr<env::Reacher>> made;
-  const std::lock_guard<std::mutex> lock(mutex);
-  const nlohmann::json given = options.is_null() ? nlohmann::json::object() : options;
-  std::unique_ptr<env::Reacher>& r = made[given.dump()];
-  if (!r) r = make_reacher(given);
-  return *r;
+  return detail::cached_environment<env::Reacher>(options, make_reacher);
 }
 
 PolicyExperiment reacher_experiment(const PolicyExperimentOptions& options) {
