@@ -43,7 +43,8 @@ psd_test(policy_test algo/gaussian_mlp_test.cpp algo/mlp_test.cpp algo/ppo_test.
 target_link_libraries(policy_test PRIVATE psd_algo)
 target_sources(policy_test PRIVATE algo/psd_policy_gradient_test.cpp)
 psd_experiments_test(pointbot_experiment_test experiments/pointbot_test.cpp experiments/readings_test.cpp
-                     experiments/registry_test.cpp experiments/learners_test.cpp experiments/aggregate_test.cpp)
+                     experiments/registry_test.cpp experiments/learners_test.cpp experiments/aggregate_test.cpp
+                     experiments/policy_tables_test.cpp)
 target_link_libraries(pointbot_experiment_test PRIVATE psd_environments)
 if(TARGET psd_mujoco)
   psd_test(mujoco_test env/reacher_test.cpp)

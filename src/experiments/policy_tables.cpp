@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "psd/core/error.hpp"
+#include "psd/stats/stats.hpp"
 #include "psd/dominance/pareto.hpp"
 #include "psd/dominance/stochastic.hpp"
 #include "psd/experiments/demonstration_statistics.hpp"
@@ -117,8 +118,21 @@ std::vector<PolicyRow> mean_over_seeds(const std::vector<std::vector<PolicyRow>>
       for (std::size_t c = 0; c < v.size(); ++c) square[c] += (v[c] - mean[c]) * (v[c] - mean[c]) / n;
     }
     for (double& s : square) s = std::sqrt(s);
+    std::vector<double> median(mean.size()), iqm(mean.size()), low(mean.size()), high(mean.size());
+    for (std::size_t c = 0; c < mean.size(); ++c) {
+      Vector column(static_cast<Eigen::Index>(per_seed.size()));
+      for (std::size_t t = 0; t < per_seed.size(); ++t) column[static_cast<Eigen::Index>(t)] = flatten(per_seed[t][r])[c];
+      median[c] = stats::median(column);
+      iqm[c] = stats::iqm(column);
+      low[c] = column.minCoeff();
+      high[c] = column.maxCoeff();
+    }
     static_cast<PolicyStats&>(out[r]) = unflatten(mean);
     out[r].sd = unflatten(square);
+    out[r].median = unflatten(median);
+    out[r].iqm = unflatten(iqm);
+    out[r].low = unflatten(low);
+    out[r].high = unflatten(high);
     out[r].seeds = static_cast<int>(per_seed.size());
   }
   return out;
@@ -135,6 +149,17 @@ std::string mean_sd_cell(double mean, double sd, int seeds, int digits) {
   return seeds > 1 ? fmt::format("{:.{}f} ± {:.{}f}", mean, digits, sd, digits) : fmt::format("{:.{}f}", mean, digits);
 }
 
+bool bimodal(const PolicyRow& row, double PolicyStats::*field) {
+  return row.seeds > 1 && row.low.*field <= kBimodalLow && row.high.*field >= kBimodalHigh;
+}
+
+std::string seeds_cell(const PolicyRow& row, double PolicyStats::*field, int digits) {
+  std::string cell = mean_sd_cell(row.*field, row.sd.*field, row.seeds, digits);
+  if (bimodal(row, field))
+    cell += fmt::format(" (median {:.{}f}, IQM {:.{}f})", row.median.*field, digits, row.iqm.*field, digits);
+  return cell;
+}
+
 std::string table_markdown(const std::vector<PolicyRow>& rows, const std::vector<std::string>& features,
                            const std::string& share_label) {
   std::string md = "| Policy | Pareto min | avg | max | stochastic (weak) | strict | strict, standardised θ | first-order per feature (" +
@@ -144,12 +169,11 @@ std::string table_markdown(const std::vector<PolicyRow>& rows, const std::vector
     std::vector<std::string> fo;
     for (std::size_t k = 0; k < r.first_order.size(); ++k) fo.push_back(fmt::format("{:.2f}", r.first_order[k]));
     md += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", r.method,
-                      mean_sd_cell(r.pareto_min, r.sd.pareto_min, r.seeds), mean_sd_cell(r.pareto_avg, r.sd.pareto_avg, r.seeds),
-                      mean_sd_cell(r.pareto_max, r.sd.pareto_max, r.seeds), mean_sd_cell(r.weak_rate, r.sd.weak_rate, r.seeds),
-                      mean_sd_cell(r.strict_rate, r.sd.strict_rate, r.seeds),
-                      mean_sd_cell(r.strict_rate_standardized, r.sd.strict_rate_standardized, r.seeds), fmt::join(fo, " / "),
-                      mean_sd_cell(r.mode_share, r.sd.mode_share, r.seeds, 2), paper(r.paper_min, false), paper(r.paper_avg, false),
-                      paper(r.paper_max, false), paper(r.paper_stochastic, false));
+                      seeds_cell(r, &PolicyStats::pareto_min), seeds_cell(r, &PolicyStats::pareto_avg),
+                      seeds_cell(r, &PolicyStats::pareto_max), seeds_cell(r, &PolicyStats::weak_rate),
+                      seeds_cell(r, &PolicyStats::strict_rate), seeds_cell(r, &PolicyStats::strict_rate_standardized),
+                      fmt::join(fo, " / "), seeds_cell(r, &PolicyStats::mode_share, 2), paper(r.paper_min, false),
+                      paper(r.paper_avg, false), paper(r.paper_max, false), paper(r.paper_stochastic, false));
   }
   return md;
 }

@@ -42,14 +42,24 @@ std::vector<PolicyRow> table2_rows(const env::Environment& env, const Demonstrat
                                    const std::vector<PaperRow>& paper, const EvaluationOptions& evaluation = {});
 
 
-// Row-wise mean and standard deviation over seeds (the tables must list the
-// same methods in the same order).
+// Row-wise mean and standard deviation over seeds, with the median, the
+// interquartile mean and the extremes (the tables must list the same
+// methods in the same order).
 std::vector<PolicyRow> mean_over_seeds(const std::vector<std::vector<PolicyRow>>& per_seed);
 
 using algo::progress_csv;  // progress_<learner>.csv of the PSD runs
 
 // "0.123" for one seed, "0.123 ± 0.045" (mean ± sd) for several.
 std::string mean_sd_cell(double mean, double sd, int seeds, int digits = 3);
+
+// A cell is bimodal when its seeds reach both ends of [0, 1] (every
+// PolicyStats number is a rate or a share): some at most kBimodalLow and
+// some at least kBimodalHigh (docs/statistics.md). The mean of such a cell
+// describes no seed, so its table cell adds the median and the IQM.
+inline constexpr double kBimodalLow = 0.1, kBimodalHigh = 0.9;
+bool bimodal(const PolicyRow& row, double PolicyStats::*field);
+// mean_sd_cell of row's field, then " (median m, IQM q)" when bimodal.
+std::string seeds_cell(const PolicyRow& row, double PolicyStats::*field, int digits = 3);
 
 // share_column / share_label: the name of PolicyStats::mode_share in CSV and Markdown.
 std::string table_markdown(const std::vector<PolicyRow>& rows, const std::vector<std::string>& feature_names,

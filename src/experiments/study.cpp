@@ -108,11 +108,10 @@ std::string study_markdown(const StudyOptions& o, const std::vector<StudyRow>& r
     md += "| Policy | Pareto min | avg | max | strict | strict, standardised θ | mode share |\n|---|---|---|---|---|---|---|\n";
     for (const char* m : kMethods) {
       const PolicyRow& p = find_row(r.report.table, m);
-      md += fmt::format("| {} | {} | {} | {} | {} | {} | {} |\n", p.method, mean_sd_cell(p.pareto_min, p.sd.pareto_min, p.seeds),
-                        mean_sd_cell(p.pareto_avg, p.sd.pareto_avg, p.seeds), mean_sd_cell(p.pareto_max, p.sd.pareto_max, p.seeds),
-                        mean_sd_cell(p.strict_rate, p.sd.strict_rate, p.seeds),
-                        mean_sd_cell(p.strict_rate_standardized, p.sd.strict_rate_standardized, p.seeds),
-                        mean_sd_cell(p.mode_share, p.sd.mode_share, p.seeds));
+      md += fmt::format("| {} | {} | {} | {} | {} | {} | {} |\n", p.method, seeds_cell(p, &PolicyStats::pareto_min),
+                        seeds_cell(p, &PolicyStats::pareto_avg), seeds_cell(p, &PolicyStats::pareto_max),
+                        seeds_cell(p, &PolicyStats::strict_rate), seeds_cell(p, &PolicyStats::strict_rate_standardized),
+                        seeds_cell(p, &PolicyStats::mode_share));
     }
     md += "\n";
     for (std::size_t c = 0; c < r.report.verdicts.size(); ++c) {

@@ -51,6 +51,9 @@ struct PolicyStats {
 struct PolicyRow : PolicyStats {
   std::string method;
   PolicyStats sd;  // standard deviation over seeds (population, /N); zeros for one seed
+  // over the seeds as well: median, interquartile mean (psd::stats::iqm) and
+  // the extremes; for one seed, each is the value itself
+  PolicyStats median, iqm, low, high;
   int seeds = 1;
   // the paper's values; NaN where the paper has no such row
   double paper_min = kNoValue, paper_avg = kNoValue, paper_max = kNoValue, paper_stochastic = kNoValue;
