@@ -296,7 +296,8 @@ def _is_vector_env(env: Any) -> bool:
 
 
 def _neutral_action(space: Any) -> npt.NDArray[Any]:
-    """The middle of a box (0 where it is unbounded): what a finished copy of a vector env is stepped with."""
+    """What a finished copy of a vector env is stepped with: the middle of a box, its finite bound where it
+    is bounded on one side only, 0 where it is unbounded."""
     shape = tuple(space.shape)
     low = np.broadcast_to(np.asarray(getattr(space, "low", np.zeros(shape)), dtype=np.float64), shape).reshape(-1)
     high = np.broadcast_to(np.asarray(getattr(space, "high", np.zeros(shape)), dtype=np.float64), shape).reshape(-1)
