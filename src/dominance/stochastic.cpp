@@ -10,6 +10,7 @@
 #include <fmt/format.h>
 
 #include "psd/core/error.hpp"
+#include "psd/core/interrupt.hpp"
 #include "psd/core/parallel.hpp"
 #include "sorted_rewards.hpp"
 
@@ -132,6 +133,7 @@ DominanceRate dominance_rate(const SampleSet& imitator, const SampleSet& demos, 
   constexpr int kChunk = 64;
   const double sign = reward_sign(sense);
   run_in_parallel(static_cast<std::size_t>((count + kChunk - 1) / kChunk), jobs, [&](std::size_t chunk) {
+    check_interrupt();  // Ctrl-C from Python: asked on the calling thread, one of the workers
     std::vector<Atom> imit, demo;
     std::vector<std::uint64_t> keys;
     Vector scores, theta;

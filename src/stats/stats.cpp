@@ -10,6 +10,7 @@
 #include <numeric>
 
 #include "psd/core/error.hpp"
+#include "psd/core/interrupt.hpp"
 #include "psd/core/parallel.hpp"
 #include "psd/core/rng.hpp"
 
@@ -44,6 +45,7 @@ std::vector<double> resample(const BootstrapOptions& o, const std::function<doub
   constexpr std::size_t kBlock = 64;  // resamples per task
   const std::size_t blocks = (out.size() + kBlock - 1) / kBlock;
   run_in_parallel(blocks, o.jobs, [&](std::size_t k) {
+    check_interrupt();  // Ctrl-C from Python: asked on the calling thread, one of the workers
     for (std::size_t b = k * kBlock; b < std::min(out.size(), (k + 1) * kBlock); ++b) {
       Rng rng = Rng::child(o.seed, b);
       out[b] = one(rng);

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include "psd/core/interrupt.hpp"
 #include "test_util.hpp"
 
 namespace psd::dominance {
@@ -49,6 +50,17 @@ TEST(DominanceRate, DoesNotDependOnThreadCount) {
     const auto single = stochastic_dominance(imit, demos, thetas.row(t).transpose(), Sense::kCost);
     ASSERT_EQ(single.weak, one.per_weight[t].weak);
     ASSERT_EQ(single.strict, one.per_weight[t].strict);
+  }
+}
+
+TEST(DominanceRate, StopsWhenTheCallersInterruptCheckSaysSo) {
+  Rng rng(42);
+  const SampleSet imit = test::random_set(rng, 40, 3, 6), demos = test::random_set(rng, 30, 3, 6);
+  Rng wr(6);
+  const Matrix thetas = random_simplex_weights(500, 3, wr);
+  for (int jobs : {1, 2}) {
+    ScopedInterruptCheck stop([] { return true; });
+    EXPECT_THROW(dominance_rate(imit, demos, thetas, Sense::kCost, jobs), Interrupted) << jobs << " jobs";
   }
 }
 

@@ -8,6 +8,7 @@
 #include "ot/clp_reference.hpp"
 #include "ot/network_simplex.hpp"
 #include "psd/core/error.hpp"
+#include "psd/core/interrupt.hpp"
 #include "test_util.hpp"
 
 namespace psd::ot {
@@ -129,6 +130,20 @@ TEST(ExactOT, BatchSolvesEachProblemAsAloneWhateverTheWorkers) {
     EXPECT_EQ(two[p].value, alone.value);
     expect_certified(two[p], ap, bp, cp);
   }
+}
+
+TEST(ExactOT, BatchStopsWhenTheCallersInterruptCheckSaysSo) {
+  // the calling thread is one of the workers and asks before each problem (psd/core/interrupt.hpp)
+  Rng rng(32);
+  const int count = 50, n = 20, m = 20;
+  Matrix costs(count * n, m);
+  for (int p = 0; p < count; ++p) costs.middleRows(p * n, n) = random_cost(rng, n, m, 0);
+  const Matrix a = Matrix::Constant(count, n, 1.0 / n), b = Matrix::Constant(count, m, 1.0 / m);
+  for (int jobs : {1, 2}) {
+    ScopedInterruptCheck stop([] { return true; });
+    EXPECT_THROW(solve_exact_batch(a, b, costs, {}, jobs), Interrupted) << jobs << " jobs";
+  }
+  EXPECT_EQ(solve_exact_batch(a, b, costs, {}, 2).size(), static_cast<std::size_t>(count));  // no check: all solved
 }
 
 TEST(ExactOT, BatchNamesTheProblemThatIsInvalid) {

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "psd/core/error.hpp"
+#include "psd/core/interrupt.hpp"
 #include "psd/core/rng.hpp"
 
 namespace psd::stats {
@@ -32,6 +33,16 @@ TEST(Stats, PointEstimatesByHand) {
   EXPECT_THROW(parse_statistic("mode"), InvalidArgument);
   EXPECT_THROW(mean(Vector()), InvalidArgument);
   EXPECT_THROW(median(v({1, NAN})), InvalidArgument);
+}
+
+TEST(Stats, TheBootstrapStopsWhenTheCallersInterruptCheckSaysSo) {
+  Vector x = Vector::LinSpaced(40, 0.0, 1.0);
+  BootstrapOptions o;
+  for (int jobs : {1, 2}) {
+    o.jobs = jobs;
+    ScopedInterruptCheck stop([] { return true; });
+    EXPECT_THROW(bootstrap_ci(x, function_of(Statistic::kMean), o), Interrupted) << jobs << " jobs";
+  }
 }
 
 TEST(Stats, BootstrapIntervalsAreSeededAndIndependentOfThreads) {
