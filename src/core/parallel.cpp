@@ -29,29 +29,33 @@ void run_in_parallel(std::size_t count, int jobs, const std::function<void(std::
   std::size_t failed_index = count;
   bool interrupted = false;
   std::atomic<bool> stop{false};
-  std::atomic<std::size_t> next{0};
-  auto worker = [&] {
-    for (std::size_t i = next++; i < count && !stop; i = next++) {
-      try {
-        task(i);
-      } catch (const Interrupted&) {
-        // Ctrl-C seen by the calling thread's check: no new tasks start
-        stop = true;
-        std::lock_guard<std::mutex> lock(mutex);
-        interrupted = true;
-      } catch (...) {
-        std::lock_guard<std::mutex> lock(mutex);
-        if (i < failed_index) {
-          failed_index = i;
-          failure = std::current_exception();
-        }
+  std::atomic<std::size_t> next{1};  // task 0 is the caller's (below)
+  auto run = [&](std::size_t i) {
+    try {
+      task(i);
+    } catch (const Interrupted&) {
+      // Ctrl-C seen by the calling thread's check: no new tasks start
+      stop = true;
+      std::lock_guard<std::mutex> lock(mutex);
+      interrupted = true;
+    } catch (...) {
+      std::lock_guard<std::mutex> lock(mutex);
+      if (i < failed_index) {
+        failed_index = i;
+        failure = std::current_exception();
       }
     }
   };
-  // the calling thread is one of the workers: it is the one whose
-  // check_interrupt() sees an installed check (psd/core/interrupt.hpp)
+  auto worker = [&] {
+    for (std::size_t i = next++; i < count && !stop; i = next++) run(i);
+  };
+  // the calling thread is one of the workers, the one whose check_interrupt()
+  // sees an installed check (psd/core/interrupt.hpp); it always runs task 0,
+  // so that a call with such a check is asked at least once whatever the
+  // other workers take
   std::vector<std::thread> pool;
   for (std::size_t w = 1; w < width; ++w) pool.emplace_back(worker);
+  if (count > 0) run(0);
   worker();
   for (auto& t : pool) t.join();
   if (interrupted) throw Interrupted();

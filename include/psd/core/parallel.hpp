@@ -2,8 +2,9 @@
 // psd's one work queue: independent tasks 0..count-1 taken from a shared
 // counter by up to `jobs` worker threads (0: this process's share of the
 // cores, resolve_jobs), so a long task never holds the others back as a wave
-// would. The calling thread is one of the workers, so a task it runs sees
-// the interrupt check installed on it (psd/core/interrupt.hpp). Every task
+// would. The calling thread is one of the workers and always runs task 0,
+// so the interrupt check installed on it (psd/core/interrupt.hpp) is seen by
+// every call whose tasks ask for it. Every task
 // runs even if another fails; then the exception of the lowest failing index
 // is rethrown in the caller's thread. Interrupted is the exception: no task
 // starts after it, and it is rethrown, whatever else failed. Results are the
