@@ -12,6 +12,7 @@
 
 #include "commands.hpp"
 #include "progress.hpp"
+#include "psd/algo/options_json.hpp"
 #include "psd/algo/psd_policy_gradient.hpp"
 #include "psd/core/distributed.hpp"
 #include "psd/core/error.hpp"
@@ -92,6 +93,13 @@ Runner add_train(CLI::App& app) {
          "PSD-alpha*'s step on alpha: ascent (adversarial) or descent")
       ->check(library_check("DIRECTION", [](const std::string& text) { algo::parse_alpha_update(text); }))
       ->default_str("ascent");
+  app.add_option_function<std::string>(
+         "--alpha-selection",
+         [&t](const std::string& text) { t.selection = nlohmann::json(text).get<algo::ModelSelection>(); },
+         "PSD-alpha*'s kept policy: current (lowest objective at its own alpha, C.2) or uniform (lowest objective at "
+         "the uniform alpha; docs/readings.md, alpha-selection)")
+      ->check(CLI::IsMember({"current", "uniform"}))
+      ->default_str(nlohmann::json(t.selection).get<std::string>());
   app.add_option("--seed", t.seed, "Seed of the rollouts (and of behaviour cloning)")->capture_default_str();
   app.add_option("--out", args->out, "The kept policy (lowest selection objective), psd-gaussian-mlp-1 JSON")->capture_default_str();
   app.add_option("--log", args->log,

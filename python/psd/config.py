@@ -25,14 +25,14 @@ class TrainConfig:
     average-subdominance), alpha ("fixed", or "learned": PSD-alpha*, JSON key
     "learn_alpha") with its alpha_update (ascent or descent),
     alpha_learning_rate (5e-4), alpha_floor (0.1) and the model selection
-    (uniform: the objective at the uniform alpha; current: at the
-    iteration's own), feature_scale (per-feature factor of alpha; empty: the
+    (current: the objective at the iteration's own alpha, C.2; uniform: at
+    the uniform alpha), feature_scale (per-feature factor of alpha; empty: the
     raw features), seed, checkpoint_every (iterations between checkpoints),
     bc_iterations (behaviour cloning's Adam steps when no policy is given),
     the policy behaviour cloning makes: hidden (its tanh layers, Appendix C:
-    (64, 64, 64, 64)), initial_std (0.5) and policy_std ("global": one log
-    std per action dimension; "state": a head of the network, as Appendix C
-    describes it),
+    (64, 64, 64, 64)), initial_std (0.5) and policy_std ("state": a head of the
+    network, as Appendix C describes it; "global": one log std per action
+    dimension),
     and for `psd train` the environment (env), the demonstrations' CSV
     (demos; empty: the shipped set) and the initial policy file (init).
 
@@ -52,14 +52,14 @@ class TrainConfig:
     alpha_update: str = "ascent"
     alpha_learning_rate: float = 5e-4
     alpha_floor: float = 0.1
-    selection: str = "uniform"
+    selection: str = "current"
     feature_scale: Tuple[float, ...] = ()
     seed: int = 0
     checkpoint_every: int = 100
     bc_iterations: int = 3000
     hidden: Tuple[int, ...] = (64, 64, 64, 64)
     initial_std: float = 0.5
-    policy_std: str = "global"
+    policy_std: str = "state"
     env: str = PointBot.id
     demos: str = ""
     init: str = ""

@@ -406,7 +406,8 @@ def train(env: Any, demos: Union[str, "os.PathLike[str]", Sequence[Any]], *,
     alpha_learning_rate (5e-4), reg (lambda, 1e-3), margin (beta, 1e-3),
     seed (0), checkpoint_every (100), and behaviour cloning's policy:
     hidden ((64, 64, 64, 64), Appendix C), initial_std (0.5), policy_std
-    ("global", or "state": the standard deviation a head of the network).
+    ("state": the standard deviation a head of the network, Appendix C; or
+    "global": one parameter per action dimension).
     The same settings give the policy `psd train` writes, bit for bit.
     progress=True prints a line per second on standard error: iteration,
     objective, elapsed time and ETA. Ctrl-C stops the run with
@@ -471,7 +472,7 @@ def train(env: Any, demos: Union[str, "os.PathLike[str]", Sequence[Any]], *,
 
 def behavior_cloning(env: Any, demos: Union[str, "os.PathLike[str]", Sequence[Any]], *, iterations: int = 3000,
                      batch_size: int = 256, learning_rate: float = 1e-3, hidden: Sequence[int] = (64, 64, 64, 64),
-                     initial_std: float = 0.5, policy_std: str = "global", seed: int = 0) -> GaussianMlpPolicy:
+                     initial_std: float = 0.5, policy_std: str = "state", seed: int = 0) -> GaussianMlpPolicy:
     """Behaviour cloning (maximum likelihood of the demonstrated actions under a
     Gaussian MLP policy), the start of psd.train and of Section 4.3's learners.
 
@@ -480,7 +481,8 @@ def behavior_cloning(env: Any, demos: Union[str, "os.PathLike[str]", Sequence[An
     (built-in environments) or trajectories, as psd.train takes them. The
     defaults are psd train's: 3000 Adam steps of 256 pairs drawn with
     replacement, learning rate 1e-3, Appendix C's 4 x 64 tanh network, initial
-    std 0.5, policy_std "global" (or "state": a head of the network). The same
+    std 0.5, policy_std "state" (a head of the network, Appendix C; or
+    "global": one parameter per action dimension). The same
     arguments give the same policy; Ctrl-C stops it with KeyboardInterrupt."""
     core = getattr(env, "_core", None)
     if core is not None:

@@ -276,7 +276,8 @@ PsdTrainResult train_psd(const env::Spaces& spaces, const SampleSet& demos, cons
       log.objective = match.objective;
       log.matched = match.value;
       log.marginal_error = match.marginal_error;
-      // model selection at the reference alpha, so that objectives of different iterations compare
+      // model selection at this iteration's alpha (C.2), or at the reference alpha, so that objectives of
+      // different iterations compare under one weighting
       log.selection_objective = log.objective;
       if (options.learn_alpha && options.signal != PsdSignal::kAverageSubdominance &&
           options.selection == ModelSelection::kReferenceAlpha) {

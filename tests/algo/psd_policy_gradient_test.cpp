@@ -200,6 +200,7 @@ TEST(PsdTrainer, AlphaStarSelectsByTheObjectiveAtTheReferenceAlpha) {
   o.learning_rate = 1e-3;
   o.learn_alpha = true;
   o.alpha_learning_rate = 0.05;  // alpha leaves the uniform start at once
+  o.selection = ModelSelection::kReferenceAlpha;
   o.seed = 6;
   const PsdTrainResult r = train_psd(fx.bot, fx.demo_set, fx.init, o);
   ASSERT_EQ(r.log.size(), 8u);

@@ -179,6 +179,19 @@ check "train bad rollouts" expect_exit 2 "$PSD" train --rollouts 0 --out "$tmp/t
 mkdir -p "$tmp/bare"
 cp "$EXAMPLES/../data/pointbot/demos.csv" "$EXAMPLES/../data/pointbot/demos_steps.csv" "$tmp/bare/"
 check "train bare demos name" bash -c "cd '$tmp/bare' && '$PSD' train --demos demos.csv --iterations 1 --bc-iterations 5 --out p.json >/dev/null 2>&1 && test -s p.json"
+# the defaults are Table 2's headline (docs/readings.md): a standard-deviation head and C.2's model selection; the flags
+# give the other values, recorded in the config and the policy file
+check "train default readings" $PY -c "
+import json; c=json.load(open('$tmp/bare/p.config.json'))['options']['train']
+assert c['policy_std']=='state' and c['trainer']['selection']=='current', c
+assert json.load(open('$tmp/bare/p.json'))['std']=='state'"
+check "train other readings" bash -c "cd '$tmp/bare' && '$PSD' train --demos demos.csv --iterations 2 --bc-iterations 5 --learn-alpha --policy-std global --alpha-selection uniform --out g.json >/dev/null 2>&1"
+check "train other readings recorded" $PY -c "
+import json; c=json.load(open('$tmp/bare/g.config.json'))['options']['train']
+assert c['policy_std']=='global' and c['trainer']['selection']=='uniform', c
+assert 'std' not in json.load(open('$tmp/bare/g.json'))"
+check "train bad selection" expect_exit 2 "$PSD" train --alpha-selection best --out "$tmp/t2.json"
+check "train bad selection message" one_line_error "--alpha-selection"
 printf 'demo,t,o0,a0\n0,0,1,1\n' >"$tmp/bare/demos_steps.csv"
 check "train wrong step columns" bash -c "cd '$tmp/bare' && '$PSD' train --demos demos.csv --iterations 1 --out q.json 2>'$tmp/err'; test \$? -eq 2"
 check "wrong step columns message" one_line_error "demos_steps.csv:1: .*needs the columns demo,t,o0,o1,o2,o3,a0,a1,x,y"

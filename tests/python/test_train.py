@@ -446,15 +446,20 @@ def test_policies_predict_as_stable_baselines3_does():
 
 def test_the_network_and_its_std_are_keywords_and_progress_is_printed(capsys):
     result = psd.train(psd.envs.PointBot(), POINTBOT_DEMOS, iterations=3, bc_iterations=20, rollouts=4,
-                       hidden=(8, 8), initial_std=0.3, policy_std="state", progress=True)
-    assert result.policy.layer_sizes == [4, 8, 8, 4]  # the means, then the log stds
-    assert result.policy.policy_std == "state"
+                       hidden=(8, 8), initial_std=0.3, policy_std="global", progress=True)
+    assert result.policy.layer_sizes == [4, 8, 8, 2]  # the means; the log stds are parameters of their own
+    assert result.policy.policy_std == "global"
+    # the defaults are Table 2's headline (docs/readings.md): the std a head of the network, C.2's model selection
+    assert (psd.TrainConfig().policy_std, psd.TrainConfig().selection) == ("state", "current")
+    headline = psd.train(psd.envs.PointBot(), POINTBOT_DEMOS, iterations=1, bc_iterations=20, rollouts=4, hidden=(8, 8))
+    assert headline.policy.layer_sizes == [4, 8, 8, 4] and headline.policy.policy_std == "state"
     err = capsys.readouterr().err
     assert "iteration 3/3" in err and "ETA" in err
     # the config round-trips them, and the library refuses what it cannot build
-    config = psd.TrainConfig(hidden=(16,), initial_std=0.2, policy_std="state")
+    config = psd.TrainConfig(hidden=(16,), initial_std=0.2, policy_std="global", selection="uniform")
     again = psd.TrainConfig.from_json(config.to_json())
-    assert again.hidden == (16,) and again.policy_std == "state" and abs(again.initial_std - 0.2) < 1e-6
+    assert again.hidden == (16,) and again.policy_std == "global" and abs(again.initial_std - 0.2) < 1e-6
+    assert again.selection == "uniform"
     with pytest.raises(ValueError, match="policy_std"):
         psd.train(psd.envs.PointBot(), POINTBOT_DEMOS, iterations=1, bc_iterations=5, policy_std="sometimes")
     with pytest.raises(ValueError, match="hidden"):
@@ -556,10 +561,12 @@ def test_behavior_cloning_on_its_own():
     # the same arguments, the same policy; more likely demonstrated actions than at the start
     assert policy.to_json() == psd.behavior_cloning(env, demos, iterations=300, seed=1).to_json()
     assert policy.log_prob(obs, acts).mean() > untrained.log_prob(obs, acts).mean() + 1.0
-    # from plain (obs, acts) trajectories of one's own environment, and with the std as a head
+    # the std a head of the network by default (Table 2's headline); from plain (obs, acts) trajectories of one's own
+    # environment, and with one std per action dimension
+    assert policy.policy_std == "state" and policy.layer_sizes[-1] == 4
     plain = [{"obs": np.vstack([t.observations, t.observations[-1:]]), "acts": t.actions} for t in demos]
-    state = psd.behavior_cloning(HiddenPointBot(), plain, iterations=50, hidden=(16,), policy_std="state")
-    assert state.layer_sizes == [4, 16, 4] and state.policy_std == "state"
+    single = psd.behavior_cloning(HiddenPointBot(), plain, iterations=50, hidden=(16,), policy_std="global")
+    assert single.layer_sizes == [4, 16, 2] and single.policy_std == "global"
     with pytest.raises(ValueError, match="hidden"):
         psd.behavior_cloning(env, demos, hidden=(0,))
     with pytest.raises(TypeError, match="iterations"):

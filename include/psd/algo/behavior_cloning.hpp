@@ -16,9 +16,10 @@ struct BehaviorCloningOptions {
   double learning_rate = 1e-3;
   std::vector<int> hidden{64, 64, 64, 64};
   float initial_std = 0.5f;
-  // the policy's standard deviation: one parameter per action dimension, or a
-  // head of the network (GaussianMlp; the experiments' policy-std reading)
-  PolicyStd policy_std = PolicyStd::kGlobal;
+  // the policy's standard deviation: a head of the network (Appendix C's
+  // words; the default, as Table 2's headline) or one parameter per action
+  // dimension (GaussianMlp; the experiments' policy-std reading)
+  PolicyStd policy_std = PolicyStd::kState;
   std::uint64_t seed = 0;
   void validate() const;
 };

@@ -41,10 +41,11 @@ enum class AlphaUpdate { kAscent, kDescent };
 AlphaUpdate parse_alpha_update(std::string_view text);
 
 // Which objective picks the kept policy of a run with learned alpha: each
-// iteration's regularised objective at the reference (uniform) alpha, so that
-// iterations compare under one weighting, or at that iteration's own alpha
-// (C.2's "lowest QP objective value" read literally). With a fixed alpha the
-// two are the same.
+// iteration's regularised objective at that iteration's own alpha (C.2's
+// "lowest QP objective value" read literally; the default, as Table 2's
+// headline), or at the reference (uniform) alpha, so that iterations compare
+// under one weighting (the experiments' alpha-selection=uniform). With a
+// fixed alpha the two are the same.
 enum class ModelSelection { kReferenceAlpha, kCurrentAlpha };
 
 struct PsdTrainerOptions {
@@ -58,7 +59,7 @@ struct PsdTrainerOptions {
   double alpha_learning_rate = 5e-4;  // Adam on alpha (C.2: 5e-4)
   double alpha_floor = 0.1;       // alpha kept on {sum alpha = 1, alpha >= floor}
   AlphaUpdate alpha_update = AlphaUpdate::kAscent;
-  ModelSelection selection = ModelSelection::kReferenceAlpha;
+  ModelSelection selection = ModelSelection::kCurrentAlpha;  // C.2
   // per-feature scale of the subdominance: alpha_eff = alpha * scale. Empty:
   // all ones, the raw features as the paper uses them;
   // standardized_feature_scale() gives the K / sigma_k alternative.

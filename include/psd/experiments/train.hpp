@@ -25,7 +25,7 @@ struct TrainOptions {
   // network, its initial standard deviation, and where the standard deviation comes from
   std::vector<int> hidden = algo::BehaviorCloningOptions{}.hidden;
   float initial_std = algo::BehaviorCloningOptions{}.initial_std;
-  algo::PolicyStd policy_std = algo::PolicyStd::kGlobal;
+  algo::PolicyStd policy_std = algo::BehaviorCloningOptions{}.policy_std;
   void validate() const;  // InvalidArgument naming the field
   // Checkpoints written to `path` (empty: none); with `resume`, the run
   // continues from that file when it exists and starts afresh when it does
