@@ -129,15 +129,18 @@ std::string study_markdown(const StudyOptions& o, const std::vector<StudyRow>& r
 plot::Panel claims_panel(const StudyOptions& o, const std::vector<StudyRow>& rows) {
   const auto& names = table2_claim_names();
   plot::Panel p;
-  p.title = o.title + ": claims x readings (green holds, red fails, grey undecided; seeds the claim's way)";
+  p.title = o.title + ": claims x readings";
   p.axes = false;
   p.legend = false;
   const double label_width = 3.4;
   const auto n_claims = static_cast<double>(names.size()), n_rows = static_cast<double>(rows.size());
   p.x_min = -label_width;
   p.x_max = n_claims + 0.9;
-  p.y_min = 0;
+  p.y_min = -0.8;  // the legend's line below the grid
   p.y_max = n_rows + 1.5;
+  p.texts.push_back({-label_width + 0.05, -0.45,
+                     "green holds, red fails, grey undecided (docs/statistics.md); k/n: seeds whose table goes the claim's way",
+                     plot::kBlack, 0.0, 0.55});
   for (std::size_t r = 0; r < rows.size(); ++r) {
     const double y0 = n_rows - 1 - static_cast<double>(r);
     p.texts.push_back({-label_width + 0.05, y0 + 0.4, rows[r].reading.name, plot::kBlack, 0.0, 0.7});
@@ -149,8 +152,9 @@ plot::Panel claims_panel(const StudyOptions& o, const std::vector<StudyRow>& row
                                : v == Verdict::kFails ? plot::Color{215, 60, 60, 0.85}
                                                       : plot::Color{190, 190, 190, 0.85};
       p.cells.push_back({x0 + 0.04, y0 + 0.06, x0 + 0.96, y0 + 0.94, fill});
-      p.texts.push_back({x0 + 0.5, y0 + 0.55, to_string(v), plot::kBlack, 0.5, 0.7});
-      p.texts.push_back({x0 + 0.5, y0 + 0.2, fmt::format("{}/{}", seeds_held(rows[r], c), static_cast<int>(seeds)), plot::kBlack, 0.5, 0.7});
+      // the verdict is the colour; one line of text, so that rows of 60 px keep it inside its cell
+      p.texts.push_back({x0 + 0.5, y0 + 0.42, fmt::format("{}/{}", seeds_held(rows[r], c), static_cast<int>(seeds)), plot::kBlack,
+                         0.5, 0.7});
     }
   }
   // the claims' names in three staggered rows above their columns
@@ -193,7 +197,7 @@ StudyReport run_study(const StudyOptions& options, const ExperimentRunner& run) 
   write("study_claims.csv", claims_csv(rep.rows));
   rep.markdown = study_markdown(options, rep.rows, rep.seconds);
   write("study.md", rep.markdown);
-  const int height = 120 + 60 * static_cast<int>(rep.rows.size());
+  const int height = 160 + 60 * static_cast<int>(rep.rows.size());
   plot::save_figure(out + "/study_claims", {claims_panel(options, rep.rows)}, 1, 1500, height);
   for (const char* ext : {".png", ".svg"}) rep.files.push_back(out + "/study_claims" + ext);
   return rep;
