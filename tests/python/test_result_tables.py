@@ -81,7 +81,8 @@ def test_psd_aggregate_gives_the_committed_means(folder, cli, tmp_path):
     assert committed and all(int(r["seeds"]) == len(seeds) for r in committed)
     for r in committed:
         for m in METRICS:
-            assert means[(r["method"], m)] == pytest.approx(float(r[m]), abs=5e-7), (r["method"], m)
+            # both are printed to 6 decimals, the aggregate from per-seed values printed to 6 decimals
+            assert means[(r["method"], m)] == pytest.approx(float(r[m]), abs=1.5e-6), (r["method"], m)
 
 
 @pytest.mark.parametrize("env", ENVS)
