@@ -5,7 +5,7 @@ study's aggregate of them (table2_<env>.csv) and its verdicts (claims.csv). Chec
 - `psd aggregate` over the per-seed tables gives the aggregate's means;
 - every Policy table of the docs is the aggregate of the folder named last before it (mean ± sd, 3 decimals);
 - every claims table there is that folder's claims.csv (verdict, estimate and interval);
-- every row of a claims × readings table is the claims.csv of its reading's folder.
+- every row of a claims × readings table is the claims.csv of its reading's folder, and every folder has a row.
 """
 import csv
 import pathlib
@@ -88,7 +88,8 @@ def test_psd_aggregate_gives_the_committed_means(folder, cli, tmp_path):
 @pytest.mark.parametrize("env", ENVS)
 def test_the_docs_tables_are_the_committed_ones(env):
     text = (SOURCE / "docs" / f"{env}.md").read_text()
-    policy_tables = claims_tables = study_rows = 0
+    policy_tables = claims_tables = 0
+    study_readings = set()
     for position, header, body in markdown_tables(text):
         if header[0] == "Policy":
             folder = folder_before(text, position, env)
@@ -119,9 +120,14 @@ def test_the_docs_tables_are_the_committed_ones(env):
                 folder = TABLES / env / ("." if reading == "headline" else reading.replace("=", "_"))
                 verdicts = rows(folder.resolve() / "claims.csv")
                 assert cells[1] == verdicts[0]["seeds"], reading
+                assert len(cells) - 2 == len(verdicts), reading
                 for cell, v in zip(cells[2:], verdicts):
                     assert cell.split(" ")[0].strip("*") == v["verdict"], (reading, v["claim"])
                     low, high = [number(x) for x in re.findall(NUMBER, cell)]
                     assert (low, high) == pytest.approx((float(v["ci_low"]), float(v["ci_high"])), abs=5e-4 + 1e-9)
-                study_rows += 1
+                study_readings.add(reading)
     assert policy_tables >= 2 and claims_tables >= 2
+    # every committed reading folder is a row of a claims x readings table, and no row lacks its folder
+    committed = {"headline"} | {f.name.replace("_", "=", 1) for f in (TABLES / env).iterdir()
+                                if (f / "claims.csv").is_file()}
+    assert study_readings == committed
