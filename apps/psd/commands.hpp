@@ -2,6 +2,8 @@
 // Subcommands of the psd tool. Each add_* registers its options on the app
 // and returns the function that runs it after parsing.
 #include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
 #include <functional>
 #include <iostream>
 #include <memory>
@@ -50,9 +52,16 @@ Vector parse_alpha(const std::string& text, int k);
 // source tree of this build, or empty when neither has a demos.csv.
 std::string find_data_dir(const std::string& name);
 
-// --env: a registered environment (experiments/registry.hpp) with its default
-// options; a UsageError naming the registered ones otherwise.
-std::unique_ptr<env::Environment> make_environment(const std::string& name);
+// --env: a registered environment (experiments/registry.hpp) with its keyword
+// options (--env-option's; empty: its defaults); a UsageError naming --env or
+// --env-option and the environment's message otherwise.
+std::unique_ptr<env::Environment> make_environment(const std::string& name,
+                                                   const nlohmann::json& options = nlohmann::json::object());
+// --env-option KEY=VALUE, repeatable: the environment's keyword options
+// (Gymnasium's make(id, **kwargs)) set in `options`, a JSON object. VALUE is
+// read as JSON when it is JSON (60, 0.5, true, "text") and as a string
+// otherwise; a later KEY replaces an earlier one (and a --config's).
+void add_env_option(CLI::App& app, nlohmann::json& options);
 // --env's check: the name of a registered environment.
 extern CLI::Validator kEnvironment;
 

@@ -105,12 +105,32 @@ nlohmann::json load_config(const std::string& path, const std::string& command) 
   return c;
 }
 
-std::unique_ptr<env::Environment> make_environment(const std::string& name) {
+std::unique_ptr<env::Environment> make_environment(const std::string& name, const nlohmann::json& options) {
   try {
-    return experiments::make_environment(name);
+    return experiments::make_environment(name, options);
   } catch (const InvalidArgument& e) {
-    throw UsageError(std::string("--env: ") + e.what());
+    // --env is checked when it is parsed, so a refusal with options is theirs
+    throw UsageError(std::string(options.empty() ? "--env: " : "--env-option: ") + e.what());
   }
+}
+
+void add_env_option(CLI::App& app, nlohmann::json& options) {
+  app.add_option_function<std::vector<std::string>>(
+         "--env-option",
+         [&options](const std::vector<std::string>& pairs) {
+           for (const std::string& pair : pairs) {
+             const std::size_t eq = pair.find('=');
+             if (eq == std::string::npos || eq == 0)
+               throw CLI::ValidationError("--env-option", "expected KEY=VALUE (layout=60), got '" + pair + "'");
+             const std::string value = pair.substr(eq + 1);
+             nlohmann::json parsed = nlohmann::json::parse(value, nullptr, false);
+             options[pair.substr(0, eq)] = parsed.is_discarded() ? nlohmann::json(value) : parsed;
+           }
+         },
+         "The environment's keyword option KEY=VALUE, repeatable (reacher: layout=60, the targets at +-60 degrees of "
+         "the headline data, data/reacher/paper_like; docs/environments.md)")
+      ->type_name("KEY=VALUE")
+      ->allow_extra_args(false);
 }
 
 CLI::Validator kEnvironment(

@@ -23,6 +23,7 @@ Runner add_rollout(CLI::App& app) {
     int n = 1000;
     std::uint64_t seed = 0;
     bool deterministic = false;
+    nlohmann::json env_options = nlohmann::json::object();
   };
   auto args = std::make_shared<Args>();
   app.add_option("--policy", args->policy, "Policy file: psd-gaussian-mlp-1 JSON (e.g. results/pointbot/psd.json) or a psd-mode-mixture-1 "
@@ -30,6 +31,7 @@ Runner add_rollout(CLI::App& app) {
   app.add_option("--env", args->env, "A registered environment (pointbot; reacher when built with MuJoCo)")
       ->check(kEnvironment)
       ->capture_default_str();
+  add_env_option(app, args->env_options);
   app.add_option("-n", args->n, "Number of rollouts")->capture_default_str();
   app.add_option("--seed", args->seed, "Seed of the environments and the action noise")->capture_default_str();
   app.add_flag("--deterministic", args->deterministic, "Act with the policy mean instead of sampling");
@@ -41,7 +43,7 @@ Runner add_rollout(CLI::App& app) {
     if (!in) throw InputError(args->policy, 0, 0, "cannot open policy file");
     std::stringstream text;
     text << in.rdbuf();
-    const std::unique_ptr<env::Environment> environment = make_environment(args->env);
+    const std::unique_ptr<env::Environment> environment = make_environment(args->env, args->env_options);
     const env::Environment& sim = *environment;
     algo::RolloutBatchOptions o;
     o.count = args->n;

@@ -48,6 +48,7 @@ Runner add_train(CLI::App& app) {
   app.add_option("--env", args->run.env, "A registered environment (pointbot; reacher when built with MuJoCo)")
       ->check(kEnvironment)
       ->capture_default_str();
+  add_env_option(app, args->run.env_options);
   app.add_option("--demos", args->run.demos,
                  "Demonstrations: <stem>.csv beside its <stem>_steps.csv, as psd generate writes them "
                  "(default: the shipped data/<env>/demos.csv)")
@@ -120,7 +121,7 @@ Runner add_train(CLI::App& app) {
     o.communicator = comm;
     if (args->resume && args->checkpoint.empty()) throw UsageError("--resume needs --checkpoint");
     run.train.checkpoint_at(args->checkpoint, args->resume);
-    const std::unique_ptr<env::Environment> env = make_environment(run.env);
+    const std::unique_ptr<env::Environment> env = make_environment(run.env, run.env_options);
     std::string& demos = run.demos;
     if (demos.empty()) {
       const std::string dir = find_data_dir(run.env);

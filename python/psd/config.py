@@ -33,7 +33,9 @@ class TrainConfig:
     (64, 64, 64, 64)), initial_std (0.5) and policy_std ("state": a head of the
     network, as Appendix C describes it; "global": one log std per action
     dimension),
-    and for `psd train` the environment (env), the demonstrations' CSV
+    and for `psd train` the environment (env) with its keyword options
+    (env_options, a dict such as {"layout": 60} for the Reacher headline's
+    data; `psd train --env-option layout=60`), the demonstrations' CSV
     (demos; empty: the shipped set) and the initial policy file (init).
 
     to_json() gives the whole config.json that `psd train --config` reads;
@@ -61,6 +63,7 @@ class TrainConfig:
     initial_std: float = 0.5
     policy_std: str = "state"
     env: str = PointBot.id
+    env_options: Dict[str, Any] = dataclasses.field(default_factory=dict)
     demos: str = ""
     init: str = ""
 
@@ -80,6 +83,10 @@ class TrainConfig:
             elif field.type in (str, "str"):
                 if not isinstance(value, str):
                     raise TypeError(f"TrainConfig.{field.name}: expected a string, got {type(value).__name__}")
+            elif field.name == "env_options":  # the environment checks its keys and values when it is made
+                if not isinstance(value, Mapping) or not all(isinstance(k, str) for k in value):
+                    raise TypeError(f"TrainConfig.env_options: expected a dict of keyword options, got {value!r}")
+                setattr(self, field.name, dict(value))
             else:  # feature_scale (numbers) and hidden (integers)
                 kind = numbers.Integral if field.name == "hidden" else numbers.Real
                 if isinstance(value, (str, bytes)) or not isinstance(value, Sequence) or \
@@ -100,7 +107,7 @@ class TrainConfig:
             "alpha_update": self.alpha_update, "selection": self.selection,
             "feature_scale": list(self.feature_scale), "seed": self.seed, "checkpoint_every": self.checkpoint_every,
         }
-        return {"env": self.env, "demos": self.demos, "init": self.init,
+        return {"env": self.env, "env_options": dict(self.env_options), "demos": self.demos, "init": self.init,
                 "train": {"trainer": trainer, "bc_iterations": self.bc_iterations, "hidden": list(self.hidden),
                           "initial_std": self.initial_std, "policy_std": self.policy_std}}
 
@@ -146,4 +153,4 @@ class TrainConfig:
                    checkpoint_every=t["checkpoint_every"], bc_iterations=o["train"]["bc_iterations"],
                    hidden=tuple(o["train"]["hidden"]), initial_std=o["train"]["initial_std"],
                    policy_std=o["train"]["policy_std"],
-                   env=o["env"], demos=o["demos"], init=o["init"])
+                   env=o["env"], env_options=o["env_options"], demos=o["demos"], init=o["init"])

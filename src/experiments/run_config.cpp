@@ -54,13 +54,13 @@ void to_json(nlohmann::json& j, const TrainOptions& o) {
 }
 
 void to_json(nlohmann::json& j, const TrainRunOptions& o) {
-  j = {{"env", o.env}, {"demos", o.demos}, {"init", o.init}, {"train", o.train}};
+  j = {{"env", o.env}, {"env_options", o.env_options}, {"demos", o.demos}, {"init", o.init}, {"train", o.train}};
 }
 
 namespace {
 
 // base's JSON with j's keys over it, every key of j known to base's form;
-// nested objects (readings, trainer) merged key by key
+// nested objects (trainer) merged key by key, readings and env_options taken whole
 nlohmann::json merged(const nlohmann::json& base, const nlohmann::json& j, const std::string& where) {
   if (!j.is_object()) throw InvalidArgument(where + ": expected a JSON object");
   nlohmann::json out = base;
@@ -68,7 +68,8 @@ nlohmann::json merged(const nlohmann::json& base, const nlohmann::json& j, const
     if (!base.contains(key)) throw InvalidArgument(fmt::format("{}.{}: not an option of this run", where, key));
     const nlohmann::json& b = base.at(key);
     if (b.is_object()) {
-      out[key] = key == "readings" ? value : merged(b, value, where + "." + key);
+      // readings and an environment's keyword options are taken whole (their own code checks the keys)
+      out[key] = key == "readings" || key == "env_options" ? value : merged(b, value, where + "." + key);
       continue;
     }
     // the type of the default: a number for a number, a string for a string, ...
@@ -175,6 +176,7 @@ TrainRunOptions options_from_json(const nlohmann::json& j, const TrainRunOptions
   TrainRunOptions o = base;
   converted("options", [&] {
     o.env = m.at("env").get<std::string>();
+    o.env_options = m.at("env_options");
     o.demos = m.at("demos").get<std::string>();
     o.init = m.at("init").get<std::string>();
     return 0;

@@ -26,6 +26,8 @@ void TrainOptions::checkpoint_at(const std::string& path, bool resume) {
 void TrainRunOptions::validate() const {
   train.validate();
   if (env.empty()) throw InvalidArgument("TrainRunOptions.env is empty (pointbot or reacher)");
+  if (!env_options.is_object())
+    throw InvalidArgument("TrainRunOptions.env_options: expected a JSON object of keyword options, got " + env_options.dump());
 }
 
 algo::GaussianMlp initial_policy(const env::Environment& env, const Demonstrations& demos,

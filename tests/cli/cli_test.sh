@@ -190,6 +190,11 @@ check "train other readings recorded" $PY -c "
 import json; c=json.load(open('$tmp/bare/g.config.json'))['options']['train']
 assert c['policy_std']=='global' and c['trainer']['selection']=='uniform', c
 assert 'std' not in json.load(open('$tmp/bare/g.json'))"
+check "train unknown env option" expect_exit 2 "$PSD" train --env-option colour=red --iterations 1 --out "$tmp/t2.json"
+check "train unknown env option message" one_line_error "--env-option.*colour"
+check "train unknown env option no output" test ! -e "$tmp/t2.json"
+check "train env option without value" expect_exit 2 "$PSD" train --env-option horizon --out "$tmp/t2.json"
+check "train env option without value message" one_line_error "KEY=VALUE"
 check "train bad selection" expect_exit 2 "$PSD" train --alpha-selection best --out "$tmp/t2.json"
 check "train bad selection message" one_line_error "--alpha-selection"
 printf 'demo,t,o0,a0\n0,0,1,1\n' >"$tmp/bare/demos_steps.csv"
@@ -257,6 +262,24 @@ if [ "${WITH_REACHER:-0}" = 1 ]; then
   check "rollout reacher wrong policy" expect_exit 2 "$PSD" rollout --env reacher --policy "$pb/psd.json" -n 5 --out "$tmp/rr.csv"
   check "rollout reacher wrong policy message" one_line_error "psd.json"
   check "rollout reacher wrong policy no output" test ! -e "$tmp/rr.csv"
+  # the headline's data need its targets at +-60 degrees: --env-option layout=60, recorded in config.json and
+  # read back by a rerun; the same policy rolled out under another layout reaches other targets
+  rpl="$EXAMPLES/../data/reacher/paper_like"
+  check "train reacher layout" expect_exit 0 "$PSD" train --env reacher --env-option layout=60 --demos "$rpl/demos.csv" \
+    --iterations 2 --rollouts 4 --bc-iterations 5 --out "$tmp/r60.json"
+  check "train reacher layout recorded" $PY -c "
+import json; o=json.load(open('$tmp/r60.config.json'))['options']; assert o['env_options']=={'layout': 60}, o"
+  check "train reacher layout rerun" expect_exit 0 "$PSD" train --config "$tmp/r60.config.json" --out "$tmp/r60b.json"
+  check "train reacher layout rerun same policy" cmp "$tmp/r60.json" "$tmp/r60b.json"
+  check "rollout reacher layout" expect_exit 0 "$PSD" rollout --env reacher --env-option layout=60 --policy "$tmp/r60.json" \
+    -n 20 --seed 2 --out "$tmp/roll_r60.csv"
+  check "rollout reacher same-side layout" expect_exit 0 "$PSD" rollout --env reacher --policy "$tmp/r60.json" -n 20 --seed 2 \
+    --out "$tmp/roll_r0.csv"
+  check "rollout reacher layouts differ" bash -c "! cmp -s '$tmp/roll_r60.csv' '$tmp/roll_r0.csv'"
+  check "rollout reacher bad layout" expect_exit 2 "$PSD" rollout --env reacher --env-option layout=500 --policy "$tmp/r60.json" \
+    -n 5 --out "$tmp/rr.csv"
+  check "rollout reacher bad layout message" one_line_error "--env-option"
+  check "rollout reacher bad layout no output" test ! -e "$tmp/rr.csv"
   check "generate reacher bad p" expect_exit 2 "$PSD" generate reacher --reuse-experts --out "$tmp/gr" --p-max 1.5
   check "generate reacher bad mixing" expect_exit 2 "$PSD" generate reacher --reuse-experts --out "$tmp/gr" --mixing sometimes
 else

@@ -153,6 +153,8 @@ def test_renamed_keywords_warn_and_give_the_same_numbers(two_modes):
     (lambda: psd.TrainConfig(iterations=True), TypeError, "^TrainConfig.iterations: expected an integer, got bool"),
     (lambda: psd.TrainConfig(learning_rate=None), TypeError, "^TrainConfig.learning_rate: expected a number"),
     (lambda: psd.TrainConfig(hidden=(64, 1.5)), TypeError, "^TrainConfig.hidden: expected a sequence of integers"),
+    (lambda: psd.TrainConfig(env_options=[("layout", 60)]), TypeError, "^TrainConfig.env_options: expected a dict"),
+    (lambda: psd.TrainConfig(env_options={60: "layout"}), TypeError, "^TrainConfig.env_options: expected a dict"),
     (lambda: psd.TrainConfig(signal="best"), ValueError, "^signal: expected one of"),
     (lambda: psd.TrainConfig(rollouts=0), ValueError, "rollouts"),
     (lambda: psd.envs.register("mine/X-v0", 1.5), TypeError, "^register: entry_point must be a callable"),

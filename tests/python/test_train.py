@@ -460,6 +460,13 @@ def test_the_network_and_its_std_are_keywords_and_progress_is_printed(capsys):
     again = psd.TrainConfig.from_json(config.to_json())
     assert again.hidden == (16,) and again.policy_std == "global" and abs(again.initial_std - 0.2) < 1e-6
     assert again.selection == "uniform"
+    # the environment's keyword options travel with it (psd train --env-option layout=60 writes the same key)
+    reacher = psd.TrainConfig(env="reacher", env_options={"layout": 60})
+    assert json.loads(reacher.to_json())["options"]["env_options"] == {"layout": 60}
+    assert psd.TrainConfig.from_json(reacher.to_json()).env_options == {"layout": 60}
+    assert psd.TrainConfig().env_options == {} and psd.TrainConfig().env_options is not psd.TrainConfig().env_options
+    with pytest.raises(ValueError, match="env_options"):
+        psd.TrainConfig.from_json({"env_options": 60})
     with pytest.raises(ValueError, match="policy_std"):
         psd.train(psd.envs.PointBot(), POINTBOT_DEMOS, iterations=1, bc_iterations=5, policy_std="sometimes")
     with pytest.raises(ValueError, match="hidden"):

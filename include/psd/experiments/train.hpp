@@ -3,6 +3,8 @@
 // environment, from behaviour cloning or a given policy: what `psd train` and
 // `psd.train` both call, so that the same seed gives the same policy from
 // either.
+#include <nlohmann/json.hpp>
+
 #include <optional>
 #include <string>
 #include <vector>
@@ -35,10 +37,14 @@ struct TrainOptions {
 };
 
 // What one `psd train` run (or psd.train on a built-in environment) reads:
-// the environment by name, the demonstrations, the initial policy and the
-// options. Its JSON form is config.json's "options" (run_config.hpp).
+// the environment by name with its keyword options, the demonstrations, the
+// initial policy and the options. Its JSON form is config.json's "options"
+// (run_config.hpp).
 struct TrainRunOptions {
   std::string env = env::kPointBotName;  // a registered environment (registry.hpp): pointbot, or reacher with MuJoCo
+  // the environment's keyword options (registry.hpp's make; the Reacher's {"layout": 60} is the headline
+  // data's); an object, checked by the environment when it is made
+  nlohmann::json env_options = nlohmann::json::object();
   std::string demos;             // <stem>.csv beside <stem>_steps.csv; empty: the shipped data/<env>/demos.csv
   std::string init;              // initial policy (psd-gaussian-mlp-1 JSON); empty: behaviour cloning
   TrainOptions train;
