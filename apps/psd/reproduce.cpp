@@ -279,7 +279,7 @@ Runner add_study(CLI::App& app) {
     std::string env, out, data_dir;
     std::uint64_t seed = 0;
     int seeds = 10, jobs = 0, iterations = 0, alpha_iterations = 0, gail_iterations = 0, eval_rollouts = 0, weights = 0;
-    bool quick = false;
+    bool quick = false, reuse_units_across_builds = false;
     std::vector<std::string> readings;
   };
   auto a = std::make_shared<Args>();
@@ -310,6 +310,9 @@ Runner add_study(CLI::App& app) {
       ->check(kPositive);
   t2->add_option("--eval-rollouts", a->eval_rollouts, "Evaluation rollouts per policy (default: the experiment's)")->check(kPositive);
   t2->add_option("--weights", a->weights, "Random reward weights (default: the experiment's)")->check(kPositive);
+  t2->add_flag("--reuse-units-across-builds", a->reuse_units_across_builds,
+               "Also read the units in <out>/cache that another build of psd (other code) computed; counted, printed and "
+               "recorded in each reading's config.json");
   for (const char* budget : {"--iterations", "--alpha-iterations", "--gail-iterations", "--eval-rollouts", "--weights"})
     study_quick->excludes(t2->get_option(budget));
   return [a]() {
@@ -330,6 +333,7 @@ Runner add_study(CLI::App& app) {
     o.seeds = a->seeds;
     o.quick = a->quick;
     o.jobs = a->jobs;
+    o.reuse_units_across_builds = a->reuse_units_across_builds;
     if (a->iterations) o.iterations = a->iterations;
     if (a->alpha_iterations) o.alpha_iterations = a->alpha_iterations;
     if (a->gail_iterations) o.gail_iterations = a->gail_iterations;

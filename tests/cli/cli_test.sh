@@ -210,6 +210,12 @@ check "full disk no output" test ! -e "$tmp/big.json"
 check "quick with iterations" expect_exit 2 "$PSD" reproduce pointbot --quick --iterations 300 --out "$tmp/q_bad"
 check "quick with iterations message" one_line_error "--quick excludes --iterations"
 check "lava quick with splits" expect_exit 2 "$PSD" reproduce lava-world --quick --splits 5 --out "$tmp/q_bad"
+# a tiny study: --reuse-units-across-builds reaches each reading's run, which records it in its config.json
+check "study tiny" expect_exit 0 "$PSD" study table2 --readings headline --seeds 1 --iterations 2 --alpha-iterations 2 \
+  --gail-iterations 2 --eval-rollouts 10 --weights 10 --reuse-units-across-builds --out "$tmp/s_tiny"
+check "study records reuse across builds" $PY -c "
+import json; c=json.load(open('$tmp/s_tiny/headline/config.json'))['cache']
+assert c['reuse_units_across_builds'] is True and c['dir'].endswith('s_tiny/cache'), c"
 check "study quick with weights" expect_exit 2 "$PSD" study table2 --quick --weights 5 --out "$tmp/q_bad"
 check "quick refusals no output" test ! -e "$tmp/q_bad"
 # psd aggregate: the per-seed tables of the quick Point Bot run, with intervals and a figure
