@@ -132,15 +132,17 @@ plot::Panel claims_panel(const StudyOptions& o, const std::vector<StudyRow>& row
   p.title = o.title + ": claims x readings";
   p.axes = false;
   p.legend = false;
-  const double label_width = 3.4;
+  // the readings' names left of the grid: about 0.15 cell widths a character at their size
+  std::size_t longest = 0;
+  for (const StudyRow& r : rows) longest = std::max(longest, r.reading.name.size());
+  const double label_width = std::max(3.4, 0.15 * static_cast<double>(longest) + 0.3);
   const auto n_claims = static_cast<double>(names.size()), n_rows = static_cast<double>(rows.size());
   p.x_min = -label_width;
   p.x_max = n_claims + 0.9;
-  p.y_min = -0.8;  // the legend's line below the grid
+  p.y_min = -1.2;  // the legend's two lines below the grid
   p.y_max = n_rows + 1.5;
-  p.texts.push_back({-label_width + 0.05, -0.45,
-                     "green holds, red fails, grey undecided (docs/statistics.md); k/n: seeds whose table goes the claim's way",
-                     plot::kBlack, 0.0, 0.55});
+  p.texts.push_back({-label_width + 0.05, -0.4, "green holds, red fails, grey undecided (docs/statistics.md)", plot::kBlack, 0.0, 0.55});
+  p.texts.push_back({-label_width + 0.05, -0.85, "k/n: the seeds whose own table goes the claim's way", plot::kBlack, 0.0, 0.55});
   for (std::size_t r = 0; r < rows.size(); ++r) {
     const double y0 = n_rows - 1 - static_cast<double>(r);
     p.texts.push_back({-label_width + 0.05, y0 + 0.4, rows[r].reading.name, plot::kBlack, 0.0, 0.7});
@@ -159,7 +161,7 @@ plot::Panel claims_panel(const StudyOptions& o, const std::vector<StudyRow>& row
   }
   // the claims' names in three staggered rows above their columns
   for (std::size_t c = 0; c < names.size(); ++c)
-    p.texts.push_back({static_cast<double>(c) + 0.5, n_rows + 0.2 + 0.4 * static_cast<double>(c % 3), names[c], plot::kBlack, 0.5, 0.6});
+    p.texts.push_back({static_cast<double>(c) + 0.5, n_rows + 0.2 + 0.4 * static_cast<double>(c % 3), names[c], plot::kBlack, 0.5, 0.5});
   return p;
 }
 
